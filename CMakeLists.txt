@@ -1,0 +1,50 @@
+# ARTSS build: one static library with the kernel, control language, configuration, models and
+# interfaces, linked into the programs and the tests.
+cmake_minimum_required(VERSION 3.22)
+project(artss VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ARTSS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARTSS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
+# POSIX.1-2008 for clock_nanosleep, strdup, fnmatch; we stay C11 otherwise.
+add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+if(ARTSS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(Threads REQUIRED)
+find_library(READLINE_LIB readline REQUIRED)
+find_library(MATH_LIB m REQUIRED)
+
+# Where the programs find data/ by default: the source tree, so `make run` works from a clone.
+set(ARTSS_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding spacecraft/ and scenarios/")
+
+add_library(artss_core STATIC)
+target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(artss_core PUBLIC ARTSS_DATA_DIR="${ARTSS_DATA_DIR}"
+                           ARTSS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
+                      Threads::Threads ${MATH_LIB})
+
+# Each area adds its own sources to artss_core (or its programs) in its own CMakeLists.txt.
+file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/src/*" "${CMAKE_SOURCE_DIR}/src/models/*")
+foreach(_dir ${_areas})
+  if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,15 @@
+# The default scenario: on station in geostationary orbit, real time, started at once.
+name: default
+description: On station at 116 deg E in geostationary orbit, near the March 2027 equinox
+spacecraft: artss-geo
+epoch: 2027-03-15T00:00:00Z
+ut1_utc: 0.0          # UT1-UTC [s]
+seed: 1               # seeds every model's noise generator: same seed, same telemetry
+speed: "1"            # a factor from 0.1 to 100, or max
+autostart: true       # start running at once; false waits for `start`
+network:
+  control: 127.0.0.1:5100
+  tm: 127.0.0.1:5101
+  tc: 127.0.0.1:5102
+  console: 127.0.0.1:8080
+initial: {}

@@ -1,0 +1,26 @@
+#!/bin/sh
+# Installs the Debian packages ARTSS needs to build, run and test, and only those that are missing,
+# so that `make run` and `make test` work on a fresh Debian 12 machine and cost nothing afterwards.
+set -eu
+
+# Build and run: compiler, CMake, and the libraries named in the README's dependency table.
+RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev"
+# Tests: unit-test framework, sanitizer runtimes, formatter, and the system tests' interpreter.
+TESTING="libcmocka-dev clang libclang-rt-14-dev clang-format python3"
+
+want="$RUNTIME"
+[ "${1:-}" = "--test" ] && want="$RUNTIME $TESTING"
+
+missing=""
+for p in $want; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+
+echo "deps: installing:$missing"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing

@@ -1,0 +1,108 @@
+/* The control language: one grammar and one parser, used by artss-cli (to check a line before it
+ * is sent), by the control port (to check it again), and later by the web console and event files.
+ * docs/control-language.md is the user's reference; the grammar table in cl_grammar.c is the
+ * single source of command words, arguments, options and help texts. */
+#ifndef ARTSS_CL_H
+#define ARTSS_CL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+enum cl_verb {
+    CL_STATUS,
+    CL_INIT,
+    CL_START,
+    CL_PAUSE,
+    CL_CONTINUE,
+    CL_SPEED,
+    CL_SHUTDOWN,
+    CL_LIST,
+    CL_GET,
+    CL_WATCH,
+    CL_UNWATCH,
+    CL_SET,
+    CL_RELEASE,
+    CL_LOG,
+    CL_HELP,
+    CL_NVERBS
+};
+
+#define CL_LINE_MAX  4096 /* longest accepted command line, in bytes */
+#define CL_MAX_ARGS  32   /* positional arguments after the command word */
+#define CL_TOKEN_MAX 256
+#define CL_MAX_OPTS  8
+
+struct cl_opt {
+    char name[24];             /* without the leading "--", e.g. "every" */
+    char value[CL_TOKEN_MAX];  /* as written; "" for a flag */
+    double num;                /* numeric value when the option takes a number */
+};
+
+struct cl_cmd {
+    enum cl_verb verb;
+    int nargs;
+    char args[CL_MAX_ARGS][CL_TOKEN_MAX]; /* positional arguments, quotes removed */
+    double num[CL_MAX_ARGS];              /* numeric value of args[i] where the grammar wants one */
+    int nopts;
+    struct cl_opt opts[CL_MAX_OPTS];
+};
+
+/* Argument kinds the grammar knows; the parser checks each token against its kind. */
+enum cl_kind {
+    CL_K_WORD,     /* any token */
+    CL_K_NAME,     /* a data-pool entry name, e.g. AOCS.ESA.ROLL (syntax only) */
+    CL_K_PATTERN,  /* a shell-style pattern over pool names, e.g. FDM.* */
+    CL_K_NUMBER,   /* a finite decimal number */
+    CL_K_COUNT,    /* a positive integer */
+    CL_K_SPEED,    /* a factor from 0.1 to 100, or the word max (num = 0 then) */
+    CL_K_SEVERITY, /* debug | info | warning | error */
+    CL_K_VERB,     /* a command word (for help) */
+    CL_K_FILE      /* a path */
+};
+
+#define CL_OPTIONAL 1u /* the argument may be left out */
+#define CL_REPEAT   2u /* the last argument may be given more than once */
+
+struct cl_argspec {
+    const char *name; /* as shown in the synopsis, e.g. "NAME" */
+    enum cl_kind kind;
+    unsigned flags;
+    double min, max; /* for CL_K_NUMBER and CL_K_COUNT when min < max */
+};
+
+struct cl_optspec {
+    const char *name; /* without "--" */
+    enum cl_kind kind;
+    const char *arg;  /* the value's name in the synopsis, NULL for a flag */
+    double min, max;
+};
+
+#define CL_SPEC_ARGS 4
+#define CL_SPEC_OPTS 4
+
+struct cl_verbspec {
+    const char *word;
+    enum cl_verb verb;
+    const char *synopsis; /* "speed FACTOR|max" */
+    const char *summary;  /* one line */
+    const char *help;     /* a paragraph */
+    struct cl_argspec args[CL_SPEC_ARGS];
+    int nargs;
+    struct cl_optspec opts[CL_SPEC_OPTS];
+    int nopts;
+    bool instructor; /* needs the instructor role in the web console */
+};
+
+/* Parses one line. Returns 0 with *out filled, 1 for a blank or comment (#) line, or -1 with a
+ * message like "speed: expected a number from 0.1 to 100 or 'max', got 'fast'" in err. */
+int cl_parse(const char *line, struct cl_cmd *out, char *err, size_t errlen);
+
+/* The grammar table, for help and completion. */
+const struct cl_verbspec *cl_grammar(int *count);
+const struct cl_verbspec *cl_lookup(const char *word);
+const char *cl_verb_word(enum cl_verb v);
+
+/* The value of option NAME, or NULL when not given. */
+const struct cl_opt *cl_get_opt(const struct cl_cmd *c, const char *name);
+
+#endif

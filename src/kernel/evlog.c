@@ -1,0 +1,130 @@
+/* The event log ring, its file writer and its line format. */
+#include "kernel/evlog.h"
+
+#include <stdarg.h>
+#include <string.h>
+#include <time.h>
+
+#include "kernel/simtime.h"
+
+static const char *const sev_names[] = {"debug", "info", "warning", "error"};
+
+const char *ev_severity_name(enum ev_severity s)
+{
+    return sev_names[s];
+}
+
+int ev_severity_parse(const char *s, enum ev_severity *out)
+{
+    for (int i = 0; i <= EV_ERROR; i++) {
+        if (strcmp(s, sev_names[i]) == 0) {
+            *out = (enum ev_severity)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+int evlog_init(struct evlog *l, const char *path, char *err, size_t errlen)
+{
+    memset(l, 0, sizeof(*l));
+    pthread_mutex_init(&l->mu, NULL);
+    l->next_seq = 1;
+    if (path != NULL && path[0] != '\0') {
+        l->file = fopen(path, "a");
+        if (l->file == NULL) {
+            snprintf(err, errlen, "log file '%s': cannot open for appending", path);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void evlog_close(struct evlog *l)
+{
+    evlog_flush_file(l);
+    if (l->file != NULL)
+        fclose(l->file);
+    l->file = NULL;
+    pthread_mutex_destroy(&l->mu);
+}
+
+void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char *source,
+               const char *user, const char *fmt, ...)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    pthread_mutex_lock(&l->mu);
+    struct ev_entry *e = &l->ring[l->next_seq % EVLOG_RING];
+    e->seq = l->next_seq++;
+    e->sim_ns = sim_ns;
+    e->wall_ns = (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+    e->sev = sev;
+    snprintf(e->source, sizeof(e->source), "%s", source);
+    snprintf(e->user, sizeof(e->user), "%s", user != NULL ? user : "");
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->text, sizeof(e->text), fmt, ap);
+    va_end(ap);
+    pthread_mutex_unlock(&l->mu);
+}
+
+uint64_t evlog_last_seq(struct evlog *l)
+{
+    pthread_mutex_lock(&l->mu);
+    uint64_t s = l->next_seq - 1;
+    pthread_mutex_unlock(&l->mu);
+    return s;
+}
+
+int evlog_since(struct evlog *l, uint64_t after, struct ev_entry *out, int max)
+{
+    pthread_mutex_lock(&l->mu);
+    uint64_t last = l->next_seq - 1;
+    uint64_t oldest = last >= EVLOG_RING ? last - EVLOG_RING + 2 : 1;
+    uint64_t from = after + 1 > oldest ? after + 1 : oldest;
+    int n = 0;
+    for (uint64_t s = from; s <= last && n < max; s++)
+        out[n++] = l->ring[s % EVLOG_RING];
+    pthread_mutex_unlock(&l->mu);
+    return n;
+}
+
+void ev_format(const struct ev_entry *e, const struct simtime_epoch *ep, char *buf, size_t len)
+{
+    char utc[40] = "-";
+    if (ep != NULL)
+        simtime_format_utc(ep, e->sim_ns, utc, sizeof(utc));
+    if (e->user[0] != '\0')
+        snprintf(buf, len, "%s %.3f %s %s [%s] %s", utc, (double)e->sim_ns * 1e-9,
+                 sev_names[e->sev], e->source, e->user, e->text);
+    else
+        snprintf(buf, len, "%s %.3f %s %s %s", utc, (double)e->sim_ns * 1e-9, sev_names[e->sev],
+                 e->source, e->text);
+}
+
+void evlog_flush_file(struct evlog *l)
+{
+    if (l->file == NULL)
+        return;
+    struct ev_entry batch[64];
+    for (;;) {
+        int n = evlog_since(l, l->file_seq, batch, 64);
+        if (n == 0)
+            break;
+        if (batch[0].seq > l->file_seq + 1)
+            l->file_lost += batch[0].seq - l->file_seq - 1;
+        for (int i = 0; i < n; i++) {
+            char line[EVLOG_TEXT_MAX + 128];
+            char wall[32];
+            time_t secs = (time_t)(batch[i].wall_ns / 1000000000LL);
+            struct tm tm;
+            gmtime_r(&secs, &tm);
+            strftime(wall, sizeof(wall), "%Y-%m-%dT%H:%M:%SZ", &tm);
+            ev_format(&batch[i], l->epoch, line, sizeof(line));
+            fprintf(l->file, "wall=%s sim=%s\n", wall, line);
+        }
+        l->file_seq = batch[n - 1].seq;
+    }
+    fflush(l->file);
+}

@@ -1,0 +1,26 @@
+/* The registry table. Order here is the documented order in which models run within one tick:
+ * dynamics first (so sensors see this tick's state), then sensors, control electronics, actuators
+ * (whose torques the dynamics use on the next tick), then the slower subsystems. */
+#include "models/registry.h"
+
+#include <string.h>
+
+static const struct model_def *const models[] = {
+    NULL, /* keeps the table non-empty; models are added above this line */
+};
+
+const struct model_def *const *registry_models(int *count)
+{
+    *count = (int)(sizeof(models) / sizeof(models[0])) - 1;
+    return models;
+}
+
+const struct model_def *registry_find(const char *name)
+{
+    int n;
+    const struct model_def *const *m = registry_models(&n);
+    for (int i = 0; i < n; i++)
+        if (strcmp(m[i]->name, name) == 0)
+            return m[i];
+    return NULL;
+}

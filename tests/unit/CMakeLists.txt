@@ -1,0 +1,1 @@
+artss_unit_test(test_pool test_pool.c)
