@@ -14,9 +14,9 @@
 
 #define assert_near(a, b, tol)                                                                     \
     do {                                                                                           \
-        double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                           \
+        double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                             \
         if (!(fabs(a_ - b_) <= t_))                                                                \
-            fail_msg("%s = %.17g, %s = %.17g: differ by %.3g, more than %.3g", #a, a_, #b, b_,   \
+            fail_msg("%s = %.17g, %s = %.17g: differ by %.3g, more than %.3g", #a, a_, #b, b_,     \
                      fabs(a_ - b_), t_);                                                           \
     } while (0)
 

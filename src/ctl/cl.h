@@ -33,9 +33,9 @@ enum cl_verb {
 #define CL_MAX_OPTS  8
 
 struct cl_opt {
-    char name[24];             /* without the leading "--", e.g. "every" */
-    char value[CL_TOKEN_MAX];  /* as written; "" for a flag */
-    double num;                /* numeric value when the option takes a number */
+    char name[24];            /* without the leading "--", e.g. "every" */
+    char value[CL_TOKEN_MAX]; /* as written; "" for a flag */
+    double num;               /* numeric value when the option takes a number */
 };
 
 struct cl_cmd {
@@ -73,7 +73,7 @@ struct cl_argspec {
 struct cl_optspec {
     const char *name; /* without "--" */
     enum cl_kind kind;
-    const char *arg;  /* the value's name in the synopsis, NULL for a flag */
+    const char *arg; /* the value's name in the synopsis, NULL for a flag */
     double min, max;
 };
 

@@ -32,13 +32,11 @@ struct evlog {
     pthread_mutex_t mu;
     uint64_t next_seq;
     struct ev_entry ring[EVLOG_RING];
-    FILE *file;         /* may be NULL */
-    uint64_t file_seq;  /* entries up to this seq are in the file */
-    uint64_t file_lost; /* entries overwritten before they reached the file */
+    FILE *file;                        /* may be NULL */
+    uint64_t file_seq;                 /* entries up to this seq are in the file */
+    uint64_t file_lost;                /* entries overwritten before they reached the file */
     const struct simtime_epoch *epoch; /* for UTC in the file; may be NULL */
 };
-
-
 
 int evlog_init(struct evlog *l, const char *path, char *err, size_t errlen);
 void evlog_close(struct evlog *l);

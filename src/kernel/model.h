@@ -3,12 +3,13 @@
  * allocates, never touches sockets, and exchanges data only through the pool and commands.
  *
  * Life of a model instance:
- *   1. its parameters are loaded from spacecraft.yaml section <name> (libcyaml schema below) and
- *      checked by check_params();
+ *   1. its parameters are loaded from spacecraft.yaml section <name> (libcyaml schema below),
+ *      checked by check_params(), and completed by prepare() (auxiliary data files);
  *   2. setup() declares the pool entries it writes and binds those it reads, by name;
  *   3. reset() sets its initial state from its parameters and the scenario's initial conditions;
  *   4. step() runs every period_ns of simulation time, in registry order within a tick;
- *   5. command() and anomaly() are called between ticks when a telecommand or an instructor asks. */
+ *   5. command() and anomaly() are called between ticks when a telecommand or an instructor asks.
+ */
 #ifndef ARTSS_MODEL_H
 #define ARTSS_MODEL_H
 
@@ -66,6 +67,11 @@ struct model_def {
     /* Semantic checks beyond the schema. On error fill field (dotted path inside the section, e.g.
      * "inertia.xx") and why, and return -1; the loader adds file and line. */
     int (*check_params)(const void *params, char *field, size_t fieldlen, char *why, size_t whylen);
+    /* Optional, start-up only: loads auxiliary data the parameters name (coefficient tables ...)
+     * into the model's own memory. data_dir is the data/ directory; paths in parameters are
+     * relative to it. May allocate; what it allocates is freed by release(). */
+    int (*prepare)(void *params, const char *data_dir, char *err, size_t errlen);
+    void (*release)(void *params);
 
     /* Initial conditions: a mapping in the scenario under `initial.<name>`, optional there. */
     size_t init_size;
@@ -99,8 +105,8 @@ int model_out(struct model_setup *s, pool_id *id, const char *name, const char *
 int model_in(struct model_setup *s, pool_id *id, const char *name);
 
 /* The kernel's base tick. */
-#define MODEL_TICK_NS  10000000LL
-#define MS_TO_NS(ms)   ((int64_t)(ms) * 1000000LL)
-#define NS_TO_S(ns)    ((double)(ns) * 1e-9)
+#define MODEL_TICK_NS 10000000LL
+#define MS_TO_NS(ms)  ((int64_t)(ms)*1000000LL)
+#define NS_TO_S(ns)   ((double)(ns)*1e-9)
 
 #endif

@@ -37,8 +37,8 @@ pool_id pool_define(struct pool *p, const char *name, const char *unit, const ch
         return -1;
     }
     if (strlen(unit) >= POOL_UNIT_MAX) {
-        snprintf(err, errlen, "pool entry '%s': unit '%s' is longer than %d characters", name,
-                 unit, POOL_UNIT_MAX - 1);
+        snprintf(err, errlen, "pool entry '%s': unit '%s' is longer than %d characters", name, unit,
+                 POOL_UNIT_MAX - 1);
         return -1;
     }
     pool_id old = pool_find(p, name);

@@ -25,7 +25,7 @@ struct pool_entry {
     int64_t t_ns;               /* simulation time of the last write */
     bool valid;                 /* false until first written, or when the source says so */
     bool raw_valid;
-    bool forced;                /* telemetry modification active: reports show forced_eng */
+    bool forced; /* telemetry modification active: reports show forced_eng */
     double forced_eng;
 };
 

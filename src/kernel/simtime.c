@@ -1,4 +1,5 @@
-/* Simulation time scales through ERFA: parsing and formatting UTC, and TAI/TT/UT1 from the count. */
+/* Simulation time scales through ERFA: parsing and formatting UTC, and TAI/TT/UT1 from the count.
+ */
 #include "kernel/simtime.h"
 
 #include <erfa.h>
@@ -94,7 +95,8 @@ int simtime_format_utc(const struct simtime_epoch *ep, int64_t t_ns, char *buf, 
 {
     double u1, u2;
     int ihmsf[4], y, mo, d;
-    if (simtime_utc(ep, t_ns, &u1, &u2) != 0 || eraD2dtf("UTC", 3, u1, u2, &y, &mo, &d, ihmsf) < 0) {
+    if (simtime_utc(ep, t_ns, &u1, &u2) != 0 ||
+        eraD2dtf("UTC", 3, u1, u2, &y, &mo, &d, ihmsf) < 0) {
         snprintf(buf, len, "(time out of range)");
         return -1;
     }

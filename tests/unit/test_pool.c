@@ -48,8 +48,7 @@ static void test_define_find(void **st)
     assert_non_null(strstr(err, "esa"));
     assert_int_equal(pool_define(p, "bad name", "", "x", err, sizeof(err)), -1);
     assert_non_null(strstr(err, "bad name"));
-    assert_int_equal(pool_define(p, "FDM.U", "a-unit-that-is-too-long", "x", err, sizeof(err)),
-                     -1);
+    assert_int_equal(pool_define(p, "FDM.U", "a-unit-that-is-too-long", "x", err, sizeof(err)), -1);
     free(p);
 }
 
@@ -116,8 +115,8 @@ static void test_match(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_names),         cmocka_unit_test(test_define_find),
-        cmocka_unit_test(test_full),          cmocka_unit_test(test_force_release),
+        cmocka_unit_test(test_names), cmocka_unit_test(test_define_find),
+        cmocka_unit_test(test_full),  cmocka_unit_test(test_force_release),
         cmocka_unit_test(test_match),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
