@@ -1,1 +1,3 @@
 # Benchmarks: built with the project, run by `make bench` (bench/run.sh), never by ctest.
+add_executable(bench_kernel bench_kernel.c)
+target_link_libraries(bench_kernel PRIVATE artss_core)

@@ -1,1 +1,1 @@
-target_sources(artss_core PRIVATE)
+target_sources(artss_core PRIVATE ctl_exec.c ctl_server.c)

@@ -1,2 +1,5 @@
 artss_unit_test(test_pool test_pool.c)
 artss_unit_test(test_yamlpos test_yamlpos.c)
+artss_unit_test(test_simtime test_simtime.c)
+artss_unit_test(test_sched test_sched.c)
+artss_unit_test(test_cfg test_cfg.c)

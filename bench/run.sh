@@ -1,0 +1,10 @@
+#!/bin/sh
+# Runs every benchmark against the build in $1 (default build/) and prints their figures.
+# `make bench` calls this; the numbers measured on the project's machine are in bench/README.md.
+set -eu
+BUILD=${1:-build}
+for b in "$BUILD"/bench/bench_*; do
+    [ -x "$b" ] || continue
+    echo "== $(basename "$b")"
+    "$b"
+done

@@ -1,0 +1,299 @@
+/* artss: the simulator. Loads a scenario and its spacecraft, starts the real-time loop on its own
+ * thread and serves the control port on this (the I/O) thread until `shutdown` or a signal. */
+#include <getopt.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include "config/cfg.h"
+#include "ctl/ctl_server.h"
+#include "kernel/sim.h"
+#include "models/registry.h"
+#include "util/ioloop.h"
+
+struct opts {
+    const char *scenario;
+    const char *data_dir;
+    const char *addr[4]; /* control, tm, tc, console: NULL = from the scenario */
+    const char *speed;
+    const char *log_path;
+    int paused;
+    int check;
+};
+
+static const char *const addr_names[4] = {"control", "tm", "tc", "console"};
+static const char *const addr_defaults[4] = {"127.0.0.1:5100", "127.0.0.1:5101", "127.0.0.1:5102",
+                                             "127.0.0.1:8080"};
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: artss [OPTION]...\n"
+            "Runs the ARTSS satellite simulator on a scenario, in real time, and serves its\n"
+            "control port (use artss-cli to talk to it).\n\n"
+            "  --scenario NAME|FILE  scenario to load: a name under DATA/scenarios or a .yaml\n"
+            "                        path (default: default)\n"
+            "  --data-dir DIR        where spacecraft/ and scenarios/ are (default: "
+            "$ARTSS_DATA_DIR,\n"
+            "                        else %s)\n"
+            "  --control HOST:PORT   control port (default: the scenario's, else %s;\n"
+            "                        port 0 picks a free port, printed at start)\n"
+            "  --tm HOST:PORT        telemetry out (default: the scenario's, else %s)\n"
+            "  --tc HOST:PORT        telecommands in (default: the scenario's, else %s)\n"
+            "  --console HOST:PORT   web console (default: the scenario's, else %s)\n"
+            "  --speed FACTOR|max    0.1 to 100 times real time, or max (default: the "
+            "scenario's, else 1)\n"
+            "  --paused              load but do not start; wait for `start` (default: the\n"
+            "                        scenario's autostart)\n"
+            "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --check               load and validate the configuration, print it, and exit\n"
+            "  --list-models         list the models this build can run, and exit\n"
+            "  --version             print the version and exit\n"
+            "  --help                print this help and exit\n",
+            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3]);
+}
+
+static int parse_opts(int argc, char **argv, struct opts *o)
+{
+    enum {
+        O_SCEN = 256,
+        O_DATA,
+        O_CONTROL,
+        O_TM,
+        O_TC,
+        O_CONSOLE,
+        O_SPEED,
+        O_LOG,
+        O_MODELS,
+        O_VERSION
+    };
+    static const struct option longs[] = {
+        {"scenario", required_argument, NULL, O_SCEN},
+        {"data-dir", required_argument, NULL, O_DATA},
+        {"control", required_argument, NULL, O_CONTROL},
+        {"tm", required_argument, NULL, O_TM},
+        {"tc", required_argument, NULL, O_TC},
+        {"console", required_argument, NULL, O_CONSOLE},
+        {"speed", required_argument, NULL, O_SPEED},
+        {"log", required_argument, NULL, O_LOG},
+        {"paused", no_argument, NULL, 'p'},
+        {"check", no_argument, NULL, 'c'},
+        {"list-models", no_argument, NULL, O_MODELS},
+        {"version", no_argument, NULL, O_VERSION},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    memset(o, 0, sizeof(*o));
+    o->scenario = "default";
+    o->data_dir = cfg_default_data_dir();
+    o->log_path = "artss.log";
+    int ch;
+    while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
+        switch (ch) {
+        case O_SCEN:
+            o->scenario = optarg;
+            break;
+        case O_DATA:
+            o->data_dir = optarg;
+            break;
+        case O_CONTROL:
+            o->addr[0] = optarg;
+            break;
+        case O_TM:
+            o->addr[1] = optarg;
+            break;
+        case O_TC:
+            o->addr[2] = optarg;
+            break;
+        case O_CONSOLE:
+            o->addr[3] = optarg;
+            break;
+        case O_SPEED:
+            o->speed = optarg;
+            break;
+        case O_LOG:
+            o->log_path = optarg;
+            break;
+        case 'p':
+            o->paused = 1;
+            break;
+        case 'c':
+            o->check = 1;
+            break;
+        case O_MODELS: {
+            int n;
+            const struct model_def *const *m = registry_models(&n);
+            for (int i = 0; i < n; i++)
+                printf("%-10s %5lld ms  %s\n", m[i]->name, (long long)(m[i]->period_ns / 1000000),
+                       m[i]->title);
+            exit(0);
+        }
+        case O_VERSION:
+            printf("artss %s\n", ARTSS_VERSION);
+            exit(0);
+        case 'h':
+            usage(stdout);
+            exit(0);
+        default:
+            usage(stderr);
+            return -1;
+        }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "artss: unexpected argument '%s' (see artss --help)\n", argv[optind]);
+        return -1;
+    }
+    return 0;
+}
+
+/* The address of endpoint i: flag, else scenario, else default. */
+static const char *endpoint(const struct opts *o, const struct sim_core *c, int i)
+{
+    if (o->addr[i] != NULL)
+        return o->addr[i];
+    const struct cfg_network *n = c->cfg.scen->network;
+    const char *v = n == NULL ? NULL
+                    : i == 0  ? n->control
+                    : i == 1  ? n->tm
+                    : i == 2  ? n->tc
+                              : n->console;
+    return v != NULL ? v : addr_defaults[i];
+}
+
+static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv)
+{
+    const struct sim_core *c = s->core;
+    char utc[40];
+    simtime_format_utc(&c->epoch, 0, utc, sizeof(utc));
+    printf("ARTSS %s: spacecraft %s, scenario %s (%s)\n", ARTSS_VERSION, c->cfg.sc->name,
+           c->cfg.scen->name, c->cfg.scenario_path);
+    printf("  epoch %s, %d models, %d pool entries\n", utc, c->nmodels, c->pool.count);
+    printf("  control port   %s:%u   (artss-cli --port %u)\n", srv->host, srv->port, srv->port);
+    printf("  telemetry      %s   (CCSDS TM packets; not served by this build yet)\n",
+           endpoint(o, c, 1));
+    printf("  telecommands   %s   (CCSDS TC packets; not served by this build yet)\n",
+           endpoint(o, c, 2));
+    printf("  console        http://%s/   (web console; not served by this build yet)\n",
+           endpoint(o, c, 3));
+    printf("  event log      %s\n", o->log_path);
+    fflush(stdout);
+}
+
+static int check_only(const struct sim *s)
+{
+    const struct sim_core *c = s->core;
+    printf("configuration ok: scenario %s, spacecraft %s, %d models, %d pool entries\n",
+           c->cfg.scen->name, c->cfg.sc->name, c->nmodels, c->pool.count);
+    for (int i = 0; i < c->nmodels; i++)
+        printf("  model %-10s every %lld ms\n", c->models[i].def->name,
+               (long long)(c->models[i].def->period_ns / 1000000));
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    struct opts o;
+    if (parse_opts(argc, argv, &o) != 0)
+        return 2;
+    struct sim *s = calloc(1, sizeof(*s));
+    char err[1024];
+    if (s == NULL ||
+        sim_init(s, o.data_dir, o.scenario, o.check ? NULL : o.log_path, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", s != NULL ? err : "out of memory");
+        free(s);
+        return 1;
+    }
+    if (o.speed != NULL && cfg_parse_speed(o.speed, &s->speed) != 0) {
+        fprintf(stderr, "artss: --speed: expected a factor from 0.1 to 100 or 'max', got '%s'\n",
+                o.speed);
+        sim_destroy(s);
+        free(s);
+        return 2;
+    }
+    if (o.check) {
+        int rc = check_only(s);
+        sim_destroy(s);
+        free(s);
+        return rc;
+    }
+
+    char host[64];
+    uint16_t port;
+    const char *ctl_addr = endpoint(&o, s->core, 0);
+    if (cfg_parse_addr(ctl_addr, host, sizeof(host), &port) != 0) {
+        fprintf(stderr, "artss: control address '%s': expected HOST:PORT\n", ctl_addr);
+        return 2;
+    }
+    for (int i = 1; i < 4; i++) {
+        char h2[64];
+        uint16_t p2;
+        if (cfg_parse_addr(endpoint(&o, s->core, i), h2, sizeof(h2), &p2) != 0) {
+            fprintf(stderr, "artss: --%s '%s': expected HOST:PORT\n", addr_names[i],
+                    endpoint(&o, s->core, i));
+            return 2;
+        }
+    }
+    struct ioloop loop;
+    struct ctl_server *srv = calloc(1, sizeof(*srv));
+    if (srv == NULL || io_open(&loop) != 0 ||
+        ctl_server_open(srv, s, &loop, host, port, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", srv != NULL ? err : "out of memory");
+        return 1;
+    }
+
+    /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
+    sigset_t mask;
+    sigemptyset(&mask);
+    sigaddset(&mask, SIGINT);
+    sigaddset(&mask, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &mask, NULL);
+    signal(SIGPIPE, SIG_IGN);
+    int sfd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
+
+    pthread_t th;
+    if (pthread_create(&th, NULL, sim_thread_main, s) != 0) {
+        fprintf(stderr, "artss: cannot start the simulation thread\n");
+        return 1;
+    }
+    evlog_add(&s->log, 0, EV_INFO, "kernel", NULL, "artss %s started: scenario %s, spacecraft %s",
+              ARTSS_VERSION, s->core->cfg.scen->name, s->core->cfg.sc->name);
+    bool autostart = s->core->cfg.scen->autostart && !o.paused;
+    if (autostart) {
+        sim_lock(s);
+        sim_start(s, NULL, err, sizeof(err));
+        sim_unlock(s);
+    }
+    banner(s, &o, srv);
+
+    const char *why = "shutdown";
+    while (!srv->shutdown) {
+        io_run_once(&loop, 20);
+        ctl_server_poll(srv);
+        evlog_flush_file(&s->log);
+        struct signalfd_siginfo si;
+        if (sfd >= 0 && read(sfd, &si, sizeof(si)) == (ssize_t)sizeof(si)) {
+            why = si.ssi_signo == SIGINT ? "interrupted" : "terminated";
+            break;
+        }
+    }
+    ctl_server_poll(srv); /* deliver the last events before saying goodbye */
+    sim_lock(s);
+    atomic_store(&s->stop, true);
+    pthread_cond_signal(&s->wake);
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", NULL, "artss stopping: %s", why);
+    sim_unlock(s);
+    pthread_join(th, NULL);
+    ctl_server_close(srv, why);
+    io_close(&loop);
+    if (sfd >= 0)
+        close(sfd);
+    printf("artss: %s\n", why);
+    sim_destroy(s);
+    free(srv);
+    free(s);
+    return 0;
+}

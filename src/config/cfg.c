@@ -1,0 +1,378 @@
+/* Loading and validating the scenario and spacecraft files (schemas built from the registry). */
+#include "config/cfg.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "config/cfg_errors.h"
+#include "config/yamlpos.h"
+#include "kernel/simtime.h"
+#include "models/registry.h"
+
+const char *cfg_default_data_dir(void)
+{
+    const char *env = getenv("ARTSS_DATA_DIR");
+    return env != NULL && env[0] != '\0' ? env : ARTSS_DATA_DIR;
+}
+
+int cfg_parse_speed(const char *s, double *speed)
+{
+    if (strcmp(s, "max") == 0) {
+        *speed = 0.0;
+        return 0;
+    }
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (errno != 0 || end == s || *end != '\0' || !isfinite(v) || v < 0.1 || v > 100.0)
+        return -1;
+    *speed = v;
+    return 0;
+}
+
+int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port)
+{
+    const char *colon = strrchr(s, ':');
+    if (colon == NULL || colon == s || (size_t)(colon - s) >= hostlen)
+        return -1;
+    char *end;
+    errno = 0;
+    long p = strtol(colon + 1, &end, 10);
+    if (errno != 0 || end == colon + 1 || *end != '\0' || p < 0 || p > 65535)
+        return -1;
+    memcpy(host, s, (size_t)(colon - s));
+    host[colon - s] = '\0';
+    *port = (uint16_t)p;
+    return 0;
+}
+
+static bool file_exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* ---- Scenario ---------------------------------------------------------------------------- */
+
+static const cyaml_schema_field_t network_fields[] = {
+    CYAML_FIELD_STRING_PTR("control", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct cfg_network,
+                           control, 1, 64),
+    CYAML_FIELD_STRING_PTR("tm", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct cfg_network, tm,
+                           1, 64),
+    CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct cfg_network, tc,
+                           1, 64),
+    CYAML_FIELD_STRING_PTR("console", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct cfg_network,
+                           console, 1, 64),
+    CYAML_FIELD_END};
+
+/* A mapping field holding one registry model's section, placed in an array of pointers. */
+static cyaml_schema_field_t section_field(const char *key, size_t index, size_t size,
+                                          const cyaml_schema_field_t *fields)
+{
+    cyaml_schema_field_t f;
+    memset(&f, 0, sizeof(f));
+    f.key = key;
+    f.data_offset = (uint32_t)(index * sizeof(void *));
+    f.value.type = CYAML_MAPPING;
+    f.value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
+    f.value.data_size = (uint32_t)size;
+    f.value.mapping.fields = fields;
+    return f;
+}
+
+static int build_scenario_schema(struct cfg *c)
+{
+    int n;
+    const struct model_def *const *reg = registry_models(&n);
+    c->scen_initial_fields = calloc((size_t)n + 1, sizeof(cyaml_schema_field_t));
+    if (c->scen_initial_fields == NULL)
+        return -1;
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        if (reg[i]->init_fields != NULL)
+            c->scen_initial_fields[k++] =
+                section_field(reg[i]->name, (size_t)i, reg[i]->init_size, reg[i]->init_fields);
+
+    const cyaml_schema_field_t fixed[] = {
+        CYAML_FIELD_STRING_PTR("name", CYAML_FLAG_POINTER, struct cfg_scenario_doc, name, 1, 64),
+        CYAML_FIELD_STRING_PTR("description", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_scenario_doc, description, 0, 256),
+        CYAML_FIELD_STRING_PTR("spacecraft", CYAML_FLAG_POINTER, struct cfg_scenario_doc,
+                               spacecraft, 1, 64),
+        CYAML_FIELD_STRING_PTR("epoch", CYAML_FLAG_POINTER, struct cfg_scenario_doc, epoch, 1, 40),
+        CYAML_FIELD_FLOAT("ut1_utc", CYAML_FLAG_OPTIONAL, struct cfg_scenario_doc, ut1_utc),
+        CYAML_FIELD_UINT("seed", CYAML_FLAG_OPTIONAL, struct cfg_scenario_doc, seed),
+        CYAML_FIELD_STRING_PTR("speed", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_scenario_doc, speed, 1, 16),
+        CYAML_FIELD_BOOL("autostart", CYAML_FLAG_OPTIONAL, struct cfg_scenario_doc, autostart),
+        CYAML_FIELD_MAPPING_PTR("network", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                                struct cfg_scenario_doc, network, network_fields),
+    };
+    size_t nfixed = sizeof(fixed) / sizeof(fixed[0]);
+    c->scen_fields = calloc(nfixed + 2, sizeof(cyaml_schema_field_t));
+    if (c->scen_fields == NULL)
+        return -1;
+    memcpy(c->scen_fields, fixed, sizeof(fixed));
+    /* `initial` holds an array of n section pointers, itself loaded as a mapping. */
+    cyaml_schema_field_t *ini = &c->scen_fields[nfixed];
+    ini->key = "initial";
+    ini->data_offset = (uint32_t)offsetof(struct cfg_scenario_doc, initial);
+    ini->value.type = CYAML_MAPPING;
+    ini->value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
+    ini->value.data_size = (uint32_t)(((size_t)n + 1) * sizeof(void *));
+    ini->value.mapping.fields = c->scen_initial_fields;
+
+    c->scen_top.type = CYAML_MAPPING;
+    c->scen_top.flags = CYAML_FLAG_POINTER;
+    c->scen_top.data_size = sizeof(struct cfg_scenario_doc);
+    c->scen_top.mapping.fields = c->scen_fields;
+    return 0;
+}
+
+/* ---- Spacecraft -------------------------------------------------------------------------- */
+
+static const cyaml_schema_value_t model_name_entry = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 32),
+};
+
+static int build_spacecraft_schema(struct cfg *c)
+{
+    int n;
+    const struct model_def *const *reg = registry_models(&n);
+    c->sc_fields = calloc((size_t)n + 4, sizeof(cyaml_schema_field_t));
+    if (c->sc_fields == NULL)
+        return -1;
+    const cyaml_schema_field_t fixed[] = {
+        CYAML_FIELD_STRING_PTR("name", CYAML_FLAG_POINTER, struct cfg_spacecraft_doc, name, 1, 64),
+        CYAML_FIELD_STRING_PTR("description", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_spacecraft_doc, description, 0, 256),
+        CYAML_FIELD_SEQUENCE("models", CYAML_FLAG_POINTER, struct cfg_spacecraft_doc, models,
+                             &model_name_entry, 0, CFG_MAX_MODELS),
+    };
+    memcpy(c->sc_fields, fixed, sizeof(fixed));
+    int k = 3;
+    for (int i = 0; i < n; i++) {
+        if (reg[i]->params_fields == NULL)
+            continue;
+        c->sc_fields[k] =
+            section_field(reg[i]->name, (size_t)i, reg[i]->params_size, reg[i]->params_fields);
+        c->sc_fields[k].data_offset += (uint32_t)offsetof(struct cfg_spacecraft_doc, sections);
+        k++;
+    }
+    c->sc_top.type = CYAML_MAPPING;
+    c->sc_top.flags = CYAML_FLAG_POINTER;
+    c->sc_top.data_size = sizeof(struct cfg_spacecraft_doc);
+    c->sc_top.mapping.fields = c->sc_fields;
+    return 0;
+}
+
+/* ---- Validation ---------------------------------------------------------------------------- */
+
+static int fail_at(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt,
+                   ...) __attribute__((format(printf, 5, 6)));
+
+static int fail_at(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt,
+                   ...)
+{
+    char why[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof(why), fmt, ap);
+    va_end(ap);
+    int line = yamlpos_line(path, keypath);
+    if (line > 0)
+        snprintf(err, errlen, "%s:%d: %s: %s", path, line, keypath, why);
+    else
+        snprintf(err, errlen, "%s: %s: %s", path, keypath, why);
+    return -1;
+}
+
+static int check_scenario(struct cfg *c, char *err, size_t errlen)
+{
+    const struct cfg_scenario_doc *s = c->scen;
+    const char *p = c->scenario_path;
+    char why[200];
+    struct simtime_epoch ep;
+    if (simtime_parse_utc(s->epoch, s->ut1_utc, &ep, why, sizeof(why)) != 0)
+        return fail_at(err, errlen, p, "epoch", "%s", why);
+    if (fabs(s->ut1_utc) > 0.9)
+        return fail_at(err, errlen, p, "ut1_utc",
+                       "UT1-UTC is kept within 0.9 s by leap seconds, got %g", s->ut1_utc);
+    c->speed = 1.0;
+    if (s->speed != NULL && cfg_parse_speed(s->speed, &c->speed) != 0)
+        return fail_at(err, errlen, p, "speed",
+                       "expected a factor from 0.1 to 100 or 'max', got '%s'", s->speed);
+    if (s->network != NULL) {
+        const char *keys[] = {"control", "tm", "tc", "console"};
+        const char *vals[] = {s->network->control, s->network->tm, s->network->tc,
+                              s->network->console};
+        for (int i = 0; i < 4; i++) {
+            char host[64], kp[32];
+            uint16_t port;
+            if (vals[i] != NULL && cfg_parse_addr(vals[i], host, sizeof(host), &port) != 0) {
+                snprintf(kp, sizeof(kp), "network.%s", keys[i]);
+                return fail_at(err, errlen, p, kp, "expected HOST:PORT, got '%s'", vals[i]);
+            }
+        }
+    }
+    return 0;
+}
+
+static int check_spacecraft(struct cfg *c, char *err, size_t errlen)
+{
+    const struct cfg_spacecraft_doc *d = c->sc;
+    const char *p = c->spacecraft_path;
+    int n;
+    const struct model_def *const *reg = registry_models(&n);
+    char kp[CFG_PATH_MAX];
+    for (unsigned i = 0; i < d->models_count; i++) {
+        snprintf(kp, sizeof(kp), "models[%u]", i);
+        const struct model_def *m = registry_find(d->models[i]);
+        if (m == NULL)
+            return fail_at(err, errlen, p, kp,
+                           "no model named '%s' in this build (see `artss "
+                           "--list-models`)",
+                           d->models[i]);
+        for (int r = 0; r < n; r++) {
+            if (reg[r] == m) {
+                if (c->enabled[r])
+                    return fail_at(err, errlen, p, kp, "model '%s' is listed twice", m->name);
+                c->enabled[r] = true;
+            }
+        }
+    }
+    for (int r = 0; r < n; r++) {
+        const struct model_def *m = reg[r];
+        if (!c->enabled[r]) {
+            if (d->sections[r] != NULL)
+                return fail_at(err, errlen, p, m->name, "section given but '%s' is not in `models`",
+                               m->name);
+            continue;
+        }
+        if (m->params_fields != NULL && d->sections[r] == NULL)
+            return fail_at(err, errlen, p, "models",
+                           "model '%s' is listed but its section '%s:' is missing", m->name,
+                           m->name);
+        if (m->check_params != NULL && d->sections[r] != NULL) {
+            char field[128] = "", why[300] = "";
+            if (m->check_params(d->sections[r], field, sizeof(field), why, sizeof(why)) != 0) {
+                snprintf(kp, sizeof(kp), "%s%s%s", m->name, field[0] ? "." : "", field);
+                return fail_at(err, errlen, p, kp, "%s", why);
+            }
+        }
+    }
+    return 0;
+}
+
+static int check_initial(struct cfg *c, char *err, size_t errlen)
+{
+    int n;
+    const struct model_def *const *reg = registry_models(&n);
+    if (c->scen->initial == NULL)
+        return 0;
+    for (int r = 0; r < n; r++) {
+        if (c->scen->initial[r] != NULL && !c->enabled[r]) {
+            char kp[64];
+            snprintf(kp, sizeof(kp), "initial.%s", reg[r]->name);
+            return fail_at(err, errlen, c->scenario_path, kp,
+                           "spacecraft '%s' does not run model '%s'", c->sc->name, reg[r]->name);
+        }
+    }
+    return 0;
+}
+
+/* ---- Loading ----------------------------------------------------------------------------- */
+
+static int load_doc(const char *path, const cyaml_schema_value_t *top, void **out, char *err,
+                    size_t errlen)
+{
+    struct cfg_errors ce;
+    cfg_errors_init(&ce);
+    cyaml_config_t conf = {
+        .log_fn = cfg_errors_log,
+        .log_ctx = &ce,
+        .mem_fn = cyaml_mem,
+        .log_level = CYAML_LOG_ERROR,
+        .flags = CYAML_CFG_DEFAULT,
+    };
+    cyaml_err_t e = cyaml_load_file(path, &conf, top, (cyaml_data_t **)out, NULL);
+    if (e != CYAML_OK) {
+        cfg_errors_format(&ce, path, cyaml_strerror(e), err, errlen);
+        *out = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+static void resolve_scenario(const char *data_dir, const char *scenario, char *path, size_t len)
+{
+    size_t n = strlen(scenario);
+    bool looks_like_path =
+        strchr(scenario, '/') != NULL || (n > 5 && strcmp(scenario + n - 5, ".yaml") == 0);
+    if (looks_like_path)
+        snprintf(path, len, "%s", scenario);
+    else
+        snprintf(path, len, "%s/scenarios/%s.yaml", data_dir, scenario);
+}
+
+int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof(*c));
+    snprintf(c->data_dir, sizeof(c->data_dir), "%s", data_dir);
+    resolve_scenario(data_dir, scenario, c->scenario_path, sizeof(c->scenario_path));
+    if (!file_exists(c->scenario_path)) {
+        snprintf(err, errlen, "scenario '%s': no such file %s", scenario, c->scenario_path);
+        return -1;
+    }
+    if (build_scenario_schema(c) != 0 || build_spacecraft_schema(c) != 0) {
+        snprintf(err, errlen, "out of memory building configuration schemas");
+        cfg_free(c);
+        return -1;
+    }
+    if (load_doc(c->scenario_path, &c->scen_top, (void **)&c->scen, err, errlen) != 0 ||
+        check_scenario(c, err, errlen) != 0)
+        goto fail;
+
+    const char *sc = c->scen->spacecraft;
+    if (strchr(sc, '/') != NULL || strcmp(sc, "..") == 0 || strcmp(sc, ".") == 0) {
+        fail_at(err, errlen, c->scenario_path, "spacecraft",
+                "expected a spacecraft name (a directory under %s/spacecraft), got '%s'", data_dir,
+                sc);
+        goto fail;
+    }
+    snprintf(c->spacecraft_dir, sizeof(c->spacecraft_dir), "%s/spacecraft/%s", data_dir, sc);
+    snprintf(c->spacecraft_path, sizeof(c->spacecraft_path), "%s/spacecraft.yaml",
+             c->spacecraft_dir);
+    if (!file_exists(c->spacecraft_path)) {
+        fail_at(err, errlen, c->scenario_path, "spacecraft", "no spacecraft '%s' (%s missing)", sc,
+                c->spacecraft_path);
+        goto fail;
+    }
+    if (load_doc(c->spacecraft_path, &c->sc_top, (void **)&c->sc, err, errlen) != 0 ||
+        check_spacecraft(c, err, errlen) != 0 || check_initial(c, err, errlen) != 0)
+        goto fail;
+    return 0;
+fail:
+    cfg_free(c);
+    return -1;
+}
+
+void cfg_free(struct cfg *c)
+{
+    cyaml_config_t conf = {.mem_fn = cyaml_mem, .log_level = CYAML_LOG_ERROR, .log_fn = cyaml_log};
+    if (c->scen != NULL)
+        cyaml_free(&conf, &c->scen_top, c->scen, 0);
+    if (c->sc != NULL)
+        cyaml_free(&conf, &c->sc_top, c->sc, 0);
+    free(c->scen_initial_fields);
+    free(c->scen_fields);
+    free(c->sc_fields);
+    c->scen = NULL;
+    c->sc = NULL;
+    c->scen_initial_fields = c->scen_fields = c->sc_fields = NULL;
+}

@@ -1,0 +1,76 @@
+/* Configuration as data: the scenario (epoch, speed, network addresses, initial conditions, which
+ * spacecraft) and the spacecraft file (which models run, each model's parameters). Both are loaded
+ * with libcyaml against schemas built from the model registry, then validated; a bad file is
+ * refused with "file:line: field: reason" before anything starts. */
+#ifndef ARTSS_CFG_H
+#define ARTSS_CFG_H
+
+#include <cyaml/cyaml.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define CFG_MAX_MODELS 64
+#define CFG_PATH_MAX   512
+
+struct cfg_network {
+    char *control;
+    char *tm;
+    char *tc;
+    char *console;
+};
+
+/* Layouts libcyaml loads into (pointer members are owned by libcyaml and freed with cyaml_free). */
+struct cfg_scenario_doc {
+    char *name;
+    char *description;
+    char *spacecraft;
+    char *epoch;
+    double ut1_utc;
+    uint64_t seed;
+    char *speed;
+    bool autostart;
+    struct cfg_network *network;
+    void **initial; /* one pointer per registry model: its initial conditions, or NULL */
+};
+
+struct cfg_spacecraft_doc {
+    char *name;
+    char *description;
+    char **models;
+    unsigned models_count;
+    void *sections[CFG_MAX_MODELS]; /* one per registry model, NULL when absent */
+};
+
+struct cfg {
+    char data_dir[CFG_PATH_MAX];
+    char scenario_path[CFG_PATH_MAX + 32];
+    char spacecraft_dir[CFG_PATH_MAX + 96]; /* data_dir + "/spacecraft/" + a 64-byte name */
+    char spacecraft_path[CFG_PATH_MAX + 128];
+    struct cfg_scenario_doc *scen;
+    struct cfg_spacecraft_doc *sc;
+    double speed;                 /* 0 = as fast as possible */
+    bool enabled[CFG_MAX_MODELS]; /* by registry index */
+    /* Schemas built for this load; kept because cyaml_free needs them. */
+    cyaml_schema_field_t *scen_initial_fields;
+    cyaml_schema_field_t *scen_fields;
+    cyaml_schema_value_t scen_top;
+    cyaml_schema_field_t *sc_fields;
+    cyaml_schema_value_t sc_top;
+};
+
+/* Resolves SCENARIO (a path to a .yaml file, or a name under <data_dir>/scenarios/), loads it and
+ * the spacecraft it names, and validates both. Returns 0, or -1 with the first problem in err. */
+int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen);
+void cfg_free(struct cfg *c);
+
+/* Parses "host:port" (IPv4 dotted or "localhost"; port 0 means any free port). */
+int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port);
+
+/* Parses a speed: a factor from 0.1 to 100, or "max" (0). */
+int cfg_parse_speed(const char *s, double *speed);
+
+/* The data directory: $ARTSS_DATA_DIR, else the one compiled in. */
+const char *cfg_default_data_dir(void);
+
+#endif

@@ -1,0 +1,257 @@
+/* The commands that act on the simulator itself: status, run control, pool access, telemetry
+ * modification, the log, help. */
+#include "ctl/ctl_exec.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void ctl_out_init(struct ctl_out *o)
+{
+    sb_init(&o->sb);
+    o->n = 0;
+}
+
+void ctl_out_free(struct ctl_out *o)
+{
+    sb_free(&o->sb);
+}
+
+void ctl_out_line(struct ctl_out *o, const char *fmt, ...)
+{
+    char line[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(line, sizeof(line), fmt, ap);
+    va_end(ap);
+    sb_printf(&o->sb, "%s\n", line);
+    o->n++;
+}
+
+void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len)
+{
+    double shown = e->forced ? e->forced_eng : e->eng;
+    int n = snprintf(buf, len, "%s %.10g %s t=%.3f %s", e->name, shown,
+                     e->unit[0] != '\0' ? e->unit : "-", (double)e->t_ns * 1e-9,
+                     e->valid ? "valid" : "invalid");
+    if (e->forced && n > 0 && (size_t)n < len)
+        snprintf(buf + n, len - (size_t)n, " forced true=%.10g", e->eng);
+}
+
+static void status(struct sim *s, struct ctl_out *o)
+{
+    const struct sim_core *c = s->core;
+    const struct rthealth *h = &s->health;
+    char utc[40];
+    simtime_format_utc(&c->epoch, c->t_ns, utc, sizeof(utc));
+    ctl_out_line(o, "state %s", sim_state_name(s->state));
+    ctl_out_line(o, "scenario %s %s", c->cfg.scen->name, c->cfg.scenario_path);
+    ctl_out_line(o, "spacecraft %s", c->cfg.sc->name);
+    ctl_out_line(o, "sim_time %s", utc);
+    ctl_out_line(o, "elapsed_s %.3f", NS_TO_S(c->t_ns));
+    if (s->speed == 0)
+        ctl_out_line(o, "speed asked max achieved %.2f", h->speed);
+    else
+        ctl_out_line(o, "speed asked %g achieved %.3f", s->speed, h->speed);
+    ctl_out_line(o, "ticks %lld", (long long)c->tick);
+    ctl_out_line(o, "late_ticks %llu of %llu paced, slips %llu", (unsigned long long)h->late,
+                 (unsigned long long)h->paced, (unsigned long long)h->slips);
+    ctl_out_line(o, "lateness_us p50 %.1f p99 %.1f max %.1f",
+                 (double)rth_percentile_ns(h, 50) / 1e3, (double)rth_percentile_ns(h, 99) / 1e3,
+                 (double)h->max_late_ns / 1e3);
+    ctl_out_line(o, "cpu_load_pct %.2f peak %.2f", h->load_pct, h->peak_load_pct);
+    char models[600] = "";
+    size_t off = 0;
+    for (int i = 0; i < c->nmodels && off < sizeof(models); i++)
+        off += (size_t)snprintf(models + off, sizeof(models) - off, "%s%s/%lldms", i > 0 ? " " : "",
+                                c->models[i].def->name,
+                                (long long)(c->models[i].def->period_ns / 1000000));
+    ctl_out_line(o, "models %d %s", c->nmodels, models);
+    ctl_out_line(o, "pool_entries %d", c->pool.count);
+    int32_t forced = pool_forced_count(&c->pool);
+    ctl_out_line(o, "forced %d%s", forced, forced > 0 ? " (telemetry modification active)" : "");
+    for (pool_id i = 0; i < c->pool.count; i++)
+        if (c->pool.e[i].forced)
+            ctl_out_line(o, "forced_entry %s %.10g", c->pool.e[i].name, c->pool.e[i].forced_eng);
+}
+
+static void list_cb(const struct pool_entry *e, void *ctx)
+{
+    ctl_out_line(ctx, "%s %s %s", e->name, e->unit[0] != '\0' ? e->unit : "-", e->owner);
+}
+
+static int get(struct sim *s, const struct cl_cmd *cmd, struct ctl_out *o, char *err, size_t errlen)
+{
+    struct pool *p = &s->core->pool;
+    /* Check every name first: one unknown name changes nothing and returns nothing. */
+    for (int i = 0; i < cmd->nargs; i++) {
+        if (pool_find(p, cmd->args[i]) < 0) {
+            snprintf(err, errlen, "get: no pool entry '%s' (see 'list')", cmd->args[i]);
+            return -1;
+        }
+    }
+    for (int i = 0; i < cmd->nargs; i++) {
+        char line[300];
+        ctl_format_entry(&p->e[pool_find(p, cmd->args[i])], line, sizeof(line));
+        ctl_out_line(o, "%s", line);
+    }
+    return 0;
+}
+
+static int set(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+               char *err, size_t errlen)
+{
+    struct pool *p = &s->core->pool;
+    pool_id id = pool_find(p, cmd->args[0]);
+    if (id < 0) {
+        snprintf(err, errlen, "set: no pool entry '%s' (see 'list')", cmd->args[0]);
+        return -1;
+    }
+    pool_force(p, id, cmd->num[1]);
+    evlog_add(&s->log, s->core->t_ns, EV_WARNING, "ctl", user,
+              "telemetry modification: %s forced to %.10g %s (true value %.10g)", cmd->args[0],
+              cmd->num[1], p->e[id].unit, p->e[id].eng);
+    char line[300];
+    ctl_format_entry(&p->e[id], line, sizeof(line));
+    ctl_out_line(o, "%s", line);
+    return 0;
+}
+
+static int release(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+                   char *err, size_t errlen)
+{
+    struct pool *p = &s->core->pool;
+    if (cl_get_opt(cmd, "all") != NULL) {
+        int n = 0;
+        for (pool_id i = 0; i < p->count; i++) {
+            if (p->e[i].forced) {
+                pool_release(p, i);
+                ctl_out_line(o, "%s released", p->e[i].name);
+                n++;
+            }
+        }
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "ctl", user,
+                  "telemetry modification: all %d forced entries released", n);
+        return 0;
+    }
+    if (cmd->nargs == 0) {
+        snprintf(err, errlen, "release: give a pool entry NAME or --all");
+        return -1;
+    }
+    pool_id id = pool_find(p, cmd->args[0]);
+    if (id < 0) {
+        snprintf(err, errlen, "release: no pool entry '%s' (see 'list')", cmd->args[0]);
+        return -1;
+    }
+    if (!p->e[id].forced) {
+        snprintf(err, errlen, "release: %s is not forced", cmd->args[0]);
+        return -1;
+    }
+    pool_release(p, id);
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "ctl", user,
+              "telemetry modification: %s released (reports %.10g %s again)", cmd->args[0],
+              p->e[id].eng, p->e[id].unit);
+    ctl_out_line(o, "%s released", cmd->args[0]);
+    return 0;
+}
+
+static int show_log(struct sim *s, const struct cl_cmd *cmd, struct ctl_out *o, char *err,
+                    size_t errlen)
+{
+    const struct cl_opt *last = cl_get_opt(cmd, "last");
+    const struct cl_opt *sev = cl_get_opt(cmd, "severity");
+    int want = last != NULL ? (int)last->num : 20;
+    enum ev_severity min = EV_INFO;
+    if (sev != NULL && ev_severity_parse(sev->value, &min) != 0) {
+        snprintf(err, errlen, "log: --severity: expected debug, info, warning or error, got '%s'",
+                 sev->value);
+        return -1;
+    }
+    struct ev_entry *all = malloc(sizeof(*all) * EVLOG_RING);
+    if (all == NULL) {
+        snprintf(err, errlen, "log: out of memory");
+        return -1;
+    }
+    int n = evlog_since(&s->log, 0, all, EVLOG_RING);
+    /* The first of the last WANT entries at or above the severity asked. */
+    int first = n, matched = 0;
+    while (first > 0 && matched < want)
+        if (all[--first].sev >= min)
+            matched++;
+    for (int i = first; i < n; i++) {
+        if (all[i].sev < min)
+            continue;
+        char line[EVLOG_TEXT_MAX + 128];
+        ev_format(&all[i], &s->core->epoch, line, sizeof(line));
+        ctl_out_line(o, "%s", line);
+    }
+    free(all);
+    return 0;
+}
+
+static int help(const struct cl_cmd *cmd, struct ctl_out *o, char *err, size_t errlen)
+{
+    if (cmd->nargs == 0) {
+        int n;
+        const struct cl_verbspec *g = cl_grammar(&n);
+        for (int i = 0; i < n; i++)
+            ctl_out_line(o, "%-34s %s", g[i].synopsis, g[i].summary);
+        return 0;
+    }
+    const struct cl_verbspec *v = cl_lookup(cmd->args[0]);
+    if (v == NULL) {
+        snprintf(err, errlen, "help: no command '%s' (try 'help')", cmd->args[0]);
+        return -1;
+    }
+    ctl_out_line(o, "%s", v->synopsis);
+    ctl_out_line(o, "%s", v->summary);
+    /* The help paragraph may hold several lines; each becomes a data line. */
+    const char *p = v->help;
+    while (p != NULL && *p != '\0') {
+        const char *nl = strchr(p, '\n');
+        int len = nl != NULL ? (int)(nl - p) : (int)strlen(p);
+        ctl_out_line(o, "%.*s", len, p);
+        p = nl != NULL ? nl + 1 : NULL;
+    }
+    return 0;
+}
+
+int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+             char *err, size_t errlen)
+{
+    switch (cmd->verb) {
+    case CL_STATUS:
+        status(s, out);
+        return 0;
+    case CL_START:
+        return sim_start(s, user, err, errlen);
+    case CL_PAUSE:
+        return sim_pause(s, user, err, errlen);
+    case CL_CONTINUE:
+        return sim_continue(s, user, err, errlen);
+    case CL_SPEED:
+        sim_set_speed(s, cmd->num[0], user);
+        if (cmd->num[0] == 0)
+            ctl_out_line(out, "speed max");
+        else
+            ctl_out_line(out, "speed %g", cmd->num[0]);
+        return 0;
+    case CL_LIST:
+        pool_match(&s->core->pool, cmd->nargs > 0 ? cmd->args[0] : NULL, list_cb, out);
+        return 0;
+    case CL_GET:
+        return get(s, cmd, out, err, errlen);
+    case CL_SET:
+        return set(s, cmd, user, out, err, errlen);
+    case CL_RELEASE:
+        return release(s, cmd, user, out, err, errlen);
+    case CL_LOG:
+        return show_log(s, cmd, out, err, errlen);
+    case CL_HELP:
+        return help(cmd, out, err, errlen);
+    default:
+        snprintf(err, errlen, "%s: not handled here", cl_verb_word(cmd->verb));
+        return -1;
+    }
+}

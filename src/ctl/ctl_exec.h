@@ -1,0 +1,32 @@
+/* Executes parsed control-language commands against the simulator. The same function serves the
+ * control port, and later the web console and event files, so a command means the same thing
+ * wherever it comes from. Called with the simulator lock held. */
+#ifndef ARTSS_CTL_EXEC_H
+#define ARTSS_CTL_EXEC_H
+
+#include <stddef.h>
+
+#include "ctl/cl.h"
+#include "kernel/sim.h"
+#include "util/strbuf.h"
+
+/* A reply: data lines (each ending in '\n') and their count. */
+struct ctl_out {
+    struct strbuf sb;
+    int n;
+};
+
+void ctl_out_init(struct ctl_out *o);
+void ctl_out_free(struct ctl_out *o);
+void ctl_out_line(struct ctl_out *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* Runs cmd for USER. Returns 0 with data lines in out, or -1 with an error message in err.
+ * init, shutdown, watch and unwatch belong to the caller (they act outside the lock or on the
+ * connection); given one of them this returns -1. */
+int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+             char *err, size_t errlen);
+
+/* Formats one pool entry as a `get` data line. */
+void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,420 @@
+/* Control-port connections: line framing with a length limit, replies, events, watches. */
+#include "ctl/ctl_server.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <netinet/in.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/epoll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "ctl/cl.h"
+#include "ctl/ctl_exec.h"
+
+static void client_event(void *ctx, uint32_t events);
+
+static void client_close(struct ctl_client *c, const char *why)
+{
+    struct ctl_server *srv = c->srv;
+    for (int i = 0; i < CTL_MAX_CLIENTS; i++)
+        if (srv->clients[i] == c)
+            srv->clients[i] = NULL;
+    if (why != NULL)
+        evlog_add(&srv->sim->log, srv->sim->core->t_ns, EV_INFO, "ctl", c->peer,
+                  "control client disconnected: %s", why);
+    io_del(srv->loop, c->fd);
+    close(c->fd);
+    sb_free(&c->out);
+    free(c);
+}
+
+/* Writes what the socket takes now; arms EPOLLOUT for the rest. Returns -1 if c was closed. */
+static int client_flush(struct ctl_client *c)
+{
+    while (c->out.len > 0) {
+        ssize_t n = send(c->fd, c->out.p, c->out.len, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n > 0) {
+            sb_consume(&c->out, (size_t)n);
+            continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+            break;
+        client_close(c, "connection lost while sending");
+        return -1;
+    }
+    bool want = c->out.len > 0;
+    if (want != c->writing) {
+        c->writing = want;
+        io_mod(c->srv->loop, c->fd, EPOLLIN | (want ? EPOLLOUT : 0u), &c->h);
+    }
+    return 0;
+}
+
+/* Queues a reply; a client that is not reading loses its connection, never our time. */
+static int client_send(struct ctl_client *c, const char *data, size_t n)
+{
+    if (c->out.len + n > CTL_OUT_LIMIT) {
+        char why[96];
+        snprintf(why, sizeof(why), "not reading (%zu bytes unread, limit %u)", c->out.len,
+                 CTL_OUT_LIMIT);
+        evlog_add(&c->srv->sim->log, c->srv->sim->core->t_ns, EV_WARNING, "ctl", c->peer,
+                  "control client dropped: %s", why);
+        client_close(c, NULL);
+        return -1;
+    }
+    sb_add(&c->out, data, n);
+    return client_flush(c);
+}
+
+static int client_async(struct ctl_client *c, const char *line)
+{
+    if (c->out.len > CTL_ASYNC_LIMIT) {
+        c->dropped++;
+        return 0;
+    }
+    char buf[1200];
+    int n = snprintf(buf, sizeof(buf), "* %s\n", line);
+    return client_send(c, buf, (size_t)(n < (int)sizeof(buf) ? n : (int)sizeof(buf) - 1));
+}
+
+static int reply_error(struct ctl_client *c, const char *msg)
+{
+    char buf[700];
+    int n = snprintf(buf, sizeof(buf), "error: %s\n", msg);
+    return client_send(c, buf, (size_t)(n < (int)sizeof(buf) ? n : (int)sizeof(buf) - 1));
+}
+
+static int reply_ok(struct ctl_client *c, struct ctl_out *o)
+{
+    char head[32];
+    int n = snprintf(head, sizeof(head), "ok %d\n", o->n);
+    struct strbuf all;
+    sb_init(&all);
+    sb_add(&all, head, (size_t)n);
+    if (o->sb.len > 0)
+        sb_add(&all, o->sb.p, o->sb.len);
+    int rc = all.oom ? reply_error(c, "out of memory formatting the reply")
+                     : client_send(c, all.p, all.len);
+    sb_free(&all);
+    return rc;
+}
+
+static void watch_set(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_out *o)
+{
+    for (int i = 0; i < cmd->nargs; i++) {
+        bool have = false;
+        for (int k = 0; k < c->nwatch; k++)
+            have |= strcmp(c->watch[k], cmd->args[i]) == 0;
+        if (!have && c->nwatch < CTL_MAX_WATCH)
+            snprintf(c->watch[c->nwatch++], POOL_NAME_MAX, "%s", cmd->args[i]);
+    }
+    const struct cl_opt *every = cl_get_opt(cmd, "every");
+    c->watch_period_ns = (int64_t)((every != NULL ? every->num : 1.0) * 1e9);
+    c->watch_next_ns = rth_now_ns();
+    for (int k = 0; k < c->nwatch; k++)
+        ctl_out_line(o, "watching %s every %.3g s", c->watch[k], (double)c->watch_period_ns * 1e-9);
+}
+
+static void unwatch(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_out *o)
+{
+    if (cmd->nargs == 0) {
+        c->nwatch = 0;
+        ctl_out_line(o, "no watches");
+        return;
+    }
+    for (int i = 0; i < cmd->nargs; i++)
+        for (int k = 0; k < c->nwatch; k++)
+            if (strcmp(c->watch[k], cmd->args[i]) == 0) {
+                memmove(c->watch[k], c->watch[k + 1],
+                        (size_t)(c->nwatch - k - 1) * sizeof(c->watch[0]));
+                c->nwatch--;
+                break;
+            }
+    ctl_out_line(o, "%d watches left", c->nwatch);
+}
+
+/* `init` builds the new core without the lock (loading files takes milliseconds the running
+ * simulation should not lose), then swaps it in between two ticks. */
+static int do_init(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_out *o, char *err,
+                   size_t errlen)
+{
+    struct sim *s = c->srv->sim;
+    char scenario[CFG_PATH_MAX + 32];
+    sim_lock(s);
+    snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);
+    sim_unlock(s);
+    if (cmd->nargs > 0)
+        snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
+    int pre = snprintf(err, errlen, "init: ");
+    struct sim_core *fresh =
+        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
+    if (fresh == NULL)
+        return -1;
+    sim_lock(s);
+    struct sim_core *old = sim_replace_core(s, fresh, c->peer);
+    ctl_out_line(o, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
+                 fresh->cfg.sc->name);
+    sim_unlock(s);
+    sim_core_free(old);
+    return 0;
+}
+
+static void handle_line(struct ctl_client *c, const char *line)
+{
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    if (cmd == NULL) {
+        reply_error(c, "out of memory");
+        return;
+    }
+    char err[600];
+    struct ctl_out o;
+    ctl_out_init(&o);
+    int rc = cl_parse(line, cmd, err, sizeof(err));
+    if (rc == 1) { /* blank or comment: nothing to answer */
+        free(cmd);
+        return;
+    }
+    struct sim *s = c->srv->sim;
+    if (rc == 0) {
+        switch (cmd->verb) {
+        case CL_INIT:
+            rc = do_init(c, cmd, &o, err, sizeof(err));
+            break;
+        case CL_SHUTDOWN:
+            c->srv->shutdown = true;
+            ctl_out_line(&o, "shutting down");
+            evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", c->peer, "shutdown requested");
+            break;
+        case CL_WATCH:
+        case CL_UNWATCH: {
+            sim_lock(s);
+            for (int i = 0; i < cmd->nargs && rc == 0; i++)
+                if (cmd->verb == CL_WATCH && pool_find(&s->core->pool, cmd->args[i]) < 0) {
+                    snprintf(err, sizeof(err), "watch: no pool entry '%s' (see 'list')",
+                             cmd->args[i]);
+                    rc = -1;
+                }
+            sim_unlock(s);
+            if (rc == 0 && cmd->verb == CL_WATCH)
+                watch_set(c, cmd, &o);
+            else if (rc == 0)
+                unwatch(c, cmd, &o);
+            break;
+        }
+        default:
+            sim_lock(s);
+            rc = ctl_exec(s, cmd, c->peer, &o, err, sizeof(err));
+            sim_unlock(s);
+        }
+    }
+    if (rc == 0)
+        reply_ok(c, &o);
+    else
+        reply_error(c, err);
+    ctl_out_free(&o);
+    free(cmd);
+}
+
+/* Splits what arrived into lines. Over-long lines are answered once and skipped. */
+static void client_read(struct ctl_client *c)
+{
+    char buf[65536];
+    ssize_t n = recv(c->fd, buf, sizeof(buf), MSG_DONTWAIT);
+    if (n == 0) {
+        client_close(c, "closed by peer");
+        return;
+    }
+    if (n < 0) {
+        if (errno != EAGAIN && errno != EWOULDBLOCK)
+            client_close(c, strerror(errno));
+        return;
+    }
+    struct ctl_server *srv = c->srv;
+    for (ssize_t i = 0; i < n; i++) {
+        char ch = buf[i];
+        if (ch == '\n') {
+            if (c->discarding) {
+                c->discarding = false;
+            } else {
+                if (c->inlen > 0 && c->in[c->inlen - 1] == '\r')
+                    c->inlen--;
+                c->in[c->inlen] = '\0';
+                c->inlen = 0;
+                handle_line(c, c->in);
+            }
+            /* The reply may have closed this client. */
+            bool alive = false;
+            for (int k = 0; k < CTL_MAX_CLIENTS; k++)
+                alive |= srv->clients[k] == c;
+            if (!alive)
+                return;
+            continue;
+        }
+        if (c->discarding)
+            continue;
+        if (c->inlen >= CL_LINE_MAX) {
+            c->discarding = true;
+            c->inlen = 0;
+            char msg[96];
+            snprintf(msg, sizeof(msg), "line too long (more than %d bytes); ignored", CL_LINE_MAX);
+            if (reply_error(c, msg) != 0)
+                return;
+            continue;
+        }
+        c->in[c->inlen++] = ch;
+    }
+}
+
+static void client_event(void *ctx, uint32_t events)
+{
+    struct ctl_client *c = ctx;
+    if (events & (EPOLLERR | EPOLLHUP)) {
+        client_close(c, "connection error");
+        return;
+    }
+    if ((events & EPOLLOUT) && client_flush(c) != 0)
+        return;
+    if (events & EPOLLIN)
+        client_read(c);
+}
+
+static void accept_event(void *ctx, uint32_t events)
+{
+    (void)events;
+    struct ctl_server *srv = ctx;
+    struct sockaddr_in sa;
+    socklen_t len = sizeof(sa);
+    int fd = accept(srv->lfd, (struct sockaddr *)&sa, &len);
+    if (fd < 0)
+        return;
+    io_set_nonblock(fd);
+    int slot = -1;
+    for (int i = 0; i < CTL_MAX_CLIENTS && slot < 0; i++)
+        if (srv->clients[i] == NULL)
+            slot = i;
+    struct ctl_client *c = slot >= 0 ? calloc(1, sizeof(*c)) : NULL;
+    if (c == NULL) {
+        static const char full[] = "* bye too many control clients\n";
+        send(fd, full, sizeof(full) - 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+        close(fd);
+        srv->rejected_clients++;
+        return;
+    }
+    c->srv = srv;
+    c->fd = fd;
+    c->h.fn = client_event;
+    c->h.ctx = c;
+    char ip[INET_ADDRSTRLEN] = "?";
+    inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
+    snprintf(c->peer, sizeof(c->peer), "%s:%u", ip, ntohs(sa.sin_port));
+    sb_init(&c->out);
+    c->ev_seq = evlog_last_seq(&srv->sim->log);
+    srv->clients[slot] = c;
+    io_add(srv->loop, fd, EPOLLIN, &c->h);
+    char hello[200];
+    sim_lock(srv->sim);
+    snprintf(hello, sizeof(hello), "hello artss %s spacecraft %s scenario %s state %s",
+             ARTSS_VERSION, srv->sim->core->cfg.sc->name, srv->sim->core->cfg.scen->name,
+             sim_state_name(srv->sim->state));
+    sim_unlock(srv->sim);
+    client_async(c, hello);
+}
+
+int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop, const char *host,
+                    uint16_t port, char *err, unsigned errlen)
+{
+    memset(srv, 0, sizeof(*srv));
+    srv->sim = sim;
+    srv->loop = loop;
+    snprintf(srv->host, sizeof(srv->host), "%s", host);
+    char why[200];
+    srv->lfd = io_listen_tcp(host, port, &srv->port, why, sizeof(why));
+    if (srv->lfd < 0) {
+        snprintf(err, errlen, "control port: %s", why);
+        return -1;
+    }
+    srv->lh.fn = accept_event;
+    srv->lh.ctx = srv;
+    io_add(loop, srv->lfd, EPOLLIN, &srv->lh);
+    return 0;
+}
+
+static void forward_events(struct ctl_server *srv)
+{
+    struct ev_entry evs[64];
+    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+        struct ctl_client *c = srv->clients[i];
+        if (c == NULL)
+            continue;
+        int n;
+        while (c != NULL && (n = evlog_since(&srv->sim->log, c->ev_seq, evs, 64)) > 0) {
+            c->ev_seq = evs[n - 1].seq;
+            for (int k = 0; k < n && srv->clients[i] == c; k++) {
+                if (evs[k].sev < EV_INFO)
+                    continue;
+                char line[EVLOG_TEXT_MAX + 140], text[EVLOG_TEXT_MAX + 128];
+                ev_format(&evs[k], srv->sim->log.epoch, text, sizeof(text));
+                snprintf(line, sizeof(line), "event %s", text);
+                client_async(c, line);
+            }
+            c = srv->clients[i];
+        }
+    }
+}
+
+static void send_watches(struct ctl_server *srv)
+{
+    int64_t now = rth_now_ns();
+    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+        struct ctl_client *c = srv->clients[i];
+        if (c == NULL || c->nwatch == 0 || now < c->watch_next_ns)
+            continue;
+        c->watch_next_ns += c->watch_period_ns;
+        if (c->watch_next_ns < now)
+            c->watch_next_ns = now + c->watch_period_ns;
+        char line[1100];
+        struct sim *s = srv->sim;
+        sim_lock(s);
+        int off = snprintf(line, sizeof(line), "watch ");
+        simtime_format_utc(&s->core->epoch, s->core->t_ns, line + off, sizeof(line) - (size_t)off);
+        for (int k = 0; k < c->nwatch; k++) {
+            size_t used = strlen(line);
+            pool_id id = pool_find(&s->core->pool, c->watch[k]);
+            if (id < 0) /* gone after an init with another spacecraft */
+                snprintf(line + used, sizeof(line) - used, " %s=?", c->watch[k]);
+            else
+                snprintf(line + used, sizeof(line) - used, " %s=%.10g %s", c->watch[k],
+                         pool_reported(&s->core->pool, id),
+                         s->core->pool.e[id].unit[0] ? s->core->pool.e[id].unit : "-");
+        }
+        sim_unlock(s);
+        client_async(c, line);
+    }
+}
+
+void ctl_server_poll(struct ctl_server *srv)
+{
+    forward_events(srv);
+    send_watches(srv);
+}
+
+void ctl_server_close(struct ctl_server *srv, const char *reason)
+{
+    char bye[200];
+    snprintf(bye, sizeof(bye), "bye %s", reason);
+    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+        struct ctl_client *c = srv->clients[i];
+        if (c == NULL)
+            continue;
+        if (client_async(c, bye) == 0 && srv->clients[i] == c)
+            client_close(c, NULL);
+    }
+    if (srv->lfd >= 0) {
+        io_del(srv->loop, srv->lfd);
+        close(srv->lfd);
+    }
+    srv->lfd = -1;
+}

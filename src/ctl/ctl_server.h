@@ -1,0 +1,60 @@
+/* The control port: a TCP line protocol (default 127.0.0.1:5100) speaking the control language.
+ * Each command line gets one reply: "ok N" and N data lines, or "error: message". Lines starting
+ * "* " are asynchronous (greeting, events, watch values, bye) and never fall inside a reply.
+ * Runs on the I/O thread; commands run under the simulator lock between two ticks. */
+#ifndef ARTSS_CTL_SERVER_H
+#define ARTSS_CTL_SERVER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "kernel/sim.h"
+#include "util/ioloop.h"
+#include "util/strbuf.h"
+
+#define CTL_MAX_CLIENTS 32
+/* A client that leaves more than this unread is disconnected: it cannot make us buffer forever. */
+#define CTL_OUT_LIMIT (8u << 20)
+/* Above this, asynchronous lines (events, watch values) to a client are dropped and counted. */
+#define CTL_ASYNC_LIMIT (256u << 10)
+#define CTL_MAX_WATCH   32
+
+struct ctl_server;
+
+struct ctl_client {
+    struct ctl_server *srv;
+    struct io_handler h;
+    int fd;
+    char peer[32];
+    char in[4096 + 2];
+    size_t inlen;
+    bool discarding; /* inside an over-long line: skip to its end */
+    struct strbuf out;
+    bool writing; /* EPOLLOUT armed */
+    uint64_t ev_seq;
+    uint64_t dropped;
+    char watch[CTL_MAX_WATCH][POOL_NAME_MAX];
+    int nwatch;
+    int64_t watch_period_ns, watch_next_ns;
+};
+
+struct ctl_server {
+    struct sim *sim;
+    struct ioloop *loop;
+    int lfd;
+    struct io_handler lh;
+    char host[64];
+    uint16_t port;
+    struct ctl_client *clients[CTL_MAX_CLIENTS];
+    bool shutdown; /* a client asked for it */
+    uint64_t rejected_clients;
+};
+
+int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop, const char *host,
+                    uint16_t port, char *err, unsigned errlen);
+/* Forwards new log events and due watch values; call every loop iteration. */
+void ctl_server_poll(struct ctl_server *srv);
+/* Says "* bye REASON" to every client, flushes what it can, closes everything. */
+void ctl_server_close(struct ctl_server *srv, const char *reason);
+
+#endif

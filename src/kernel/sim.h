@@ -1,0 +1,108 @@
+/* The simulator context: the one object that holds everything (no globals). A sim owns a core
+ * (one spacecraft instance built from a scenario: its models, their state, the pool, the clock)
+ * plus the run control (state, speed, pacing, real-time health) and the event log. `init`
+ * builds a new core beside the old one and swaps it in only when it is complete. */
+#ifndef ARTSS_SIM_H
+#define ARTSS_SIM_H
+
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "config/cfg.h"
+#include "kernel/evlog.h"
+#include "kernel/model.h"
+#include "kernel/pool.h"
+#include "kernel/rthealth.h"
+#include "kernel/simtime.h"
+
+#define SIM_MAX_MODELS CFG_MAX_MODELS
+
+struct sim_model {
+    const struct model_def *def;
+    void *params; /* owned by cfg (libcyaml) or by the core when the model has no section */
+    bool params_owned;
+    void *init;
+    bool init_owned;
+    void *state; /* inside core->state_arena */
+    void *io;
+    int64_t period_ticks;
+    uint64_t seed;
+    bool prepared;
+    uint64_t runs;
+    int64_t cpu_ns; /* measured only when profiling is on (bench) */
+};
+
+/* Pool entries the kernel itself writes, every 250 ms of simulation time. */
+struct sim_kernel_io {
+    pool_id time_s, speed, load, ticks;
+};
+
+struct sim_core {
+    struct cfg cfg;
+    struct simtime_epoch epoch;
+    struct pool pool;
+    int nmodels;
+    struct sim_model models[SIM_MAX_MODELS];
+    unsigned char *state_arena;
+    size_t state_bytes;
+    struct sim_kernel_io kio;
+    int64_t tick; /* ticks run since the epoch */
+    int64_t t_ns; /* = tick * MODEL_TICK_NS */
+};
+
+enum sim_state { SIM_READY, SIM_RUNNING, SIM_PAUSED };
+
+struct sim {
+    pthread_mutex_t mu;  /* guards everything below; held by the sim thread while it ticks */
+    pthread_cond_t wake; /* CLOCK_MONOTONIC; signalled on state or speed changes */
+    atomic_int waiters;  /* other threads waiting for mu: the sim thread yields to them */
+    atomic_bool stop;
+
+    struct sim_core *core;
+    char data_dir[CFG_PATH_MAX];
+    enum sim_state state;
+    double speed; /* asked: 0 = as fast as possible */
+
+    /* Pacing: tick deadlines are anchor_wall + (t - anchor_sim) / speed on CLOCK_MONOTONIC. */
+    int64_t anchor_wall_ns, anchor_sim_ns;
+    struct rthealth health;
+
+    struct evlog log;
+};
+
+/* Builds a core from SCENARIO (path or name). Returns NULL with the reason in err. */
+struct sim_core *sim_core_build(const char *data_dir, const char *scenario, struct evlog *log,
+                                char *err, size_t errlen);
+void sim_core_free(struct sim_core *c);
+/* A core of the given models with zeroed parameters and initial conditions and no files behind
+ * it: for unit tests and benchmarks of the kernel itself. */
+struct sim_core *sim_core_from_defs(const struct model_def *const *defs, int n, const char *epoch,
+                                    uint64_t seed, struct evlog *log, char *err, size_t errlen);
+
+/* Advances the core by one base tick and runs every model that is due, in registry order. */
+void sim_core_tick(struct sim_core *c, struct evlog *log);
+
+int sim_init(struct sim *s, const char *data_dir, const char *scenario, const char *log_path,
+             char *err, size_t errlen);
+void sim_destroy(struct sim *s);
+
+/* Lock for threads other than the sim thread: the sim thread hands over between ticks. */
+void sim_lock(struct sim *s);
+void sim_unlock(struct sim *s);
+
+/* Run control, called with the lock held. They return 0, or -1 with a reason in err. */
+int sim_start(struct sim *s, const char *user, char *err, size_t errlen);
+int sim_pause(struct sim *s, const char *user, char *err, size_t errlen);
+int sim_continue(struct sim *s, const char *user, char *err, size_t errlen);
+int sim_set_speed(struct sim *s, double speed, const char *user);
+/* Swaps in a core built (without the lock) by sim_core_build; the old core is returned to free. */
+struct sim_core *sim_replace_core(struct sim *s, struct sim_core *fresh, const char *user);
+
+/* The real-time loop of the sim thread; returns when stop is set. */
+void *sim_thread_main(void *arg);
+
+const char *sim_state_name(enum sim_state st);
+
+#endif

@@ -1,0 +1,140 @@
+"""Starts the real artss binary on free ports and talks to it over its sockets, as a ground system
+or an operator's artss-cli would. Shared by the system tests."""
+import os
+import re
+import socket
+import subprocess
+import tempfile
+import time
+
+BUILD = os.environ.get("ARTSS_BUILD", os.path.join(os.path.dirname(__file__), "../../build"))
+ARTSS = os.environ.get("ARTSS_BIN", os.path.join(BUILD, "artss"))
+CLI = os.environ.get("ARTSS_CLI", os.path.join(BUILD, "artss-cli"))
+DATA = os.environ.get("ARTSS_DATA_DIR", os.path.join(os.path.dirname(__file__), "../../data"))
+
+
+class Reply:
+    def __init__(self, ok, lines, error=None):
+        self.ok, self.lines, self.error = ok, lines, error
+
+    def field(self, key):
+        """Value of a 'key value...' data line (as in `status`)."""
+        for line in self.lines:
+            if line.split(" ", 1)[0] == key:
+                return line.split(" ", 1)[1] if " " in line else ""
+        raise KeyError(key)
+
+
+class Client:
+    """A control-port connection speaking the documented line protocol."""
+
+    def __init__(self, port, timeout=10.0):
+        self.sock = socket.create_connection(("127.0.0.1", port), timeout=timeout)
+        self.buf = b""
+        self.asyncs = []
+        hello = self.readline()
+        assert hello.startswith("* hello artss"), hello
+
+    def readline(self):
+        while b"\n" not in self.buf:
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                raise ConnectionError("control port closed")
+            self.buf += chunk
+        line, self.buf = self.buf.split(b"\n", 1)
+        return line.decode()
+
+    def send_raw(self, data):
+        self.sock.sendall(data)
+
+    def reply(self):
+        """Reads the next reply, keeping asynchronous lines aside."""
+        while True:
+            line = self.readline()
+            if line.startswith("* "):
+                self.asyncs.append(line)
+                continue
+            if line.startswith("error: "):
+                return Reply(False, [], line[len("error: "):])
+            m = re.fullmatch(r"ok (\d+)", line)
+            assert m, "not a reply header: %r" % line
+            return Reply(True, [self.readline() for _ in range(int(m.group(1)))])
+
+    def cmd(self, line):
+        self.send_raw((line + "\n").encode())
+        return self.reply()
+
+    def ok(self, line):
+        r = self.cmd(line)
+        assert r.ok, "%s -> error: %s" % (line, r.error)
+        return r
+
+    def value(self, name):
+        r = self.ok("get " + name)
+        parts = r.lines[0].split()
+        assert parts[0] == name
+        return float(parts[1])
+
+    def close(self):
+        self.sock.close()
+
+
+class Artss:
+    """One artss process with its own log file, on a free control port."""
+
+    def __init__(self, *args, scenario="default"):
+        self.dir = tempfile.mkdtemp(prefix="artss-test-")
+        self.log = os.path.join(self.dir, "artss.log")
+        cmd = [ARTSS, "--scenario", scenario, "--data-dir", DATA, "--control", "127.0.0.1:0",
+               "--log", self.log] + list(args)
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                     text=True)
+        self.banner = []
+        self.port = None
+        deadline = time.time() + 20
+        while self.port is None:
+            line = self.proc.stdout.readline()
+            if not line:
+                raise RuntimeError("artss exited: %s" % self.proc.stderr.read())
+            self.banner.append(line)
+            m = re.search(r"control port\s+127\.0\.0\.1:(\d+)", line)
+            if m:
+                self.port = int(m.group(1))
+            assert time.time() < deadline, "no banner"
+
+    def client(self):
+        return Client(self.port)
+
+    def cli(self, *words, timeout=30):
+        return subprocess.run([CLI, "--port", str(self.port)] + list(words), capture_output=True,
+                              text=True, timeout=timeout)
+
+    def alive(self):
+        return self.proc.poll() is None
+
+    def stop(self):
+        if self.alive():
+            try:
+                c = self.client()
+                c.cmd("shutdown")
+                c.close()
+            except OSError:
+                pass
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.proc.stdout.close()
+        self.proc.stderr.close()
+        return self.proc.returncode
+
+
+def status(client):
+    return client.ok("status")
+
+
+def late_ticks(client):
+    """(late, paced, slips) from `status`."""
+    m = re.match(r"(\d+) of (\d+) paced, slips (\d+)", status(client).field("late_ticks"))
+    return tuple(int(x) for x in m.groups())

@@ -1,0 +1,146 @@
+/* Unit tests of configuration loading: the shipped scenario loads; broken scenario and spacecraft
+ * files are refused with file, line, field and reason. */
+#include "testutil.h"
+
+#include <string.h>
+#include <sys/stat.h>
+
+#include "config/cfg.h"
+
+#define DIR "test_cfg_data"
+
+static void put(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static int setup(void **st)
+{
+    (void)st;
+    mkdir(DIR, 0755);
+    mkdir(DIR "/scenarios", 0755);
+    mkdir(DIR "/spacecraft", 0755);
+    mkdir(DIR "/spacecraft/sc1", 0755);
+    mkdir(DIR "/spacecraft/sc2", 0755);
+    put(DIR "/spacecraft/sc1/spacecraft.yaml", "name: sc1\nmodels: []\n");
+    put(DIR "/spacecraft/sc2/spacecraft.yaml", "name: sc2\nmodels:\n  - warpdrive\n");
+    return 0;
+}
+
+static const char *good_scenario = "name: s\n"
+                                   "spacecraft: sc1\n"
+                                   "epoch: 2027-03-15T00:00:00Z\n"
+                                   "speed: \"10\"\n"
+                                   "network:\n"
+                                   "  control: 127.0.0.1:6100\n";
+
+static void test_shipped_default(void **st)
+{
+    (void)st;
+    struct cfg c;
+    char err[800];
+    int rc = cfg_load(&c, cfg_default_data_dir(), "default", err, sizeof(err));
+    if (rc != 0)
+        fail_msg("%s", err);
+    assert_string_equal(c.scen->name, "default");
+    assert_string_equal(c.sc->name, "artss-geo");
+    assert_near(c.speed, 1.0, 0);
+    cfg_free(&c);
+}
+
+static void test_good_and_path(void **st)
+{
+    (void)st;
+    put(DIR "/scenarios/good.yaml", good_scenario);
+    struct cfg c;
+    char err[800];
+    assert_int_equal(cfg_load(&c, DIR, "good", err, sizeof(err)), 0);
+    assert_near(c.speed, 10.0, 0);
+    assert_string_equal(c.scen->network->control, "127.0.0.1:6100");
+    cfg_free(&c);
+    assert_int_equal(cfg_load(&c, DIR, DIR "/scenarios/good.yaml", err, sizeof(err)), 0);
+    cfg_free(&c);
+    assert_int_equal(cfg_load(&c, DIR, "missing", err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "no such file"));
+}
+
+/* One broken scenario: its text and what the error must say. */
+struct bad_case {
+    const char *text;
+    const char *expect[3];
+};
+
+static void test_bad_scenarios(void **st)
+{
+    (void)st;
+    const struct bad_case cases[] = {
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nspeed: fast\n",
+         {"bad.yaml:4:", "speed", "'fast'"}},
+        {"name: s\nspacecraft: sc1\nepoch: yesterday\n", {"bad.yaml:3:", "epoch", "ISO 8601"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nseed: many\n",
+         {"bad.yaml:4:", "seed", "Invalid"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nsped: \"2\"\n",
+         {"bad.yaml:", "sped", NULL}},
+        {"name: s\nepoch: 2027-03-15T00:00:00Z\n", {"bad.yaml", "spacecraft", NULL}},
+        {"name: s\nspacecraft: nowhere\nepoch: 2027-03-15T00:00:00Z\n",
+         {"bad.yaml:2:", "no spacecraft 'nowhere'", NULL}},
+        {"name: s\nspacecraft: ../sc1\nepoch: 2027-03-15T00:00:00Z\n",
+         {"bad.yaml:2:", "spacecraft name", NULL}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nnetwork:\n  tm: 5101\n",
+         {"bad.yaml:5:", "network.tm", "HOST:PORT"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nut1_utc: 2.5\n",
+         {"bad.yaml:4:", "ut1_utc", "0.9"}},
+        {"name: s\nspacecraft: sc2\nepoch: 2027-03-15T00:00:00Z\n",
+         {"sc2/spacecraft.yaml:3:", "models[0]", "warpdrive"}},
+        {"name: [s\nspacecraft: sc1\n", {"bad.yaml", NULL, NULL}},
+    };
+    for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
+        put(DIR "/scenarios/bad.yaml", cases[i].text);
+        struct cfg c;
+        char err[800] = "";
+        if (cfg_load(&c, DIR, "bad", err, sizeof(err)) == 0) {
+            cfg_free(&c);
+            fail_msg("case %zu loaded but should not have", i);
+        }
+        for (int k = 0; k < 3 && cases[i].expect[k] != NULL; k++)
+            if (strstr(err, cases[i].expect[k]) == NULL)
+                fail_msg("case %zu: error '%s' lacks '%s'", i, err, cases[i].expect[k]);
+    }
+}
+
+static void test_parsers(void **st)
+{
+    (void)st;
+    char host[64];
+    uint16_t port;
+    assert_int_equal(cfg_parse_addr("127.0.0.1:5100", host, sizeof(host), &port), 0);
+    assert_string_equal(host, "127.0.0.1");
+    assert_int_equal(port, 5100);
+    assert_int_equal(cfg_parse_addr("localhost:0", host, sizeof(host), &port), 0);
+    assert_int_equal(cfg_parse_addr("5100", host, sizeof(host), &port), -1);
+    assert_int_equal(cfg_parse_addr("h:70000", host, sizeof(host), &port), -1);
+    assert_int_equal(cfg_parse_addr("h:12x", host, sizeof(host), &port), -1);
+    double s;
+    assert_int_equal(cfg_parse_speed("max", &s), 0);
+    assert_near(s, 0, 0);
+    assert_int_equal(cfg_parse_speed("0.1", &s), 0);
+    assert_int_equal(cfg_parse_speed("100", &s), 0);
+    assert_int_equal(cfg_parse_speed("0.05", &s), -1);
+    assert_int_equal(cfg_parse_speed("101", &s), -1);
+    assert_int_equal(cfg_parse_speed("nan", &s), -1);
+    assert_int_equal(cfg_parse_speed("2x", &s), -1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shipped_default),
+        cmocka_unit_test(test_good_and_path),
+        cmocka_unit_test(test_bad_scenarios),
+        cmocka_unit_test(test_parsers),
+    };
+    return cmocka_run_group_tests(tests, setup, NULL);
+}
