@@ -91,6 +91,9 @@ struct cl_verbspec {
     struct cl_optspec opts[CL_SPEC_OPTS];
     int nopts;
     bool instructor; /* needs the instructor role in the web console */
+    /* A flag option that stands in for all positional arguments (release NAME|--all): exactly one
+     * of the two must be given. NULL for most commands. */
+    const char *alt_opt;
 };
 
 /* Parses one line. Returns 0 with *out filled, 1 for a blank or comment (#) line, or -1 with a
@@ -104,5 +107,47 @@ const char *cl_verb_word(enum cl_verb v);
 
 /* The value of option NAME, or NULL when not given. */
 const struct cl_opt *cl_get_opt(const struct cl_cmd *c, const char *name);
+
+/* Notes on what cl_parse() fills in (docs/control-language.md has the full rules):
+ * - a line is at most CL_LINE_MAX bytes, not counting a final LF or CRLF, which are allowed;
+ * - args[i] and opts[i].value are as written, except that CL_K_VERB and CL_K_SEVERITY values and
+ *   the word 'max' of CL_K_SPEED are stored in lower case;
+ * - num is the value for CL_K_NUMBER, CL_K_COUNT and CL_K_SPEED (0 for max), the enum ev_severity
+ *   index for CL_K_SEVERITY, 0 otherwise. */
+
+/* The command word closest to WORD (a small edit distance, or a unique prefix), or NULL when
+ * nothing is close; used for "did you mean 'pause'?". */
+const char *cl_suggest_verb(const char *word);
+
+/* The word of CANDS closest to WORD by the same rule, or NULL. */
+const char *cl_closest_word(const char *word, const char *const *cands, int n);
+
+/* Writes the help text of V: synopsis, summary, help paragraph and one line per option, lines
+ * separated by '\n' and no final newline. Returns the length it needed (like snprintf). */
+int cl_help_text(const struct cl_verbspec *v, char *buf, size_t len);
+
+/* Tab completion, shared by artss-cli and the web console: what the word that ends at POINT of
+ * LINE should be completed with. */
+enum cl_comp_kind {
+    CL_COMP_NONE,     /* nothing sensible (inside a quoted string, a number, too many words) */
+    CL_COMP_VERB,     /* a command word */
+    CL_COMP_OPTION,   /* an option of verb, "--every" */
+    CL_COMP_NAME,     /* a data-pool name (NAME or PATTERN argument) */
+    CL_COMP_SEVERITY, /* debug, info, warning, error */
+    CL_COMP_SPEED     /* the word max */
+};
+struct cl_comp {
+    enum cl_comp_kind kind;
+    const struct cl_verbspec *verb; /* the command, NULL while its word is being typed */
+    size_t start;                   /* where the word being completed starts in LINE */
+    char word[32];                  /* room for the "--option" candidate cl_complete_next returns */
+};
+struct cl_comp cl_complete_context(const char *line, size_t point);
+
+/* The candidates for C that start with PREFIX, one per call: *state starts at 0 and is advanced;
+ * NULL at the end. Matching ignores case. For CL_COMP_NAME the candidates come from
+ * NAMES[0..nnames-1]. The result stays valid until the next call with the same C. */
+const char *cl_complete_next(struct cl_comp *c, const char *prefix, int *state,
+                             const char *const *names, int nnames);
 
 #endif

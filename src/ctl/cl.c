@@ -1,0 +1,520 @@
+/* The control-language parser: splits one line into words (quotes, escapes, comments), finds the
+ * command in the grammar table and checks every argument and option against its kind, so that the
+ * executor only ever sees well-formed commands. Every error names the command and what was wrong,
+ * in the forms listed in docs/control-language.md. */
+#include "ctl/cl.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "kernel/evlog.h"
+#include "kernel/pool.h"
+
+struct lexer {
+    const char *s;
+    size_t pos, end;
+};
+
+struct token {
+    char text[CL_TOKEN_MAX];
+    bool quoted;
+    size_t col; /* 1-based column where the token starts, for messages */
+};
+
+/* The error context: the command word that prefixes every message. */
+struct perr {
+    char *buf;
+    size_t len;
+    char verb[40];
+};
+
+static void fail(struct perr *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static void fail(struct perr *e, const char *fmt, ...)
+{
+    if (e->len == 0)
+        return;
+    int n = 0;
+    if (e->verb[0] != '\0')
+        n = snprintf(e->buf, e->len, "%s: ", e->verb);
+    if (n < 0 || (size_t)n >= e->len)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->buf + n, e->len - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+
+static bool is_space(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/* Next word of the line: 1 with tok filled, 0 at the end or at a comment, -1 on error. */
+static int lex_next(struct lexer *lx, struct token *tok, struct perr *e)
+{
+    while (lx->pos < lx->end && is_space(lx->s[lx->pos]))
+        lx->pos++;
+    if (lx->pos >= lx->end || lx->s[lx->pos] == '#')
+        return 0;
+    size_t n = 0;
+    tok->col = lx->pos + 1;
+    tok->quoted = lx->s[lx->pos] == '"';
+    if (tok->quoted) {
+        lx->pos++;
+        for (;;) {
+            if (lx->pos >= lx->end) {
+                fail(e, "unterminated quoted string (opened at column %zu)", tok->col);
+                return -1;
+            }
+            char c = lx->s[lx->pos++];
+            if (c == '"')
+                break;
+            if (c == '\\') {
+                char d = lx->pos < lx->end ? lx->s[lx->pos] : '\0';
+                if (d != '"' && d != '\\') {
+                    fail(e, "unknown escape at column %zu (only \\\" and \\\\ are escapes)",
+                         lx->pos);
+                    return -1;
+                }
+                c = d;
+                lx->pos++;
+            }
+            if (n + 1 >= CL_TOKEN_MAX) {
+                fail(e, "word at column %zu is longer than %d characters", tok->col,
+                     CL_TOKEN_MAX - 1);
+                return -1;
+            }
+            tok->text[n++] = c;
+        }
+        if (lx->pos < lx->end && !is_space(lx->s[lx->pos]) && lx->s[lx->pos] != '#') {
+            fail(e, "a quoted string must be followed by a space (column %zu)", lx->pos + 1);
+            return -1;
+        }
+    } else {
+        while (lx->pos < lx->end && !is_space(lx->s[lx->pos]) && lx->s[lx->pos] != '#') {
+            char c = lx->s[lx->pos];
+            if (c == '"') {
+                fail(e, "unexpected '\"' inside a word at column %zu (quote the whole word)",
+                     lx->pos + 1);
+                return -1;
+            }
+            if (n + 1 >= CL_TOKEN_MAX) {
+                fail(e, "word at column %zu is longer than %d characters", tok->col,
+                     CL_TOKEN_MAX - 1);
+                return -1;
+            }
+            tok->text[n++] = c;
+            lx->pos++;
+        }
+    }
+    tok->text[n] = '\0';
+    return 1;
+}
+
+static void lower(char *s)
+{
+    for (; *s; s++)
+        *s = (char)tolower((unsigned char)*s);
+}
+
+/* A finite decimal number: [+-] digits [. digits] [e [+-] digits]; no hex, no inf, no nan. */
+static bool decimal_syntax(const char *s)
+{
+    size_t i = 0, digits = 0;
+    if (s[i] == '+' || s[i] == '-')
+        i++;
+    while (isdigit((unsigned char)s[i]))
+        i++, digits++;
+    if (s[i] == '.') {
+        i++;
+        while (isdigit((unsigned char)s[i]))
+            i++, digits++;
+    }
+    if (digits == 0)
+        return false;
+    if (s[i] == 'e' || s[i] == 'E') {
+        i++;
+        if (s[i] == '+' || s[i] == '-')
+            i++;
+        if (!isdigit((unsigned char)s[i]))
+            return false;
+        while (isdigit((unsigned char)s[i]))
+            i++;
+    }
+    return s[i] == '\0';
+}
+
+static bool pattern_ok(const char *s)
+{
+    if (*s == '\0')
+        return false;
+    for (; *s; s++) {
+        char c = *s;
+        if (!((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || strchr("_.*?[]!-", c)))
+            return false;
+    }
+    return true;
+}
+
+static bool has_lower(const char *s)
+{
+    for (; *s; s++) {
+        if (islower((unsigned char)*s))
+            return true;
+    }
+    return false;
+}
+
+/* Checks TEXT against KIND; on success sets *num and may rewrite TEXT to its canonical form.
+ * On failure writes what was wrong (without the command prefix) into why. */
+static int check_value(enum cl_kind kind, double min, double max, char *text, double *num,
+                       char *why, size_t whylen)
+{
+    *num = 0;
+    switch (kind) {
+    case CL_K_WORD:
+        return 0;
+    case CL_K_FILE:
+        if (text[0] == '\0') {
+            snprintf(why, whylen, "expected a name or file path, got an empty string");
+            return -1;
+        }
+        return 0;
+    case CL_K_NAME:
+        if (pool_name_ok(text))
+            return 0;
+        if (strlen(text) >= POOL_NAME_MAX) {
+            snprintf(why, whylen, "'%.60s...' is not a pool name (at most %d characters)", text,
+                     POOL_NAME_MAX - 1);
+            return -1;
+        }
+        {
+            char up[CL_TOKEN_MAX];
+            snprintf(up, sizeof(up), "%s", text);
+            for (char *p = up; *p; p++)
+                *p = (char)toupper((unsigned char)*p);
+            if (has_lower(text) && pool_name_ok(up))
+                snprintf(why, whylen,
+                         "'%s' is not a pool name (upper-case words joined by dots), did you "
+                         "mean '%s'?",
+                         text, up);
+            else
+                snprintf(why, whylen, "'%s' is not a pool name (upper-case words joined by dots)",
+                         text);
+        }
+        return -1;
+    case CL_K_PATTERN:
+        if (pattern_ok(text))
+            return 0;
+        snprintf(why, whylen,
+                 "'%s' is not a pattern of pool names (upper-case A-Z 0-9 _ . and the "
+                 "wildcards * ? [...])",
+                 text);
+        return -1;
+    case CL_K_NUMBER:
+    case CL_K_SPEED: {
+        bool is_max = kind == CL_K_SPEED && strcasecmp(text, "max") == 0;
+        if (is_max) {
+            lower(text);
+            return 0;
+        }
+        bool ranged = min < max;
+        double v = 0;
+        bool ok = decimal_syntax(text);
+        if (ok) {
+            errno = 0;
+            v = strtod(text, NULL);
+            ok = isfinite(v) && (!ranged || (v >= min && v <= max));
+        }
+        if (ok) {
+            *num = v;
+            return 0;
+        }
+        if (kind == CL_K_SPEED)
+            snprintf(why, whylen, "expected a number from %g to %g or 'max', got '%s'", min, max,
+                     text);
+        else if (ranged)
+            snprintf(why, whylen, "expected a number from %g to %g, got '%s'", min, max, text);
+        else
+            snprintf(why, whylen, "expected a finite decimal number, got '%s'", text);
+        return -1;
+    }
+    case CL_K_COUNT: {
+        long long lo = 1, hi = INT32_MAX;
+        if (min < max) {
+            lo = (long long)min;
+            hi = (long long)max;
+        }
+        bool ok = text[0] != '\0';
+        for (const char *p = text; *p && ok; p++)
+            ok = isdigit((unsigned char)*p);
+        long long v = 0;
+        if (ok) {
+            errno = 0;
+            v = strtoll(text, NULL, 10);
+            ok = errno == 0 && v >= lo && v <= hi;
+        }
+        if (ok) {
+            *num = (double)v;
+            return 0;
+        }
+        snprintf(why, whylen, "expected a whole number from %lld to %lld, got '%s'", lo, hi, text);
+        return -1;
+    }
+    case CL_K_SEVERITY: {
+        enum ev_severity s;
+        char low[16];
+        snprintf(low, sizeof(low), "%s", text);
+        lower(low);
+        if (strlen(text) < sizeof(low) && ev_severity_parse(low, &s) == 0) {
+            strcpy(text, low);
+            *num = (double)s;
+            return 0;
+        }
+        snprintf(why, whylen, "expected debug, info, warning or error, got '%s'", text);
+        return -1;
+    }
+    case CL_K_VERB: {
+        const struct cl_verbspec *v = cl_lookup(text);
+        if (v != NULL) {
+            strcpy(text, v->word);
+            return 0;
+        }
+        const char *s = cl_suggest_verb(text);
+        if (s != NULL)
+            snprintf(why, whylen, "'%s' is not a command (did you mean '%s'?)", text, s);
+        else
+            snprintf(why, whylen, "'%s' is not a command (try 'help')", text);
+        return -1;
+    }
+    }
+    snprintf(why, whylen, "internal error: unknown argument kind %d", (int)kind);
+    return -1;
+}
+
+static const struct cl_optspec *find_opt(const struct cl_verbspec *v, const char *name)
+{
+    for (int i = 0; i < v->nopts; i++) {
+        if (strcasecmp(v->opts[i].name, name) == 0)
+            return &v->opts[i];
+    }
+    return NULL;
+}
+
+static void unknown_option(const struct cl_verbspec *v, const char *name, struct perr *e)
+{
+    if (v->nopts == 0) {
+        fail(e, "unknown option '--%s' (%s takes no options)", name, v->word);
+        return;
+    }
+    const char *cands[CL_SPEC_OPTS];
+    for (int i = 0; i < v->nopts; i++)
+        cands[i] = v->opts[i].name;
+    const char *s = cl_closest_word(name, cands, v->nopts);
+    if (s != NULL) {
+        fail(e, "unknown option '--%s' (did you mean '--%s'?)", name, s);
+        return;
+    }
+    char list[128] = "";
+    for (int i = 0; i < v->nopts; i++) {
+        size_t n = strlen(list);
+        snprintf(list + n, sizeof(list) - n, "%s--%s", i ? ", " : "", v->opts[i].name);
+    }
+    fail(e, "unknown option '--%s' (options: %s)", name, list);
+}
+
+/* Handles "--name", "--name=VALUE" or "--name VALUE" (taking the next word). */
+static int parse_option(const struct cl_verbspec *v, const struct token *t, struct lexer *lx,
+                        struct cl_cmd *out, struct perr *e)
+{
+    char name[CL_TOKEN_MAX];
+    snprintf(name, sizeof(name), "%s", t->text + 2);
+    char *eq = strchr(name, '=');
+    if (eq != NULL)
+        *eq = '\0';
+    const struct cl_optspec *o = find_opt(v, name);
+    if (o == NULL) {
+        unknown_option(v, name, e);
+        return -1;
+    }
+    if (cl_get_opt(out, o->name) != NULL) {
+        fail(e, "option --%s is given twice", o->name);
+        return -1;
+    }
+    if (out->nopts >= CL_MAX_OPTS) {
+        fail(e, "too many options (at most %d)", CL_MAX_OPTS);
+        return -1;
+    }
+    struct cl_opt *opt = &out->opts[out->nopts];
+    memset(opt, 0, sizeof(*opt));
+    snprintf(opt->name, sizeof(opt->name), "%s", o->name);
+    if (o->arg == NULL) {
+        if (eq != NULL) {
+            fail(e, "option --%s takes no value", o->name);
+            return -1;
+        }
+        out->nopts++;
+        return 0;
+    }
+    if (eq != NULL) {
+        snprintf(opt->value, sizeof(opt->value), "%s", t->text + 2 + (size_t)(eq - name) + 1);
+    } else {
+        struct token val;
+        int r = lex_next(lx, &val, e);
+        if (r < 0)
+            return -1;
+        if (r == 0 || (!val.quoted && strncmp(val.text, "--", 2) == 0)) {
+            fail(e, "option --%s needs a value (%s)", o->name, o->arg);
+            return -1;
+        }
+        memcpy(opt->value, val.text, sizeof(opt->value));
+    }
+    char why[CL_TOKEN_MAX + 160];
+    if (check_value(o->kind, o->min, o->max, opt->value, &opt->num, why, sizeof(why)) < 0) {
+        fail(e, "--%s: %s", o->name, why);
+        return -1;
+    }
+    out->nopts++;
+    return 0;
+}
+
+static int parse_arg(const struct cl_verbspec *v, const struct token *t, struct cl_cmd *out,
+                     struct perr *e)
+{
+    int i = out->nargs;
+    const struct cl_argspec *a = NULL;
+    if (i < v->nargs)
+        a = &v->args[i];
+    else if (v->nargs > 0 && (v->args[v->nargs - 1].flags & CL_REPEAT))
+        a = &v->args[v->nargs - 1];
+    if (a == NULL) {
+        fail(e, "unexpected argument '%s' (usage: %s)", t->text, v->synopsis);
+        return -1;
+    }
+    if (i >= CL_MAX_ARGS) {
+        fail(e, "too many arguments (at most %d)", CL_MAX_ARGS);
+        return -1;
+    }
+    memcpy(out->args[i], t->text, sizeof(out->args[i]));
+    char why[CL_TOKEN_MAX + 160];
+    if (check_value(a->kind, a->min, a->max, out->args[i], &out->num[i], why, sizeof(why)) < 0) {
+        /* Name the argument only where the word alone does not say which one it was. */
+        if (v->nargs > 1)
+            fail(e, "%s: %s", a->name, why);
+        else
+            fail(e, "%s", why);
+        return -1;
+    }
+    out->nargs++;
+    return 0;
+}
+
+static int check_complete(const struct cl_verbspec *v, const struct cl_cmd *out, struct perr *e)
+{
+    if (v->alt_opt != NULL) {
+        bool alt = cl_get_opt(out, v->alt_opt) != NULL;
+        if (alt && out->nargs > 0) {
+            fail(e, "give %s or --%s, not both", v->args[0].name, v->alt_opt);
+            return -1;
+        }
+        if (alt)
+            return 0;
+        if (out->nargs == 0) {
+            fail(e, "missing %s or --%s (usage: %s)", v->args[0].name, v->alt_opt, v->synopsis);
+            return -1;
+        }
+    }
+    for (int i = out->nargs; i < v->nargs; i++) {
+        if (v->args[i].flags & CL_OPTIONAL)
+            continue;
+        fail(e, "missing %s (usage: %s)", v->args[i].name, v->synopsis);
+        return -1;
+    }
+    return 0;
+}
+
+/* The first word as typed, for prefixing errors found before the line could be split. */
+static void first_word(const char *line, size_t end, char *buf, size_t len)
+{
+    size_t i = 0, n = 0;
+    while (i < end && is_space(line[i]))
+        i++;
+    while (i < end && n + 1 < len && line[i] > ' ' && line[i] != 0x7f && line[i] != '"' &&
+           line[i] != '#')
+        buf[n++] = line[i++];
+    buf[n] = '\0';
+    const struct cl_verbspec *v = cl_lookup(buf);
+    if (v != NULL)
+        snprintf(buf, len, "%s", v->word);
+}
+
+int cl_parse(const char *line, struct cl_cmd *out, char *err, size_t errlen)
+{
+    struct perr e = {err, errlen, ""};
+    if (errlen > 0)
+        err[0] = '\0';
+    memset(out, 0, sizeof(*out));
+
+    size_t end = strnlen(line, CL_LINE_MAX + 3);
+    if (end > 0 && line[end - 1] == '\n') {
+        end--;
+        if (end > 0 && line[end - 1] == '\r')
+            end--;
+    }
+    first_word(line, end < 64 ? end : 64, e.verb, sizeof(e.verb));
+    if (end > CL_LINE_MAX) {
+        fail(&e, "line is longer than %d bytes", CL_LINE_MAX);
+        return -1;
+    }
+    for (size_t i = 0; i < end; i++) {
+        unsigned char c = (unsigned char)line[i];
+        if ((c < 0x20 && c != '\t') || c == 0x7f) {
+            fail(&e, "control character 0x%02x at column %zu", c, i + 1);
+            return -1;
+        }
+    }
+
+    struct lexer lx = {line, 0, end};
+    struct token t;
+    int r = lex_next(&lx, &t, &e);
+    if (r <= 0)
+        return r == 0 ? 1 : -1;
+    const struct cl_verbspec *v = cl_lookup(t.text);
+    if (v == NULL) {
+        snprintf(e.verb, sizeof(e.verb), "%.32s", t.text);
+        const char *s = cl_suggest_verb(t.text);
+        if (s != NULL)
+            fail(&e, "unknown command (did you mean '%s'?)", s);
+        else
+            fail(&e, "unknown command (try 'help')");
+        return -1;
+    }
+    snprintf(e.verb, sizeof(e.verb), "%s", v->word);
+    out->verb = v->verb;
+
+    while ((r = lex_next(&lx, &t, &e)) > 0) {
+        bool option = !t.quoted && strncmp(t.text, "--", 2) == 0;
+        if (option ? parse_option(v, &t, &lx, out, &e) < 0 : parse_arg(v, &t, out, &e) < 0)
+            return -1;
+    }
+    if (r < 0)
+        return -1;
+    return check_complete(v, out, &e);
+}
+
+const struct cl_opt *cl_get_opt(const struct cl_cmd *c, const char *name)
+{
+    for (int i = 0; i < c->nopts; i++) {
+        if (strcmp(c->opts[i].name, name) == 0)
+            return &c->opts[i];
+    }
+    return NULL;
+}

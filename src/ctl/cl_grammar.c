@@ -1,0 +1,201 @@
+/* The control-language grammar: the one table of command words, their arguments and options, the
+ * synopsis, summary and help text. The parser, the help command, tab completion in artss-cli and
+ * (later) the web console all read this table, and docs/control-language.md has one heading per
+ * word (a unit test checks that), so adding a command is adding a row here. */
+#include "ctl/cl.h"
+
+#include <strings.h>
+
+/* Ranges are the documented limits of the control language (docs/control-language.md). */
+static const struct cl_verbspec grammar[] = {
+    {
+        .word = "status",
+        .verb = CL_STATUS,
+        .synopsis = "status",
+        .summary = "show the simulator state, simulation time and speed",
+        .help = "Shows whether a scenario is loaded and whether the simulation is running or "
+                "paused, the scenario name, the simulation time (UTC and seconds from the "
+                "scenario epoch), the speed factor and the number of forced telemetry points.",
+    },
+    {
+        .word = "init",
+        .verb = CL_INIT,
+        .synopsis = "init [SCENARIO]",
+        .summary = "load a scenario and set the simulation to its initial state (paused)",
+        .help = "Loads SCENARIO (a scenario name from data/scenarios/ or a file path; the "
+                "scenario given on the artss command line when left out), builds the "
+                "spacecraft, its models and the data pool, and sets simulation time to the "
+                "scenario epoch. The simulation stays paused until 'start'. Any forced "
+                "telemetry and watches are dropped.",
+        .args = {{"SCENARIO", CL_K_FILE, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
+        .instructor = true,
+    },
+    {
+        .word = "start",
+        .verb = CL_START,
+        .synopsis = "start",
+        .summary = "start the simulation after init",
+        .help = "Starts simulation time and telemetry transmission from the initial state "
+                "that 'init' set up, at the current speed.",
+        .instructor = true,
+    },
+    {
+        .word = "pause",
+        .verb = CL_PAUSE,
+        .synopsis = "pause",
+        .summary = "stop simulation time and telemetry transmission",
+        .help = "Freezes simulation time: no model steps, no telemetry frames. The state is "
+                "kept; 'continue' resumes from it.",
+        .instructor = true,
+    },
+    {
+        .word = "continue",
+        .verb = CL_CONTINUE,
+        .synopsis = "continue",
+        .summary = "resume a paused simulation",
+        .help = "Resumes simulation time and telemetry transmission after 'pause', at the "
+                "current speed.",
+        .instructor = true,
+    },
+    {
+        .word = "speed",
+        .verb = CL_SPEED,
+        .synopsis = "speed FACTOR|max",
+        .summary = "set the speed: a factor of real time, or as fast as possible",
+        .help = "Sets simulation speed to FACTOR times real time (0.1 to 100; 1 is real "
+                "time), or to 'max': as fast as the computer allows. Speed can be changed "
+                "while running or paused.",
+        .args = {{"FACTOR|max", CL_K_SPEED, 0, 0.1, 100}},
+        .nargs = 1,
+        .instructor = true,
+    },
+    {
+        .word = "shutdown",
+        .verb = CL_SHUTDOWN,
+        .synopsis = "shutdown",
+        .summary = "stop the simulator program",
+        .help = "Stops the simulation, flushes the event log, tells every client '* bye "
+                "shutdown' and ends the artss program.",
+        .instructor = true,
+    },
+    {
+        .word = "list",
+        .verb = CL_LIST,
+        .synopsis = "list [PATTERN]",
+        .summary = "list data-pool entries with their units",
+        .help = "Lists the data-pool entries whose names match PATTERN (shell-style: * any "
+                "characters, ? one character, [...] a set; all entries when left out), one a "
+                "line, with unit and owner.",
+        .args = {{"PATTERN", CL_K_PATTERN, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
+    },
+    {
+        .word = "get",
+        .verb = CL_GET,
+        .synopsis = "get NAME...",
+        .summary = "show the current value of data-pool entries",
+        .help = "Shows, one a line, the value each NAME reports (the forced value while "
+                "telemetry modification is on), its unit, its simulation time and validity.",
+        .args = {{"NAME", CL_K_NAME, CL_REPEAT, 0, 0}},
+        .nargs = 1,
+    },
+    {
+        .word = "watch",
+        .verb = CL_WATCH,
+        .synopsis = "watch NAME... [--every SECONDS]",
+        .summary = "report values periodically, as '* watch' lines",
+        .help = "Adds the NAMEs to this connection's watch list: every SECONDS of wall-clock "
+                "time (default 1, from 0.1 to 3600) the server sends one asynchronous line "
+                "'* watch <utc> NAME=<value> <unit> ...' with all watched entries. A new "
+                "--every applies to the whole list. Watches end with 'unwatch' or when the "
+                "connection closes.",
+        .args = {{"NAME", CL_K_NAME, CL_REPEAT, 0, 0}},
+        .nargs = 1,
+        .opts = {{"every", CL_K_NUMBER, "SECONDS", 0.1, 3600}},
+        .nopts = 1,
+    },
+    {
+        .word = "unwatch",
+        .verb = CL_UNWATCH,
+        .synopsis = "unwatch [NAME...]",
+        .summary = "stop watching entries (all when none is named)",
+        .help = "Removes the NAMEs from this connection's watch list, or empties the list "
+                "when no NAME is given.",
+        .args = {{"NAME", CL_K_NAME, CL_OPTIONAL | CL_REPEAT, 0, 0}},
+        .nargs = 1,
+    },
+    {
+        .word = "set",
+        .verb = CL_SET,
+        .synopsis = "set NAME VALUE",
+        .summary = "force the value telemetry reports for an entry",
+        .help = "Telemetry modification: from now on telemetry frames and displays report "
+                "VALUE (engineering units) for NAME, while the models keep computing and "
+                "using the true value. Stays until 'release'.",
+        .args = {{"NAME", CL_K_NAME, 0, 0, 0}, {"VALUE", CL_K_NUMBER, 0, 0, 0}},
+        .nargs = 2,
+        .instructor = true,
+    },
+    {
+        .word = "release",
+        .verb = CL_RELEASE,
+        .synopsis = "release NAME|--all",
+        .summary = "end telemetry modification of one entry or of all",
+        .help = "Ends the telemetry modification of NAME (or of every forced entry with "
+                "--all): telemetry reports the true value again.",
+        .args = {{"NAME", CL_K_NAME, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
+        .opts = {{"all", CL_K_WORD, NULL, 0, 0}},
+        .nopts = 1,
+        .alt_opt = "all",
+        .instructor = true,
+    },
+    {
+        .word = "log",
+        .verb = CL_LOG,
+        .synopsis = "log [--last N] [--severity S]",
+        .summary = "show the latest event-log entries",
+        .help = "Shows the last N entries of the event log (default 20, at most 4096), oldest "
+                "first, keeping only those of severity S or worse (S is debug, info, warning "
+                "or error; default debug, i.e. all).",
+        .opts = {{"last", CL_K_COUNT, "N", 1, 4096}, {"severity", CL_K_SEVERITY, "S", 0, 0}},
+        .nopts = 2,
+    },
+    {
+        .word = "help",
+        .verb = CL_HELP,
+        .synopsis = "help [COMMAND]",
+        .summary = "list the commands, or explain one",
+        .help = "Without COMMAND: one line per command with its synopsis and summary. With "
+                "COMMAND: its synopsis, what it does and its options.",
+        .args = {{"COMMAND", CL_K_VERB, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
+    },
+};
+
+#define NGRAMMAR ((int)(sizeof(grammar) / sizeof(grammar[0])))
+
+const struct cl_verbspec *cl_grammar(int *count)
+{
+    *count = NGRAMMAR;
+    return grammar;
+}
+
+const struct cl_verbspec *cl_lookup(const char *word)
+{
+    for (int i = 0; i < NGRAMMAR; i++) {
+        if (strcasecmp(word, grammar[i].word) == 0)
+            return &grammar[i];
+    }
+    return NULL;
+}
+
+const char *cl_verb_word(enum cl_verb v)
+{
+    for (int i = 0; i < NGRAMMAR; i++) {
+        if (grammar[i].verb == v)
+            return grammar[i].word;
+    }
+    return "?";
+}
