@@ -142,6 +142,12 @@ static int setup_models(struct sim_core *c, char *err, size_t errlen)
     }
     if (rc == 0)
         rc = bind_resolve(s);
+    if (rc == 0) { /* valid from the epoch on, not only after the first 250 ms */
+        pool_put(&c->pool, c->kio.time_s, 0.0, 0);
+        pool_put(&c->pool, c->kio.speed, 0.0, 0);
+        pool_put(&c->pool, c->kio.load, 0.0, 0);
+        pool_put(&c->pool, c->kio.ticks, 0.0, 0);
+    }
     if (rc != 0)
         snprintf(err, errlen, "%s: %s", c->cfg.spacecraft_path, s->err);
     free(s);

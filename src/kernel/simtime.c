@@ -30,6 +30,10 @@ static int utc_to_tai(const char *iso, double *tai1, double *tai2, char *err, si
         return -1;
     }
     int st = eraDtf2d("UTC", y, mo, d, h, mi, s, &u1, &u2);
+    if (st >= 2) { /* ERFA: the time is past the end of that (non-leap-second) day */
+        snprintf(err, errlen, "'%s': that day has no leap second, so its last second is 59", iso);
+        return -1;
+    }
     if (st < 0) {
         snprintf(err, errlen, "'%s' is not a valid UTC date and time (%s)", iso,
                  st == -1   ? "bad year"
@@ -118,9 +122,13 @@ int simtime_from_utc(const struct simtime_epoch *ep, const char *iso, int64_t *t
 
 double simtime_tai_utc(const struct simtime_epoch *ep, int64_t t_ns)
 {
-    double u1, u2, a, b;
-    if (simtime_utc(ep, t_ns, &u1, &u2) != 0)
+    /* From the calendar date, because a UTC Julian date is stretched on a leap-second day. */
+    double u1, u2, dat;
+    int y, mo, d, ihmsf[4];
+    if (simtime_utc(ep, t_ns, &u1, &u2) != 0 || eraD2dtf("UTC", 9, u1, u2, &y, &mo, &d, ihmsf) < 0)
         return 0.0;
-    simtime_tai(ep, t_ns, &a, &b);
-    return ((a - u1) + (b - u2)) * 86400.0;
+    double fd = (ihmsf[0] * 3600.0 + ihmsf[1] * 60.0 + ihmsf[2] + ihmsf[3] * 1e-9) / 86400.0;
+    if (eraDat(y, mo, d, fd > 1.0 ? 1.0 : fd, &dat) < 0)
+        return 0.0;
+    return dat;
 }

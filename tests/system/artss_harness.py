@@ -92,7 +92,7 @@ class Artss:
         self.banner = []
         self.port = None
         deadline = time.time() + 20
-        while self.port is None:
+        while not self.banner or not self.banner[-1].lstrip().startswith("event log"):
             line = self.proc.stdout.readline()
             if not line:
                 raise RuntimeError("artss exited: %s" % self.proc.stderr.read())

@@ -212,14 +212,19 @@ class Robustness(unittest.TestCase):
         w0 = time.monotonic()
         mute = socket.create_connection(("127.0.0.1", self.sim.port))
         mute.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
-        mute.settimeout(0.5)
-        sent = 0
-        try:
-            for _ in range(4000):
-                mute.sendall(b"list\n" * 50)
-                sent += 50
-        except (socket.timeout, OSError):
-            pass
+        mute.settimeout(2.0)
+        # `help` answers with about 1 kB: the server's 8 MB limit for unread replies is reached
+        # after some 8000 commands, and then it must drop this client.
+        dropped = False
+        deadline = time.monotonic() + 60
+        while not dropped and time.monotonic() < deadline:
+            try:
+                mute.sendall(b"help\n" * 200)
+            except socket.timeout:
+                continue
+            except OSError:
+                dropped = True
+        self.assertTrue(dropped, "the server kept a client that never reads")
         time.sleep(0.5)
         # Simulation time kept pace with wall time throughout (within a few ticks).
         t1 = float(status(self.c).field("elapsed_s"))

@@ -24,14 +24,16 @@ static void test_parse_format(void **st)
     assert_int_equal(simtime_parse_utc("2027-03-15T00:00:00+02:00", 0, &ep, err, sizeof(err)), -1);
 }
 
-/* ERFA's t_erfa_c.c checks eraUtctai on 2453750.5 + 0.892100694 (2006-01-15T21:24:37.5 UTC):
- * TAI = 2453750.5 + 0.8924826384444444444 (TAI-UTC = 33 s then). */
+/* ERFA's own test of eraUtctai (t_erfa_c.c) converts UTC 2453750.5 + 0.892100694 days, that is
+ * 2006-01-15T21:24:37.4999616, and expects TAI 2453750.5 + 0.8924826384444444444 (TAI-UTC = 33 s).
+ */
 static void test_erfa_reference(void **st)
 {
     (void)st;
     struct simtime_epoch ep;
     char err[200];
-    assert_int_equal(simtime_parse_utc("2006-01-15T21:24:37.5Z", 0, &ep, err, sizeof(err)), 0);
+    assert_int_equal(simtime_parse_utc("2006-01-15T21:24:37.4999616Z", 0, &ep, err, sizeof(err)),
+                     0);
     double a, b;
     simtime_tai(&ep, 0, &a, &b);
     /* 1e-12 day = 86 ns: the two-part date keeps about 1e-16 relative, far better than this. */
