@@ -98,6 +98,7 @@ static int jitter(const struct model_def *const *ptrs, int seconds)
     pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
     pthread_cond_init(&s->wake, &ca);
     s->speed = 1.0;
+    s->rt_priority = getenv("ARTSS_NO_RT") != NULL ? 0 : 20;
     pthread_t th;
     pthread_create(&th, NULL, sim_thread_main, s);
     sim_lock(s);
@@ -112,8 +113,8 @@ static int jitter(const struct model_def *const *ptrs, int seconds)
     int64_t sim_ns = s->core->t_ns;
     sim_unlock(s);
     pthread_join(th, NULL);
-    printf("real-time jitter at 100 Hz over %d s (%llu ticks paced):\n", seconds,
-           (unsigned long long)h.paced);
+    printf("real-time jitter at 100 Hz over %d s (%llu ticks paced, %s scheduling):\n", seconds,
+           (unsigned long long)h.paced, s->rt_active ? "SCHED_FIFO" : "normal");
     printf("  lateness p50 %.1f us, p99 %.1f us, max %.1f us\n",
            (double)rth_percentile_ns(&h, 50) / 1e3, (double)rth_percentile_ns(&h, 99) / 1e3,
            (double)h.max_late_ns / 1e3);

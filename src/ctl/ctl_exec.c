@@ -61,6 +61,10 @@ static void status(struct sim *s, struct ctl_out *o)
                  (double)rth_percentile_ns(h, 50) / 1e3, (double)rth_percentile_ns(h, 99) / 1e3,
                  (double)h->max_late_ns / 1e3);
     ctl_out_line(o, "cpu_load_pct %.2f peak %.2f", h->load_pct, h->peak_load_pct);
+    if (s->rt_active)
+        ctl_out_line(o, "scheduling fifo %d", s->rt_priority);
+    else
+        ctl_out_line(o, "scheduling normal");
     char models[600] = "";
     size_t off = 0;
     for (int i = 0; i < c->nmodels && off < sizeof(models); i++)

@@ -68,6 +68,8 @@ struct sim {
     /* Pacing: tick deadlines are anchor_wall + (t - anchor_sim) / speed on CLOCK_MONOTONIC. */
     int64_t anchor_wall_ns, anchor_sim_ns;
     struct rthealth health;
+    int rt_priority; /* SCHED_FIFO priority while paced; 0 = normal scheduling */
+    bool rt_active;
 
     struct evlog log;
 };

@@ -2,6 +2,7 @@
  * continue, speed changes, handing the lock to command threads between ticks, and health. */
 #include "kernel/sim.h"
 
+#include <errno.h>
 #include <sched.h>
 #include <stdio.h>
 #include <string.h>
@@ -227,6 +228,26 @@ static bool wait_deadline(struct sim *s)
     return true;
 }
 
+/* While paced, the sim thread asks for a real-time (SCHED_FIFO) priority so that other programs
+ * on the machine cannot delay its wake-ups; as fast as possible it drops back to the normal
+ * policy, because a real-time thread that never sleeps would starve the I/O thread. */
+static void set_policy(struct sim *s)
+{
+    bool want = s->rt_priority > 0 && s->speed > 0;
+    if (want == s->rt_active)
+        return;
+    struct sched_param sp = {.sched_priority = want ? s->rt_priority : 0};
+    int rc = pthread_setschedparam(pthread_self(), want ? SCHED_FIFO : SCHED_OTHER, &sp);
+    if (rc == 0) {
+        s->rt_active = want;
+    } else if (want) {
+        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "kernel", NULL,
+                  "real-time priority %d refused (%s): running with normal priority",
+                  s->rt_priority, strerror(rc));
+        s->rt_priority = 0;
+    }
+}
+
 void *sim_thread_main(void *arg)
 {
     struct sim *s = arg;
@@ -235,6 +256,7 @@ void *sim_thread_main(void *arg)
     pthread_mutex_lock(&s->mu);
     s->health.win_cpu0_ns = rth_thread_cpu_ns();
     while (!atomic_load(&s->stop)) {
+        set_policy(s);
         if (s->state != SIM_RUNNING) {
             pthread_cond_wait(&s->wake, &s->mu);
             continue;

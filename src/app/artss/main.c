@@ -23,6 +23,7 @@ struct opts {
     const char *log_path;
     int paused;
     int check;
+    int rt_priority;
 };
 
 static const char *const addr_names[4] = {"control", "tm", "tc", "console"};
@@ -50,6 +51,9 @@ static void usage(FILE *f)
             "  --paused              load but do not start; wait for `start` (default: the\n"
             "                        scenario's autostart)\n"
             "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
+            "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
+            "                        back to normal scheduling when the system refuses)\n"
             "  --check               load and validate the configuration, print it, and exit\n"
             "  --list-models         list the models this build can run, and exit\n"
             "  --version             print the version and exit\n"
@@ -69,7 +73,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_SPEED,
         O_LOG,
         O_MODELS,
-        O_VERSION
+        O_VERSION,
+        O_RT
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -80,6 +85,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"console", required_argument, NULL, O_CONSOLE},
         {"speed", required_argument, NULL, O_SPEED},
         {"log", required_argument, NULL, O_LOG},
+        {"rt-priority", required_argument, NULL, O_RT},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -91,6 +97,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     o->scenario = "default";
     o->data_dir = cfg_default_data_dir();
     o->log_path = "artss.log";
+    o->rt_priority = 20;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
@@ -214,6 +221,7 @@ int main(int argc, char **argv)
         free(s);
         return 2;
     }
+    s->rt_priority = o.rt_priority;
     if (o.check) {
         int rc = check_only(s);
         sim_destroy(s);
