@@ -1,0 +1,215 @@
+/* artss-tmdump: reads ARTSS telemetry (CCSDS TM packets) from a TCP port or a file, checks it and
+ * prints engineering values decoded with the spacecraft's tm.yaml. Also lists the parameters and
+ * exports the databases as XTCE. */
+#include <errno.h>
+#include <fcntl.h>
+#include <netdb.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "dump.h"
+#include "tmtc/tcdb.h"
+#include "tmtc/tmdb.h"
+#include "tmtc/xtce.h"
+
+static void usage(FILE *o)
+{
+    fprintf(o,
+            "usage: artss-tmdump [options] (--file F | --connect HOST:PORT)\n"
+            "       artss-tmdump [options] --list | --export-xtce FILE\n"
+            "Checks a stream of ARTSS telemetry packets (headers, CRC, sync, minor frame IDs,\n"
+            "frame counters, sequence counts) and prints engineering values.\n"
+            "  --file F            read concatenated packets from file F ('-' = stdin)\n"
+            "  --connect H:P       read from the TCP telemetry port H:P (e.g. 127.0.0.1:5101)\n"
+            "  --db DIR            directory holding tm.yaml (and tc.yaml)\n"
+            "  --spacecraft NAME   use DATA/spacecraft/NAME (default artss-geo); DATA is\n"
+            "                      $ARTSS_DATA_DIR or %s\n"
+            "  --major             print each complete major frame (25 minor frames) instead of\n"
+            "                      every minor frame\n"
+            "  --raw               print raw counts beside engineering values\n"
+            "  --quiet             print only problems and the summary\n"
+            "  --count N           stop after N packets\n"
+            "  --list              list the parameters (number, name, position, source) and exit\n"
+            "  --export-xtce FILE  write tm.yaml and tc.yaml as an XTCE 1.2 document and exit\n"
+            "  --help              this text\n"
+            "Exit status: 0 clean stream, 1 bad packets or gaps seen, 2 usage or I/O error.\n",
+            ARTSS_DATA_DIR);
+}
+
+static int open_tcp(const char *hostport)
+{
+    char host[256];
+    const char *colon = strrchr(hostport, ':');
+    if (colon == NULL || (size_t)(colon - hostport) >= sizeof(host)) {
+        fprintf(stderr, "artss-tmdump: --connect wants HOST:PORT, not '%s'\n", hostport);
+        return -1;
+    }
+    memcpy(host, hostport, (size_t)(colon - hostport));
+    host[colon - hostport] = '\0';
+    struct addrinfo hints = {.ai_family = AF_UNSPEC, .ai_socktype = SOCK_STREAM}, *res = NULL;
+    int e = getaddrinfo(host, colon + 1, &hints, &res);
+    if (e != 0) {
+        fprintf(stderr, "artss-tmdump: %s: %s\n", hostport, gai_strerror(e));
+        return -1;
+    }
+    int fd = -1;
+    for (struct addrinfo *a = res; a != NULL && fd < 0; a = a->ai_next) {
+        fd = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
+        if (fd >= 0 && connect(fd, a->ai_addr, a->ai_addrlen) != 0) {
+            close(fd);
+            fd = -1;
+        }
+    }
+    freeaddrinfo(res);
+    if (fd < 0)
+        fprintf(stderr, "artss-tmdump: cannot connect to %s: %s\n", hostport, strerror(errno));
+    return fd;
+}
+
+static void list_params(const struct tmdb *db)
+{
+    printf("%-4s %-16s %-5s %-4s %-5s %-8s %-22s %s\n", "num", "name", "word", "bit", "bits",
+           "type", "frames", "source");
+    for (int i = 0; i < db->nparams; i++) {
+        const struct tm_param *p = &db->p[i];
+        char fr[32];
+        if (p->prime)
+            snprintf(fr, sizeof(fr), "prime");
+        else if (p->every > 0)
+            snprintf(fr, sizeof(fr), "every %d from %d", p->every, p->start);
+        else
+            snprintf(fr, sizeof(fr), "list 0x%07X", p->frames);
+        static const char *const types[] = {"unsigned", "signed", "float32"};
+        printf("%-4d %-16s %-5d %-4d %-5d %-8s %-22s %s\n", i, p->name, p->word, p->bit, p->bits,
+               types[p->type], fr, p->source);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    const char *file = NULL, *connect_to = NULL, *dbdir = NULL, *sc = "artss-geo", *xtce = NULL;
+    bool major = false, raw = false, quiet = false, list = false;
+    long count = -1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        bool more = i + 1 < argc;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 0;
+        } else if (strcmp(a, "--file") == 0 && more) {
+            file = argv[++i];
+        } else if (strcmp(a, "--connect") == 0 && more) {
+            connect_to = argv[++i];
+        } else if (strcmp(a, "--db") == 0 && more) {
+            dbdir = argv[++i];
+        } else if (strcmp(a, "--spacecraft") == 0 && more) {
+            sc = argv[++i];
+        } else if (strcmp(a, "--export-xtce") == 0 && more) {
+            xtce = argv[++i];
+        } else if (strcmp(a, "--count") == 0 && more) {
+            count = strtol(argv[++i], NULL, 10);
+        } else if (strcmp(a, "--major") == 0) {
+            major = true;
+        } else if (strcmp(a, "--raw") == 0) {
+            raw = true;
+        } else if (strcmp(a, "--quiet") == 0) {
+            quiet = true;
+        } else if (strcmp(a, "--list") == 0) {
+            list = true;
+        } else {
+            fprintf(stderr, "artss-tmdump: unknown or incomplete option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        }
+    }
+    char dir[1024], path[1100], err[1024];
+    if (dbdir != NULL) {
+        snprintf(dir, sizeof(dir), "%s", dbdir);
+    } else {
+        const char *data = getenv("ARTSS_DATA_DIR");
+        snprintf(dir, sizeof(dir), "%s/spacecraft/%s", data ? data : ARTSS_DATA_DIR, sc);
+    }
+    struct tmdb *db = malloc(sizeof(*db));
+    struct tcdb *tc = malloc(sizeof(*tc));
+    if (db == NULL || tc == NULL) {
+        fprintf(stderr, "artss-tmdump: out of memory\n");
+        return 2;
+    }
+    int rc = 2;
+    snprintf(path, sizeof(path), "%s/tm.yaml", dir);
+    if (tmdb_load(path, db, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss-tmdump: %s\n", err);
+        goto out;
+    }
+    if (list) {
+        list_params(db);
+        rc = 0;
+        goto out;
+    }
+    if (xtce != NULL) {
+        snprintf(path, sizeof(path), "%s/tc.yaml", dir);
+        if (tcdb_load(path, tc, err, sizeof(err)) != 0 ||
+            tcdb_check_tm(tc, db, err, sizeof(err)) != 0 ||
+            xtce_export_file(db, tc, xtce, err, sizeof(err)) != 0) {
+            fprintf(stderr, "artss-tmdump: %s\n", err);
+            goto out;
+        }
+        rc = 0;
+        goto out;
+    }
+    if ((file == NULL) == (connect_to == NULL)) {
+        fprintf(stderr, "artss-tmdump: give one of --file or --connect (see --help)\n");
+        goto out;
+    }
+    int fd = -1;
+    if (connect_to != NULL)
+        fd = open_tcp(connect_to);
+    else if (strcmp(file, "-") == 0)
+        fd = 0;
+    else if ((fd = open(file, 0)) < 0)
+        fprintf(stderr, "artss-tmdump: %s: %s\n", file, strerror(errno));
+    if (fd < 0)
+        goto out;
+    struct dump *d = malloc(sizeof(*d));
+    if (d == NULL)
+        goto out;
+    dump_init(d, db, stdout);
+    d->major = major;
+    d->raw = raw;
+    d->quiet = quiet;
+    uint8_t chunk[4096];
+    rc = 0;
+    for (;;) {
+        /* Read at most one frame packet at a time when counting, so the count stops exactly. */
+        size_t want = count >= 0 ? TM_PKT_FRAME_LEN : sizeof(chunk);
+        ssize_t n = read(fd, chunk, want);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            fprintf(stderr, "artss-tmdump: read: %s\n", strerror(errno));
+            rc = 2;
+            break;
+        }
+        if (n == 0)
+            break;
+        dump_feed(d, chunk, (size_t)n);
+        if (count >= 0 && d->packets >= (uint64_t)count)
+            break;
+    }
+    fflush(stdout);
+    if (count < 0 || d->packets < (uint64_t)count)
+        dump_finish(d);
+    dump_summary(d);
+    if (rc == 0 && (d->bad > 0 || d->gaps > 0))
+        rc = 1;
+    if (fd > 0)
+        close(fd);
+    free(d);
+out:
+    free(db);
+    free(tc);
+    return rc;
+}

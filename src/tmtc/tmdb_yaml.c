@@ -1,0 +1,105 @@
+/* libcyaml loading with a log function that keeps the first error and its backtrace position. */
+#include "tmtc/tmdb_yaml.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "config/yamlpos.h"
+
+/* What the log function gathers while libcyaml loads one file. */
+struct ylog {
+    char reason[256]; /* the first error message */
+    char field[96];   /* the innermost mapping field of the backtrace */
+    int line;         /* its line, 0 when libcyaml gave none */
+};
+
+static void trim(char *s)
+{
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == ' '))
+        s[--n] = '\0';
+}
+
+/* libcyaml reports an error as one message and then a backtrace, innermost first, of lines like
+ * "  in mapping field 'word' (line: 12, column: 11)". The innermost position is the useful one. */
+static void ylog_fn(cyaml_log_t level, void *ctx, const char *fmt, va_list args)
+{
+    struct ylog *l = ctx;
+    if (level < CYAML_LOG_ERROR)
+        return;
+    char msg[256];
+    vsnprintf(msg, sizeof(msg), fmt, args);
+    trim(msg);
+    const char *lp = strstr(msg, "(line: ");
+    if (lp != NULL) {
+        if (l->line == 0) {
+            l->line = atoi(lp + 7);
+            const char *q = strchr(msg, '\'');
+            const char *q2 = q ? strchr(q + 1, '\'') : NULL;
+            if (q != NULL && q2 != NULL && l->field[0] == '\0' &&
+                (size_t)(q2 - q - 1) < sizeof(l->field)) {
+                memcpy(l->field, q + 1, (size_t)(q2 - q - 1));
+                l->field[q2 - q - 1] = '\0';
+            }
+        }
+        return;
+    }
+    if (strstr(msg, "Backtrace") != NULL || l->reason[0] != '\0')
+        return;
+    const char *m = msg;
+    if (strncmp(m, "Load: ", 6) == 0)
+        m += 6;
+    snprintf(l->reason, sizeof(l->reason), "%s", m);
+}
+
+int tmdb_yaml_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
+                   size_t errlen)
+{
+    struct ylog l;
+    memset(&l, 0, sizeof(l));
+    cyaml_config_t cfg = {
+        .log_fn = ylog_fn,
+        .log_ctx = &l,
+        .mem_fn = cyaml_mem,
+        .log_level = CYAML_LOG_ERROR,
+        .flags = CYAML_CFG_NO_ALIAS,
+    };
+    *out = NULL;
+    cyaml_err_t e = cyaml_load_file(path, &cfg, schema, (cyaml_data_t **)out, NULL);
+    if (e == CYAML_OK)
+        return 0;
+    if (e == CYAML_ERR_FILE_OPEN) {
+        snprintf(err, errlen, "%s: cannot open the file", path);
+        return -1;
+    }
+    const char *why = l.reason[0] != '\0' ? l.reason : cyaml_strerror(e);
+    if (l.line > 0 && l.field[0] != '\0')
+        snprintf(err, errlen, "%s:%d: %s: %s", path, l.line, l.field, why);
+    else if (l.line > 0)
+        snprintf(err, errlen, "%s:%d: %s", path, l.line, why);
+    else
+        snprintf(err, errlen, "%s: %s", path, why);
+    return -1;
+}
+
+void tmdb_yaml_free(const cyaml_schema_value_t *schema, void *data)
+{
+    if (data == NULL)
+        return;
+    cyaml_config_t cfg = {.mem_fn = cyaml_mem, .log_level = CYAML_LOG_ERROR};
+    cyaml_free(&cfg, schema, data, 0);
+}
+
+int tmdb_fail(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt, ...)
+{
+    char why[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof(why), fmt, ap);
+    va_end(ap);
+    int line = yamlpos_line(path, keypath);
+    snprintf(err, errlen, "%s:%d: %s: %s", path, line, keypath, why);
+    return -1;
+}

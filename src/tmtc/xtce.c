@@ -1,0 +1,434 @@
+/* XTCE 1.2 writer (see xtce.h). Element order follows the XSD sequences exactly, since a
+ * validating importer rejects anything else. */
+#include "tmtc/xtce.h"
+
+#include <errno.h>
+#include <string.h>
+
+#include "tmtc/ccsds.h"
+#include "tmtc/tc.h"
+#include "tmtc/tm.h"
+
+#define NS "xtce:"
+
+static void esc(FILE *o, const char *s)
+{
+    for (; *s != '\0'; s++) {
+        switch (*s) {
+        case '&':
+            fputs("&amp;", o);
+            break;
+        case '<':
+            fputs("&lt;", o);
+            break;
+        case '>':
+            fputs("&gt;", o);
+            break;
+        case '"':
+            fputs("&quot;", o);
+            break;
+        default:
+            fputc(*s, o);
+        }
+    }
+}
+
+static void unitset(FILE *o, const char *unit, const char *ind)
+{
+    if (unit[0] == '\0')
+        return;
+    fprintf(o, "%s<" NS "UnitSet><" NS "Unit>", ind);
+    esc(o, unit);
+    fprintf(o, "</" NS "Unit></" NS "UnitSet>\n");
+}
+
+static void poly_calibrator(FILE *o, const double *c, int n, const char *ind)
+{
+    fprintf(o, "%s<" NS "DefaultCalibrator><" NS "PolynomialCalibrator>\n", ind);
+    for (int k = 0; k < n; k++)
+        fprintf(o, "%s  <" NS "Term coefficient=\"%.17g\" exponent=\"%d\"/>\n", ind, c[k], k);
+    fprintf(o, "%s</" NS "PolynomialCalibrator></" NS "DefaultCalibrator>\n", ind);
+}
+
+static bool identity(const struct tm_calib *c)
+{
+    return c->kind == TM_CAL_POLY && c->n == 2 && c->poly[0] == 0.0 && c->poly[1] == 1.0;
+}
+
+static void alarm(FILE *o, const struct tm_limits *l)
+{
+    if (!l->has_soft && !l->has_hard)
+        return;
+    fprintf(o, "      <" NS "DefaultAlarm><" NS "StaticAlarmRanges>\n");
+    if (l->has_soft)
+        fprintf(o, "        <" NS "WarningRange minInclusive=\"%.17g\" maxInclusive=\"%.17g\"/>\n",
+                l->soft_lo, l->soft_hi);
+    if (l->has_hard)
+        fprintf(o, "        <" NS "CriticalRange minInclusive=\"%.17g\" maxInclusive=\"%.17g\"/>\n",
+                l->hard_lo, l->hard_hi);
+    fprintf(o, "      </" NS "StaticAlarmRanges></" NS "DefaultAlarm>\n");
+}
+
+static void param_type(FILE *o, const struct tm_param *p)
+{
+    const char *enc = p->type == TM_RAW_SIGNED ? "twosComplement" : "unsigned";
+    if (p->cal.kind == TM_CAL_STATES) {
+        fprintf(o, "    <" NS "EnumeratedParameterType name=\"%s_T\">\n", p->name);
+        unitset(o, p->unit, "      ");
+        fprintf(o, "      <" NS "IntegerDataEncoding sizeInBits=\"%d\" encoding=\"%s\"/>\n",
+                p->bits, enc);
+        fprintf(o, "      <" NS "EnumerationList>\n");
+        for (int k = 0; k < p->cal.n; k++)
+            fprintf(o, "        <" NS "Enumeration value=\"%lld\" label=\"%s\"/>\n",
+                    (long long)p->cal.states[k].raw, p->cal.states[k].name);
+        fprintf(o, "      </" NS "EnumerationList>\n");
+        fprintf(o, "    </" NS "EnumeratedParameterType>\n");
+        return;
+    }
+    fprintf(o, "    <" NS "FloatParameterType name=\"%s_T\" sizeInBits=\"64\">\n", p->name);
+    unitset(o, p->unit, "      ");
+    if (p->type == TM_RAW_FLOAT32) {
+        fprintf(o, "      <" NS "FloatDataEncoding sizeInBits=\"32\" encoding=\"IEEE754_1985\"");
+        if (identity(&p->cal)) {
+            fprintf(o, "/>\n");
+        } else {
+            fprintf(o, ">\n");
+            poly_calibrator(o, p->cal.poly, p->cal.n, "        ");
+            fprintf(o, "      </" NS "FloatDataEncoding>\n");
+        }
+    } else {
+        fprintf(o, "      <" NS "IntegerDataEncoding sizeInBits=\"%d\" encoding=\"%s\">\n", p->bits,
+                enc);
+        if (p->cal.kind == TM_CAL_POLY) {
+            poly_calibrator(o, p->cal.poly, p->cal.n, "        ");
+        } else {
+            /* extrapolate=false: outside the table the value is clamped, as tm_calib does. */
+            fprintf(o, "        <" NS "DefaultCalibrator><" NS
+                       "SplineCalibrator order=\"1\" extrapolate=\"false\">\n");
+            for (int k = 0; k < p->cal.n; k++)
+                fprintf(o, "          <" NS "SplinePoint raw=\"%.17g\" calibrated=\"%.17g\"/>\n",
+                        p->cal.t_raw[k], p->cal.t_eng[k]);
+            fprintf(o, "        </" NS "SplineCalibrator></" NS "DefaultCalibrator>\n");
+        }
+        fprintf(o, "      </" NS "IntegerDataEncoding>\n");
+    }
+    alarm(o, &p->lim);
+    fprintf(o, "    </" NS "FloatParameterType>\n");
+}
+
+/* The header fields of the packet and of the frame, as unsigned integers of their widths. */
+struct hdr_field {
+    const char *name, *desc;
+    int bits, offset; /* offset in bits from the packet start */
+};
+static const struct hdr_field tm_hdr[] = {
+    {"CCSDS_VERSION", "Packet version number", 3, 0},
+    {"CCSDS_TYPE", "Packet type (0 telemetry)", 1, 3},
+    {"CCSDS_SEC_HDR", "Secondary header flag", 1, 4},
+    {"CCSDS_APID", "Application process ID", 11, 5},
+    {"CCSDS_SEQ_FLAGS", "Sequence flags", 2, 16},
+    {"CCSDS_SEQ_COUNT", "Packet sequence count", 14, 18},
+    {"CCSDS_LENGTH", "Packet data length minus 1", 16, 32},
+    {"TIME_COARSE", "CUC coarse time, TAI seconds since 1958-01-01", 32, 48},
+    {"TIME_FINE", "CUC fine time, 1/65536 s", 16, 80},
+};
+static const struct hdr_field frame_hdr[] = {
+    {"FRAME_SYNC", "Minor frame sync pattern 0xFAF320", 24, TM_PKT_HDR_LEN * 8},
+    {"MINOR_FRAME_ID", "Minor frame ID 0-24", 8, TM_PKT_HDR_LEN * 8 + 24},
+    {"FRAME_COUNTER", "Minor frame counter", 16, TM_PKT_HDR_LEN * 8 + 32},
+};
+static const int uint_sizes[] = {1, 2, 3, 8, 11, 14, 16, 24, 32};
+
+static void location(FILE *o, long bits, const char *ind)
+{
+    fprintf(o,
+            "%s  <" NS "LocationInContainerInBits referenceLocation=\"containerStart\"><" NS
+            "FixedValue>%ld</" NS "FixedValue></" NS "LocationInContainerInBits>\n",
+            ind, bits);
+}
+
+static void entry(FILE *o, const char *name, long bits)
+{
+    fprintf(o, "        <" NS "ParameterRefEntry parameterRef=\"%s\">\n", name);
+    location(o, bits, "        ");
+    fprintf(o, "        </" NS "ParameterRefEntry>\n");
+}
+
+static long param_bits(const struct tm_param *p)
+{
+    return (long)(TM_PKT_HDR_LEN + p->word) * 8 + p->bit;
+}
+
+static void restriction(FILE *o, const char *base, const char *param, const char *value)
+{
+    fprintf(o, "      <" NS "BaseContainer containerRef=\"%s\">\n", base);
+    fprintf(o,
+            "        <" NS "RestrictionCriteria><" NS
+            "Comparison parameterRef=\"%s\" value=\"%s\"/></" NS "RestrictionCriteria>\n",
+            param, value);
+    fprintf(o, "      </" NS "BaseContainer>\n");
+}
+
+static void telemetry(FILE *o, const struct tmdb *tm)
+{
+    fprintf(o, "  <" NS "TelemetryMetaData>\n    <" NS "ParameterTypeSet>\n");
+    for (size_t k = 0; k < sizeof(uint_sizes) / sizeof(uint_sizes[0]); k++)
+        fprintf(o,
+                "    <" NS "IntegerParameterType name=\"U%d_T\" signed=\"false\"><" NS
+                "IntegerDataEncoding sizeInBits=\"%d\" encoding=\"unsigned\"/></" NS
+                "IntegerParameterType>\n",
+                uint_sizes[k], uint_sizes[k]);
+    for (int i = 0; i < tm->nparams; i++)
+        param_type(o, &tm->p[i]);
+    fprintf(o, "    </" NS "ParameterTypeSet>\n    <" NS "ParameterSet>\n");
+    for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
+        fprintf(o,
+                "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
+                "shortDescription=\"%s\"/>\n",
+                tm_hdr[k].name, tm_hdr[k].bits, tm_hdr[k].desc);
+    for (size_t k = 0; k < sizeof(frame_hdr) / sizeof(frame_hdr[0]); k++)
+        fprintf(o,
+                "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
+                "shortDescription=\"%s\"/>\n",
+                frame_hdr[k].name, frame_hdr[k].bits, frame_hdr[k].desc);
+    fprintf(o, "    <" NS "Parameter name=\"DWELL_COUNT\" parameterTypeRef=\"U8_T\" "
+               "shortDescription=\"Number of dwell samples in the packet\"/>\n");
+    for (int j = 1; j <= TM_DWELL_MAX; j++)
+        fprintf(o,
+                "    <" NS "Parameter name=\"DWELL_PARAM_%d\" parameterTypeRef=\"U16_T\" "
+                "shortDescription=\"Dwell sample %d: parameter number\"/>\n"
+                "    <" NS "Parameter name=\"DWELL_RAW_%d\" parameterTypeRef=\"U32_T\" "
+                "shortDescription=\"Dwell sample %d: raw bits, right-aligned\"/>\n",
+                j, j, j, j);
+    for (int i = 0; i < tm->nparams; i++) {
+        const struct tm_param *p = &tm->p[i];
+        fprintf(o, "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"%s_T\"", p->name, p->name);
+        if (p->desc[0] != '\0') {
+            fprintf(o, " shortDescription=\"");
+            esc(o, p->desc);
+            fprintf(o, "\"");
+        }
+        fprintf(o, "/>\n");
+    }
+    fprintf(o, "    </" NS "ParameterSet>\n    <" NS "ContainerSet>\n");
+
+    fprintf(o, "    <" NS "SequenceContainer name=\"TMPacket\" abstract=\"true\" "
+               "shortDescription=\"CCSDS TM space packet with CUC time\">\n"
+               "      <" NS "EntryList>\n");
+    for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
+        entry(o, tm_hdr[k].name, tm_hdr[k].offset);
+    fprintf(o, "      </" NS "EntryList>\n    </" NS "SequenceContainer>\n");
+
+    fprintf(o, "    <" NS "SequenceContainer name=\"MinorFrame\" "
+               "shortDescription=\"256-word minor frame, APID 100; prime parameters\">\n"
+               "      <" NS "EntryList>\n");
+    for (size_t k = 0; k < sizeof(frame_hdr) / sizeof(frame_hdr[0]); k++)
+        entry(o, frame_hdr[k].name, frame_hdr[k].offset);
+    for (int i = 0; i < tm->nparams; i++)
+        if (tm->p[i].prime)
+            entry(o, tm->p[i].name, param_bits(&tm->p[i]));
+    fprintf(o, "      </" NS "EntryList>\n");
+    char apid[8];
+    snprintf(apid, sizeof(apid), "%d", TM_APID_FRAME);
+    restriction(o, "TMPacket", "CCSDS_APID", apid);
+    fprintf(o, "    </" NS "SequenceContainer>\n");
+
+    /* Subcommutation: one container per minor frame ID, holding what that frame carries. */
+    for (int k = 0; k < TM_MINOR_FRAMES; k++) {
+        fprintf(o,
+                "    <" NS "SequenceContainer name=\"MinorFrame%02d\">\n      <" NS "EntryList>\n",
+                k);
+        for (int i = 0; i < tm->nparams; i++)
+            if (!tm->p[i].prime && tm_param_in_frame(&tm->p[i], k))
+                entry(o, tm->p[i].name, param_bits(&tm->p[i]));
+        fprintf(o, "      </" NS "EntryList>\n");
+        char id[8];
+        snprintf(id, sizeof(id), "%d", k);
+        restriction(o, "MinorFrame", "MINOR_FRAME_ID", id);
+        fprintf(o, "    </" NS "SequenceContainer>\n");
+    }
+
+    fprintf(o, "    <" NS "SequenceContainer name=\"DwellPacket\" "
+               "shortDescription=\"Dwell samples, APID 101, every 0.25 s\">\n      <" NS
+               "EntryList>\n");
+    entry(o, "DWELL_COUNT", TM_PKT_HDR_LEN * 8);
+    for (int j = 1; j <= TM_DWELL_MAX; j++) {
+        long at = (TM_PKT_HDR_LEN + 2 + (j - 1) * TM_DWELL_ENTRY) * 8;
+        for (int half = 0; half < 2; half++) {
+            fprintf(o, "        <" NS "ParameterRefEntry parameterRef=\"DWELL_%s_%d\">\n",
+                    half ? "RAW" : "PARAM", j);
+            location(o, at + half * 16, "        ");
+            fprintf(o,
+                    "          <" NS "IncludeCondition><" NS
+                    "Comparison parameterRef=\"DWELL_COUNT\" comparisonOperator=\"&gt;=\" "
+                    "value=\"%d\"/></" NS "IncludeCondition>\n",
+                    j);
+            fprintf(o, "        </" NS "ParameterRefEntry>\n");
+        }
+    }
+    fprintf(o, "      </" NS "EntryList>\n");
+    snprintf(apid, sizeof(apid), "%d", TM_APID_DWELL);
+    restriction(o, "TMPacket", "CCSDS_APID", apid);
+    fprintf(o, "    </" NS "SequenceContainer>\n");
+    fprintf(o, "    </" NS "ContainerSet>\n  </" NS "TelemetryMetaData>\n");
+}
+
+static void arg_type(FILE *o, const struct tc_def *c)
+{
+    if (c->data == TC_DATA_STATES) {
+        fprintf(o, "    <" NS "EnumeratedArgumentType name=\"%s_DATA_T\">\n", c->mnemonic);
+        fprintf(o, "      <" NS "IntegerDataEncoding sizeInBits=\"32\" encoding=\"unsigned\"/>\n");
+        fprintf(o, "      <" NS "EnumerationList>\n");
+        for (int k = 0; k < c->nstates; k++)
+            fprintf(o, "        <" NS "Enumeration value=\"%lld\" label=\"%s\"/>\n",
+                    (long long)c->states[k].raw, c->states[k].name);
+        fprintf(o, "      </" NS "EnumerationList>\n    </" NS "EnumeratedArgumentType>\n");
+        return;
+    }
+    fprintf(o, "    <" NS "FloatArgumentType name=\"%s_DATA_T\" sizeInBits=\"64\">\n", c->mnemonic);
+    unitset(o, c->unit, "      ");
+    fprintf(o, "      <" NS "IntegerDataEncoding sizeInBits=\"32\" encoding=\"unsigned\">\n");
+    double poly[2] = {c->c0, c->c1};
+    poly_calibrator(o, poly, 2, "        ");
+    fprintf(o, "      </" NS "IntegerDataEncoding>\n");
+    fprintf(o,
+            "      <" NS "ValidRangeSet><" NS "ValidRange minInclusive=\"%.17g\" "
+            "maxInclusive=\"%.17g\"/></" NS "ValidRangeSet>\n",
+            c->min, c->max);
+    fprintf(o, "    </" NS "FloatArgumentType>\n");
+}
+
+static void fixed(FILE *o, const char *name, const char *hex, int bits)
+{
+    fprintf(o,
+            "          <" NS "FixedValueEntry name=\"%s\" binaryValue=\"%s\" "
+            "sizeInBits=\"%d\"/>\n",
+            name, hex, bits);
+}
+
+static const char *verify_text(const struct tc_def *c, char *buf, size_t n)
+{
+    switch (c->verify) {
+    case TC_VERIFY_NONE:
+        return "none";
+    case TC_VERIFY_VALUE:
+        snprintf(buf, n, "%s = %g", c->verify_param, c->verify_value);
+        break;
+    case TC_VERIFY_STATE:
+        snprintf(buf, n, "%s = %s", c->verify_param, c->verify_state);
+        break;
+    case TC_VERIFY_DATA:
+        snprintf(buf, n, "%s = the command's value", c->verify_param);
+        break;
+    case TC_VERIFY_INCREMENT:
+        snprintf(buf, n, "%s increments", c->verify_param);
+        break;
+    }
+    return buf;
+}
+
+static void command(FILE *o, const struct tcdb *tc, const struct tc_def *c)
+{
+    fprintf(o, "    <" NS "MetaCommand name=\"%s\"", c->mnemonic);
+    if (c->desc[0] != '\0') {
+        fprintf(o, " shortDescription=\"");
+        esc(o, c->desc);
+        fprintf(o, "\"");
+    }
+    char vb[128];
+    fprintf(o,
+            ">\n      <" NS "LongDescription>Target %s, handler %s. Verification in "
+            "telemetry: %s.</" NS "LongDescription>\n",
+            c->target, c->handler, verify_text(c, vb, sizeof(vb)));
+    if (c->data != TC_DATA_NONE)
+        fprintf(o,
+                "      <" NS "ArgumentList><" NS "Argument name=\"DATA\" "
+                "argumentTypeRef=\"%s_DATA_T\"/></" NS "ArgumentList>\n",
+                c->mnemonic);
+    fprintf(o, "      <" NS "CommandContainer name=\"%s_PKT\">\n        <" NS "EntryList>\n",
+            c->mnemonic);
+    char hex[16];
+    uint16_t w0 = (uint16_t)((1u << 12) | (1u << 11) | (tc->apid & CCSDS_APID_MAX));
+    snprintf(hex, sizeof(hex), "%04X", w0);
+    fixed(o, "CCSDS_ID", hex, 16);
+    fixed(o, "CCSDS_SEQ", "C000", 16);
+    snprintf(hex, sizeof(hex), "%04X", TC_PKT_LEN - CCSDS_PRIMARY_LEN - 1);
+    fixed(o, "CCSDS_LENGTH", hex, 16);
+    snprintf(hex, sizeof(hex), "%02X%02X%02X%04X", TC_PUS_VERSION << 4, TC_PUS_SERVICE,
+             TC_PUS_SUBTYPE, TC_SOURCE_GROUND);
+    fixed(o, "PUS_HEADER", hex, 40);
+    snprintf(hex, sizeof(hex), "%04X", c->opcode);
+    fixed(o, "OPCODE", hex, 16);
+    if (c->data != TC_DATA_NONE)
+        fprintf(o, "          <" NS "ArgumentRefEntry argumentRef=\"DATA\"/>\n");
+    else
+        fixed(o, "DATA", "00000000", 32);
+    fprintf(o, "        </" NS "EntryList>\n      </" NS "CommandContainer>\n");
+    if (c->critical)
+        fprintf(o,
+                "      <" NS "DefaultSignificance consequenceLevel=\"critical\" "
+                "reasonForWarning=\"needs TC_ARM naming it at most %g s before\"/>\n",
+                c->arm_window_s);
+    fprintf(o, "    </" NS "MetaCommand>\n");
+}
+
+static void commands(FILE *o, const struct tcdb *tc)
+{
+    fprintf(o, "  <" NS "CommandMetaData>\n");
+    bool any = false;
+    for (int i = 0; i < tc->ncmds; i++)
+        any = any || tc->c[i].data != TC_DATA_NONE;
+    if (any) {
+        fprintf(o, "    <" NS "ArgumentTypeSet>\n");
+        for (int i = 0; i < tc->ncmds; i++)
+            if (tc->c[i].data != TC_DATA_NONE)
+                arg_type(o, &tc->c[i]);
+        fprintf(o, "    </" NS "ArgumentTypeSet>\n");
+    }
+    fprintf(o, "    <" NS "MetaCommandSet>\n");
+    for (int i = 0; i < tc->ncmds; i++)
+        command(o, tc, &tc->c[i]);
+    fprintf(o, "    </" NS "MetaCommandSet>\n  </" NS "CommandMetaData>\n");
+}
+
+int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *err, size_t errlen)
+{
+    fprintf(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    fprintf(out,
+            "<!-- Generated by ARTSS from %s%s%s. The TC packet error control (CRC-16-CCITT "
+            "over the whole packet, 2 bytes) must be appended by the ground system. -->\n",
+            tm->path, tc != NULL ? " and " : "", tc != NULL ? tc->path : "");
+    fprintf(out,
+            "<" NS "SpaceSystem xmlns:xtce=\"http://www.omg.org/spec/XTCE/20180204\" "
+            "name=\"%s\">\n",
+            tm->spacecraft[0] != '\0' ? tm->spacecraft : "ARTSS");
+    fprintf(out,
+            "  <" NS "Header version=\"%s\" "
+            "classification=\"NotClassified\" validationStatus=\"Working\"/>\n",
+            ARTSS_VERSION);
+    telemetry(out, tm);
+    if (tc != NULL)
+        commands(out, tc);
+    fprintf(out, "</" NS "SpaceSystem>\n");
+    if (ferror(out)) {
+        snprintf(err, errlen, "writing the XTCE document failed: %s", strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int xtce_export_file(const struct tmdb *tm, const struct tcdb *tc, const char *path, char *err,
+                     size_t errlen)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    int rc = xtce_export(tm, tc, f, err, errlen);
+    if (fclose(f) != 0 && rc == 0) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        rc = -1;
+    }
+    return rc;
+}
