@@ -30,7 +30,7 @@ struct y_cmd {
     char *mnemonic, *description, *target, *handler;
     int64_t opcode;
     struct y_data *data;
-    bool critical;
+    int critical;
     double arm_window_s;
     struct y_verify *verify;
 };
@@ -69,6 +69,13 @@ static const cyaml_schema_field_t y_verify_fields[] = {
                            TM_STATE_NAME_MAX - 1),
     CYAML_FIELD_END,
 };
+/* libcyaml reads any unknown word as true for a bool; a strict enum refuses "critical: maybe". */
+static const cyaml_strval_t y_bools[] = {
+    {"false", 0},
+    {"true", 1},
+    {"no", 0},
+    {"yes", 1},
+};
 static const cyaml_schema_field_t y_cmd_fields[] = {
     CYAML_FIELD_STRING_PTR("mnemonic", CYAML_FLAG_POINTER, struct y_cmd, mnemonic, 1,
                            TMDB_NAME_MAX - 1),
@@ -81,7 +88,8 @@ static const cyaml_schema_field_t y_cmd_fields[] = {
                            TCDB_HANDLER_MAX - 1),
     CYAML_FIELD_MAPPING_PTR("data", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_cmd, data,
                             y_data_fields),
-    CYAML_FIELD_BOOL("critical", CYAML_FLAG_OPTIONAL, struct y_cmd, critical),
+    CYAML_FIELD_ENUM("critical", CYAML_FLAG_OPTIONAL | CYAML_FLAG_STRICT, struct y_cmd, critical,
+                     y_bools, CYAML_ARRAY_LEN(y_bools)),
     CYAML_FIELD_FLOAT("arm_window_s", CYAML_FLAG_OPTIONAL, struct y_cmd, arm_window_s),
     CYAML_FIELD_MAPPING_PTR("verify", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_cmd,
                             verify, y_verify_fields),
@@ -211,7 +219,7 @@ static int convert_cmd(const char *path, int i, const struct y_cmd *y, struct tc
         return tmdb_fail(err, errlen, path, kp, "%lld: an opcode is 1 to 65535 (0 is reserved)",
                          (long long)y->opcode);
     c->opcode = (uint16_t)y->opcode;
-    c->critical = y->critical;
+    c->critical = y->critical != 0;
     c->arm_window_s = y->arm_window_s;
     snprintf(kp, sizeof(kp), "commands[%d].arm_window_s", i);
     if (c->critical && !(c->arm_window_s > 0.0 && c->arm_window_s <= 600.0))

@@ -99,7 +99,20 @@ int tmdb_fail(char *err, size_t errlen, const char *path, const char *keypath, c
     va_start(ap, fmt);
     vsnprintf(why, sizeof(why), fmt, ap);
     va_end(ap);
-    int line = yamlpos_line(path, keypath);
+    /* A field that is missing has no line: report the closest enclosing node that has one. */
+    char kp[256];
+    snprintf(kp, sizeof(kp), "%s", keypath);
+    int line = yamlpos_line(path, kp);
+    while (line == 0) {
+        char *cut = strrchr(kp, '.');
+        char *br = strrchr(kp, '[');
+        if (br != NULL && (cut == NULL || br > cut))
+            cut = br;
+        if (cut == NULL)
+            break;
+        *cut = '\0';
+        line = yamlpos_line(path, kp);
+    }
     snprintf(err, errlen, "%s:%d: %s: %s", path, line, keypath, why);
     return -1;
 }
