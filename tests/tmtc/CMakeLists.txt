@@ -2,3 +2,31 @@
 artss_unit_test(test_tmdb test_tmdb.c LABELS tmtc)
 artss_unit_test(test_tc test_tc.c LABELS tmtc)
 artss_unit_test(test_tm test_tm.c LABELS tmtc)
+
+add_executable(tm_mkstream tm_mkstream.c)
+target_link_libraries(tm_mkstream PRIVATE artss_core)
+add_test(NAME tmdump_stream
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tmdump_test.sh $<TARGET_FILE:tm_mkstream>
+                 $<TARGET_FILE:artss-tmdump> ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmdump)
+set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+
+find_program(XMLLINT xmllint)
+set(XTCE_XSD /work/shared/reference/data/xtce-1.2.xsd CACHE FILEPATH "XTCE 1.2 schema for the export test")
+if(XMLLINT AND EXISTS ${XTCE_XSD})
+  add_test(NAME xtce_validate
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xtce_test.sh $<TARGET_FILE:artss-tmdump>
+                   ${CMAKE_SOURCE_DIR}/data ${XTCE_XSD} ${CMAKE_CURRENT_BINARY_DIR}/artss-geo.xtce.xml)
+  set_tests_properties(xtce_validate PROPERTIES LABELS "tmtc")
+else()
+  message(WARNING "xmllint or ${XTCE_XSD} missing: the XTCE validation test is not registered")
+endif()
+
+find_program(PYTHON3 python3)
+if(PYTHON3)
+  add_test(NAME tmtc_link_tools
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/link_test.py $<TARGET_FILE:artss-tcsend>
+                   $<TARGET_FILE:artss-tmdump> ${CMAKE_CURRENT_BINARY_DIR}/tmdump/clean.bin)
+  # The stream file comes from the tmdump_stream test.
+  set_tests_properties(tmtc_link_tools PROPERTIES LABELS "tmtc" DEPENDS tmdump_stream
+                       ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+endif()

@@ -35,7 +35,8 @@ static void usage(FILE *o)
             "  --list              list the parameters (number, name, position, source) and exit\n"
             "  --export-xtce FILE  write tm.yaml and tc.yaml as an XTCE 1.2 document and exit\n"
             "  --help              this text\n"
-            "Exit status: 0 clean stream, 1 bad packets or gaps seen, 2 usage or I/O error.\n",
+            "Exit status: 0 clean stream, 1 bad packets, gaps or skipped bytes seen, 2 usage or\n"
+            "I/O error.\n",
             ARTSS_DATA_DIR);
 }
 
@@ -203,7 +204,7 @@ int main(int argc, char **argv)
     if (count < 0 || d->packets < (uint64_t)count)
         dump_finish(d);
     dump_summary(d);
-    if (rc == 0 && (d->bad > 0 || d->gaps > 0))
+    if (rc == 0 && (d->bad > 0 || d->gaps > 0 || d->skipped_bytes > 0))
         rc = 1;
     if (fd > 0)
         close(fd);
