@@ -39,8 +39,11 @@ struct sim_kernel_io {
     pool_id time_s, speed, load, ticks;
 };
 
+struct tms;
+
 struct sim_core {
     struct cfg cfg;
+    struct tms *tms; /* the TM/TC service; NULL for a spacecraft without databases */
     struct simtime_epoch epoch;
     struct pool pool;
     int nmodels;

@@ -9,6 +9,7 @@
 #include "kernel/rng.h"
 #include "kernel/sim_bind.h"
 #include "models/registry.h"
+#include "tmtc/tms.h"
 
 #define KERNEL_PERIOD_TICKS 25 /* the kernel's own pool entries: every 250 ms */
 
@@ -140,6 +141,8 @@ static int setup_models(struct sim_core *c, char *err, size_t errlen)
             snprintf(s->err, sizeof(s->err), "model '%s': setup failed", m->def->name);
         rc = s->failed ? -1 : 0;
     }
+    if (rc == 0 && c->tms != NULL)
+        rc = tms_define(c->tms, s);
     if (rc == 0)
         rc = bind_resolve(s);
     if (rc == 0) { /* valid from the epoch on, not only after the first 250 ms */
@@ -190,7 +193,10 @@ struct sim_core *sim_core_build(const char *data_dir, const char *scenario, stru
     }
     pool_clear(&c->pool);
     if (instantiate_from_cfg(c, err, errlen) != 0 || prepare_models(c, err, errlen) != 0 ||
-        setup_models(c, err, errlen) != 0 || reset_models(c, log, err, errlen) != 0)
+        tms_load(c->cfg.spacecraft_dir, &c->tms, err, errlen) != 0 ||
+        setup_models(c, err, errlen) != 0 ||
+        (c->tms != NULL && tms_bind(c->tms, c, err, errlen) != 0) ||
+        reset_models(c, log, err, errlen) != 0)
         goto fail;
     return c;
 fail:
@@ -233,6 +239,7 @@ void sim_core_free(struct sim_core *c)
         free(m->io);
     }
     free(c->state_arena);
+    tms_free(c->tms);
     cfg_free(&c->cfg);
     free(c);
 }
@@ -249,4 +256,6 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
         m->def->step(m->state, m->params, m->io, &ctx);
         m->runs++;
     }
+    if (c->tms != NULL)
+        tms_tick(c->tms, c, log);
 }

@@ -1,0 +1,70 @@
+/* The TM/TC service of a spacecraft instance: loads the spacecraft's databases, binds them to the
+ * pool, and on the simulation thread builds a minor frame every 2 s and dwell packets every 0.25 s
+ * into an outgoing packet ring, checks limits, and executes accepted telecommands on the next
+ * 250 ms subsystem tick by routing them to the model that owns them. The ring is read by the TTC
+ * link on the I/O thread; packets from the link and from `tc` in the control language enter
+ * through tms_submit(), the same path for both. All calls with the simulator lock held. */
+#ifndef ARTSS_TMS_H
+#define ARTSS_TMS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "tmtc/tc.h"
+#include "tmtc/tcdb.h"
+#include "tmtc/tm.h"
+#include "tmtc/tmdb.h"
+
+struct sim_core;
+struct evlog;
+struct model_setup;
+
+#define TMS_RING  1024 /* packets kept for the link: 34 minutes of frames in real time */
+#define TMS_QUEUE 64   /* accepted commands waiting for the next subsystem tick */
+#define TMS_PKT_MAX TM_PKT_FRAME_LEN
+
+struct tms_packet {
+    uint64_t seq; /* 1, 2, 3 ... over the life of the instance */
+    uint16_t len;
+    uint8_t data[TMS_PKT_MAX];
+};
+
+struct tms {
+    struct tmdb *tmdb; /* constant after start-up */
+    struct tcdb *tcdb;
+    struct tm_fmt fmt;
+    struct tm_pool_ids tmi;
+    struct tc_pool_ids tci;
+    /* State (plain data). */
+    struct tm_state tm;
+    struct tc_state tc;
+    int nqueue;
+    struct tc_cmd queue[TMS_QUEUE];
+    char queue_user[TMS_QUEUE][16];
+    uint64_t next_seq;
+    struct tms_packet ring[TMS_RING];
+};
+
+/* Loads <spacecraft_dir>/tm.yaml and tc.yaml. Returns 0 with *out NULL when the spacecraft has
+ * neither (no telemetry link), 0 with *out set, or -1 with "file:line: field: reason". */
+int tms_load(const char *spacecraft_dir, struct tms **out, char *err, size_t errlen);
+void tms_free(struct tms *t);
+/* Declares the TM.* and TC.* pool entries (during model setup, before inputs are bound). */
+int tms_define(struct tms *t, struct model_setup *s);
+/* Checks the databases against the finished pool and the models' command handlers, binds. */
+int tms_bind(struct tms *t, const struct sim_core *c, char *err, size_t errlen);
+
+/* Per tick, after the models: executes queued commands at 250 ms boundaries, emits packets. */
+void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log);
+
+/* A telecommand packet from the link or the control language. Returns the reject reason
+ * (TC_ACCEPTED = queued for the next subsystem tick); *cmd gets the decoded command. */
+enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const uint8_t *pkt,
+                          size_t len, const char *user, struct evlog *log, struct tc_cmd *cmd);
+
+/* Copies packets with seq > after into the caller's hands: calls fn for each, oldest first, and
+ * returns the last seq given (or after). *lost counts packets already overwritten. */
+uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
+                  void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx);
+
+#endif
