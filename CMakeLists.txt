@@ -38,8 +38,7 @@ target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConf
                       Threads::Threads ${MATH_LIB})
 
 # Each area adds its own sources to artss_core (or its programs) in its own CMakeLists.txt.
-file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/src/*" "${CMAKE_SOURCE_DIR}/src/models/*"
-     "${CMAKE_SOURCE_DIR}/src/app/*")
+file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/src/*" "${CMAKE_SOURCE_DIR}/src/models/*")
 foreach(_dir ${_areas})
   if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})

@@ -12,4 +12,10 @@ network:
   tm: 127.0.0.1:5101
   tc: 127.0.0.1:5102
   console: 127.0.0.1:8080
-initial: {}
+initial:
+  fdm:
+    orbit: geo                # geo (lon_deg), kepler (sma_km ecc inc_deg raan_deg aop_deg ta_deg),
+    lon_deg: 116.0            # or state (r_gcrs_km, v_gcrs_kms)
+    attitude: nadir           # nadir (rpy_deg offsets) or quaternion (q_gcrs2body)
+    rpy_deg: [0.0, 0.0, 0.0]
+    wheel_rpm: [5000.0, 0.0]

@@ -5,8 +5,10 @@
 
 #include <string.h>
 
+#include "models/fdm/fdm_model.h"
+
 static const struct model_def *const models[] = {
-    NULL, /* keeps the table non-empty; models are added above this line */
+    &fdm_model, NULL, /* keeps the table non-empty; models are added above this line */
 };
 
 const struct model_def *const *registry_models(int *count)
