@@ -196,6 +196,9 @@ static void test_tm_broken(void **st)
     expect_tm_error(TM_HEAD "  - name: A\n    source: X.A\n    word: 6\n    bits: 8\n"
                             "    type: unsinged\n    calibration: {poly: [0, 1]}\n",
                     7, "type");
+    /* An empty file (libcyaml accepts it and returns no data; found by fuzz_db_load). */
+    expect_tm_error("", 1, "the file is empty");
+    expect_tm_error("# only a comment\n", 1, "the file is empty");
     /* A bad subcommutation. */
     expect_tm_error(TM_HEAD P_A "    commutation: {every: 5, start: 7}\n", 9, "0 <= start < every");
 }
@@ -240,6 +243,7 @@ static void test_tc_broken(void **st)
                             "    handler: h\n",
                     5, "opcode is 1 to 65535");
     expect_tc_error(TC_HEAD C_NOOP "    critical: maybe\n", 8, "critical");
+    expect_tc_error("", 1, "the file is empty");
     /* Verification against the TM database. */
     assert_int_equal(
         tmdb_load(write_file("test_tmdb_ok.yaml", TM_HEAD P_A), tm_db, err, sizeof(err)), 0);
