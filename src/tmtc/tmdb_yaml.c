@@ -2,6 +2,7 @@
 #include "tmtc/tmdb_yaml.h"
 
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,30 @@ static void ylog_fn(cyaml_log_t level, void *ctx, const char *fmt, va_list args)
     snprintf(l->reason, sizeof(l->reason), "%s", m);
 }
 
+/* For an unexpected key libcyaml gives the line where the enclosing mapping starts; the key
+ * itself is the first "KEY:" at or after that line. Returns that line, or from when not found. */
+static int key_line(const char *path, const char *key, int from)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL)
+        return from;
+    char line[1024];
+    size_t klen = strlen(key);
+    for (int n = 1; fgets(line, sizeof(line), f) != NULL; n++) {
+        if (n < from)
+            continue;
+        for (const char *p = strstr(line, key); p != NULL; p = strstr(p + 1, key)) {
+            bool starts = p == line || p[-1] == ' ' || p[-1] == '{' || p[-1] == ',';
+            if (starts && p[klen] == ':') {
+                fclose(f);
+                return n;
+            }
+        }
+    }
+    fclose(f);
+    return from;
+}
+
 int tmdb_yaml_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
                    size_t errlen)
 {
@@ -75,6 +100,13 @@ int tmdb_yaml_load(const char *path, const cyaml_schema_value_t *schema, void **
         return -1;
     }
     const char *why = l.reason[0] != '\0' ? l.reason : cyaml_strerror(e);
+    const char *unexpected = "Unexpected key: ";
+    if (strncmp(l.reason, unexpected, strlen(unexpected)) == 0 && l.line > 0) {
+        const char *key = l.reason + strlen(unexpected);
+        l.line = key_line(path, key, l.line);
+        snprintf(l.field, sizeof(l.field), "%s", key);
+        why = "not a field here (misspelt, or in the wrong place)";
+    }
     if (l.line > 0 && l.field[0] != '\0')
         snprintf(err, errlen, "%s:%d: %s: %s", path, l.line, l.field, why);
     else if (l.line > 0)

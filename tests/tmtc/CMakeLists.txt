@@ -15,7 +15,7 @@ set(XTCE_XSD /work/shared/reference/data/xtce-1.2.xsd CACHE FILEPATH "XTCE 1.2 s
 if(XMLLINT AND EXISTS ${XTCE_XSD})
   add_test(NAME xtce_validate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xtce_test.sh $<TARGET_FILE:artss-tmdump>
-                   ${CMAKE_SOURCE_DIR}/data ${XTCE_XSD} ${CMAKE_CURRENT_BINARY_DIR}/artss-geo.xtce.xml)
+                   ${CMAKE_SOURCE_DIR}/data ${XTCE_XSD} ${CMAKE_CURRENT_BINARY_DIR}/xtce)
   set_tests_properties(xtce_validate PROPERTIES LABELS "tmtc")
 else()
   message(WARNING "xmllint or ${XTCE_XSD} missing: the XTCE validation test is not registered")

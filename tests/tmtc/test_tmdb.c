@@ -199,6 +199,10 @@ static void test_tm_broken(void **st)
     /* An empty file (libcyaml accepts it and returns no data; found by fuzz_db_load). */
     expect_tm_error("", 1, "the file is empty");
     expect_tm_error("# only a comment\n", 1, "the file is empty");
+    /* A misspelt key: the line of the key itself, not of its mapping. */
+    expect_tm_error(TM_HEAD "  - name: A\n    source: X.A\n    word: 6\n    bitz: 8\n"
+                            "    type: unsigned\n    calibration: {poly: [0, 1]}\n",
+                    6, "bitz: not a field here");
     /* A bad subcommutation. */
     expect_tm_error(TM_HEAD P_A "    commutation: {every: 5, start: 7}\n", 9, "0 <= start < every");
 }

@@ -1,15 +1,29 @@
 #!/bin/sh
-# The XTCE export of the shipped databases validates against the XTCE 1.2 schema (xmllint, no
-# network: the XML namespace schema it imports comes from a local catalog).
-#   xtce_test.sh TMDUMP DATA_DIR XSD OUT
+# The XTCE export validates against the XTCE 1.2 schema (xmllint, no network: the XML namespace
+# schema it imports comes from a local catalog), for the shipped databases and for a test
+# database with every encoding, calibration and data word kind.
+#   xtce_test.sh TMDUMP DATA_DIR XSD OUT_DIR
 set -eu
 DUMP=$1 DATA=$2 XSD=$3 OUT=$4
 HERE=$(cd "$(dirname "$0")" && pwd)
-ARTSS_DATA_DIR=$DATA "$DUMP" --spacecraft artss-geo --export-xtce "$OUT"
-XML_CATALOG_FILES=$HERE/catalog.xml xmllint --nonet --noout --schema "$XSD" "$OUT"
-# What an importer needs is there: every parameter and command, the frame containers.
+mkdir -p "$OUT"
+fail() { echo "FAIL: $*"; exit 1; }
+validate() { XML_CATALOG_FILES=$HERE/catalog.xml xmllint --nonet --noout --schema "$XSD" "$1"; }
+
+ARTSS_DATA_DIR=$DATA "$DUMP" --spacecraft artss-geo --export-xtce "$OUT/artss-geo.xml"
+validate "$OUT/artss-geo.xml"
 for name in FDM_ROLL FDM_SMA TC_LAST_REJECT MinorFrame MinorFrame24 DwellPacket TC_ARM TC_CNT_RESET; do
-    grep -q "name=\"$name\"" "$OUT" || { echo "FAIL: $name missing from $OUT"; exit 1; }
+    grep -q "name=\"$name\"" "$OUT/artss-geo.xml" || fail "$name missing"
 done
-grep -q 'consequenceLevel="critical"' "$OUT" || { echo "FAIL: no critical command"; exit 1; }
-echo "XTCE export validates"
+grep -q 'consequenceLevel="critical"' "$OUT/artss-geo.xml" || fail "no critical command"
+
+"$DUMP" --db "$HERE/xtce-db" --export-xtce "$OUT/kinds.xml"
+validate "$OUT/kinds.xml"
+grep -q '<xtce:SplineCalibrator' "$OUT/kinds.xml" || fail "table calibration not exported"
+grep -q 'exponent="2"' "$OUT/kinds.xml" || fail "second-degree term missing"
+grep -q 'encoding="IEEE754_1985"' "$OUT/kinds.xml" || fail "float32 encoding missing"
+grep -q '<xtce:EnumeratedArgumentType name="SWITCH_SET_DATA_T">' "$OUT/kinds.xml" || fail "enum argument"
+grep -q 'binaryValue="1BE8"' "$OUT/kinds.xml" || fail "TC header for APID 1000 (0x1BE8)"
+# SWITCH is word 12 bit 3: bit (12 + 12) * 8 + 3 = 195 from the packet start.
+grep -A1 'parameterRef="SWITCH"' "$OUT/kinds.xml" | grep -q '<xtce:FixedValue>195<' || fail "SWITCH position"
+echo "XTCE exports validate"
