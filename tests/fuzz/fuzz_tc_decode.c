@@ -43,7 +43,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     struct fuzz_ctx *c = ctx();
     struct tc_state st;
-    static struct tm_state tm;
+    struct tm_state tm;
     tc_state_init(&st);
     tm_state_init(&tm);
     struct tc_env env = {.t_ns = 0, .running = true};

@@ -224,6 +224,32 @@ static void expect_tc_error(const char *text, int line, const char *what)
         fail_msg("expected '%s' and '%s' in: %s", want, what, err);
 }
 
+/* Unknown pool entry, with the exact line: B's source is line 10 of this text. */
+static void test_unknown_source(void **st)
+{
+    (void)st;
+    char err[512] = "";
+    const char *path = write_file("test_tmdb_src.yaml",
+                                  TM_HEAD P_A "  - name: B\n"        /* 9 */
+                                              "    source: X.NOPE\n" /* 10 */
+                                              "    word: 9\n    bits: 8\n    type: unsigned\n"
+                                              "    calibration: {poly: [0, 1]}\n");
+    assert_int_equal(tmdb_load(path, tm_db, err, sizeof(err)), 0);
+    struct pool *pool = calloc(1, sizeof(*pool));
+    assert_non_null(pool);
+    assert_true(pool_define(pool, "X.A", "", "test", err, sizeof(err)) >= 0);
+    assert_int_equal(tmdb_check_pool(tm_db, pool, err, sizeof(err)), -1);
+    if (strstr(err, "test_tmdb_src.yaml:10: parameters[1].source: 'X.NOPE' (for B)") == NULL)
+        fail_msg("%s", err);
+    free(pool);
+}
+
+static bool have_handler(void *ctx, const char *target, const char *handler)
+{
+    (void)ctx;
+    return strcmp(target, "aocs") == 0 && strcmp(handler, "set_angle") == 0;
+}
+
 static void test_tc_broken(void **st)
 {
     (void)st;
@@ -248,6 +274,21 @@ static void test_tc_broken(void **st)
                     5, "opcode is 1 to 65535");
     expect_tc_error(TC_HEAD C_NOOP "    critical: maybe\n", 8, "critical");
     expect_tc_error("", 1, "the file is empty");
+    /* Model handlers are checked against the registry through a callback. */
+    assert_int_equal(tcdb_load(write_file("test_tcdb_ok.yaml",
+                                          TC_HEAD C_NOOP "  - mnemonic: SET\n    opcode: 9\n"
+                                                         "    target: aocs\n"
+                                                         "    handler: set_angle\n"
+                                                         "  - mnemonic: FLY\n" /* 12 */
+                                                         "    opcode: 10\n"
+                                                         "    target: aocs\n"
+                                                         "    handler: fly\n"), /* 15 */
+                               tc_db, err, sizeof(err)),
+                     0);
+    assert_int_equal(tcdb_check_handlers(tc_db, have_handler, NULL, err, sizeof(err)), -1);
+    if (strstr(err, "test_tcdb_ok.yaml:15: commands[2].handler: model 'aocs' has no command "
+                    "handler 'fly'") == NULL)
+        fail_msg("%s", err);
     /* Verification against the TM database. */
     assert_int_equal(
         tmdb_load(write_file("test_tmdb_ok.yaml", TM_HEAD P_A), tm_db, err, sizeof(err)), 0);
@@ -269,9 +310,8 @@ static void test_tc_broken(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_shipped_load),
-        cmocka_unit_test(test_pool_check),
-        cmocka_unit_test(test_tm_broken),
+        cmocka_unit_test(test_shipped_load), cmocka_unit_test(test_pool_check),
+        cmocka_unit_test(test_tm_broken),    cmocka_unit_test(test_unknown_source),
         cmocka_unit_test(test_tc_broken),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -382,6 +382,7 @@ parameters:
     unit: kg
     commutation: {frames: [3, 13]}
     calibration: {poly: [0, 0.1]}
+  # float32 keeps 24 bits: SIM_TIME resolves 1 s up to 194 days, 0.25 s up to 48 days.
   - name: SIM_TIME
     description: Simulation time since the scenario epoch
     source: SIM.TIME

@@ -170,7 +170,7 @@ int main(int argc, char **argv)
         fd = open_tcp(connect_to);
     else if (strcmp(file, "-") == 0)
         fd = 0;
-    else if ((fd = open(file, 0)) < 0)
+    else if ((fd = open(file, O_RDONLY)) < 0)
         fprintf(stderr, "artss-tmdump: %s: %s\n", file, strerror(errno));
     if (fd < 0)
         goto out;
