@@ -4,7 +4,9 @@
 
 #include <string.h>
 
+#include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
+#include "tmtc/tm_calib.h"
 #include "tmtc/tmdb.h"
 
 static struct tmdb *tm_db;
@@ -70,6 +72,12 @@ static void test_shipped_load(void **st)
     int arm = tcdb_find(tc_db, "TC_ARM");
     assert_true(arm >= 0);
     assert_string_equal(tc_db->c[arm].handler, "arm");
+    /* TC_LAST_REJECT names every reject code of the decoder, by the same number. */
+    int lr = tmdb_find(tm_db, "TC_LAST_REJECT");
+    assert_true(lr >= 0);
+    for (int r = 0; r < TC_REJ_COUNT; r++)
+        if (tm_calib_state(&tm_db->p[lr].cal, r) == NULL)
+            fail_msg("reject code %d (%s) has no state in TC_LAST_REJECT", r, tc_reject_name(r));
     int k = tmdb_find(tm_db, "FDM_SMA");
     assert_true(k >= 0);
     assert_false(tm_db->p[k].prime);
