@@ -77,7 +77,8 @@ static void test_shipped_load(void **st)
     assert_true(lr >= 0);
     for (int r = 0; r < TC_REJ_COUNT; r++)
         if (tm_calib_state(&tm_db->p[lr].cal, r) == NULL)
-            fail_msg("reject code %d (%s) has no state in TC_LAST_REJECT", r, tc_reject_name(r));
+            fail_msg("reject code %d (%s) has no state in TC_LAST_REJECT", r,
+                     tc_reject_name((enum tc_reject)r));
     int k = tmdb_find(tm_db, "FDM_SMA");
     assert_true(k >= 0);
     assert_false(tm_db->p[k].prime);
