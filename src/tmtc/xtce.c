@@ -327,7 +327,30 @@ static const char *verify_text(const struct tc_def *c, char *buf, size_t n)
     return buf;
 }
 
-static void command(FILE *o, const struct tcdb *tc, const struct tc_def *c)
+/* A verifier for expectations a comparison can state (a number or a state). The window lets the
+ * parameter come round once: 4 s (two minor frames) when prime, 52 s (a major frame) otherwise.
+ * 'data' and 'increment' have no plain XTCE comparison and stay in the long description. */
+static void verifier(FILE *o, const struct tmdb *tm, const struct tc_def *c)
+{
+    if (c->verify != TC_VERIFY_VALUE && c->verify != TC_VERIFY_STATE)
+        return;
+    int k = tmdb_find(tm, c->verify_param);
+    if (k < 0)
+        return;
+    char value[64];
+    if (c->verify == TC_VERIFY_VALUE)
+        snprintf(value, sizeof(value), "%.17g", c->verify_value);
+    else
+        snprintf(value, sizeof(value), "%s", c->verify_state);
+    fprintf(o,
+            "      <" NS "VerifierSet><" NS "CompleteVerifier>\n"
+            "        <" NS "Comparison parameterRef=\"%s\" value=\"%s\"/>\n"
+            "        <" NS "CheckWindow timeToStopChecking=\"PT%dS\"/>\n"
+            "      </" NS "CompleteVerifier></" NS "VerifierSet>\n",
+            c->verify_param, value, tm->p[k].prime ? 4 : 52);
+}
+
+static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const struct tc_def *c)
 {
     fprintf(o, "    <" NS "MetaCommand name=\"%s\"", c->mnemonic);
     if (c->desc[0] != '\0') {
@@ -369,10 +392,11 @@ static void command(FILE *o, const struct tcdb *tc, const struct tc_def *c)
                 "      <" NS "DefaultSignificance consequenceLevel=\"critical\" "
                 "reasonForWarning=\"needs TC_ARM naming it at most %g s before\"/>\n",
                 c->arm_window_s);
+    verifier(o, tm, c);
     fprintf(o, "    </" NS "MetaCommand>\n");
 }
 
-static void commands(FILE *o, const struct tcdb *tc)
+static void commands(FILE *o, const struct tmdb *tm, const struct tcdb *tc)
 {
     fprintf(o, "  <" NS "CommandMetaData>\n");
     bool any = false;
@@ -387,7 +411,7 @@ static void commands(FILE *o, const struct tcdb *tc)
     }
     fprintf(o, "    <" NS "MetaCommandSet>\n");
     for (int i = 0; i < tc->ncmds; i++)
-        command(o, tc, &tc->c[i]);
+        command(o, tm, tc, &tc->c[i]);
     fprintf(o, "    </" NS "MetaCommandSet>\n  </" NS "CommandMetaData>\n");
 }
 
@@ -408,7 +432,7 @@ int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *e
             ARTSS_VERSION);
     telemetry(out, tm);
     if (tc != NULL)
-        commands(out, tc);
+        commands(out, tm, tc);
     fprintf(out, "</" NS "SpaceSystem>\n");
     if (ferror(out)) {
         snprintf(err, errlen, "writing the XTCE document failed: %s", strerror(errno));

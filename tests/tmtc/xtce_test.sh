@@ -26,4 +26,6 @@ grep -q '<xtce:EnumeratedArgumentType name="SWITCH_SET_DATA_T">' "$OUT/kinds.xml
 grep -q 'binaryValue="1BE8"' "$OUT/kinds.xml" || fail "TC header for APID 1000 (0x1BE8)"
 # SWITCH is word 12 bit 3: bit (12 + 12) * 8 + 3 = 195 from the packet start.
 grep -A1 'parameterRef="SWITCH"' "$OUT/kinds.xml" | grep -q '<xtce:FixedValue>195<' || fail "SWITCH position"
+grep -A1 '<xtce:CompleteVerifier>' "$OUT/kinds.xml" | grep -q 'parameterRef="SWITCH" value="ON"' || fail "verifier"
+grep -q 'timeToStopChecking="PT52S"' "$OUT/kinds.xml" || fail "subcommutated verifier window"
 echo "XTCE exports validate"
