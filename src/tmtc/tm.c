@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "tmtc/tm_calib.h"
+#include "tmtc/tmdb_yaml.h"
 
 int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool, char *err,
                 size_t errlen)
@@ -15,9 +16,11 @@ int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool
     for (int i = 0; i < db->nparams; i++) {
         f->src[i] = pool_find(pool, db->p[i].source);
         if (f->src[i] < 0) {
-            snprintf(err, errlen, "%s: telemetry parameter %s: pool entry '%s' does not exist",
-                     db->path, db->p[i].name, db->p[i].source);
-            return -1;
+            char kp[64];
+            snprintf(kp, sizeof(kp), "parameters[%d].source", i);
+            return tmdb_fail(err, errlen, db->path, kp,
+                             "'%s' (for %s) is not an entry of the data pool", db->p[i].source,
+                             db->p[i].name);
         }
     }
     return 0;
