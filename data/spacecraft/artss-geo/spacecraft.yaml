@@ -15,9 +15,9 @@ fdm:
   inertia_kgm2:               # body without wheels, about its own centre of mass
     xx: 1450.0
     yy: 290.0
-    zz: 1420.0
+    zz: 1330.0
     xy: -4.0
-    xz: 11.0
+    xz: 8.0
     yz: 2.5
   wheels:                     # MWA1 (prime, spinning) and MWA2 (redundant), both on roll pivots
     - spin_inertia_kgm2: 0.0955   # 50 N m s at 5000 rpm
