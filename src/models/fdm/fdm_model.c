@@ -139,18 +139,15 @@ static void env_update(struct fdm_state *st, const struct fdm_params *p)
     st->env_t_s = t;
 }
 
-static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
-                          const struct fdm_params *p, const struct fdm_io *io, struct pool *pool,
-                          int64_t t_ns)
+/* Orbital elements, the sub-satellite point and the eclipse flag change slowly (TA by 4e-4 deg
+ * per 100 ms at GEO) and cost a third of a tick's work: they are refreshed every
+ * FDM_SLOW_TICKS ticks (and at reset); everything else every tick. */
+#define FDM_SLOW_TICKS 10
+
+static void write_slow(struct fdm_state *st, const struct fdm_params *p, const struct fdm_io *io,
+                       struct pool *pool, int64_t t_ns)
 {
-    (void)st_c;
     const double *r = st->x, *v = st->x + 3;
-    double a[3][3];
-    q_to_dcm(st->att.q, a);
-    for (int i = 0; i < 3; i++) {
-        pool_put(pool, io->r[i], r[i] * 1e-3, t_ns);
-        pool_put(pool, io->v[i], v[i] * 1e-3, t_ns);
-    }
     double c2t[3][3], tod[3][3], xt[6], ri[3];
     fdm_earth_itrs(&st->earth, &st->oc.time, st->t_s, c2t, tod);
     m3_mul_v(tod, r, xt);
@@ -171,7 +168,22 @@ static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
     pool_put(pool, io->alt, hgt * 1e-3, t_ns);
     pool_put(pool, io->illum, st->illum, t_ns);
     pool_put(pool, io->eclipse, st->illum <= 0.0 ? 2.0 : (st->illum < 1.0 ? 1.0 : 0.0), t_ns);
+    pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
+    pool_put(pool, io->propellant, st->propellant_kg, t_ns);
+}
 
+static void write_outputs(struct fdm_state *st, const struct fdm_params *p, const struct fdm_io *io,
+                          struct pool *pool, int64_t t_ns, bool slow)
+{
+    const double *r = st->x, *v = st->x + 3;
+    double a[3][3];
+    q_to_dcm(st->att.q, a);
+    for (int i = 0; i < 3; i++) {
+        pool_put(pool, io->r[i], r[i] * 1e-3, t_ns);
+        pool_put(pool, io->v[i], v[i] * 1e-3, t_ns);
+    }
+    if (slow)
+        write_slow(st, p, io, pool, t_ns);
     double d[3], u[3], ub[3], nb[3], bb[3];
     v3_sub(st->sun_gcrs_m, r, d);
     v3_unit(d, u);
@@ -205,8 +217,6 @@ static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
     for (int i = 0; i < 3; i++)
         pool_put(pool, io->h_b[i], h[i], t_ns);
     pool_put(pool, io->h_total, v3_norm(h), t_ns);
-    pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
-    pool_put(pool, io->propellant, st->propellant_kg, t_ns);
 }
 
 /* Geostationary radius with the J2 correction (n^2 = GM/r^3 (1 + 3/2 J2 (R/r)^2)). */
@@ -361,7 +371,7 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     memcpy(st->xa, st->x, sizeof(st->xa));
     fdm_orbit_accel(&fm, &st->oc, &ld, st->ta_s, st->xa, st->aa, NULL);
     env_update(st, p);
-    write_outputs(st, st, p, io, ctx->pool, ctx->t_ns);
+    write_outputs(st, p, io, ctx->pool, ctx->t_ns, true);
     return 0;
 }
 
@@ -509,7 +519,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
 
     fdm_att_step(&p->att, &st->geom, &st->att, tq, tm, dt);
     st->t_s = t1;
-    write_outputs(st, st, p, io, ctx->pool, ctx->t_ns);
+    write_outputs(st, p, io, ctx->pool, ctx->t_ns,
+                  (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0);
 }
 
 const struct model_def fdm_model = {
