@@ -46,6 +46,25 @@ void fdm_ephem_cache_init(struct fdm_ephem_cache *c, double interval_s)
 }
 
 /* Cubic Hermite interpolation between (p0, v0) at 0 and (p1, v1) at h, evaluated at tau*h. */
+/* A cache node: ERFA positions, with velocities as central differences of the positions over
+ * +-30 s. eraMoon98's own velocity differs from the derivative of its position by ~3e-6 (mm/s),
+ * which would put ~1 m of error into the interpolation; the difference quotient errs by
+ * (30 s)^2/6 r''' ~ 1e-6 m/s. */
+static void node(const struct fdm_time *t, double t_s, double sun[6], double moon[6])
+{
+    double a[6], b[6];
+    fdm_ephem_sun_erfa(t, t_s, sun);
+    fdm_ephem_moon_erfa(t, t_s, moon);
+    fdm_ephem_sun_erfa(t, t_s - 30.0, a);
+    fdm_ephem_sun_erfa(t, t_s + 30.0, b);
+    for (int i = 0; i < 3; i++)
+        sun[3 + i] = (b[i] - a[i]) / 60.0;
+    fdm_ephem_moon_erfa(t, t_s - 30.0, a);
+    fdm_ephem_moon_erfa(t, t_s + 30.0, b);
+    for (int i = 0; i < 3; i++)
+        moon[3 + i] = (b[i] - a[i]) / 60.0;
+}
+
 static void hermite(const double a[6], const double b[6], double h, double tau, double out[3])
 {
     double t2 = tau * tau, t3 = t2 * tau;
@@ -76,13 +95,11 @@ void fdm_ephem_eval(struct fdm_ephem_cache *c, const struct fdm_time *t, double 
             memcpy(c->sun0, c->sun1, sizeof(c->sun0));
             memcpy(c->moon0, c->moon1, sizeof(c->moon0));
         } else {
-            fdm_ephem_sun_erfa(t, a, c->sun0);
-            fdm_ephem_moon_erfa(t, a, c->moon0);
+            node(t, a, c->sun0, c->moon0);
         }
         c->t0_s = a;
         c->t1_s = a + c->interval_s;
-        fdm_ephem_sun_erfa(t, c->t1_s, c->sun1);
-        fdm_ephem_moon_erfa(t, c->t1_s, c->moon1);
+        node(t, c->t1_s, c->sun1, c->moon1);
     }
     double tau = (t_s - c->t0_s) / c->interval_s;
     if (sun_m)
