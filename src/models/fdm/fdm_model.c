@@ -237,7 +237,11 @@ static int initial_orbit(struct fdm_state *st, const struct fdm_params *p,
     double m[3][3], tod[3][3];
     fdm_earth_itrs(&st->earth, &st->oc.time, st->t_s, m, tod);
     if (kind == FDM_ORBIT_DEFAULT || kind == FDM_ORBIT_GEO) {
-        double lon = kind == FDM_ORBIT_GEO ? in->lon_deg : FDM_DEFAULT_LON_DEG;
+        /* Without `orbit`, a non-zero lon_deg still counts (0 is indistinguishable from absent:
+         * `orbit: geo` asks for 0 E explicitly). */
+        double lon = kind == FDM_ORBIT_GEO        ? in->lon_deg
+                     : (in && in->lon_deg != 0.0) ? in->lon_deg
+                                                  : FDM_DEFAULT_LON_DEG;
         if (!(lon >= -360.0 && lon <= 360.0)) {
             snprintf(err, errlen, "initial.fdm.lon_deg: %g is not a longitude", lon);
             return -1;
