@@ -31,11 +31,16 @@ static void test_shadow_geometry(void **state)
     assert_near(fdm_shadow(r3, s), 0.5, 0.01);
 }
 
-static void test_spring_2027_season(void **state)
+struct season {
+    int first_day, last_day;
+    double longest_min, umbra_min, longest_at_day;
+};
+
+/* Eclipses of a GEO satellite at 116 E over 70 days from `epoch`, sampled every 10 s. */
+static void season(const char *epoch, struct season *out)
 {
-    (void)state;
     struct fdm_harness *h = malloc(sizeof(*h));
-    assert_int_equal(fdm_h_load(h, "2027-02-15T00:00:00Z"), 0);
+    assert_int_equal(fdm_h_load(h, epoch), 0);
     struct fdm_force_model fm;
     struct fdm_orbit_caches c;
     struct fdm_orbit_load ld;
@@ -86,6 +91,23 @@ static void test_spring_2027_season(void **state)
         }
         memcpy(a0, a1, sizeof(a0));
     }
+    out->first_day = first_day;
+    out->last_day = last_day;
+    out->longest_min = longest / 60;
+    out->umbra_min = longest_umbra / 60;
+    out->longest_at_day = longest_at / 86400;
+    fdm_h_free(h);
+    free(h);
+}
+
+static void test_spring_2027_season(void **state)
+{
+    (void)state;
+    struct season s;
+    season("2027-02-15T00:00:00Z", &s);
+    int first_day = s.first_day, last_day = s.last_day;
+    double longest = s.longest_min * 60, longest_umbra = s.umbra_min * 60,
+           longest_at = s.longest_at_day * 86400;
     /* Day 0 is 15 February 2027. */
     printf("spring 2027 at 116 E: first eclipse on day %d (Feb 15 + %d), last on day %d, longest "
            "%.1f min (umbra %.1f min) on day %.1f\n",
@@ -100,8 +122,46 @@ static void test_spring_2027_season(void **state)
     assert_near(longest / 60, 72.0, 1.0);
     assert_true(longest_umbra / 60 > 66.0 && longest_umbra / 60 < 70.0);
     assert_near(longest_at / 86400, 28 + 20 - 15, 3.0); /* 20 Mar +-3 days */
-    fdm_h_free(h);
-    free(h);
+}
+
+static void test_autumn_2027_season(void **state)
+{
+    (void)state;
+    struct season s;
+    season("2027-08-20T00:00:00Z", &s);
+    printf("autumn 2027 at 116 E: first eclipse on day %d (Aug 20 + %d), last on day %d, longest "
+           "%.1f min (umbra %.1f min) on day %.1f\n",
+           s.first_day, s.first_day, s.last_day, s.longest_min, s.umbra_min, s.longest_at_day);
+    /* Published: about 31 Aug to 16 Oct, longest ~72 min near the equinox (23 Sep 2027);
+     * +-2 days and +-1 min as for spring. */
+    assert_true(s.first_day >= 11 - 2 && s.first_day <= 11 + 2);                   /* 31 Aug */
+    assert_true(s.last_day >= 11 + 30 + 16 - 2 && s.last_day <= 11 + 30 + 16 + 2); /* 16 Oct */
+    assert_near(s.longest_min, 72.0, 1.0);
+    assert_true(s.umbra_min > 66.0 && s.umbra_min < 70.0);
+    assert_near(s.longest_at_day, 11 + 23, 3.0); /* 23 Sep +-3 days */
+}
+
+static void test_srp_force_models(void **state)
+{
+    (void)state;
+    double u[3] = {0, 0.6, 0.8}, f[3];
+    /* Cannonball at 1 au: |F| = P Cr A, away from the Sun. */
+    struct fdm_srp_surface cb = {FDM_SRP_CANNONBALL, 28.0, 1.3, 0, 0, {0, 0, 0}};
+    fdm_srp_force(&cb, u, FDM_AU_M, u, f);
+    for (int i = 0; i < 3; i++)
+        assert_near(f[i], -FDM_P_SUN_1AU * 1.3 * 28.0 * u[i], 1e-18);
+    /* Flat plate facing the Sun: F = -P A (1 + rho_s + 2 rho_d / 3) u; edge-on: no force; the
+     * back face pushes the same way as the front. At 2 au: a quarter. */
+    struct fdm_srp_surface fp = {FDM_SRP_FLAT_PLATE, 10.0, 0, 0.3, 0.2, {0, 0, 0}};
+    fdm_srp_force(&fp, u, FDM_AU_M, u, f);
+    for (int i = 0; i < 3; i++)
+        assert_near(f[i], -FDM_P_SUN_1AU * 10.0 * (1 + 0.3 + 0.4 / 3) * u[i], 1e-18);
+    double edge[3] = {0, 0.8, -0.6}, back[3] = {0, -0.6, -0.8}, fb[3];
+    fdm_srp_force(&fp, u, FDM_AU_M, edge, f);
+    assert_near(v3_norm(f), 0.0, 1e-20);
+    fdm_srp_force(&fp, u, 2 * FDM_AU_M, back, fb);
+    for (int i = 0; i < 3; i++)
+        assert_near(fb[i], -0.25 * FDM_P_SUN_1AU * 10.0 * (1 + 0.3 + 0.4 / 3) * u[i], 1e-18);
 }
 
 int main(void)
@@ -109,6 +169,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shadow_geometry),
         cmocka_unit_test(test_spring_2027_season),
+        cmocka_unit_test(test_autumn_2027_season),
+        cmocka_unit_test(test_srp_force_models),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -181,6 +181,51 @@ static void test_torquer_and_pivot_inputs(void **state)
     free(h);
 }
 
+static void test_lever_torque_and_state_orbit(void **state)
+{
+    (void)state;
+    struct fdm_harness *h = load();
+    /* A GCRS state vector: what goes in comes out at t = 0. */
+    h->init.orbit = FDM_ORBIT_STATE;
+    double r[3] = {-20000.0, 36000.0, 1500.0}, v[3] = {-2.62, -1.46, 0.05};
+    memcpy(h->init.r_gcrs_km, r, sizeof(r));
+    memcpy(h->init.v_gcrs_kms, v, sizeof(v));
+    h->init.attitude = FDM_ATT_QUATERNION;
+    h->init.q_gcrs2body[0] = 1.0;
+    h->initp = &h->init;
+    /* AKM-like force with a 1 cm offset from the centre of mass: torque = lever x F. */
+    h->params->n_force_inputs = 1;
+    snprintf(h->params->force_inputs[0].name, FDM_NAME_LEN, "TST.AKM_B");
+    h->params->force_inputs[0].lever_m[0] = 0.01;
+    h->params->srp.area_m2 = 0.0;
+    define(h, "TST.AKM_B_X");
+    define(h, "TST.AKM_B_Y");
+    define(h, "TST.AKM_B_Z");
+    assert_int_equal(fdm_h_start(h), 0);
+    assert_near(fdm_h_get(h, "FDM.R_ECI_X"), r[0], 1e-9);
+    assert_near(fdm_h_get(h, "FDM.V_ECI_Z"), v[2], 1e-12);
+    assert_near(fdm_h_get(h, "FDM.SUN_ASPECT_Y"), acos(fdm_h_get(h, "FDM.SUN_B_Y")) / DEG, 1e-9);
+    double w0[3], hb0[3], hb1[3], a[3][3], hi0[3], hi1[3];
+    memcpy(w0, h->st.att.w_b, sizeof(w0));
+    fdm_att_momentum(&h->params->att, &h->st.geom, &h->st.att, hb0);
+    q_to_dcm(h->st.att.q, a);
+    m3t_mul_v(a, hb0, hi0);
+    for (int k = 0; k < 100; k++) { /* 1 s of 400 N along +z: torque (0.01,0,0) x (0,0,400) */
+        put(h, "TST.AKM_B_Z", 400.0);
+        fdm_h_step(h);
+    }
+    fdm_att_momentum(&h->params->att, &h->st.geom, &h->st.att, hb1);
+    q_to_dcm(h->st.att.q, a);
+    m3t_mul_v(a, hb1, hi1);
+    /* lever x F = (0.01, 0, 0) x (0, 0, 400) = (0, -4, 0) N m for 1 s; the body hardly turns
+     * (wheel bias), so inertial and body changes agree to ~1e-4. */
+    assert_near(hi1[1] - hi0[1], -4.0, 4e-3);
+    assert_near(hi1[0] - hi0[0], 0.0, 4e-3);
+    assert_near(hi1[2] - hi0[2], 0.0, 4e-3);
+    fdm_h_free(h);
+    free(h);
+}
+
 static void test_errors_name_the_problem(void **state)
 {
     (void)state;
@@ -281,6 +326,7 @@ int main(void)
         cmocka_unit_test(test_default_scenario_through_kernel),
         cmocka_unit_test(test_thrust_honours_tick),
         cmocka_unit_test(test_torquer_and_pivot_inputs),
+        cmocka_unit_test(test_lever_torque_and_state_orbit),
         cmocka_unit_test(test_errors_name_the_problem),
         cmocka_unit_test(test_initial_conditions),
     };

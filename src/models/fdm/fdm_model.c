@@ -68,6 +68,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->eclipse, "FDM.ECLIPSE", "");
     rc |= out3(s, io->sun_b, "FDM.SUN_B", "");
     rc |= out3(s, io->sun_gcrs, "FDM.SUN_ECI", "");
+    rc |= out3(s, io->sun_aspect, "FDM.SUN_ASPECT", "deg");
     rc |= out3(s, io->nadir_b, "FDM.NADIR_B", "");
     rc |= out3(s, io->mag_b, "FDM.MAG_B", "nT");
     static const char *const qn[4] = {"FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3"};
@@ -170,6 +171,17 @@ static void write_slow(struct fdm_state *st, const struct fdm_params *p, const s
     pool_put(pool, io->eclipse, st->illum <= 0.0 ? 2.0 : (st->illum < 1.0 ? 1.0 : 0.0), t_ns);
     pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
     pool_put(pool, io->propellant, st->propellant_kg, t_ns);
+    /* Sun aspect angles: between the Sun line and each body axis (the pitch one gives the solar
+     * array incidence on station and the spin-axis Sun angle in transfer orbit). */
+    double a[3][3], d[3], u[3], ub[3];
+    q_to_dcm(st->att.q, a);
+    v3_sub(st->sun_gcrs_m, r, d);
+    v3_unit(d, u);
+    m3_mul_v(a, u, ub);
+    for (int i = 0; i < 3; i++) {
+        double c = ub[i] > 1.0 ? 1.0 : (ub[i] < -1.0 ? -1.0 : ub[i]);
+        pool_put(pool, io->sun_aspect[i], acos(c) / DEG, t_ns);
+    }
 }
 
 static void write_outputs(struct fdm_state *st, const struct fdm_params *p, const struct fdm_io *io,

@@ -15,7 +15,8 @@ struct fdm_io {
     /* outputs */
     pool_id r[3], v[3], sma, ecc, inc, raan, aop, ta, lon, lat, alt, illum, sun_b[3], mag_b[3],
         q[4], roll, pitch, yaw, w_b[3], mwa_speed[FDM_MAX_WHEELS], h_total, mass;
-    pool_id sun_gcrs[3], nadir_b[3], h_b[3], propellant, pivot[FDM_MAX_WHEELS], eclipse;
+    pool_id sun_gcrs[3], nadir_b[3], h_b[3], propellant, pivot[FDM_MAX_WHEELS], eclipse,
+        sun_aspect[3];
     /* inputs (-1: none) */
     pool_id torque_in[FDM_MAX_INPUTS][3], force_in[FDM_MAX_INPUTS][3], dipole_in[FDM_MAX_INPUTS][3],
         mdot_in[FDM_MAX_INPUTS];
