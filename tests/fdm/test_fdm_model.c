@@ -226,6 +226,41 @@ static void test_lever_torque_and_state_orbit(void **state)
     free(h);
 }
 
+static void test_tick_output_matches_orbit_propagator(void **state)
+{
+    (void)state;
+    struct fdm_harness *h = load();
+    assert_int_equal(fdm_h_start(h), 0);
+    double x0[6];
+    memcpy(x0, h->st.x, sizeof(x0));
+    const long ticks = 6 * 360000 + 1234; /* 6 h 12.34 s: between two orbit steps */
+    for (long k = 0; k < ticks; k++)
+        fdm_h_step(h);
+    /* The same force model propagated alone, its last step cut to land on that instant. */
+    struct fdm_force_model fm = {&h->params->grav, 8, 8, true, true, true, true, h->params->surf};
+    struct fdm_orbit_caches c;
+    fdm_time_init(&h->epoch, &c.time);
+    fdm_earth_cache_init(&c.earth, 3600);
+    fdm_ephem_cache_init(&c.ephem, 3600);
+    struct fdm_orbit_load ld;
+    memset(&ld, 0, sizeof(ld));
+    ld.mass_kg = 1500.0;
+    double t = 0, x[6], d[3];
+    memcpy(x, x0, sizeof(x));
+    fdm_orbit_propagate(&fm, &c, &ld, &t, x, (double)ticks * 0.01, 60.0);
+    v3_sub(x, h->st.x, d);
+    double dv[3];
+    v3_sub(x + 3, h->st.x + 3, dv);
+    printf("model tick output vs orbit propagator after 6 h: %.3g m, %.3g m/s\n", v3_norm(d),
+           v3_norm(dv));
+    /* Differences: cubic Hermite interpolation inside the 60 s step (4e-5 m at GEO) and the
+     * different last step (RK4 error of a 12 s step vs a 60 s one, < 1e-3 m). */
+    assert_true(v3_norm(d) < 1e-3);
+    assert_true(v3_norm(dv) < 1e-6);
+    fdm_h_free(h);
+    free(h);
+}
+
 static void test_errors_name_the_problem(void **state)
 {
     (void)state;
@@ -327,6 +362,7 @@ int main(void)
         cmocka_unit_test(test_thrust_honours_tick),
         cmocka_unit_test(test_torquer_and_pivot_inputs),
         cmocka_unit_test(test_lever_torque_and_state_orbit),
+        cmocka_unit_test(test_tick_output_matches_orbit_propagator),
         cmocka_unit_test(test_errors_name_the_problem),
         cmocka_unit_test(test_initial_conditions),
     };
