@@ -39,8 +39,11 @@ struct sim_kernel_io {
     pool_id time_s, speed, load, ticks;
 };
 
+struct tms;
+
 struct sim_core {
     struct cfg cfg;
+    struct tms *tms; /* the TM/TC service; NULL for a spacecraft without databases */
     struct simtime_epoch epoch;
     struct pool pool;
     int nmodels;
@@ -68,6 +71,8 @@ struct sim {
     /* Pacing: tick deadlines are anchor_wall + (t - anchor_sim) / speed on CLOCK_MONOTONIC. */
     int64_t anchor_wall_ns, anchor_sim_ns;
     struct rthealth health;
+    int rt_priority; /* SCHED_FIFO priority while paced; 0 = normal scheduling */
+    bool rt_active;
 
     struct evlog log;
 };
