@@ -4,6 +4,7 @@
  * alone, where the degree matters) and of the per-tick work. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "fdm_harness.h"
@@ -67,6 +68,24 @@ int main(void)
                "force evaluation\n",
                degs[k], degs[k], 21600.0 / w, wo * 1e3, wo / (1440.0 * 4 + 1) * 1e6);
     }
+    /* Transfer orbit, spinning: the orbit step shrinks to ~3 s at perigee. */
+    pool_clear(&h->pool);
+    h->params->gravity_degree = h->params->gravity_order = 8;
+    struct fdm_init *in = &h->init;
+    memset(in, 0, sizeof(*in));
+    in->orbit = FDM_ORBIT_KEPLER;
+    in->sma_km = 24400;
+    in->ecc = 0.73;
+    in->inc_deg = 7;
+    in->aop_deg = 178;
+    in->attitude = FDM_ATT_QUATERNION;
+    in->q_gcrs2body[0] = 1;
+    in->spin_rpm = 55;
+    in->spin_axis[0] = 1;
+    in->n_wheel_rpm = 2;
+    h->initp = in;
+    double wt = run_model(h, 86400.0);
+    printf("transfer orbit (e = 0.73), spinning at 55 rpm: %.0f sim s/wall s\n", 86400.0 / wt);
     fdm_h_free(h);
     free(h);
     return 0;
