@@ -261,6 +261,43 @@ static void test_tick_output_matches_orbit_propagator(void **state)
     free(h);
 }
 
+static void test_field_hold_cost(void **state)
+{
+    (void)state;
+    struct fdm_harness *h = load();
+    assert_int_equal(fdm_h_start(h), 0);
+    double worst_b = 0, worst_s = 0;
+    for (int k = 0; k < 60000; k++) { /* 10 minutes, against the exact values at every tick */
+        fdm_h_step(h);
+        double m[3][3], ri[3], bi[3], bg[3], d[3], sun[3];
+        fdm_earth_itrs(&h->st.earth, &h->st.oc.time, h->st.t_s, m, NULL);
+        m3_mul_v(m, h->st.x, ri);
+        fdm_igrf_field(&h->st.igrf, ri, bi);
+        m3t_mul_v(m, bi, bg);
+        v3_sub(bg, h->st.b_gcrs_nt, d);
+        if (v3_norm(d) / v3_norm(bg) > worst_b)
+            worst_b = v3_norm(d) / v3_norm(bg);
+        fdm_ephem_eval(&h->st.ephem, &h->st.oc.time, h->st.t_s, sun, NULL);
+        double us[3], uh[3];
+        v3_sub(sun, h->st.x, us);
+        v3_unit(us, us);
+        v3_sub(h->st.sun_gcrs_m, h->st.x, uh);
+        v3_unit(uh, uh);
+        v3_sub(us, uh, d);
+        if (v3_norm(d) > worst_s)
+            worst_s = v3_norm(d);
+    }
+    printf("1 s hold of the slow environment: B error %.2g (relative), Sun direction %.2g rad\n",
+           worst_b, worst_s);
+    /* B turns with the Earth (7.3e-5 rad/s) as seen in GCRS; the Sun line turns with the
+     * spacecraft's orbital motion seen from 1 au (3 km/s / 1.5e11 m) plus the Sun's (2e-7 rad/s):
+     * 1 s of each. */
+    assert_true(worst_b < 1e-4);
+    assert_true(worst_s < 1e-6);
+    fdm_h_free(h);
+    free(h);
+}
+
 static void test_errors_name_the_problem(void **state)
 {
     (void)state;
@@ -363,6 +400,7 @@ int main(void)
         cmocka_unit_test(test_torquer_and_pivot_inputs),
         cmocka_unit_test(test_lever_torque_and_state_orbit),
         cmocka_unit_test(test_tick_output_matches_orbit_propagator),
+        cmocka_unit_test(test_field_hold_cost),
         cmocka_unit_test(test_errors_name_the_problem),
         cmocka_unit_test(test_initial_conditions),
     };
