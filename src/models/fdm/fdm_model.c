@@ -68,6 +68,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->eclipse, "FDM.ECLIPSE", "");
     rc |= out3(s, io->sun_b, "FDM.SUN_B", "");
     rc |= out3(s, io->sun_gcrs, "FDM.SUN_ECI", "");
+    rc |= out3(s, io->sun_aspect, "FDM.SUN_ASPECT", "deg");
     rc |= out3(s, io->nadir_b, "FDM.NADIR_B", "");
     rc |= out3(s, io->mag_b, "FDM.MAG_B", "nT");
     static const char *const qn[4] = {"FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3"};
@@ -139,18 +140,15 @@ static void env_update(struct fdm_state *st, const struct fdm_params *p)
     st->env_t_s = t;
 }
 
-static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
-                          const struct fdm_params *p, const struct fdm_io *io, struct pool *pool,
-                          int64_t t_ns)
+/* Orbital elements, the sub-satellite point and the eclipse flag change slowly (TA by 4e-4 deg
+ * per 100 ms at GEO) and cost a third of a tick's work: they are refreshed every
+ * FDM_SLOW_TICKS ticks (and at reset); everything else every tick. */
+#define FDM_SLOW_TICKS 10
+
+static void write_slow(struct fdm_state *st, const struct fdm_params *p, const struct fdm_io *io,
+                       struct pool *pool, int64_t t_ns)
 {
-    (void)st_c;
     const double *r = st->x, *v = st->x + 3;
-    double a[3][3];
-    q_to_dcm(st->att.q, a);
-    for (int i = 0; i < 3; i++) {
-        pool_put(pool, io->r[i], r[i] * 1e-3, t_ns);
-        pool_put(pool, io->v[i], v[i] * 1e-3, t_ns);
-    }
     double c2t[3][3], tod[3][3], xt[6], ri[3];
     fdm_earth_itrs(&st->earth, &st->oc.time, st->t_s, c2t, tod);
     m3_mul_v(tod, r, xt);
@@ -171,7 +169,33 @@ static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
     pool_put(pool, io->alt, hgt * 1e-3, t_ns);
     pool_put(pool, io->illum, st->illum, t_ns);
     pool_put(pool, io->eclipse, st->illum <= 0.0 ? 2.0 : (st->illum < 1.0 ? 1.0 : 0.0), t_ns);
+    pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
+    pool_put(pool, io->propellant, st->propellant_kg, t_ns);
+    /* Sun aspect angles: between the Sun line and each body axis (the pitch one gives the solar
+     * array incidence on station and the spin-axis Sun angle in transfer orbit). */
+    double a[3][3], d[3], u[3], ub[3];
+    q_to_dcm(st->att.q, a);
+    v3_sub(st->sun_gcrs_m, r, d);
+    v3_unit(d, u);
+    m3_mul_v(a, u, ub);
+    for (int i = 0; i < 3; i++) {
+        double c = ub[i] > 1.0 ? 1.0 : (ub[i] < -1.0 ? -1.0 : ub[i]);
+        pool_put(pool, io->sun_aspect[i], acos(c) / DEG, t_ns);
+    }
+}
 
+static void write_outputs(struct fdm_state *st, const struct fdm_params *p, const struct fdm_io *io,
+                          struct pool *pool, int64_t t_ns, bool slow)
+{
+    const double *r = st->x, *v = st->x + 3;
+    double a[3][3];
+    q_to_dcm(st->att.q, a);
+    for (int i = 0; i < 3; i++) {
+        pool_put(pool, io->r[i], r[i] * 1e-3, t_ns);
+        pool_put(pool, io->v[i], v[i] * 1e-3, t_ns);
+    }
+    if (slow)
+        write_slow(st, p, io, pool, t_ns);
     double d[3], u[3], ub[3], nb[3], bb[3];
     v3_sub(st->sun_gcrs_m, r, d);
     v3_unit(d, u);
@@ -205,8 +229,6 @@ static void write_outputs(const struct fdm_state *st_c, struct fdm_state *st,
     for (int i = 0; i < 3; i++)
         pool_put(pool, io->h_b[i], h[i], t_ns);
     pool_put(pool, io->h_total, v3_norm(h), t_ns);
-    pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
-    pool_put(pool, io->propellant, st->propellant_kg, t_ns);
 }
 
 /* Geostationary radius with the J2 correction (n^2 = GM/r^3 (1 + 3/2 J2 (R/r)^2)). */
@@ -227,7 +249,11 @@ static int initial_orbit(struct fdm_state *st, const struct fdm_params *p,
     double m[3][3], tod[3][3];
     fdm_earth_itrs(&st->earth, &st->oc.time, st->t_s, m, tod);
     if (kind == FDM_ORBIT_DEFAULT || kind == FDM_ORBIT_GEO) {
-        double lon = kind == FDM_ORBIT_GEO ? in->lon_deg : FDM_DEFAULT_LON_DEG;
+        /* Without `orbit`, a non-zero lon_deg still counts (0 is indistinguishable from absent:
+         * `orbit: geo` asks for 0 E explicitly). */
+        double lon = kind == FDM_ORBIT_GEO        ? in->lon_deg
+                     : (in && in->lon_deg != 0.0) ? in->lon_deg
+                                                  : FDM_DEFAULT_LON_DEG;
         if (!(lon >= -360.0 && lon <= 360.0)) {
             snprintf(err, errlen, "initial.fdm.lon_deg: %g is not a longitude", lon);
             return -1;
@@ -361,7 +387,7 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     memcpy(st->xa, st->x, sizeof(st->xa));
     fdm_orbit_accel(&fm, &st->oc, &ld, st->ta_s, st->xa, st->aa, NULL);
     env_update(st, p);
-    write_outputs(st, st, p, io, ctx->pool, ctx->t_ns);
+    write_outputs(st, p, io, ctx->pool, ctx->t_ns, true);
     return 0;
 }
 
@@ -509,7 +535,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
 
     fdm_att_step(&p->att, &st->geom, &st->att, tq, tm, dt);
     st->t_s = t1;
-    write_outputs(st, st, p, io, ctx->pool, ctx->t_ns);
+    write_outputs(st, p, io, ctx->pool, ctx->t_ns,
+                  (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0);
 }
 
 const struct model_def fdm_model = {
