@@ -13,9 +13,9 @@ static const struct cl_verbspec grammar[] = {
         .verb = CL_STATUS,
         .synopsis = "status",
         .summary = "show the simulator state, simulation time and speed",
-        .help = "Shows whether a scenario is loaded and whether the simulation is running or "
-                "paused, the scenario name, the simulation time (UTC and seconds from the "
-                "scenario epoch), the speed factor and the number of forced telemetry points.",
+        .help = "Shows the simulator state (whether a scenario is loaded, running or paused), "
+                "the scenario name, the simulation time (UTC and seconds from the scenario "
+                "epoch) and the speed.",
     },
     {
         .word = "init",
