@@ -4,6 +4,8 @@
 #include "testutil.h"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <time.h>
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,8 +27,10 @@ static void slurp(int fd, char *buf, size_t len)
     close(fd);
 }
 
-/* Runs artss-cli with ARGS (NULL-terminated), INPUT on its stdin (NULL: /dev/null). */
-static void run_cli(struct run *r, const char *input, char *const *args)
+/* Runs artss-cli with ARGS (NULL-terminated), INPUT on its stdin (NULL: none), and sends it
+ * signal SIG after DELAY_MS when SIG is not 0. */
+static void run_cli_signal(struct run *r, const char *input, char *const *args, int sig,
+                           int delay_ms)
 {
     char outp[] = "/tmp/cli_outXXXXXX", errp[] = "/tmp/cli_errXXXXXX", inp[] = "/tmp/cli_inXXXXXX";
     int out = mkstemp(outp), err = mkstemp(errp), in = mkstemp(inp);
@@ -48,11 +52,21 @@ static void run_cli(struct run *r, const char *input, char *const *args)
         _exit(127);
     }
     close(in);
+    if (sig != 0) {
+        struct timespec ts = {delay_ms / 1000, (long)(delay_ms % 1000) * 1000000L};
+        nanosleep(&ts, NULL);
+        kill(pid, sig);
+    }
     int st;
     assert_int_equal(waitpid(pid, &st, 0), pid);
     r->status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     slurp(out, r->out, sizeof(r->out));
     slurp(err, r->err, sizeof(r->err));
+}
+
+static void run_cli(struct run *r, const char *input, char *const *args)
+{
+    run_cli_signal(r, input, args, 0, 0);
 }
 
 static void test_oneshot_syntax_error(void **st)
@@ -151,6 +165,29 @@ static void test_oneshot_watch(void **st)
     assert_int_equal(f.mismatches, 0);
 }
 
+static void test_oneshot_watch_signal(void **st)
+{
+    (void)st;
+    for (int k = 0; k < 2; k++) {
+        int sig = k == 0 ? SIGINT : SIGTERM;
+        struct fake_server f;
+        const struct fake_step steps[] = {
+            {"watch A.B", "ok 0\n* watch t1 A.B=1 deg\n", 0, 0},
+            {NULL, "* watch t2 A.B=2 deg\n", 100, 0},
+        };
+        assert_int_equal(fake_start(&f, GREETING, steps, 2), 0);
+        char port[16];
+        snprintf(port, sizeof(port), "%d", f.port);
+        struct run r;
+        char *args[] = {"artss-cli", "--port", port, "watch", "A.B", NULL};
+        /* 600 ms: both lines are out long before, the program waits for more when signalled. */
+        run_cli_signal(&r, NULL, args, sig, 600);
+        fake_join(&f);
+        assert_int_equal(r.status, 0);
+        assert_string_equal(r.out, "* watch t1 A.B=1 deg\n* watch t2 A.B=2 deg\n");
+    }
+}
+
 static void test_piped_shell(void **st)
 {
     (void)st;
@@ -193,13 +230,10 @@ static void test_help(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_oneshot_syntax_error),
-        cmocka_unit_test(test_oneshot_data),
-        cmocka_unit_test(test_oneshot_refused),
-        cmocka_unit_test(test_oneshot_lost),
-        cmocka_unit_test(test_oneshot_watch),
-        cmocka_unit_test(test_piped_shell),
-        cmocka_unit_test(test_help),
+        cmocka_unit_test(test_oneshot_syntax_error), cmocka_unit_test(test_oneshot_data),
+        cmocka_unit_test(test_oneshot_refused),      cmocka_unit_test(test_oneshot_lost),
+        cmocka_unit_test(test_oneshot_watch),        cmocka_unit_test(test_oneshot_watch_signal),
+        cmocka_unit_test(test_piped_shell),          cmocka_unit_test(test_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -104,6 +104,7 @@ static void on_line(char *line)
     if (line == NULL) { /* Ctrl-D */
         printf("\n");
         c->done = true;
+        rl_callback_handler_remove(); /* or readline shows the prompt once more */
         return;
     }
     if (line[strspn(line, " \t")] != '\0')
@@ -114,6 +115,7 @@ static void on_line(char *line)
         c->done = true;
         if (r == CLI_NOCONN)
             c->status = CLI_NOCONN;
+        rl_callback_handler_remove();
         return;
     }
     c->prompt_shown = true;
