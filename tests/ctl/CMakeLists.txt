@@ -11,3 +11,10 @@ target_compile_definitions(test_cli_run PRIVATE CLI_PATH="$<TARGET_FILE:artss-cl
 add_dependencies(test_cli_run artss-cli)
 add_test(NAME cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh $<TARGET_FILE:artss-cli>)
 set_tests_properties(cli_smoke PROPERTIES LABELS "ctl")
+
+if(ARTSS_FUZZ)
+  add_executable(fuzz_cl_parse fuzz_cl_parse.c)
+  target_compile_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_cl_parse PRIVATE artss_core)
+endif()
