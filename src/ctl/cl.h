@@ -126,6 +126,10 @@ const char *cl_closest_word(const char *word, const char *const *cands, int n);
  * separated by '\n' and no final newline. Returns the length it needed (like snprintf). */
 int cl_help_text(const struct cl_verbspec *v, char *buf, size_t len);
 
+/* One line of the command index ('help' without a command): the synopsis padded to 32 columns,
+ * then the summary. Returns the length it needed (like snprintf). */
+int cl_help_index_line(const struct cl_verbspec *v, char *buf, size_t len);
+
 /* Tab completion, shared by artss-cli and the web console: what the word that ends at POINT of
  * LINE should be completed with. */
 enum cl_comp_kind {

@@ -134,3 +134,8 @@ int cl_help_text(const struct cl_verbspec *v, char *buf, size_t len)
     }
     return (int)used;
 }
+
+int cl_help_index_line(const struct cl_verbspec *v, char *buf, size_t len)
+{
+    return snprintf(buf, len, "%-32s %s", v->synopsis, v->summary);
+}

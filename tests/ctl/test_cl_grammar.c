@@ -77,6 +77,9 @@ static void test_help_text(void **st)
     assert_null(strstr(buf, "instructor"));
     n = cl_help_text(cl_lookup("speed"), buf, sizeof(buf));
     assert_non_null(strstr(buf, "(instructor command)"));
+    n = cl_help_index_line(cl_lookup("log"), buf, sizeof(buf));
+    assert_string_equal(buf, "log [--last N] [--severity S]    show the latest event-log entries");
+    assert_int_equal(n, (int)strlen(buf));
     /* Cut output still reports the full length, like snprintf. */
     char small[16];
     int m = cl_help_text(w, small, sizeof(small));

@@ -150,8 +150,10 @@ static int drain(struct cli *c)
     while ((r = ctlc_read_line(&c->conn, line, sizeof(line), 0, err, sizeof(err))) > 0)
         print_async(c, line);
     if (r < 0) {
-        if (c->prompt_shown)
+        if (c->prompt_shown) {
             rl_clear_visible_line();
+            fflush(stdout); /* readline's output is buffered; clear before stderr writes */
+        }
         c->prompt_shown = false;
         fprintf(stderr, "artss-cli: %s\n", err);
         c->status = c->conn.bye[0] != '\0' ? CLI_OK : CLI_NOCONN;
