@@ -104,9 +104,8 @@ static void test_suggest(void **st)
 }
 
 /* All candidates for LINE completed at its end, joined by blanks. */
-static const char *complete_all(const char *line, enum cl_comp_kind want_kind)
+static const char *complete_all(const char *line, enum cl_comp_kind want_kind, char *out)
 {
-    static char out[512];
     static const char *const names[] = {"AOCS.ESA.ROLL", "AOCS.ESA.PITCH", "EPS.BAT.V"};
     struct cl_comp c = cl_complete_context(line, strlen(line));
     if (c.kind != want_kind)
@@ -116,40 +115,43 @@ static const char *complete_all(const char *line, enum cl_comp_kind want_kind)
     int state = 0;
     const char *m;
     while ((m = cl_complete_next(&c, prefix, &state, names, 3)) != NULL)
-        snprintf(out + strlen(out), sizeof(out) - strlen(out), "%s%s", out[0] ? " " : "", m);
+        snprintf(out + strlen(out), 512 - strlen(out), "%s%s", out[0] ? " " : "", m);
     return out;
 }
 
 static void test_complete(void **st)
 {
     (void)st;
-    assert_string_equal(complete_all("", CL_COMP_VERB),
+    char out[512]; /* complete_all's result */
+    assert_string_equal(complete_all("", CL_COMP_VERB, out),
                         "status init start pause continue speed shutdown list get watch unwatch "
                         "set release log help");
-    assert_string_equal(complete_all("st", CL_COMP_VERB), "status start");
-    assert_string_equal(complete_all("  ST", CL_COMP_VERB), "status start");
-    assert_string_equal(complete_all("get ", CL_COMP_NAME),
+    assert_string_equal(complete_all("st", CL_COMP_VERB, out), "status start");
+    assert_string_equal(complete_all("  ST", CL_COMP_VERB, out), "status start");
+    assert_string_equal(complete_all("get ", CL_COMP_NAME, out),
                         "AOCS.ESA.ROLL AOCS.ESA.PITCH EPS.BAT.V");
-    assert_string_equal(complete_all("get EPS.BAT.V aocs.esa.r", CL_COMP_NAME), "AOCS.ESA.ROLL");
-    assert_string_equal(complete_all("list AO", CL_COMP_NAME), "AOCS.ESA.ROLL AOCS.ESA.PITCH");
-    assert_string_equal(complete_all("watch A --", CL_COMP_OPTION), "--every");
-    assert_string_equal(complete_all("log --", CL_COMP_OPTION), "--last --severity");
-    assert_string_equal(complete_all("log --s", CL_COMP_OPTION), "--severity");
-    assert_string_equal(complete_all("log --severity ", CL_COMP_SEVERITY),
+    assert_string_equal(complete_all("get EPS.BAT.V aocs.esa.r", CL_COMP_NAME, out),
+                        "AOCS.ESA.ROLL");
+    assert_string_equal(complete_all("list AO", CL_COMP_NAME, out), "AOCS.ESA.ROLL AOCS.ESA.PITCH");
+    assert_string_equal(complete_all("watch A --", CL_COMP_OPTION, out), "--every");
+    assert_string_equal(complete_all("log --", CL_COMP_OPTION, out), "--last --severity");
+    assert_string_equal(complete_all("log --s", CL_COMP_OPTION, out), "--severity");
+    assert_string_equal(complete_all("log --severity ", CL_COMP_SEVERITY, out),
                         "debug info warning error");
-    assert_string_equal(complete_all("log --last 5 --severity w", CL_COMP_SEVERITY), "warning");
-    assert_string_equal(complete_all("log --last ", CL_COMP_NONE), "");
-    assert_string_equal(complete_all("speed m", CL_COMP_SPEED), "max");
-    assert_string_equal(complete_all("help pa", CL_COMP_VERB), "pause");
-    assert_string_equal(complete_all("set EPS.BAT.V ", CL_COMP_NONE), ""); /* a number */
-    assert_string_equal(complete_all("set ", CL_COMP_NAME),
+    assert_string_equal(complete_all("log --last 5 --severity w", CL_COMP_SEVERITY, out),
+                        "warning");
+    assert_string_equal(complete_all("log --last ", CL_COMP_NONE, out), "");
+    assert_string_equal(complete_all("speed m", CL_COMP_SPEED, out), "max");
+    assert_string_equal(complete_all("help pa", CL_COMP_VERB, out), "pause");
+    assert_string_equal(complete_all("set EPS.BAT.V ", CL_COMP_NONE, out), ""); /* a number */
+    assert_string_equal(complete_all("set ", CL_COMP_NAME, out),
                         "AOCS.ESA.ROLL AOCS.ESA.PITCH EPS.BAT.V");
     /* After an option and its value, positional counting goes on. */
-    assert_string_equal(complete_all("watch --every 2 E", CL_COMP_NAME), "EPS.BAT.V");
-    assert_string_equal(complete_all("status ", CL_COMP_NONE), "");
-    assert_string_equal(complete_all("nosuch ", CL_COMP_NONE), "");
-    assert_string_equal(complete_all("init \"my sc", CL_COMP_NONE), "");
-    assert_string_equal(complete_all("get A # B", CL_COMP_NONE), "");
+    assert_string_equal(complete_all("watch --every 2 E", CL_COMP_NAME, out), "EPS.BAT.V");
+    assert_string_equal(complete_all("status ", CL_COMP_NONE, out), "");
+    assert_string_equal(complete_all("nosuch ", CL_COMP_NONE, out), "");
+    assert_string_equal(complete_all("init \"my sc", CL_COMP_NONE, out), "");
+    assert_string_equal(complete_all("get A # B", CL_COMP_NONE, out), "");
     /* Completion in the middle of a line looks only at what is before the cursor. */
     struct cl_comp c = cl_complete_context("get AO EPS.BAT.V", 6);
     assert_int_equal(c.kind, CL_COMP_NAME);
@@ -162,8 +164,10 @@ static void test_docs_have_every_word(void **st)
     FILE *f = fopen(DOCS_PATH, "r");
     if (f == NULL)
         fail_msg("cannot open %s", DOCS_PATH);
-    static char doc[200000];
-    size_t n = fread(doc, 1, sizeof(doc) - 1, f);
+    size_t cap = 200000;
+    char *doc = malloc(cap);
+    assert_non_null(doc);
+    size_t n = fread(doc, 1, cap - 1, f);
     fclose(f);
     doc[n] = '\0';
     int count;
@@ -189,6 +193,7 @@ static void test_docs_have_every_word(void **st)
                 fail_msg("docs: section '%s' does not describe %s", g[i].word, opt);
         }
     }
+    free(doc);
 }
 
 int main(void)

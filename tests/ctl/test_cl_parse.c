@@ -8,126 +8,149 @@
 #include "ctl/cl.h"
 #include "kernel/evlog.h"
 
-static struct cl_cmd cmd;
-static char err[CL_LINE_MAX + 512];
+#define ERRLEN (CL_LINE_MAX + 512)
 
-static void parse_ok(const char *line, enum cl_verb verb, int nargs)
+/* Each test gets its command and message buffers from the setup (cmocka's state). */
+struct fx {
+    struct cl_cmd cmd;
+    char err[ERRLEN];
+};
+
+static int setup(void **st)
 {
-    int r = cl_parse(line, &cmd, err, sizeof(err));
+    *st = calloc(1, sizeof(struct fx));
+    return *st != NULL ? 0 : -1;
+}
+
+static int teardown(void **st)
+{
+    free(*st);
+    return 0;
+}
+
+static void parse_ok(struct fx *fx, const char *line, enum cl_verb verb, int nargs)
+{
+    int r = cl_parse(line, &fx->cmd, fx->err, ERRLEN);
     if (r != 0)
-        fail_msg("'%s': expected to parse, got %d: %s", line, r, err);
-    assert_int_equal(cmd.verb, verb);
-    assert_int_equal(cmd.nargs, nargs);
+        fail_msg("'%s': expected to parse, got %d: %s", line, r, fx->err);
+    assert_int_equal(fx->cmd.verb, verb);
+    assert_int_equal(fx->cmd.nargs, nargs);
 }
 
 static void test_simple_commands(void **st)
 {
-    (void)st;
-    parse_ok("status", CL_STATUS, 0);
-    parse_ok("STATUS", CL_STATUS, 0);
-    parse_ok("  Status \t # what is going on", CL_STATUS, 0);
-    parse_ok("status\n", CL_STATUS, 0);
-    parse_ok("status\r\n", CL_STATUS, 0);
-    parse_ok("start", CL_START, 0);
-    parse_ok("pause", CL_PAUSE, 0);
-    parse_ok("continue", CL_CONTINUE, 0);
-    parse_ok("shutdown", CL_SHUTDOWN, 0);
-    parse_ok("init", CL_INIT, 0);
-    parse_ok("init geo_nominal", CL_INIT, 1);
-    assert_string_equal(cmd.args[0], "geo_nominal");
-    parse_ok("init \"my scenarios/a b.yaml\"", CL_INIT, 1);
-    assert_string_equal(cmd.args[0], "my scenarios/a b.yaml");
-    parse_ok("init \"a\\\"b\\\\c\"#comment", CL_INIT, 1);
-    assert_string_equal(cmd.args[0], "a\"b\\c");
-    parse_ok("help", CL_HELP, 0);
-    parse_ok("help SPEED", CL_HELP, 1);
-    assert_string_equal(cmd.args[0], "speed"); /* stored as the canonical word */
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    parse_ok(fx, "status", CL_STATUS, 0);
+    parse_ok(fx, "STATUS", CL_STATUS, 0);
+    parse_ok(fx, "  Status \t # what is going on", CL_STATUS, 0);
+    parse_ok(fx, "status\n", CL_STATUS, 0);
+    parse_ok(fx, "status\r\n", CL_STATUS, 0);
+    parse_ok(fx, "start", CL_START, 0);
+    parse_ok(fx, "pause", CL_PAUSE, 0);
+    parse_ok(fx, "continue", CL_CONTINUE, 0);
+    parse_ok(fx, "shutdown", CL_SHUTDOWN, 0);
+    parse_ok(fx, "init", CL_INIT, 0);
+    parse_ok(fx, "init geo_nominal", CL_INIT, 1);
+    assert_string_equal(cmd->args[0], "geo_nominal");
+    parse_ok(fx, "init \"my scenarios/a b.yaml\"", CL_INIT, 1);
+    assert_string_equal(cmd->args[0], "my scenarios/a b.yaml");
+    parse_ok(fx, "init \"a\\\"b\\\\c\"#comment", CL_INIT, 1);
+    assert_string_equal(cmd->args[0], "a\"b\\c");
+    parse_ok(fx, "help", CL_HELP, 0);
+    parse_ok(fx, "help SPEED", CL_HELP, 1);
+    assert_string_equal(cmd->args[0], "speed"); /* stored as the canonical word */
 }
 
 static void test_speed(void **st)
 {
-    (void)st;
-    parse_ok("speed 2.5", CL_SPEED, 1);
-    assert_near(cmd.num[0], 2.5, 0);
-    parse_ok("speed 0.1", CL_SPEED, 1);
-    assert_near(cmd.num[0], 0.1, 0);
-    parse_ok("speed 100", CL_SPEED, 1);
-    assert_near(cmd.num[0], 100, 0);
-    parse_ok("speed 1e1", CL_SPEED, 1);
-    assert_near(cmd.num[0], 10, 0);
-    parse_ok("speed +.5", CL_SPEED, 1);
-    assert_near(cmd.num[0], 0.5, 0);
-    parse_ok("speed MAX", CL_SPEED, 1);
-    assert_string_equal(cmd.args[0], "max");
-    assert_near(cmd.num[0], 0, 0);
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    parse_ok(fx, "speed 2.5", CL_SPEED, 1);
+    assert_near(cmd->num[0], 2.5, 0);
+    parse_ok(fx, "speed 0.1", CL_SPEED, 1);
+    assert_near(cmd->num[0], 0.1, 0);
+    parse_ok(fx, "speed 100", CL_SPEED, 1);
+    assert_near(cmd->num[0], 100, 0);
+    parse_ok(fx, "speed 1e1", CL_SPEED, 1);
+    assert_near(cmd->num[0], 10, 0);
+    parse_ok(fx, "speed +.5", CL_SPEED, 1);
+    assert_near(cmd->num[0], 0.5, 0);
+    parse_ok(fx, "speed MAX", CL_SPEED, 1);
+    assert_string_equal(cmd->args[0], "max");
+    assert_near(cmd->num[0], 0, 0);
 }
 
 static void test_pool_commands(void **st)
 {
-    (void)st;
-    parse_ok("list", CL_LIST, 0);
-    parse_ok("list AOCS.*", CL_LIST, 1);
-    assert_string_equal(cmd.args[0], "AOCS.*");
-    parse_ok("list *ROLL*", CL_LIST, 1);
-    parse_ok("list [AF]?S.[!X]*", CL_LIST, 1);
-    parse_ok("get AOCS.ESA.ROLL", CL_GET, 1);
-    parse_ok("get A.B \"C_1.D\" EPS.BAT.V", CL_GET, 3);
-    assert_string_equal(cmd.args[1], "C_1.D");
-    assert_string_equal(cmd.args[2], "EPS.BAT.V");
-    parse_ok("set AOCS.ESA.ROLL -0.25", CL_SET, 2);
-    assert_string_equal(cmd.args[0], "AOCS.ESA.ROLL");
-    assert_near(cmd.num[1], -0.25, 0);
-    parse_ok("set X 1.5e-3", CL_SET, 2);
-    assert_near(cmd.num[1], 1.5e-3, 0);
-    parse_ok("release AOCS.ESA.ROLL", CL_RELEASE, 1);
-    assert_null(cl_get_opt(&cmd, "all"));
-    parse_ok("release --all", CL_RELEASE, 0);
-    assert_non_null(cl_get_opt(&cmd, "all"));
-    assert_string_equal(cl_get_opt(&cmd, "all")->value, "");
-    parse_ok("unwatch", CL_UNWATCH, 0);
-    parse_ok("unwatch A B", CL_UNWATCH, 2);
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    parse_ok(fx, "list", CL_LIST, 0);
+    parse_ok(fx, "list AOCS.*", CL_LIST, 1);
+    assert_string_equal(cmd->args[0], "AOCS.*");
+    parse_ok(fx, "list *ROLL*", CL_LIST, 1);
+    parse_ok(fx, "list [AF]?S.[!X]*", CL_LIST, 1);
+    parse_ok(fx, "get AOCS.ESA.ROLL", CL_GET, 1);
+    parse_ok(fx, "get A.B \"C_1.D\" EPS.BAT.V", CL_GET, 3);
+    assert_string_equal(cmd->args[1], "C_1.D");
+    assert_string_equal(cmd->args[2], "EPS.BAT.V");
+    parse_ok(fx, "set AOCS.ESA.ROLL -0.25", CL_SET, 2);
+    assert_string_equal(cmd->args[0], "AOCS.ESA.ROLL");
+    assert_near(cmd->num[1], -0.25, 0);
+    parse_ok(fx, "set X 1.5e-3", CL_SET, 2);
+    assert_near(cmd->num[1], 1.5e-3, 0);
+    parse_ok(fx, "release AOCS.ESA.ROLL", CL_RELEASE, 1);
+    assert_null(cl_get_opt(cmd, "all"));
+    parse_ok(fx, "release --all", CL_RELEASE, 0);
+    assert_non_null(cl_get_opt(cmd, "all"));
+    assert_string_equal(cl_get_opt(cmd, "all")->value, "");
+    parse_ok(fx, "unwatch", CL_UNWATCH, 0);
+    parse_ok(fx, "unwatch A B", CL_UNWATCH, 2);
     /* 32 names is the most one command takes. */
     char line[CL_LINE_MAX] = "get";
     for (int i = 0; i < CL_MAX_ARGS; i++)
         snprintf(line + strlen(line), sizeof(line) - strlen(line), " N%d", i);
-    parse_ok(line, CL_GET, CL_MAX_ARGS);
-    assert_string_equal(cmd.args[31], "N31");
+    parse_ok(fx, line, CL_GET, CL_MAX_ARGS);
+    assert_string_equal(cmd->args[31], "N31");
 }
 
 static void test_options(void **st)
 {
-    (void)st;
-    parse_ok("watch A.B", CL_WATCH, 1);
-    assert_int_equal(cmd.nopts, 0);
-    assert_null(cl_get_opt(&cmd, "every"));
-    parse_ok("watch A.B --every 0.5", CL_WATCH, 1);
-    assert_int_equal(cmd.nopts, 1);
-    assert_string_equal(cl_get_opt(&cmd, "every")->value, "0.5");
-    assert_near(cl_get_opt(&cmd, "every")->num, 0.5, 0);
-    parse_ok("watch --every=3600 A.B C", CL_WATCH, 2); /* options anywhere after the verb */
-    assert_near(cl_get_opt(&cmd, "every")->num, 3600, 0);
-    parse_ok("watch A --EVERY 2 B", CL_WATCH, 2);
-    assert_string_equal(cmd.args[1], "B");
-    assert_near(cl_get_opt(&cmd, "every")->num, 2, 0);
-    parse_ok("log", CL_LOG, 0);
-    parse_ok("log --last 50 --severity WARNING", CL_LOG, 0);
-    assert_near(cl_get_opt(&cmd, "last")->num, 50, 0);
-    assert_string_equal(cl_get_opt(&cmd, "severity")->value, "warning");
-    assert_near(cl_get_opt(&cmd, "severity")->num, EV_WARNING, 0);
-    parse_ok("log --severity=error --last=4096", CL_LOG, 0);
-    assert_near(cl_get_opt(&cmd, "severity")->num, EV_ERROR, 0);
-    assert_near(cl_get_opt(&cmd, "last")->num, 4096, 0);
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    parse_ok(fx, "watch A.B", CL_WATCH, 1);
+    assert_int_equal(cmd->nopts, 0);
+    assert_null(cl_get_opt(cmd, "every"));
+    parse_ok(fx, "watch A.B --every 0.5", CL_WATCH, 1);
+    assert_int_equal(cmd->nopts, 1);
+    assert_string_equal(cl_get_opt(cmd, "every")->value, "0.5");
+    assert_near(cl_get_opt(cmd, "every")->num, 0.5, 0);
+    parse_ok(fx, "watch --every=3600 A.B C", CL_WATCH, 2); /* options anywhere after the verb */
+    assert_near(cl_get_opt(cmd, "every")->num, 3600, 0);
+    parse_ok(fx, "watch A --EVERY 2 B", CL_WATCH, 2);
+    assert_string_equal(cmd->args[1], "B");
+    assert_near(cl_get_opt(cmd, "every")->num, 2, 0);
+    parse_ok(fx, "log", CL_LOG, 0);
+    parse_ok(fx, "log --last 50 --severity WARNING", CL_LOG, 0);
+    assert_near(cl_get_opt(cmd, "last")->num, 50, 0);
+    assert_string_equal(cl_get_opt(cmd, "severity")->value, "warning");
+    assert_near(cl_get_opt(cmd, "severity")->num, EV_WARNING, 0);
+    parse_ok(fx, "log --severity=error --last=4096", CL_LOG, 0);
+    assert_near(cl_get_opt(cmd, "severity")->num, EV_ERROR, 0);
+    assert_near(cl_get_opt(cmd, "last")->num, 4096, 0);
     /* A quoted "--x" is an argument, not an option. */
-    parse_ok("init \"--all\"", CL_INIT, 1);
-    assert_string_equal(cmd.args[0], "--all");
+    parse_ok(fx, "init \"--all\"", CL_INIT, 1);
+    assert_string_equal(cmd->args[0], "--all");
 }
 
 static void test_blank_and_comment(void **st)
 {
-    (void)st;
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    char *err = fx->err;
     const char *blank[] = {"", "   ", "\t", "\n", "\r\n", "# a comment", "   # \"unclosed"};
     for (size_t i = 0; i < sizeof(blank) / sizeof(blank[0]); i++) {
-        int r = cl_parse(blank[i], &cmd, err, sizeof(err));
+        int r = cl_parse(blank[i], cmd, err, ERRLEN);
         if (r != 1)
             fail_msg("'%s': expected 1 (blank), got %d: %s", blank[i], r, err);
     }
@@ -135,17 +158,19 @@ static void test_blank_and_comment(void **st)
 
 static void test_line_length(void **st)
 {
-    (void)st;
-    static char line[CL_LINE_MAX + 8];
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    char *err = fx->err;
+    char line[CL_LINE_MAX + 8];
     memset(line, ' ', sizeof(line));
     memcpy(line, "list", 4);
     line[CL_LINE_MAX] = '\0'; /* exactly CL_LINE_MAX bytes: accepted */
-    parse_ok(line, CL_LIST, 0);
+    parse_ok(fx, line, CL_LIST, 0);
     line[CL_LINE_MAX] = '\n'; /* ... also with its newline */
     line[CL_LINE_MAX + 1] = '\0';
-    parse_ok(line, CL_LIST, 0);
+    parse_ok(fx, line, CL_LIST, 0);
     line[CL_LINE_MAX] = ' '; /* one more byte: refused */
-    assert_int_equal(cl_parse(line, &cmd, err, sizeof(err)), -1);
+    assert_int_equal(cl_parse(line, cmd, err, ERRLEN), -1);
     assert_string_equal(err, "list: line is longer than 4096 bytes");
 }
 
@@ -254,11 +279,13 @@ static const struct bad bad_lines[] = {
 
 static void test_bad_lines(void **st)
 {
-    (void)st;
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    char *err = fx->err;
     for (size_t i = 0; i < sizeof(bad_lines) / sizeof(bad_lines[0]); i++) {
         const struct bad *b = &bad_lines[i];
         strcpy(err, "(unchanged)");
-        int r = cl_parse(b->line, &cmd, err, sizeof(err));
+        int r = cl_parse(b->line, cmd, err, ERRLEN);
         if (r != -1)
             fail_msg("'%s': expected an error, got %d", b->line, r);
         if (strstr(err, b->error) == NULL)
@@ -268,27 +295,29 @@ static void test_bad_lines(void **st)
 
 static void test_limits(void **st)
 {
-    (void)st;
-    static char line[CL_LINE_MAX + 8];
+    struct fx *fx = *st;
+    struct cl_cmd *cmd = &fx->cmd;
+    char *err = fx->err;
+    char line[CL_LINE_MAX + 8];
     strcpy(line, "get");
     for (int i = 0; i <= CL_MAX_ARGS; i++)
         snprintf(line + strlen(line), sizeof(line) - strlen(line), " N%d", i);
-    assert_int_equal(cl_parse(line, &cmd, err, sizeof(err)), -1);
+    assert_int_equal(cl_parse(line, cmd, err, ERRLEN), -1);
     assert_string_equal(err, "get: too many arguments (at most 32)");
 
     strcpy(line, "get ");
     memset(line + 4, 'A', CL_TOKEN_MAX);
     line[4 + CL_TOKEN_MAX] = '\0';
-    assert_int_equal(cl_parse(line, &cmd, err, sizeof(err)), -1);
+    assert_int_equal(cl_parse(line, cmd, err, ERRLEN), -1);
     assert_string_equal(err, "get: word at column 5 is longer than 255 characters");
     line[4 + CL_TOKEN_MAX - 1] = '\0'; /* 255 characters: a word, but too long for a name */
-    assert_int_equal(cl_parse(line, &cmd, err, sizeof(err)), -1);
+    assert_int_equal(cl_parse(line, cmd, err, ERRLEN), -1);
     assert_non_null(strstr(err, "at most 47 characters"));
 
     /* A short error buffer is cut, never overrun. */
     char small[12];
     memset(small, 'x', sizeof(small));
-    assert_int_equal(cl_parse("speed fast", &cmd, small, 8), -1);
+    assert_int_equal(cl_parse("speed fast", cmd, small, 8), -1);
     assert_string_equal(small, "speed: ");
     assert_int_equal(small[8], 'x');
 }
@@ -296,10 +325,14 @@ static void test_limits(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_simple_commands),   cmocka_unit_test(test_speed),
-        cmocka_unit_test(test_pool_commands),     cmocka_unit_test(test_options),
-        cmocka_unit_test(test_blank_and_comment), cmocka_unit_test(test_line_length),
-        cmocka_unit_test(test_bad_lines),         cmocka_unit_test(test_limits),
+        cmocka_unit_test_setup_teardown(test_simple_commands, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_speed, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_pool_commands, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_options, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_blank_and_comment, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_line_length, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_bad_lines, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_limits, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

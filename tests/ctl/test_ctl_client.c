@@ -39,8 +39,8 @@ static void on_data(void *ctx, const char *line)
 static int exchange(const struct fake_step *steps, int n, const char *line, struct seen *seen,
                     char *err, size_t errlen, int timeout_ms)
 {
-    static struct fake_server f;
-    static struct ctlc c;
+    struct fake_server f;
+    struct ctlc c;
     assert_int_equal(fake_start(&f, GREETING, steps, n), 0);
     char cerr[256];
     if (ctlc_connect(&c, "127.0.0.1", f.port, TIMEOUT, cerr, sizeof(cerr)) != 0)
@@ -175,7 +175,7 @@ static void test_timeout(void **st)
 static void test_overlong_line(void **st)
 {
     (void)st;
-    static char big[CTLC_LINE_MAX + 100];
+    char big[CTLC_LINE_MAX + 100];
     memset(big, 'A', sizeof(big) - 1);
     big[sizeof(big) - 1] = '\0';
     const struct fake_step steps[] = {{"status", "ok 1\n", 0, 0}, {NULL, big, 0, 0}};
@@ -188,8 +188,8 @@ static void test_overlong_line(void **st)
 static void test_two_commands(void **st)
 {
     (void)st;
-    static struct fake_server f;
-    static struct ctlc c;
+    struct fake_server f;
+    struct ctlc c;
     const struct fake_step steps[] = {{"speed 2", "ok 0\n", 0, 0},
                                       {"get A.B", "* event x\nok 1\nA.B 3 deg\n", 0, 0}};
     assert_int_equal(fake_start(&f, GREETING, steps, 2), 0);
