@@ -192,8 +192,9 @@ static int check_value(enum cl_kind kind, double min, double max, char *text, do
         if (pool_name_ok(text))
             return 0;
         if (strlen(text) >= POOL_NAME_MAX) {
-            snprintf(why, whylen, "'%.60s...' is not a pool name (at most %d characters)", text,
-                     POOL_NAME_MAX - 1);
+            /* Long words are cut in the message so that it stays readable. */
+            snprintf(why, whylen, "'%.60s%s' is not a pool name (at most %d characters)", text,
+                     strlen(text) > 60 ? "..." : "", POOL_NAME_MAX - 1);
             return -1;
         }
         {
