@@ -115,6 +115,13 @@ const struct cl_opt *cl_get_opt(const struct cl_cmd *c, const char *name);
  * - num is the value for CL_K_NUMBER, CL_K_COUNT and CL_K_SPEED (0 for max), the enum ev_severity
  *   index for CL_K_SEVERITY, 0 otherwise. */
 
+/* Checks TEXT against KIND (and MIN..MAX where the kind has a range): 0 with *num set and TEXT
+ * possibly rewritten to its canonical form (lower-case severity, command word, max), or -1 with
+ * what was wrong, without a command prefix, in why ("expected a number from 0.1 to 3600, got
+ * 'x'"). TEXT must have room for CL_TOKEN_MAX bytes. */
+int cl_check_value(enum cl_kind kind, double min, double max, char *text, double *num, char *why,
+                   size_t whylen);
+
 /* The command word closest to WORD (a small edit distance, or a unique prefix), or NULL when
  * nothing is close; used for "did you mean 'pause'?". */
 const char *cl_suggest_verb(const char *word);

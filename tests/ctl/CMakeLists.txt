@@ -16,8 +16,8 @@ if(ARTSS_FUZZ)
   # The parser's own sources are compiled into the target so that libFuzzer sees their coverage;
   # the rest (pool names, severities) comes from artss_core.
   set(_cl ${CMAKE_SOURCE_DIR}/src/ctl)
-  add_executable(fuzz_cl_parse fuzz_cl_parse.c ${_cl}/cl.c ${_cl}/cl_grammar.c ${_cl}/cl_help.c
-                 ${_cl}/cl_complete.c)
+  add_executable(fuzz_cl_parse fuzz_cl_parse.c ${_cl}/cl.c ${_cl}/cl_value.c ${_cl}/cl_grammar.c
+                 ${_cl}/cl_help.c ${_cl}/cl_complete.c)
   target_compile_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_cl_parse PRIVATE artss_core)

@@ -322,6 +322,29 @@ static void test_limits(void **st)
     assert_int_equal(small[8], 'x');
 }
 
+static void test_check_value(void **st)
+{
+    (void)st;
+    char text[CL_TOKEN_MAX], why[400];
+    double num = -1;
+    strcpy(text, "Warning");
+    assert_int_equal(cl_check_value(CL_K_SEVERITY, 0, 0, text, &num, why, sizeof(why)), 0);
+    assert_string_equal(text, "warning");
+    assert_near(num, EV_WARNING, 0);
+    strcpy(text, "7");
+    assert_int_equal(cl_check_value(CL_K_COUNT, 1, 5, text, &num, why, sizeof(why)), -1);
+    assert_string_equal(why, "expected a whole number from 1 to 5, got '7'");
+    strcpy(text, "7");
+    assert_int_equal(cl_check_value(CL_K_COUNT, 0, 0, text, &num, why, sizeof(why)), 0);
+    assert_near(num, 7, 0);
+    strcpy(text, "-1e300");
+    assert_int_equal(cl_check_value(CL_K_NUMBER, 0, 0, text, &num, why, sizeof(why)), 0);
+    assert_near(num, -1e300, 0);
+    strcpy(text, "anything at all");
+    assert_int_equal(cl_check_value(CL_K_WORD, 0, 0, text, &num, why, sizeof(why)), 0);
+    assert_near(num, 0, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -333,6 +356,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_line_length, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_lines, setup, teardown),
         cmocka_unit_test_setup_teardown(test_limits, setup, teardown),
+        cmocka_unit_test(test_check_value),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
