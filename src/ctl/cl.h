@@ -115,6 +115,13 @@ const struct cl_opt *cl_get_opt(const struct cl_cmd *c, const char *name);
  * - num is the value for CL_K_NUMBER, CL_K_COUNT and CL_K_SPEED (0 for max), the enum ev_severity
  *   index for CL_K_SEVERITY, 0 otherwise. */
 
+/* Checks TEXT against KIND (and MIN..MAX where the kind has a range): 0 with *num set and TEXT
+ * possibly rewritten to its canonical form (lower-case severity, command word, max), or -1 with
+ * what was wrong, without a command prefix, in why ("expected a number from 0.1 to 3600, got
+ * 'x'"). TEXT must have room for CL_TOKEN_MAX bytes. */
+int cl_check_value(enum cl_kind kind, double min, double max, char *text, double *num, char *why,
+                   size_t whylen);
+
 /* The command word closest to WORD (a small edit distance, or a unique prefix), or NULL when
  * nothing is close; used for "did you mean 'pause'?". */
 const char *cl_suggest_verb(const char *word);
@@ -125,6 +132,10 @@ const char *cl_closest_word(const char *word, const char *const *cands, int n);
 /* Writes the help text of V: synopsis, summary, help paragraph and one line per option, lines
  * separated by '\n' and no final newline. Returns the length it needed (like snprintf). */
 int cl_help_text(const struct cl_verbspec *v, char *buf, size_t len);
+
+/* One line of the command index ('help' without a command): the synopsis padded to 32 columns,
+ * then the summary. Returns the length it needed (like snprintf). */
+int cl_help_index_line(const struct cl_verbspec *v, char *buf, size_t len);
 
 /* Tab completion, shared by artss-cli and the web console: what the word that ends at POINT of
  * LINE should be completed with. */

@@ -104,6 +104,7 @@ static void on_line(char *line)
     if (line == NULL) { /* Ctrl-D */
         printf("\n");
         c->done = true;
+        rl_callback_handler_remove(); /* or readline shows the prompt once more */
         return;
     }
     if (line[strspn(line, " \t")] != '\0')
@@ -114,6 +115,7 @@ static void on_line(char *line)
         c->done = true;
         if (r == CLI_NOCONN)
             c->status = CLI_NOCONN;
+        rl_callback_handler_remove();
         return;
     }
     c->prompt_shown = true;
@@ -148,8 +150,10 @@ static int drain(struct cli *c)
     while ((r = ctlc_read_line(&c->conn, line, sizeof(line), 0, err, sizeof(err))) > 0)
         print_async(c, line);
     if (r < 0) {
-        if (c->prompt_shown)
+        if (c->prompt_shown) {
             rl_clear_visible_line();
+            fflush(stdout); /* readline's output is buffered; clear before stderr writes */
+        }
         c->prompt_shown = false;
         fprintf(stderr, "artss-cli: %s\n", err);
         c->status = c->conn.bye[0] != '\0' ? CLI_OK : CLI_NOCONN;
