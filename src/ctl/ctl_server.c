@@ -173,7 +173,8 @@ static void handle_line(struct ctl_client *c, const char *line)
     struct ctl_out o;
     ctl_out_init(&o);
     int rc = cl_parse(line, cmd, err, sizeof(err));
-    if (rc == 1) { /* blank or comment: nothing to answer */
+    if (rc == 1) { /* blank or comment: still one reply per line, so clients stay in step */
+        reply_ok(c, &o);
         free(cmd);
         return;
     }

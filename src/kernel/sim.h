@@ -64,6 +64,7 @@ struct sim {
     atomic_bool stop;
 
     struct sim_core *core;
+    uint64_t generation; /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
     enum sim_state state;
     double speed; /* asked: 0 = as fast as possible */

@@ -146,6 +146,7 @@ struct sim_core *sim_replace_core(struct sim *s, struct sim_core *fresh, const c
 {
     struct sim_core *old = s->core;
     s->core = fresh;
+    s->generation++;
     s->log.epoch = &fresh->epoch;
     s->state = SIM_READY;
     s->speed = fresh->cfg.speed;

@@ -4,3 +4,6 @@ set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/d
 add_test(NAME system_control COMMAND ${PYTHON3} -m unittest -v test_control
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_control PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)
+add_test(NAME system_link COMMAND ${PYTHON3} -m unittest -v test_link
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_link PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)

@@ -11,6 +11,7 @@
 
 #include "config/cfg.h"
 #include "ctl/ctl_server.h"
+#include "iface/ttc.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
 #include "util/ioloop.h"
@@ -171,7 +172,8 @@ static const char *endpoint(const struct opts *o, const struct sim_core *c, int 
     return v != NULL ? v : addr_defaults[i];
 }
 
-static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv)
+static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv,
+                   const struct ttc_server *ttc)
 {
     const struct sim_core *c = s->core;
     char utc[40];
@@ -180,10 +182,15 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
            c->cfg.scen->name, c->cfg.scenario_path);
     printf("  epoch %s, %d models, %d pool entries\n", utc, c->nmodels, c->pool.count);
     printf("  control port   %s:%u   (artss-cli --port %u)\n", srv->host, srv->port, srv->port);
-    printf("  telemetry      %s   (CCSDS TM packets; not served by this build yet)\n",
-           endpoint(o, c, 1));
-    printf("  telecommands   %s   (CCSDS TC packets; not served by this build yet)\n",
-           endpoint(o, c, 2));
+    if (ttc != NULL) {
+        printf("  telemetry      %s:%u   (CCSDS TM packets: artss-tmdump --connect %s:%u)\n",
+               ttc->tm.host, ttc->tm.port, ttc->tm.host, ttc->tm.port);
+        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --port %u)\n",
+               ttc->tc.host, ttc->tc.port, ttc->tc.port);
+    } else {
+        printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
+               c->cfg.sc->name);
+    }
     printf("  console        http://%s/   (web console; not served by this build yet)\n",
            endpoint(o, c, 3));
     printf("  event log      %s\n", o->log_path);
@@ -253,6 +260,15 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    struct ttc_server *ttc = NULL;
+    if (s->core->tms != NULL) {
+        ttc = calloc(1, sizeof(*ttc));
+        if (ttc == NULL || ttc_open(ttc, s, &loop, endpoint(&o, s->core, 1),
+                                    endpoint(&o, s->core, 2), err, sizeof(err)) != 0) {
+            fprintf(stderr, "artss: %s\n", ttc != NULL ? err : "out of memory");
+            return 1;
+        }
+    }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
     sigemptyset(&mask);
@@ -275,12 +291,14 @@ int main(int argc, char **argv)
         sim_start(s, NULL, err, sizeof(err));
         sim_unlock(s);
     }
-    banner(s, &o, srv);
+    banner(s, &o, srv, ttc);
 
     const char *why = "shutdown";
     while (!srv->shutdown) {
         io_run_once(&loop, 20);
         ctl_server_poll(srv);
+        if (ttc != NULL)
+            ttc_poll(ttc);
         evlog_flush_file(&s->log);
         struct signalfd_siginfo si;
         if (sfd >= 0 && read(sfd, &si, sizeof(si)) == (ssize_t)sizeof(si)) {
@@ -296,6 +314,9 @@ int main(int argc, char **argv)
     sim_unlock(s);
     pthread_join(th, NULL);
     ctl_server_close(srv, why);
+    if (ttc != NULL)
+        ttc_close(ttc);
+    free(ttc);
     io_close(&loop);
     if (sfd >= 0)
         close(sfd);
