@@ -24,6 +24,8 @@ enum cl_verb {
     CL_RELEASE,
     CL_LOG,
     CL_HELP,
+    CL_TC,
+    CL_DWELL,
     CL_NVERBS
 };
 

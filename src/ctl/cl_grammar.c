@@ -172,6 +172,36 @@ static const struct cl_verbspec grammar[] = {
         .args = {{"COMMAND", CL_K_VERB, CL_OPTIONAL, 0, 0}},
         .nargs = 1,
     },
+    {
+        .word = "tc",
+        .verb = CL_TC,
+        .synopsis = "tc MNEMONIC [VALUE]",
+        .summary = "send a telecommand, as the ground would over the TC link",
+        .help = "Builds the CCSDS telecommand packet of MNEMONIC from the spacecraft's "
+                "telecommand database and hands it to the same decoder as packets from the TC "
+                "link: it is validated (data word range or state, arming of critical commands, "
+                "simulator running), counted, and executed on the next 250 ms subsystem tick. "
+                "VALUE is a state name or a number in the command's engineering unit; for "
+                "TC_ARM it is the mnemonic of the critical command to arm. The reply names the "
+                "opcode and data word, or the reject reason.",
+        .args = {{"MNEMONIC", CL_K_WORD, 0, 0, 0}, {"VALUE", CL_K_WORD, CL_OPTIONAL, 0, 0}},
+        .nargs = 2,
+    },
+    {
+        .word = "dwell",
+        .verb = CL_DWELL,
+        .synopsis = "dwell PARAM...|off",
+        .summary = "telemeter parameters every 0.25 s (dwell mode), or stop",
+        .help = "Selects up to four telemetry parameters (names of the telemetry database, "
+                "e.g. FDM_ROLL) and puts the telemetry formatter in dwell mode: a dwell packet "
+                "with their raw values every 0.25 s beside the 2 s minor frames. 'dwell off' "
+                "clears the selection and returns to normal mode. The same as the TM_DWELL_ON "
+                "and TM_DWELL_OFF telecommands, but an instructor action: it does not count as a "
+                "telecommand.",
+        .args = {{"PARAM", CL_K_WORD, CL_REPEAT, 0, 0}},
+        .nargs = 1,
+        .instructor = true,
+    },
 };
 
 #define NGRAMMAR ((int)(sizeof(grammar) / sizeof(grammar[0])))

@@ -2,6 +2,8 @@
  * modification, the log, help. */
 #include "ctl/ctl_exec.h"
 
+#include "tmtc/tms.h"
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -166,7 +168,7 @@ static int show_log(struct sim *s, const struct cl_cmd *cmd, struct ctl_out *o, 
     const struct cl_opt *last = cl_get_opt(cmd, "last");
     const struct cl_opt *sev = cl_get_opt(cmd, "severity");
     int want = last != NULL ? (int)last->num : 20;
-    enum ev_severity min = EV_INFO;
+    enum ev_severity min = EV_DEBUG;
     if (sev != NULL && ev_severity_parse(sev->value, &min) != 0) {
         snprintf(err, errlen, "log: --severity: expected debug, info, warning or error, got '%s'",
                  sev->value);
@@ -196,11 +198,14 @@ static int show_log(struct sim *s, const struct cl_cmd *cmd, struct ctl_out *o, 
 
 static int help(const struct cl_cmd *cmd, struct ctl_out *o, char *err, size_t errlen)
 {
+    char text[4096];
     if (cmd->nargs == 0) {
         int n;
         const struct cl_verbspec *g = cl_grammar(&n);
-        for (int i = 0; i < n; i++)
-            ctl_out_line(o, "%-34s %s", g[i].synopsis, g[i].summary);
+        for (int i = 0; i < n; i++) {
+            cl_help_index_line(&g[i], text, sizeof(text));
+            ctl_out_line(o, "%s", text);
+        }
         return 0;
     }
     const struct cl_verbspec *v = cl_lookup(cmd->args[0]);
@@ -208,16 +213,60 @@ static int help(const struct cl_cmd *cmd, struct ctl_out *o, char *err, size_t e
         snprintf(err, errlen, "help: no command '%s' (try 'help')", cmd->args[0]);
         return -1;
     }
-    ctl_out_line(o, "%s", v->synopsis);
-    ctl_out_line(o, "%s", v->summary);
-    /* The help paragraph may hold several lines; each becomes a data line. */
-    const char *p = v->help;
-    while (p != NULL && *p != '\0') {
-        const char *nl = strchr(p, '\n');
-        int len = nl != NULL ? (int)(nl - p) : (int)strlen(p);
-        ctl_out_line(o, "%.*s", len, p);
-        p = nl != NULL ? nl + 1 : NULL;
+    /* The text holds several lines; each becomes a data line. */
+    cl_help_text(v, text, sizeof(text));
+    for (char *line = text, *nl; line != NULL; line = nl != NULL ? nl + 1 : NULL) {
+        nl = strchr(line, '\n');
+        if (nl != NULL)
+            *nl = '\0';
+        ctl_out_line(o, "%s", line);
     }
+    return 0;
+}
+
+static int telecommand(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+                       char *err, size_t errlen)
+{
+    struct sim_core *c = s->core;
+    if (c->tms == NULL) {
+        snprintf(err, errlen, "tc: spacecraft %s has no telecommand database", c->cfg.sc->name);
+        return -1;
+    }
+    struct tc_cmd tc;
+    char why[300];
+    if (tms_tc_by_name(c->tms, c, s->state == SIM_RUNNING, cmd->args[0],
+                       cmd->nargs > 1 ? cmd->args[1] : NULL, user, &s->log, &tc, why,
+                       sizeof(why)) != 0) {
+        snprintf(err, errlen, "tc: %s", why);
+        return -1;
+    }
+    ctl_out_line(o, "accepted %s opcode 0x%04X data %u: executes on the next subsystem tick",
+                 tc.mnemonic, tc.opcode, (unsigned)tc.raw);
+    return 0;
+}
+
+static int dwell(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+                 char *err, size_t errlen)
+{
+    struct sim_core *c = s->core;
+    if (c->tms == NULL) {
+        snprintf(err, errlen, "dwell: spacecraft %s has no telemetry database", c->cfg.sc->name);
+        return -1;
+    }
+    const char *names[CL_MAX_ARGS];
+    for (int i = 0; i < cmd->nargs; i++)
+        names[i] = cmd->args[i];
+    char why[300];
+    if (tms_dwell_select(c->tms, names, cmd->nargs, why, sizeof(why)) != 0) {
+        snprintf(err, errlen, "dwell: %s", why);
+        return -1;
+    }
+    bool off = strcmp(names[0], "off") == 0;
+    evlog_add(&s->log, c->t_ns, EV_INFO, "tm", user, off ? "dwell off" : "dwell on %s%s%s%s%s%s%s",
+              names[0], cmd->nargs > 1 ? " " : "", cmd->nargs > 1 ? names[1] : "",
+              cmd->nargs > 2 ? " " : "", cmd->nargs > 2 ? names[2] : "", cmd->nargs > 3 ? " " : "",
+              cmd->nargs > 3 ? names[3] : "");
+    ctl_out_line(o, off ? "dwell off" : "dwell on: %d parameters every 0.25 s", cmd->nargs);
     return 0;
 }
 
@@ -254,6 +303,10 @@ int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return show_log(s, cmd, out, err, errlen);
     case CL_HELP:
         return help(cmd, out, err, errlen);
+    case CL_TC:
+        return telecommand(s, cmd, user, out, err, errlen);
+    case CL_DWELL:
+        return dwell(s, cmd, user, out, err, errlen);
     default:
         snprintf(err, errlen, "%s: not handled here", cl_verb_word(cmd->verb));
         return -1;

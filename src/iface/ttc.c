@@ -137,14 +137,16 @@ static void client_read(struct ttc_client *c)
 static void client_event(void *ctx, uint32_t events)
 {
     struct ttc_client *c = ctx;
-    if (events & (EPOLLERR | EPOLLHUP)) {
-        client_close(c, "connection error");
-        return;
-    }
     if ((events & EPOLLOUT) && client_flush(c) != 0)
         return;
-    if (events & EPOLLIN)
+    /* Read before looking at hang-ups: a peer that sent its last line and closed is "closed by
+     * peer", and the level-triggered loop brings us back for whatever is left. */
+    if (events & EPOLLIN) {
         client_read(c);
+        return;
+    }
+    if (events & (EPOLLERR | EPOLLHUP))
+        client_close(c, "connection error");
 }
 
 static void accept_event(void *ctx, uint32_t events)

@@ -11,8 +11,8 @@
 #include "kernel/sim.h"
 #include "kernel/sim_bind.h"
 
-#define TICKS_PER_FRAME (TM_PERIOD_NS / MODEL_TICK_NS)
-#define TICKS_PER_DWELL (TM_DWELL_NS / MODEL_TICK_NS)
+#define TICKS_PER_FRAME     (TM_PERIOD_NS / MODEL_TICK_NS)
+#define TICKS_PER_DWELL     (TM_DWELL_NS / MODEL_TICK_NS)
 #define TICKS_PER_SUBSYSTEM 25 /* 250 ms: when queued commands execute */
 
 static bool exists(const char *path)
@@ -159,9 +159,10 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
     int n = tm_limits_check(t->tmdb, &t->tm, ev, 16);
     for (int i = 0; i < n && i < 16; i++) {
         const struct tm_param *p = &t->tmdb->p[ev[i].param];
-        enum ev_severity sev = ev[i].to == TM_LIM_NOMINAL                                 ? EV_INFO
-                               : ev[i].to == TM_LIM_HARD_LOW || ev[i].to == TM_LIM_HARD_HIGH ? EV_ERROR
-                                                                                          : EV_WARNING;
+        enum ev_severity sev = ev[i].to == TM_LIM_NOMINAL ? EV_INFO
+                               : ev[i].to == TM_LIM_HARD_LOW || ev[i].to == TM_LIM_HARD_HIGH
+                                   ? EV_ERROR
+                                   : EV_WARNING;
         evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s", p->name, ev[i].eng,
                   p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to));
     }
@@ -208,8 +209,9 @@ enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const
     t->queue[t->nqueue] = *cmd;
     snprintf(t->queue_user[t->nqueue], sizeof(t->queue_user[0]), "%s", user ? user : "");
     t->nqueue++;
-    evlog_add(log, c->t_ns, EV_INFO, "tc", user, "telecommand accepted: %s (opcode 0x%04X, data %u)",
-              cmd->mnemonic, cmd->opcode, (unsigned)cmd->raw);
+    evlog_add(log, c->t_ns, EV_INFO, "tc", user,
+              "telecommand accepted: %s (opcode 0x%04X, data %u)", cmd->mnemonic, cmd->opcode,
+              (unsigned)cmd->raw);
     tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
     return TC_ACCEPTED;
 }
@@ -229,4 +231,50 @@ uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
         fn(ctx, p->data, p->len);
     }
     return last > after ? last : after;
+}
+
+int tms_tc_by_name(struct tms *t, struct sim_core *c, bool running, const char *mnemonic,
+                   const char *value, const char *user, struct evlog *log, struct tc_cmd *cmd,
+                   char *err, size_t errlen)
+{
+    uint8_t pkt[TC_PKT_LEN];
+    /* The control language's packets count on their own sequence, like a second ground station. */
+    size_t n =
+        tc_build_packet(t->tcdb, mnemonic, value, (uint16_t)(t->tc.accepted + t->tc.rejected), pkt,
+                        sizeof(pkt), err, errlen);
+    if (n == 0)
+        return -1;
+    enum tc_reject r = tms_submit(t, c, running, pkt, n, user, log, cmd);
+    if (r != TC_ACCEPTED)
+        snprintf(err, errlen, "telecommand %s rejected: %s", mnemonic, tc_reject_name(r));
+    return r == TC_ACCEPTED ? 0 : -1;
+}
+
+int tms_dwell_select(struct tms *t, const char *const *names, int n, char *err, size_t errlen)
+{
+    if (n == 1 && strcmp(names[0], "off") == 0) {
+        tm_dwell_clear(&t->tm);
+        t->tm.mode = TM_MODE_NORMAL;
+        return 0;
+    }
+    /* Check every name before changing anything. */
+    int idx[TM_DWELL_MAX];
+    if (n > TM_DWELL_MAX) {
+        snprintf(err, errlen, "at most %d parameters can dwell, got %d", TM_DWELL_MAX, n);
+        return -1;
+    }
+    for (int i = 0; i < n; i++) {
+        idx[i] = tmdb_find(t->tmdb, names[i]);
+        if (idx[i] < 0) {
+            snprintf(err, errlen, "no telemetry parameter '%s' (see artss-tmdump --list)",
+                     names[i]);
+            return -1;
+        }
+    }
+    tm_dwell_clear(&t->tm);
+    for (int i = 0; i < n; i++)
+        if (tm_dwell_add(&t->tm, t->tmdb, idx[i], err, errlen) != 0)
+            return -1;
+    t->tm.mode = TM_MODE_DWELL;
+    return 0;
 }

@@ -19,8 +19,8 @@ struct sim_core;
 struct evlog;
 struct model_setup;
 
-#define TMS_RING  1024 /* packets kept for the link: 34 minutes of frames in real time */
-#define TMS_QUEUE 64   /* accepted commands waiting for the next subsystem tick */
+#define TMS_RING    1024 /* packets kept for the link: 34 minutes of frames in real time */
+#define TMS_QUEUE   64   /* accepted commands waiting for the next subsystem tick */
 #define TMS_PKT_MAX TM_PKT_FRAME_LEN
 
 struct tms_packet {
@@ -61,6 +61,14 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log);
  * (TC_ACCEPTED = queued for the next subsystem tick); *cmd gets the decoded command. */
 enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const uint8_t *pkt,
                           size_t len, const char *user, struct evlog *log, struct tc_cmd *cmd);
+
+/* `tc MNEMONIC [VALUE]`: builds the packet from the database and submits it like one from the
+ * link. Returns the reject reason; err explains a packet that could not even be built (-1). */
+int tms_tc_by_name(struct tms *t, struct sim_core *c, bool running, const char *mnemonic,
+                   const char *value, const char *user, struct evlog *log, struct tc_cmd *cmd,
+                   char *err, size_t errlen);
+/* `dwell PARAM...|off`: replaces the dwell selection (an instructor action, not a telecommand). */
+int tms_dwell_select(struct tms *t, const char *const *names, int n, char *err, size_t errlen);
 
 /* Copies packets with seq > after into the caller's hands: calls fn for each, oldest first, and
  * returns the last seq given (or after). *lost counts packets already overwritten. */

@@ -164,7 +164,9 @@ class ControlPort(unittest.TestCase):
         for w in ("status", "init", "start", "pause", "continue", "speed", "shutdown", "list",
                   "get", "watch", "set", "release", "log", "help"):
             self.assertIn(w, words)
-        self.assertTrue(self.c.ok("help speed").lines[0].startswith("speed"))
+        self.assertEqual(self.c.ok("help speed").lines[0], "usage: speed FACTOR|max")
+        for w in ("tc", "dwell"):
+            self.assertIn(w, words)
 
 
 class Robustness(unittest.TestCase):
