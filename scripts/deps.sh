@@ -3,10 +3,12 @@
 # so that `make run` and `make test` work on a fresh Debian 12 machine and cost nothing afterwards.
 set -eu
 
-# Build and run: compiler, CMake, and the libraries named in the README's dependency table.
-RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev"
-# Tests: unit-test framework, sanitizer runtimes, formatter, and the system tests' interpreter.
-TESTING="libcmocka-dev clang libclang-rt-14-dev clang-format python3"
+# Build and run: compiler, CMake, the libraries named in the README's dependency table, and what
+# configuring the build needs because the tests are part of it (cmocka, xmllint, python3).
+RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
+         libcmocka-dev libxml2-utils python3"
+# Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test.
+TESTING="clang libclang-rt-14-dev clang-format tshark"
 
 want="$RUNTIME"
 [ "${1:-}" = "--test" ] && want="$RUNTIME $TESTING"

@@ -11,14 +11,17 @@ add_test(NAME tmdump_stream
 set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 
 find_program(XMLLINT xmllint)
-set(XTCE_XSD /work/shared/reference/data/xtce-1.2.xsd CACHE FILEPATH "XTCE 1.2 schema for the export test")
+# The schema comes with the project's shared reference data, beside the checkout.
+set(XTCE_XSD ${CMAKE_SOURCE_DIR}/../shared/reference/data/xtce-1.2.xsd CACHE FILEPATH
+    "XTCE 1.2 schema for the export test")
 if(XMLLINT AND EXISTS ${XTCE_XSD})
   add_test(NAME xtce_validate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xtce_test.sh $<TARGET_FILE:artss-tmdump>
                    ${CMAKE_SOURCE_DIR}/data ${XTCE_XSD} ${CMAKE_CURRENT_BINARY_DIR}/xtce)
   set_tests_properties(xtce_validate PROPERTIES LABELS "tmtc")
 else()
-  message(WARNING "xmllint or ${XTCE_XSD} missing: the XTCE validation test is not registered")
+  # A missing validator must fail the run, not hide the test.
+  message(FATAL_ERROR "xmllint (libxml2-utils) or ${XTCE_XSD} missing: cannot validate the XTCE export")
 endif()
 
 find_program(PYTHON3 python3)

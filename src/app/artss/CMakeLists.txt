@@ -1,2 +1,2 @@
-add_executable(artss main.c)
+add_executable(artss main.c subcmd.c cmd_export.c)
 target_link_libraries(artss PRIVATE artss_core)

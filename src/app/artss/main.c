@@ -14,6 +14,7 @@
 #include "iface/ttc.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
+#include "subcmd.h"
 #include "util/ioloop.h"
 
 struct opts {
@@ -58,8 +59,11 @@ static void usage(FILE *f)
             "  --check               load and validate the configuration, print it, and exit\n"
             "  --list-models         list the models this build can run, and exit\n"
             "  --version             print the version and exit\n"
-            "  --help                print this help and exit\n",
+            "  --help                print this help and exit\n\n"
+            "Subcommands:\n",
             ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3]);
+    for (const struct subcmd *c = artss_subcmds; c->name != NULL; c++)
+        fprintf(f, "  %s\n", c->synopsis);
 }
 
 static int parse_opts(int argc, char **argv, struct opts *o)
@@ -210,6 +214,13 @@ static int check_only(const struct sim *s)
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && argv[1][0] != '-') {
+        for (const struct subcmd *c = artss_subcmds; c->name != NULL; c++)
+            if (strcmp(argv[1], c->name) == 0)
+                return c->run(argc - 1, argv + 1);
+        fprintf(stderr, "artss: unknown subcommand '%s' (see artss --help)\n", argv[1]);
+        return 2;
+    }
     struct opts o;
     if (parse_opts(argc, argv, &o) != 0)
         return 2;
