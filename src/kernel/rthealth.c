@@ -59,12 +59,14 @@ void rth_lateness(struct rthealth *h, int64_t late_ns)
         h->max_late_ns = late_ns;
 }
 
-void rth_after_tick(struct rthealth *h, int64_t wall_ns, int64_t sim_ns, int64_t cpu_ns)
+void rth_after_tick(struct rthealth *h, int64_t wall_ns, int64_t sim_ns)
 {
     h->ticks++;
     int64_t dw = wall_ns - h->win_wall0_ns;
     if (dw < WINDOW_NS)
         return;
+    /* The thread's CPU clock is a system call, not a vDSO read: once a window, not per tick. */
+    int64_t cpu_ns = rth_thread_cpu_ns();
     h->load_pct = 100.0 * (double)(cpu_ns - h->win_cpu0_ns) / (double)dw;
     h->speed = (double)(sim_ns - h->win_sim0_ns) / (double)dw;
     if (h->load_pct > h->peak_load_pct)

@@ -28,8 +28,9 @@ struct rthealth {
 
 void rth_reset(struct rthealth *h, int64_t wall_ns, int64_t sim_ns, int64_t cpu_ns);
 void rth_lateness(struct rthealth *h, int64_t late_ns);
-/* Called after each tick's work; closes a window every second of wall time. */
-void rth_after_tick(struct rthealth *h, int64_t wall_ns, int64_t sim_ns, int64_t cpu_ns);
+/* Called after each tick's work, on the simulation thread; closes a window every second of wall
+ * time, reading that thread's CPU clock then. */
+void rth_after_tick(struct rthealth *h, int64_t wall_ns, int64_t sim_ns);
 /* Lateness percentile (0..100) in nanoseconds, from the histogram. */
 int64_t rth_percentile_ns(const struct rthealth *h, double pct);
 

@@ -176,7 +176,7 @@ static void run_tick(struct sim *s)
         s->health.win_cpu0_ns = rth_thread_cpu_ns();
     sim_core_tick(s->core, &s->log);
     write_kernel_entries(s);
-    rth_after_tick(&s->health, rth_now_ns(), s->core->t_ns, rth_thread_cpu_ns());
+    rth_after_tick(&s->health, rth_now_ns(), s->core->t_ns);
 }
 
 /* Lets a waiting command thread take the lock between two ticks. */
