@@ -24,7 +24,7 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 $(BUILD_SAN)/CMakeCache.txt:
-	CC=clang cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=Debug -DARTSS_SANITIZE=ON
+	CC=clang cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=Debug -DARTSS_SANITIZE=ON -DARTSS_FUZZ=ON
 
 build-san: deps-test $(BUILD_SAN)/CMakeCache.txt
 	cmake --build $(BUILD_SAN) -j $(JOBS)
@@ -33,7 +33,8 @@ run: build
 	$(BUILD)/artss --scenario $(SCENARIO) $(ARTSS_FLAGS)
 
 # Every test, twice: an optimised build, then a build under AddressSanitizer and
-# UndefinedBehaviorSanitizer. The format check keeps the tree in the repository's style.
+# UndefinedBehaviorSanitizer, where the libFuzzer targets also run for a bounded time.
+# The format check keeps the tree in the repository's style.
 test: deps-test build build-san
 	scripts/check-format.sh
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -26,7 +26,7 @@ if(ARTSS_FUZZ)
              COMMAND ${_f} -max_total_time=${ARTSS_FUZZ_SECONDS} -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
                      ${CMAKE_CURRENT_BINARY_DIR}/corpus_${_f} ${_seed_${_f}})
-    set_tests_properties(${_f} PROPERTIES LABELS "fuzz;nosan"
+    set_tests_properties(${_f} PROPERTIES LABELS "fuzz"
                          ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
   endforeach()
 endif()
