@@ -7,3 +7,9 @@ foreach(t attitude orbit geo eclipse model env)
   artss_unit_test(test_fdm_${t} test_fdm_${t}.c LABELS fdm)
   target_link_libraries(test_fdm_${t} PRIVATE fdm_harness)
 endforeach()
+
+# Sun and Moon against libnova's VSOP87 and ELP 2000-82B: an ephemeris implementation independent
+# of ERFA.
+find_library(NOVA_LIB nova REQUIRED)
+artss_unit_test(test_fdm_ephem_ref test_fdm_ephem_ref.c LABELS fdm)
+target_link_libraries(test_fdm_ephem_ref PRIVATE fdm_harness ${NOVA_LIB})

@@ -165,6 +165,7 @@ class Link(unittest.TestCase):
             (tc_packet(noop, 0, self.apid, crc_ok=False), 4),        # bad CRC
             (tc_packet(noop, 0, self.apid)[:-3], None),              # truncated: waits, no verdict
             (tc_packet(0x7777, 0, self.apid), 8),                    # unknown opcode
+            (tc_packet(0x0012, 7, self.apid), 9),                    # TM_MODE 7: no such state
             (tc_packet(noop, 0, (self.apid + 1) & 0x7FF), 6),        # unknown APID
             (tc_packet(reset, 0, self.apid), 10),                    # critical without arm
         ]
