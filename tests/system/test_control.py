@@ -16,6 +16,14 @@ def elapsed(client):
     return float(status(client).field("elapsed_s"))
 
 
+def timed_elapsed(client):
+    """Simulation time and the wall time it belongs to: the middle of the round trip, so that
+    the test's own scheduling delays do not count."""
+    w0 = time.monotonic()
+    t = elapsed(client)
+    return t, (w0 + time.monotonic()) / 2
+
+
 class ControlPort(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -59,12 +67,13 @@ class ControlPort(unittest.TestCase):
 
     def test_speed_10_runs_ten_times_real_time(self):
         self.c.ok("speed 10")
-        t0, w0 = elapsed(self.c), time.monotonic()
-        time.sleep(2.0)
-        t1, w1 = elapsed(self.c), time.monotonic()
+        t0, w0 = timed_elapsed(self.c)
+        time.sleep(3.0)
+        t1, w1 = timed_elapsed(self.c)
         ratio = (t1 - t0) / (w1 - w0)
         # Paced by absolute deadlines, the ratio is exact up to one 10 ms tick at each end of the
-        # window and the command round trips (a few ms): 5% covers that on a loaded machine.
+        # 3 s window (0.1 s of simulation: 0.3%) and what is left of the round trips' jitter:
+        # 5% covers that on a loaded machine.
         self.assertAlmostEqual(ratio, 10.0, delta=0.5)
         r = status(self.c)
         achieved = float(r.field("speed").split()[-1])
