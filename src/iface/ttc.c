@@ -262,6 +262,12 @@ static void deliver(struct ttc_server *t, const char *data, size_t len)
 void ttc_poll(struct ttc_server *t)
 {
     struct sim *s = t->sim;
+    /* Every lock taken makes the simulation thread stop between two ticks; busy sockets wake
+     * this loop far more often than packets are made, so collect at most every TTC_POLL_NS. */
+    int64_t now = rth_now_ns();
+    if (now - t->last_poll_ns < TTC_POLL_NS)
+        return;
+    t->last_poll_ns = now;
     sb_clear(&t->batch);
     sim_lock(s);
     if (s->generation != t->generation) { /* init built a new instance: its packets start at 1 */

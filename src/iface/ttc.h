@@ -19,6 +19,7 @@
 #define TTC_MAX_BAD     32         /* rejected telecommand packets in a row before disconnecting */
 #define TTC_TC_MAX      256        /* largest telecommand packet accepted on the link, bytes */
 #define TTC_SNDBUF      (64 << 10) /* kernel send buffer of a telemetry client */
+#define TTC_POLL_NS     5000000LL  /* collect new packets at most this often (5 ms) */
 
 struct ttc_server;
 
@@ -54,6 +55,7 @@ struct ttc_server {
     uint64_t generation; /* of the core whose packets last_seq counts */
     uint64_t last_seq;
     uint64_t ring_lost;
+    int64_t last_poll_ns;
     struct strbuf batch;
 };
 
