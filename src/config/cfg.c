@@ -9,7 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "config/cfg_errors.h"
+#include "config/yamlload.h"
 #include "config/yamlpos.h"
 #include "kernel/simtime.h"
 #include "models/registry.h"
@@ -173,25 +173,6 @@ static int build_spacecraft_schema(struct cfg *c)
 
 /* ---- Validation ---------------------------------------------------------------------------- */
 
-static int fail_at(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt,
-                   ...) __attribute__((format(printf, 5, 6)));
-
-static int fail_at(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt,
-                   ...)
-{
-    char why[400];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(why, sizeof(why), fmt, ap);
-    va_end(ap);
-    int line = yamlpos_line(path, keypath);
-    if (line > 0)
-        snprintf(err, errlen, "%s:%d: %s: %s", path, line, keypath, why);
-    else
-        snprintf(err, errlen, "%s: %s: %s", path, keypath, why);
-    return -1;
-}
-
 static int check_scenario(struct cfg *c, char *err, size_t errlen)
 {
     const struct cfg_scenario_doc *s = c->scen;
@@ -199,13 +180,13 @@ static int check_scenario(struct cfg *c, char *err, size_t errlen)
     char why[200];
     struct simtime_epoch ep;
     if (simtime_parse_utc(s->epoch, s->ut1_utc, &ep, why, sizeof(why)) != 0)
-        return fail_at(err, errlen, p, "epoch", "%s", why);
+        return yl_fail(err, errlen, p, "epoch", "%s", why);
     if (fabs(s->ut1_utc) > 0.9)
-        return fail_at(err, errlen, p, "ut1_utc",
+        return yl_fail(err, errlen, p, "ut1_utc",
                        "UT1-UTC is kept within 0.9 s by leap seconds, got %g", s->ut1_utc);
     c->speed = 1.0;
     if (s->speed != NULL && cfg_parse_speed(s->speed, &c->speed) != 0)
-        return fail_at(err, errlen, p, "speed",
+        return yl_fail(err, errlen, p, "speed",
                        "expected a factor from 0.1 to 100 or 'max', got '%s'", s->speed);
     if (s->network != NULL) {
         const char *keys[] = {"control", "tm", "tc", "console"};
@@ -216,7 +197,7 @@ static int check_scenario(struct cfg *c, char *err, size_t errlen)
             uint16_t port;
             if (vals[i] != NULL && cfg_parse_addr(vals[i], host, sizeof(host), &port) != 0) {
                 snprintf(kp, sizeof(kp), "network.%s", keys[i]);
-                return fail_at(err, errlen, p, kp, "expected HOST:PORT, got '%s'", vals[i]);
+                return yl_fail(err, errlen, p, kp, "expected HOST:PORT, got '%s'", vals[i]);
             }
         }
     }
@@ -234,14 +215,14 @@ static int check_spacecraft(struct cfg *c, char *err, size_t errlen)
         snprintf(kp, sizeof(kp), "models[%u]", i);
         const struct model_def *m = registry_find(d->models[i]);
         if (m == NULL)
-            return fail_at(err, errlen, p, kp,
+            return yl_fail(err, errlen, p, kp,
                            "no model named '%s' in this build (see `artss "
                            "--list-models`)",
                            d->models[i]);
         for (int r = 0; r < n; r++) {
             if (reg[r] == m) {
                 if (c->enabled[r])
-                    return fail_at(err, errlen, p, kp, "model '%s' is listed twice", m->name);
+                    return yl_fail(err, errlen, p, kp, "model '%s' is listed twice", m->name);
                 c->enabled[r] = true;
             }
         }
@@ -250,19 +231,19 @@ static int check_spacecraft(struct cfg *c, char *err, size_t errlen)
         const struct model_def *m = reg[r];
         if (!c->enabled[r]) {
             if (d->sections[r] != NULL)
-                return fail_at(err, errlen, p, m->name, "section given but '%s' is not in `models`",
+                return yl_fail(err, errlen, p, m->name, "section given but '%s' is not in `models`",
                                m->name);
             continue;
         }
         if (m->params_fields != NULL && d->sections[r] == NULL)
-            return fail_at(err, errlen, p, "models",
+            return yl_fail(err, errlen, p, "models",
                            "model '%s' is listed but its section '%s:' is missing", m->name,
                            m->name);
         if (m->check_params != NULL && d->sections[r] != NULL) {
             char field[128] = "", why[300] = "";
             if (m->check_params(d->sections[r], field, sizeof(field), why, sizeof(why)) != 0) {
                 snprintf(kp, sizeof(kp), "%s%s%s", m->name, field[0] ? "." : "", field);
-                return fail_at(err, errlen, p, kp, "%s", why);
+                return yl_fail(err, errlen, p, kp, "%s", why);
             }
         }
     }
@@ -279,7 +260,7 @@ static int check_initial(struct cfg *c, char *err, size_t errlen)
         if (c->scen->initial[r] != NULL && !c->enabled[r]) {
             char kp[64];
             snprintf(kp, sizeof(kp), "initial.%s", reg[r]->name);
-            return fail_at(err, errlen, c->scenario_path, kp,
+            return yl_fail(err, errlen, c->scenario_path, kp,
                            "spacecraft '%s' does not run model '%s'", c->sc->name, reg[r]->name);
         }
     }
@@ -287,27 +268,6 @@ static int check_initial(struct cfg *c, char *err, size_t errlen)
 }
 
 /* ---- Loading ----------------------------------------------------------------------------- */
-
-static int load_doc(const char *path, const cyaml_schema_value_t *top, void **out, char *err,
-                    size_t errlen)
-{
-    struct cfg_errors ce;
-    cfg_errors_init(&ce);
-    cyaml_config_t conf = {
-        .log_fn = cfg_errors_log,
-        .log_ctx = &ce,
-        .mem_fn = cyaml_mem,
-        .log_level = CYAML_LOG_ERROR,
-        .flags = CYAML_CFG_DEFAULT,
-    };
-    cyaml_err_t e = cyaml_load_file(path, &conf, top, (cyaml_data_t **)out, NULL);
-    if (e != CYAML_OK) {
-        cfg_errors_format(&ce, path, cyaml_strerror(e), err, errlen);
-        *out = NULL;
-        return -1;
-    }
-    return 0;
-}
 
 static void resolve_scenario(const char *data_dir, const char *scenario, char *path, size_t len)
 {
@@ -334,13 +294,13 @@ int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *er
         cfg_free(c);
         return -1;
     }
-    if (load_doc(c->scenario_path, &c->scen_top, (void **)&c->scen, err, errlen) != 0 ||
+    if (yl_load(c->scenario_path, &c->scen_top, (void **)&c->scen, err, errlen) != 0 ||
         check_scenario(c, err, errlen) != 0)
         goto fail;
 
     const char *sc = c->scen->spacecraft;
     if (strchr(sc, '/') != NULL || strcmp(sc, "..") == 0 || strcmp(sc, ".") == 0) {
-        fail_at(err, errlen, c->scenario_path, "spacecraft",
+        yl_fail(err, errlen, c->scenario_path, "spacecraft",
                 "expected a spacecraft name (a directory under %s/spacecraft), got '%s'", data_dir,
                 sc);
         goto fail;
@@ -349,11 +309,11 @@ int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *er
     snprintf(c->spacecraft_path, sizeof(c->spacecraft_path), "%s/spacecraft.yaml",
              c->spacecraft_dir);
     if (!file_exists(c->spacecraft_path)) {
-        fail_at(err, errlen, c->scenario_path, "spacecraft", "no spacecraft '%s' (%s missing)", sc,
+        yl_fail(err, errlen, c->scenario_path, "spacecraft", "no spacecraft '%s' (%s missing)", sc,
                 c->spacecraft_path);
         goto fail;
     }
-    if (load_doc(c->spacecraft_path, &c->sc_top, (void **)&c->sc, err, errlen) != 0 ||
+    if (yl_load(c->spacecraft_path, &c->sc_top, (void **)&c->sc, err, errlen) != 0 ||
         check_spacecraft(c, err, errlen) != 0 || check_initial(c, err, errlen) != 0)
         goto fail;
     return 0;
@@ -364,11 +324,8 @@ fail:
 
 void cfg_free(struct cfg *c)
 {
-    cyaml_config_t conf = {.mem_fn = cyaml_mem, .log_level = CYAML_LOG_ERROR, .log_fn = cyaml_log};
-    if (c->scen != NULL)
-        cyaml_free(&conf, &c->scen_top, c->scen, 0);
-    if (c->sc != NULL)
-        cyaml_free(&conf, &c->sc_top, c->sc, 0);
+    yl_free(&c->scen_top, c->scen);
+    yl_free(&c->sc_top, c->sc);
     free(c->scen_initial_fields);
     free(c->scen_fields);
     free(c->sc_fields);

@@ -1,5 +1,5 @@
 # TM/TC handling: databases, telemetry formatter, telecommand decoder, CCSDS framing, XTCE export.
-target_sources(artss_core PRIVATE ccsds.c tmdb_yaml.c tmdb_load.c tmdb_check.c tm_calib.c tcdb_load.c
+target_sources(artss_core PRIVATE ccsds.c tmdb_load.c tmdb_check.c tm_calib.c tcdb_load.c
                tm.c tc.c tc_exec.c xtce.c tms.c)
 
 # The TM/TC tools live in src/app/; they are added from here (guarded) so that they build whether

@@ -7,7 +7,7 @@
 #include "config/yamlpos.h"
 #include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
-#include "tmtc/tmdb_yaml.h"
+#include "config/yamlload.h"
 
 struct y_state {
     int64_t raw;
@@ -125,26 +125,26 @@ static int convert_data(const char *path, int i, const struct y_data *y, struct 
         return 0;
     }
     if ((y->states != NULL) == (y->range != NULL))
-        return tmdb_fail(err, errlen, path, kp,
+        return yl_fail(err, errlen, path, kp,
                          "give either states or range (leave data out for a command without a "
                          "data word)");
     copy_str(c->unit, sizeof(c->unit), y->unit);
     if (y->states != NULL) {
         if (y->poly != NULL)
-            return tmdb_fail(err, errlen, path, kp, "poly applies to a range, not to states");
+            return yl_fail(err, errlen, path, kp, "poly applies to a range, not to states");
         c->data = TC_DATA_STATES;
         c->nstates = (int)y->states_count;
         for (int k = 0; k < c->nstates; k++) {
             snprintf(kp, sizeof(kp), "commands[%d].data.states[%d]", i, k);
             if (y->states[k].raw < 0 || y->states[k].raw > 0xFFFFFFFFll)
-                return tmdb_fail(err, errlen, path, kp, "raw %lld is not a 32-bit data word",
+                return yl_fail(err, errlen, path, kp, "raw %lld is not a 32-bit data word",
                                  (long long)y->states[k].raw);
             c->states[k].raw = y->states[k].raw;
             copy_str(c->states[k].name, sizeof(c->states[k].name), y->states[k].state);
             for (int j = 0; j < k; j++)
                 if (c->states[j].raw == c->states[k].raw ||
                     strcmp(c->states[j].name, c->states[k].name) == 0)
-                    return tmdb_fail(err, errlen, path, kp, "repeats state %d", j);
+                    return yl_fail(err, errlen, path, kp, "repeats state %d", j);
         }
         return 0;
     }
@@ -155,15 +155,15 @@ static int convert_data(const char *path, int i, const struct y_data *y, struct 
     c->c1 = y->poly != NULL ? y->poly[1] : 1.0;
     snprintf(kp, sizeof(kp), "commands[%d].data.range", i);
     if (!(isfinite(c->min) && isfinite(c->max) && c->min <= c->max))
-        return tmdb_fail(err, errlen, path, kp, "[%g, %g]: need finite min <= max", c->min, c->max);
+        return yl_fail(err, errlen, path, kp, "[%g, %g]: need finite min <= max", c->min, c->max);
     snprintf(kp, sizeof(kp), "commands[%d].data.poly", i);
     if (!(isfinite(c->c0) && isfinite(c->c1) && c->c1 != 0.0))
-        return tmdb_fail(err, errlen, path, kp, "[c0, c1] must be finite with c1 != 0");
+        return yl_fail(err, errlen, path, kp, "[c0, c1] must be finite with c1 != 0");
     /* Both ends of the range must be reachable by a 32-bit unsigned data word. */
     double r1 = (c->min - c->c0) / c->c1, r2 = (c->max - c->c0) / c->c1;
     if (fmin(r1, r2) < -0.5 || fmax(r1, r2) > 4294967295.5) {
         snprintf(kp, sizeof(kp), "commands[%d].data.range", i);
-        return tmdb_fail(err, errlen, path, kp,
+        return yl_fail(err, errlen, path, kp,
                          "[%g, %g] needs raw words %.0f to %.0f, outside 0 to 4294967295", c->min,
                          c->max, fmin(r1, r2), fmax(r1, r2));
     }
@@ -185,7 +185,7 @@ static int convert_verify(const char *path, int i, const struct y_verify *y, str
         if (c->data == TC_DATA_NONE) {
             char kp[64];
             snprintf(kp, sizeof(kp), "commands[%d].verify.expect", i);
-            return tmdb_fail(err, errlen, path, kp, "'data' needs a command with a data word");
+            return yl_fail(err, errlen, path, kp, "'data' needs a command with a data word");
         }
         c->verify = TC_VERIFY_DATA;
     } else if (strcmp(e, "increment") == 0) {
@@ -212,25 +212,25 @@ static int convert_cmd(const char *path, int i, const struct y_cmd *y, struct tc
     snprintf(kp, sizeof(kp), "commands[%d].mnemonic", i);
     for (const char *ch = c->mnemonic; *ch != '\0'; ch++)
         if (!((*ch >= 'A' && *ch <= 'Z') || (*ch >= '0' && *ch <= '9') || *ch == '_'))
-            return tmdb_fail(err, errlen, path, kp, "'%s': a mnemonic is A-Z, 0-9 and _ only",
+            return yl_fail(err, errlen, path, kp, "'%s': a mnemonic is A-Z, 0-9 and _ only",
                              c->mnemonic);
     snprintf(kp, sizeof(kp), "commands[%d].opcode", i);
     if (y->opcode < 1 || y->opcode > 0xFFFF)
-        return tmdb_fail(err, errlen, path, kp, "%lld: an opcode is 1 to 65535 (0 is reserved)",
+        return yl_fail(err, errlen, path, kp, "%lld: an opcode is 1 to 65535 (0 is reserved)",
                          (long long)y->opcode);
     c->opcode = (uint16_t)y->opcode;
     c->critical = y->critical != 0;
     c->arm_window_s = y->arm_window_s;
     snprintf(kp, sizeof(kp), "commands[%d].arm_window_s", i);
     if (c->critical && !(c->arm_window_s > 0.0 && c->arm_window_s <= 600.0))
-        return tmdb_fail(err, errlen, path, kp,
+        return yl_fail(err, errlen, path, kp,
                          "a critical command needs an arm window of more than 0 and at most "
                          "600 s");
     if (!c->critical && c->arm_window_s != 0.0)
-        return tmdb_fail(err, errlen, path, kp, "only a critical command has an arm window");
+        return yl_fail(err, errlen, path, kp, "only a critical command has an arm window");
     if (strcmp(c->target, TC_TARGET_LOCAL) == 0 && !tc_local_handler_known(c->handler)) {
         snprintf(kp, sizeof(kp), "commands[%d].handler", i);
-        return tmdb_fail(err, errlen, path, kp, "'%s' is not a handler of target tmtc (%s)",
+        return yl_fail(err, errlen, path, kp, "'%s' is not a handler of target tmtc (%s)",
                          c->handler, tc_local_handler_list());
     }
     if (convert_data(path, i, y->data, c, err, errlen) != 0)
@@ -246,13 +246,13 @@ static int check_unique(const struct tcdb *db, char *err, size_t errlen)
             snprintf(kj, sizeof(kj), "commands[%d]", j);
             if (strcmp(db->c[i].mnemonic, db->c[j].mnemonic) == 0) {
                 snprintf(kp, sizeof(kp), "commands[%d].mnemonic", i);
-                return tmdb_fail(err, errlen, db->path, kp,
+                return yl_fail(err, errlen, db->path, kp,
                                  "duplicate mnemonic '%s' (first at line %d)", db->c[i].mnemonic,
                                  yamlpos_line(db->path, kj));
             }
             if (db->c[i].opcode == db->c[j].opcode) {
                 snprintf(kp, sizeof(kp), "commands[%d].opcode", i);
-                return tmdb_fail(err, errlen, db->path, kp,
+                return yl_fail(err, errlen, db->path, kp,
                                  "duplicate opcode 0x%04X: already %s (line %d)", db->c[i].opcode,
                                  db->c[j].mnemonic, yamlpos_line(db->path, kj));
             }
@@ -266,7 +266,7 @@ int tcdb_load(const char *path, struct tcdb *db, char *err, size_t errlen)
     memset(db, 0, sizeof(*db));
     copy_str(db->path, sizeof(db->path), path);
     struct y_tcdb *y = NULL;
-    if (tmdb_yaml_load(path, &y_tcdb_schema, (void **)&y, err, errlen) != 0)
+    if (yl_load(path, &y_tcdb_schema, (void **)&y, err, errlen) != 0)
         return -1;
     if (y == NULL) {
         /* libcyaml accepts an empty document and gives no data. */
@@ -276,14 +276,14 @@ int tcdb_load(const char *path, struct tcdb *db, char *err, size_t errlen)
     int rc = 0;
     copy_str(db->spacecraft, sizeof(db->spacecraft), y->spacecraft);
     if (y->apid < 0 || y->apid >= 0x7FF)
-        rc = tmdb_fail(err, errlen, path, "apid",
+        rc = yl_fail(err, errlen, path, "apid",
                        "%lld: an APID is 0 to 2046 (2047 is the idle packet)", (long long)y->apid);
     db->apid = (uint16_t)(rc == 0 ? y->apid : 0);
     for (unsigned i = 0; i < y->commands_count && rc == 0; i++) {
         rc = convert_cmd(path, (int)i, &y->commands[i], &db->c[i], err, errlen);
         db->ncmds = (int)i + 1;
     }
-    tmdb_yaml_free(&y_tcdb_schema, y);
+    yl_free(&y_tcdb_schema, y);
     if (rc == 0)
         rc = check_unique(db, err, errlen);
     if (rc != 0)
@@ -301,7 +301,7 @@ int tcdb_check_tm(const struct tcdb *db, const struct tmdb *tm, char *err, size_
         snprintf(kp, sizeof(kp), "commands[%d].verify.param", i);
         int k = tmdb_find(tm, c->verify_param);
         if (k < 0)
-            return tmdb_fail(err, errlen, db->path, kp, "'%s' is not a parameter of %s",
+            return yl_fail(err, errlen, db->path, kp, "'%s' is not a parameter of %s",
                              c->verify_param, tm->path);
         if (c->verify == TC_VERIFY_STATE) {
             const struct tm_calib *cal = &tm->p[k].cal;
@@ -310,7 +310,7 @@ int tcdb_check_tm(const struct tcdb *db, const struct tmdb *tm, char *err, size_
                 found = found || strcmp(cal->states[s].name, c->verify_state) == 0;
             if (!found) {
                 snprintf(kp, sizeof(kp), "commands[%d].verify.expect", i);
-                return tmdb_fail(err, errlen, db->path, kp,
+                return yl_fail(err, errlen, db->path, kp,
                                  "'%s' is not a state of %s (nor a number, 'data' or "
                                  "'increment')",
                                  c->verify_state, c->verify_param);
@@ -329,7 +329,7 @@ int tcdb_check_handlers(const struct tcdb *db, tcdb_handler_fn have, void *ctx, 
             continue;
         char kp[64];
         snprintf(kp, sizeof(kp), "commands[%d].handler", i);
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "model '%s' has no command handler '%s' (or is not on this spacecraft)",
                          c->target, c->handler);
     }

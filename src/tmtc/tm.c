@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "tmtc/tm_calib.h"
-#include "tmtc/tmdb_yaml.h"
+#include "config/yamlload.h"
 
 int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool, char *err,
                 size_t errlen)
@@ -18,7 +18,7 @@ int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool
         if (f->src[i] < 0) {
             char kp[64];
             snprintf(kp, sizeof(kp), "parameters[%d].source", i);
-            return tmdb_fail(err, errlen, db->path, kp,
+            return yl_fail(err, errlen, db->path, kp,
                              "'%s' (for %s) is not an entry of the data pool", db->p[i].source,
                              db->p[i].name);
         }

@@ -6,7 +6,7 @@
 
 #include "config/yamlpos.h"
 #include "tmtc/tmdb_check.h"
-#include "tmtc/tmdb_yaml.h"
+#include "config/yamlload.h"
 
 #define FRAME_BITS (TM_FRAME_WORDS * 8)
 
@@ -17,19 +17,19 @@ static int check_name(const struct tmdb *db, int i, char *err, size_t errlen)
     snprintf(kp, sizeof(kp), "parameters[%d].name", i);
     for (const char *c = p->name; *c != '\0'; c++)
         if (!((*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_'))
-            return tmdb_fail(err, errlen, db->path, kp,
+            return yl_fail(err, errlen, db->path, kp,
                              "'%s': a telemetry name is A-Z, 0-9 and _ only", p->name);
     for (int j = 0; j < i; j++) {
         if (strcmp(db->p[j].name, p->name) == 0) {
             char kj[64];
             snprintf(kj, sizeof(kj), "parameters[%d]", j);
-            return tmdb_fail(err, errlen, db->path, kp, "duplicate name '%s' (first at line %d)",
+            return yl_fail(err, errlen, db->path, kp, "duplicate name '%s' (first at line %d)",
                              p->name, yamlpos_line(db->path, kj));
         }
     }
     snprintf(kp, sizeof(kp), "parameters[%d].source", i);
     if (!pool_name_ok(p->source))
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "'%s' is not a data-pool name (upper-case words joined by dots)",
                          p->source);
     return 0;
@@ -41,18 +41,18 @@ static int check_position(const struct tmdb *db, int i, char *err, size_t errlen
     char kp[64];
     snprintf(kp, sizeof(kp), "parameters[%d].word", i);
     if (p->word < TM_HEADER_WORDS)
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "word %d is a header word (0-2 sync, 3 minor frame ID, 4-5 frame "
                          "counter); parameters start at word %d",
                          p->word, TM_HEADER_WORDS);
     int end = p->word * 8 + p->bit + p->bits;
     if (end > FRAME_BITS)
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "%d bits from word %d bit %d run past the end of the %d-word frame",
                          p->bits, p->word, p->bit, TM_FRAME_WORDS);
     if (p->type == TM_RAW_FLOAT32 && (p->bits != 32 || p->bit != 0)) {
         snprintf(kp, sizeof(kp), "parameters[%d].bits", i);
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "a float32 parameter occupies 4 whole words: bit 0, bits 32");
     }
     return 0;
@@ -76,7 +76,7 @@ static int check_overlaps(const struct tmdb *db, char *err, size_t errlen)
                     char kp[64], kj[64];
                     snprintf(kp, sizeof(kp), "parameters[%d].word", i);
                     snprintf(kj, sizeof(kj), "parameters[%d]", owner[b]);
-                    return tmdb_fail(err, errlen, db->path, kp,
+                    return yl_fail(err, errlen, db->path, kp,
                                      "'%s' overlaps '%s' (line %d) in minor frame %d at word %d "
                                      "bit %d",
                                      p->name, db->p[owner[b]].name, yamlpos_line(db->path, kj), k,
@@ -123,13 +123,13 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
         snprintf(kp, sizeof(kp), "parameters[%d].calibration.poly", i);
         for (int k = 0; k < c->n; k++)
             if (!isfinite(c->poly[k]))
-                return tmdb_fail(err, errlen, db->path, kp, "coefficient %d is not finite", k);
+                return yl_fail(err, errlen, db->path, kp, "coefficient %d is not finite", k);
         if (p->type == TM_RAW_FLOAT32 && (c->n != 2 || c->poly[1] == 0.0))
-            return tmdb_fail(err, errlen, db->path, kp,
+            return yl_fail(err, errlen, db->path, kp,
                              "a float32 parameter takes a first-degree polynomial [c0, c1] with "
                              "c1 != 0");
         if (c->n < 2 || !poly_monotonic(c, (double)p->raw_min, (double)p->raw_max))
-            return tmdb_fail(err, errlen, db->path, kp,
+            return yl_fail(err, errlen, db->path, kp,
                              "not strictly monotonic over the raw range %lld to %lld (the "
                              "inverse would be ambiguous)",
                              (long long)p->raw_min, (long long)p->raw_max);
@@ -137,13 +137,13 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
     case TM_CAL_TABLE:
         snprintf(kp, sizeof(kp), "parameters[%d].calibration.table", i);
         if (p->type == TM_RAW_FLOAT32)
-            return tmdb_fail(err, errlen, db->path, kp, "a float32 parameter takes a poly");
+            return yl_fail(err, errlen, db->path, kp, "a float32 parameter takes a poly");
         for (int k = 1; k < c->n; k++) {
             bool up = c->t_eng[1] > c->t_eng[0];
             if (!(c->t_raw[k] > c->t_raw[k - 1]) ||
                 !(up ? c->t_eng[k] > c->t_eng[k - 1] : c->t_eng[k] < c->t_eng[k - 1])) {
                 snprintf(kp, sizeof(kp), "parameters[%d].calibration.table[%d]", i, k);
-                return tmdb_fail(err, errlen, db->path, kp,
+                return yl_fail(err, errlen, db->path, kp,
                                  "points must increase strictly in raw and be strictly "
                                  "monotonic in eng");
             }
@@ -152,18 +152,18 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
     case TM_CAL_STATES:
         if (p->type == TM_RAW_FLOAT32) {
             snprintf(kp, sizeof(kp), "parameters[%d].calibration", i);
-            return tmdb_fail(err, errlen, db->path, kp, "a float32 parameter has no states");
+            return yl_fail(err, errlen, db->path, kp, "a float32 parameter has no states");
         }
         for (int k = 0; k < c->n; k++) {
             snprintf(kp, sizeof(kp), "parameters[%d].calibration.states[%d]", i, k);
             if (c->states[k].raw < p->raw_min || c->states[k].raw > p->raw_max)
-                return tmdb_fail(err, errlen, db->path, kp, "raw %lld does not fit in %d %s bits",
+                return yl_fail(err, errlen, db->path, kp, "raw %lld does not fit in %d %s bits",
                                  (long long)c->states[k].raw, p->bits,
                                  p->type == TM_RAW_SIGNED ? "signed" : "unsigned");
             for (int j = 0; j < k; j++)
                 if (c->states[j].raw == c->states[k].raw ||
                     strcmp(c->states[j].name, c->states[k].name) == 0)
-                    return tmdb_fail(err, errlen, db->path, kp, "state %lld '%s' repeats state %d",
+                    return yl_fail(err, errlen, db->path, kp, "state %lld '%s' repeats state %d",
                                      (long long)c->states[k].raw, c->states[k].name, j);
         }
         break;
@@ -177,14 +177,14 @@ static int check_limits(const struct tmdb *db, int i, char *err, size_t errlen)
     char kp[64];
     snprintf(kp, sizeof(kp), "parameters[%d].limits.soft", i);
     if (l->has_soft && !(l->soft_lo < l->soft_hi))
-        return tmdb_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->soft_lo,
+        return yl_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->soft_lo,
                          l->soft_hi);
     snprintf(kp, sizeof(kp), "parameters[%d].limits.hard", i);
     if (l->has_hard && !(l->hard_lo < l->hard_hi))
-        return tmdb_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->hard_lo,
+        return yl_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->hard_lo,
                          l->hard_hi);
     if (l->has_soft && l->has_hard && !(l->hard_lo <= l->soft_lo && l->soft_hi <= l->hard_hi))
-        return tmdb_fail(err, errlen, db->path, kp,
+        return yl_fail(err, errlen, db->path, kp,
                          "[%g, %g] must enclose the soft limits [%g, %g]", l->hard_lo, l->hard_hi,
                          l->soft_lo, l->soft_hi);
     return 0;
@@ -207,7 +207,7 @@ int tmdb_check_sources(const struct tmdb *db, tmdb_have_fn have, void *ctx, char
         if (!have(ctx, db->p[i].source)) {
             char kp[64];
             snprintf(kp, sizeof(kp), "parameters[%d].source", i);
-            return tmdb_fail(err, errlen, db->path, kp,
+            return yl_fail(err, errlen, db->path, kp,
                              "'%s' (for %s) is not an entry of the data pool: is its model in "
                              "the spacecraft's model list?",
                              db->p[i].source, db->p[i].name);

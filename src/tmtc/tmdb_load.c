@@ -4,7 +4,7 @@
 
 #include "tmtc/tmdb.h"
 #include "tmtc/tmdb_check.h"
-#include "tmtc/tmdb_yaml.h"
+#include "config/yamlload.h"
 
 /* The file as libcyaml loads it; converted into the fixed arrays of struct tmdb and freed. */
 struct y_point {
@@ -150,17 +150,17 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
     /* Range-check before narrowing to int, so a huge value is reported, not wrapped. */
     if (y->word < 0 || y->word >= TM_FRAME_WORDS) {
         snprintf(kp, sizeof(kp), "parameters[%d].word", i);
-        return tmdb_fail(err, errlen, path, kp, "word %lld is outside the frame (0 to %d)",
+        return yl_fail(err, errlen, path, kp, "word %lld is outside the frame (0 to %d)",
                          (long long)y->word, TM_FRAME_WORDS - 1);
     }
     if (y->bit < 0 || y->bit > 7) {
         snprintf(kp, sizeof(kp), "parameters[%d].bit", i);
-        return tmdb_fail(err, errlen, path, kp, "bit %lld: a bit offset is 0 (MSB) to 7",
+        return yl_fail(err, errlen, path, kp, "bit %lld: a bit offset is 0 (MSB) to 7",
                          (long long)y->bit);
     }
     if (y->bits < 1 || y->bits > 32) {
         snprintf(kp, sizeof(kp), "parameters[%d].bits", i);
-        return tmdb_fail(err, errlen, path, kp, "length %lld bits: must be 1 to 32",
+        return yl_fail(err, errlen, path, kp, "length %lld bits: must be 1 to 32",
                          (long long)y->bits);
     }
     p->word = (int)y->word;
@@ -181,14 +181,14 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
     } else {
         snprintf(kp, sizeof(kp), "parameters[%d].commutation", i);
         if ((c->every != 0) == (c->frames != NULL))
-            return tmdb_fail(err, errlen, path, kp,
+            return yl_fail(err, errlen, path, kp,
                              "give either every (with optional start) or a frames list");
         if (c->frames != NULL) {
             for (unsigned k = 0; k < c->frames_count; k++) {
                 int64_t f = c->frames[k];
                 if (f < 0 || f >= TM_MINOR_FRAMES || ((p->frames >> f) & 1u)) {
                     snprintf(kp, sizeof(kp), "parameters[%d].commutation.frames[%u]", i, k);
-                    return tmdb_fail(err, errlen, path, kp,
+                    return yl_fail(err, errlen, path, kp,
                                      "minor frame %lld: must be 0 to %d and listed once",
                                      (long long)f, TM_MINOR_FRAMES - 1);
                 }
@@ -196,7 +196,7 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
             }
         } else {
             if (c->every < 1 || c->every > TM_MINOR_FRAMES || c->start < 0 || c->start >= c->every)
-                return tmdb_fail(err, errlen, path, kp,
+                return yl_fail(err, errlen, path, kp,
                                  "every %lld start %lld: need 1 <= every <= %d and "
                                  "0 <= start < every",
                                  (long long)c->every, (long long)c->start, TM_MINOR_FRAMES);
@@ -211,13 +211,13 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
     const struct y_cal *yc = y->calibration;
     snprintf(kp, sizeof(kp), "parameters[%d]", i);
     if (yc == NULL)
-        return tmdb_fail(err, errlen, path, kp,
+        return yl_fail(err, errlen, path, kp,
                          "calibration: missing (give poly, table or states; poly: [0, 1] for "
                          "a plain count)");
     int kinds = (yc->poly != NULL) + (yc->table != NULL) + (yc->states != NULL);
     snprintf(kp, sizeof(kp), "parameters[%d].calibration", i);
     if (kinds != 1)
-        return tmdb_fail(err, errlen, path, kp, "give exactly one of poly, table or states");
+        return yl_fail(err, errlen, path, kp, "give exactly one of poly, table or states");
     struct tm_calib *cal = &p->cal;
     if (yc->poly != NULL) {
         cal->kind = TM_CAL_POLY;
@@ -260,7 +260,7 @@ int tmdb_load(const char *path, struct tmdb *db, char *err, size_t errlen)
     memset(db, 0, sizeof(*db));
     copy_str(db->path, sizeof(db->path), path);
     struct y_tmdb *y = NULL;
-    if (tmdb_yaml_load(path, &y_tmdb_schema, (void **)&y, err, errlen) != 0)
+    if (yl_load(path, &y_tmdb_schema, (void **)&y, err, errlen) != 0)
         return -1;
     if (y == NULL) {
         /* libcyaml accepts an empty document and gives no data. */
@@ -273,7 +273,7 @@ int tmdb_load(const char *path, struct tmdb *db, char *err, size_t errlen)
         rc = convert_param(path, (int)i, &y->parameters[i], &db->p[i], err, errlen);
         db->nparams = (int)i + 1;
     }
-    tmdb_yaml_free(&y_tmdb_schema, y);
+    yl_free(&y_tmdb_schema, y);
     if (rc == 0)
         rc = tmdb_check(db, err, errlen);
     if (rc != 0)

@@ -7,7 +7,7 @@ if(ARTSS_FUZZ)
   endif()
   set(ARTSS_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzz target")
   set(_t ${CMAKE_SOURCE_DIR}/src/tmtc)
-  set(_fuzz_src ${_t}/ccsds.c ${_t}/tc.c ${_t}/tc_exec.c ${_t}/tcdb_load.c ${_t}/tmdb_yaml.c
+  set(_fuzz_src ${_t}/ccsds.c ${_t}/tc.c ${_t}/tc_exec.c ${_t}/tcdb_load.c ${CMAKE_SOURCE_DIR}/src/config/yamlload.c
       ${_t}/tm.c ${_t}/tm_calib.c ${_t}/tmdb_load.c ${_t}/tmdb_check.c ${_t}/xtce.c
       ${CMAKE_SOURCE_DIR}/src/config/yamlpos.c ${CMAKE_SOURCE_DIR}/src/kernel/pool.c)
   set(_seed_fuzz_tc_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/tc)

@@ -1,5 +1,5 @@
 /* libcyaml loading with a log function that keeps the first error and its backtrace position. */
-#include "tmtc/tmdb_yaml.h"
+#include "config/yamlload.h"
 
 #include <stdarg.h>
 #include <stdbool.h>
@@ -79,7 +79,7 @@ static int key_line(const char *path, const char *key, int from)
     return from;
 }
 
-int tmdb_yaml_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
+int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
                    size_t errlen)
 {
     struct ylog l;
@@ -116,7 +116,7 @@ int tmdb_yaml_load(const char *path, const cyaml_schema_value_t *schema, void **
     return -1;
 }
 
-void tmdb_yaml_free(const cyaml_schema_value_t *schema, void *data)
+void yl_free(const cyaml_schema_value_t *schema, void *data)
 {
     if (data == NULL)
         return;
@@ -124,7 +124,7 @@ void tmdb_yaml_free(const cyaml_schema_value_t *schema, void *data)
     cyaml_free(&cfg, schema, data, 0);
 }
 
-int tmdb_fail(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt, ...)
+int yl_fail(char *err, size_t errlen, const char *path, const char *keypath, const char *fmt, ...)
 {
     char why[256];
     va_list ap;
