@@ -1,9 +1,7 @@
 /* Control-port connections: line framing with a length limit, replies, events, watches. */
 #include "ctl/ctl_server.h"
 
-#include <arpa/inet.h>
 #include <errno.h>
-#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,55 +21,40 @@ static void client_close(struct ctl_client *c, const char *why)
         if (srv->clients[i] == c)
             srv->clients[i] = NULL;
     if (why != NULL)
-        evlog_add(&srv->sim->log, srv->sim->core->t_ns, EV_INFO, "ctl", c->peer,
+        evlog_add(&srv->sim->log, srv->sim->core->t_ns, EV_INFO, "ctl", c->conn.peer,
                   "control client disconnected: %s", why);
-    io_del(srv->loop, c->fd);
-    close(c->fd);
-    sb_free(&c->out);
+    conn_close(&c->conn);
     free(c);
 }
 
-/* Writes what the socket takes now; arms EPOLLOUT for the rest. Returns -1 if c was closed. */
+/* Writes what the socket takes now. Returns -1 if c was closed. */
 static int client_flush(struct ctl_client *c)
 {
-    while (c->out.len > 0) {
-        ssize_t n = send(c->fd, c->out.p, c->out.len, MSG_NOSIGNAL | MSG_DONTWAIT);
-        if (n > 0) {
-            sb_consume(&c->out, (size_t)n);
-            continue;
-        }
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
-            break;
-        client_close(c, "connection lost while sending");
-        return -1;
-    }
-    bool want = c->out.len > 0;
-    if (want != c->writing) {
-        c->writing = want;
-        io_mod(c->srv->loop, c->fd, EPOLLIN | (want ? EPOLLOUT : 0u), &c->h);
-    }
-    return 0;
+    if (conn_flush(&c->conn) == 0)
+        return 0;
+    client_close(c, "connection lost while sending");
+    return -1;
 }
 
 /* Queues a reply; a client that is not reading loses its connection, never our time. */
 static int client_send(struct ctl_client *c, const char *data, size_t n)
 {
-    if (c->out.len + n > CTL_OUT_LIMIT) {
+    if (c->conn.out.len + n > CTL_OUT_LIMIT) {
         char why[96];
-        snprintf(why, sizeof(why), "not reading (%zu bytes unread, limit %u)", c->out.len,
+        snprintf(why, sizeof(why), "not reading (%zu bytes unread, limit %u)", c->conn.out.len,
                  CTL_OUT_LIMIT);
-        evlog_add(&c->srv->sim->log, c->srv->sim->core->t_ns, EV_WARNING, "ctl", c->peer,
+        evlog_add(&c->srv->sim->log, c->srv->sim->core->t_ns, EV_WARNING, "ctl", c->conn.peer,
                   "control client dropped: %s", why);
         client_close(c, NULL);
         return -1;
     }
-    sb_add(&c->out, data, n);
+    sb_add(&c->conn.out, data, n);
     return client_flush(c);
 }
 
 static int client_async(struct ctl_client *c, const char *line)
 {
-    if (c->out.len > CTL_ASYNC_LIMIT) {
+    if (c->conn.out.len > CTL_ASYNC_LIMIT) {
         c->dropped++;
         return 0;
     }
@@ -154,7 +137,7 @@ static int do_init(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_ou
     if (fresh == NULL)
         return -1;
     sim_lock(s);
-    struct sim_core *old = sim_replace_core(s, fresh, c->peer);
+    struct sim_core *old = sim_replace_core(s, fresh, c->conn.peer);
     ctl_out_line(o, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
                  fresh->cfg.sc->name);
     sim_unlock(s);
@@ -187,7 +170,8 @@ static void handle_line(struct ctl_client *c, const char *line)
         case CL_SHUTDOWN:
             c->srv->shutdown = true;
             ctl_out_line(&o, "shutting down");
-            evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", c->peer, "shutdown requested");
+            evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", c->conn.peer,
+                      "shutdown requested");
             break;
         case CL_WATCH:
         case CL_UNWATCH: {
@@ -207,7 +191,7 @@ static void handle_line(struct ctl_client *c, const char *line)
         }
         default:
             sim_lock(s);
-            rc = ctl_exec(s, cmd, c->peer, &o, err, sizeof(err));
+            rc = ctl_exec(s, cmd, c->conn.peer, &o, err, sizeof(err));
             sim_unlock(s);
         }
     }
@@ -223,7 +207,7 @@ static void handle_line(struct ctl_client *c, const char *line)
 static void client_read(struct ctl_client *c)
 {
     char buf[65536];
-    ssize_t n = recv(c->fd, buf, sizeof(buf), MSG_DONTWAIT);
+    ssize_t n = recv(c->conn.fd, buf, sizeof(buf), MSG_DONTWAIT);
     if (n == 0) {
         client_close(c, "closed by peer");
         return;
@@ -288,35 +272,26 @@ static void accept_event(void *ctx, uint32_t events)
 {
     (void)events;
     struct ctl_server *srv = ctx;
-    struct sockaddr_in sa;
-    socklen_t len = sizeof(sa);
-    int fd = accept(srv->lfd, (struct sockaddr *)&sa, &len);
-    if (fd < 0)
-        return;
-    io_set_nonblock(fd);
     int slot = -1;
     for (int i = 0; i < CTL_MAX_CLIENTS && slot < 0; i++)
         if (srv->clients[i] == NULL)
             slot = i;
-    struct ctl_client *c = slot >= 0 ? calloc(1, sizeof(*c)) : NULL;
-    if (c == NULL) {
+    struct ctl_client *c = calloc(1, sizeof(*c));
+    if (c == NULL || conn_accept(&c->conn, srv->lfd, srv->loop, client_event, c) != 0) {
+        free(c);
+        return;
+    }
+    if (slot < 0) {
         static const char full[] = "* bye too many control clients\n";
-        send(fd, full, sizeof(full) - 1, MSG_NOSIGNAL | MSG_DONTWAIT);
-        close(fd);
+        send(c->conn.fd, full, sizeof(full) - 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+        conn_close(&c->conn);
+        free(c);
         srv->rejected_clients++;
         return;
     }
     c->srv = srv;
-    c->fd = fd;
-    c->h.fn = client_event;
-    c->h.ctx = c;
-    char ip[INET_ADDRSTRLEN] = "?";
-    inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
-    snprintf(c->peer, sizeof(c->peer), "%s:%u", ip, ntohs(sa.sin_port));
-    sb_init(&c->out);
     c->ev_seq = evlog_last_seq(&srv->sim->log);
     srv->clients[slot] = c;
-    io_add(srv->loop, fd, EPOLLIN, &c->h);
     char hello[200];
     sim_lock(srv->sim);
     snprintf(hello, sizeof(hello), "hello artss %s spacecraft %s scenario %s state %s",

@@ -9,8 +9,8 @@
 #include <stdint.h>
 
 #include "kernel/sim.h"
+#include "util/conn.h"
 #include "util/ioloop.h"
-#include "util/strbuf.h"
 
 #define CTL_MAX_CLIENTS 32
 /* A client that leaves more than this unread is disconnected: it cannot make us buffer forever. */
@@ -23,14 +23,10 @@ struct ctl_server;
 
 struct ctl_client {
     struct ctl_server *srv;
-    struct io_handler h;
-    int fd;
-    char peer[32];
+    struct conn conn;
     char in[4096 + 2];
     size_t inlen;
     bool discarding; /* inside an over-long line: skip to its end */
-    struct strbuf out;
-    bool writing; /* EPOLLOUT armed */
     uint64_t ev_seq;
     uint64_t dropped;
     char watch[CTL_MAX_WATCH][POOL_NAME_MAX];

@@ -1,9 +1,7 @@
 /* TTC link connections: telemetry fan-out with per-client loss, telecommand framing and intake. */
 #include "iface/ttc.h"
 
-#include <arpa/inet.h>
 #include <errno.h>
-#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +16,7 @@
 static void log_client(struct ttc_client *c, enum ev_severity sev, const char *what)
 {
     struct sim *s = c->srv->sim;
-    evlog_add(&s->log, s->core->t_ns, sev, "ttc", c->peer, "%s client: %s",
+    evlog_add(&s->log, s->core->t_ns, sev, "ttc", c->conn.peer, "%s client: %s",
               c->tm ? "telemetry" : "telecommand", what);
 }
 
@@ -37,31 +35,16 @@ static void client_close(struct ttc_client *c, const char *why)
                  (unsigned long long)c->rejected);
         log_client(c, EV_INFO, msg);
     }
-    io_del(t->loop, c->fd);
-    close(c->fd);
-    sb_free(&c->out);
+    conn_close(&c->conn);
     free(c);
 }
 
 static int client_flush(struct ttc_client *c)
 {
-    while (c->out.len > 0) {
-        ssize_t n = send(c->fd, c->out.p, c->out.len, MSG_NOSIGNAL | MSG_DONTWAIT);
-        if (n > 0) {
-            sb_consume(&c->out, (size_t)n);
-            continue;
-        }
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
-            break;
-        client_close(c, "connection lost while sending");
-        return -1;
-    }
-    bool want = c->out.len > 0;
-    if (want != c->writing) {
-        c->writing = want;
-        io_mod(c->srv->loop, c->fd, EPOLLIN | (want ? EPOLLOUT : 0u), &c->h);
-    }
-    return 0;
+    if (conn_flush(&c->conn) == 0)
+        return 0;
+    client_close(c, "connection lost while sending");
+    return -1;
 }
 
 /* Frames telecommand packets by their primary header's length field and hands each to the
@@ -84,7 +67,8 @@ static void tc_take(struct ttc_client *c)
         struct tc_cmd cmd;
         if (s->core->tms != NULL)
             r = tms_submit(s->core->tms, s->core, s->state == SIM_RUNNING, p,
-                           total > TTC_TC_MAX ? c->inlen - off : total, c->peer, &s->log, &cmd);
+                           total > TTC_TC_MAX ? c->inlen - off : total, c->conn.peer, &s->log,
+                           &cmd);
         sim_unlock(s);
         off += take;
         if (r == TC_ACCEPTED) {
@@ -105,7 +89,7 @@ static void tc_take(struct ttc_client *c)
 static void client_read(struct ttc_client *c)
 {
     uint8_t buf[4096];
-    ssize_t n = recv(c->fd, buf, sizeof(buf), MSG_DONTWAIT);
+    ssize_t n = recv(c->conn.fd, buf, sizeof(buf), MSG_DONTWAIT);
     if (n == 0) {
         client_close(c, "closed by peer");
         return;
@@ -154,38 +138,29 @@ static void accept_event(void *ctx, uint32_t events)
     (void)events;
     struct ttc_listener *l = ctx;
     struct ttc_server *t = l->srv;
-    struct sockaddr_in sa;
-    socklen_t len = sizeof(sa);
-    int fd = accept(l->fd, (struct sockaddr *)&sa, &len);
-    if (fd < 0)
-        return;
-    io_set_nonblock(fd);
-    if (l->tm) {
-        /* Bound what the kernel buffers for a telemetry client, so that a stalled one reaches
-         * our own (counted) limit instead of hiding packets in socket memory. */
-        int sndbuf = TTC_SNDBUF;
-        setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof(sndbuf));
-    }
     int slot = -1;
     for (int i = 0; i < TTC_MAX_CLIENTS && slot < 0; i++)
         if (t->clients[i] == NULL)
             slot = i;
-    struct ttc_client *c = slot >= 0 ? calloc(1, sizeof(*c)) : NULL;
-    if (c == NULL) {
-        close(fd);
+    struct ttc_client *c = calloc(1, sizeof(*c));
+    if (c == NULL || conn_accept(&c->conn, l->fd, t->loop, client_event, c) != 0) {
+        free(c);
         return;
     }
+    if (slot < 0) { /* full: nothing to say on a binary link, so just close */
+        conn_close(&c->conn);
+        free(c);
+        return;
+    }
+    if (l->tm) {
+        /* Bound what the kernel buffers for a telemetry client, so that a stalled one reaches
+         * our own (counted) limit instead of hiding packets in socket memory. */
+        int sndbuf = TTC_SNDBUF;
+        setsockopt(c->conn.fd, SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof(sndbuf));
+    }
     c->srv = t;
-    c->fd = fd;
     c->tm = l->tm;
-    c->h.fn = client_event;
-    c->h.ctx = c;
-    char ip[INET_ADDRSTRLEN] = "?";
-    inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
-    snprintf(c->peer, sizeof(c->peer), "%s:%u", ip, ntohs(sa.sin_port));
-    sb_init(&c->out);
     t->clients[slot] = c;
-    io_add(t->loop, fd, EPOLLIN, &c->h);
     log_client(c, EV_INFO, "connected");
 }
 
@@ -242,10 +217,10 @@ static void deliver(struct ttc_server *t, const char *data, size_t len)
         while (off + CCSDS_PRIMARY_LEN <= len) {
             const uint8_t *p = (const uint8_t *)data + off;
             size_t n = (size_t)((p[4] << 8) | p[5]) + CCSDS_PRIMARY_LEN + 1;
-            if (c->out.len + n > TTC_OUT_LIMIT)
+            if (c->conn.out.len + n > TTC_OUT_LIMIT)
                 c->dropped++;
             else
-                sb_add(&c->out, data + off, n);
+                sb_add(&c->conn.out, data + off, n);
             off += n;
         }
         if (c->dropped > c->dropped_logged) {

@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "kernel/sim.h"
+#include "util/conn.h"
 #include "util/ioloop.h"
 #include "util/strbuf.h"
 
@@ -25,12 +26,8 @@ struct ttc_server;
 
 struct ttc_client {
     struct ttc_server *srv;
-    struct io_handler h;
-    int fd;
+    struct conn conn;
     bool tm; /* a telemetry client (else telecommand) */
-    char peer[32];
-    struct strbuf out;
-    bool writing;
     uint64_t dropped, dropped_logged;
     uint8_t in[TTC_TC_MAX * 2];
     size_t inlen;
