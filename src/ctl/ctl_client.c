@@ -122,6 +122,19 @@ int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, cha
     return 0;
 }
 
+int ctlc_dial(const char *hostport, int timeout_ms, char *err, size_t errlen)
+{
+    char host[256];
+    int port;
+    struct ctlc c;
+    if (ctlc_parse_endpoint(hostport, host, sizeof(host), &port, err, errlen) != 0 ||
+        ctlc_connect(&c, host, port, timeout_ms, err, errlen) != 0)
+        return -1;
+    int fl = fcntl(c.fd, F_GETFL, 0);
+    fcntl(c.fd, F_SETFL, fl & ~O_NONBLOCK);
+    return c.fd;
+}
+
 int ctlc_send(struct ctlc *c, const char *line, int timeout_ms, char *err, size_t errlen)
 {
     if (c->fd < 0) {

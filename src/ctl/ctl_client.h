@@ -36,6 +36,10 @@ int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, cha
                  size_t errlen);
 void ctlc_close(struct ctlc *c);
 
+/* Connects to "HOST:PORT" within timeout_ms and returns a blocking socket, for tools that speak
+ * another protocol than the control language (the TTC link); -1 with the reason in err. */
+int ctlc_dial(const char *hostport, int timeout_ms, char *err, size_t errlen);
+
 /* Sends LINE (without its newline; one is added) within timeout_ms. 0 or -1. */
 int ctlc_send(struct ctlc *c, const char *line, int timeout_ms, char *err, size_t errlen);
 

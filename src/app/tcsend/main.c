@@ -2,13 +2,12 @@
  * spacecraft's tc.yaml (the same builder the control language's `tc` uses) and sends it to the
  * simulator's TC port, or prints it as hex. */
 #include <errno.h>
-#include <netdb.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
+#include "ctl/ctl_client.h"
 #include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
 
@@ -32,31 +31,10 @@ static void usage(FILE *o)
 
 static int send_tcp(const char *hostport, const uint8_t *b, size_t n)
 {
-    char host[256];
-    const char *colon = strrchr(hostport, ':');
-    if (colon == NULL || (size_t)(colon - hostport) >= sizeof(host)) {
-        fprintf(stderr, "artss-tcsend: --to wants HOST:PORT, not '%s'\n", hostport);
-        return -1;
-    }
-    memcpy(host, hostport, (size_t)(colon - hostport));
-    host[colon - hostport] = '\0';
-    struct addrinfo hints = {.ai_family = AF_UNSPEC, .ai_socktype = SOCK_STREAM}, *res = NULL;
-    int e = getaddrinfo(host, colon + 1, &hints, &res);
-    if (e != 0) {
-        fprintf(stderr, "artss-tcsend: %s: %s\n", hostport, gai_strerror(e));
-        return -1;
-    }
-    int fd = -1;
-    for (struct addrinfo *a = res; a != NULL && fd < 0; a = a->ai_next) {
-        fd = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
-        if (fd >= 0 && connect(fd, a->ai_addr, a->ai_addrlen) != 0) {
-            close(fd);
-            fd = -1;
-        }
-    }
-    freeaddrinfo(res);
+    char err[300];
+    int fd = ctlc_dial(hostport, 5000, err, sizeof(err));
     if (fd < 0) {
-        fprintf(stderr, "artss-tcsend: cannot connect to %s: %s\n", hostport, strerror(errno));
+        fprintf(stderr, "artss-tcsend: %s\n", err);
         return -1;
     }
     size_t off = 0;

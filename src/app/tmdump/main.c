@@ -3,14 +3,13 @@
  * exports the databases as XTCE. */
 #include <errno.h>
 #include <fcntl.h>
-#include <netdb.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include "dump.h"
+#include "ctl/ctl_client.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
 #include "tmtc/xtce.h"
@@ -42,31 +41,10 @@ static void usage(FILE *o)
 
 static int open_tcp(const char *hostport)
 {
-    char host[256];
-    const char *colon = strrchr(hostport, ':');
-    if (colon == NULL || (size_t)(colon - hostport) >= sizeof(host)) {
-        fprintf(stderr, "artss-tmdump: --connect wants HOST:PORT, not '%s'\n", hostport);
-        return -1;
-    }
-    memcpy(host, hostport, (size_t)(colon - hostport));
-    host[colon - hostport] = '\0';
-    struct addrinfo hints = {.ai_family = AF_UNSPEC, .ai_socktype = SOCK_STREAM}, *res = NULL;
-    int e = getaddrinfo(host, colon + 1, &hints, &res);
-    if (e != 0) {
-        fprintf(stderr, "artss-tmdump: %s: %s\n", hostport, gai_strerror(e));
-        return -1;
-    }
-    int fd = -1;
-    for (struct addrinfo *a = res; a != NULL && fd < 0; a = a->ai_next) {
-        fd = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
-        if (fd >= 0 && connect(fd, a->ai_addr, a->ai_addrlen) != 0) {
-            close(fd);
-            fd = -1;
-        }
-    }
-    freeaddrinfo(res);
+    char err[300];
+    int fd = ctlc_dial(hostport, 5000, err, sizeof(err));
     if (fd < 0)
-        fprintf(stderr, "artss-tmdump: cannot connect to %s: %s\n", hostport, strerror(errno));
+        fprintf(stderr, "artss-tmdump: %s\n", err);
     return fd;
 }
 
