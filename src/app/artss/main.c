@@ -189,8 +189,8 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
     if (ttc != NULL) {
         printf("  telemetry      %s:%u   (CCSDS TM packets: artss-tmdump --connect %s:%u)\n",
                ttc->tm.host, ttc->tm.port, ttc->tm.host, ttc->tm.port);
-        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --port %u)\n",
-               ttc->tc.host, ttc->tc.port, ttc->tc.port);
+        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --to %s:%u)\n",
+               ttc->tc.host, ttc->tc.port, ttc->tc.host, ttc->tc.port);
     } else {
         printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
                c->cfg.sc->name);
