@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 find_package(Threads REQUIRED)
 find_library(READLINE_LIB readline REQUIRED)
 find_library(MATH_LIB m REQUIRED)
@@ -34,7 +35,7 @@ add_library(artss_core STATIC)
 target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(artss_core PUBLIC ARTSS_DATA_DIR="${ARTSS_DATA_DIR}"
                            ARTSS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
+target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML PkgConfig::SQLITE3
                       Threads::Threads ${MATH_LIB})
 
 # Each area adds its own sources to artss_core (or its programs) in its own CMakeLists.txt.

@@ -6,7 +6,7 @@ set -eu
 # Build and run: compiler, CMake, the libraries named in the README's dependency table, and what
 # configuring the build needs because the tests are part of it (cmocka, xmllint, python3).
 RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
-         libcmocka-dev libxml2-utils python3"
+         libcmocka-dev libxml2-utils python3 libsqlite3-dev"
 # Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test.
 TESTING="clang libclang-rt-14-dev clang-format tshark"
 

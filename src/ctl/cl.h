@@ -26,6 +26,11 @@ enum cl_verb {
     CL_HELP,
     CL_TC,
     CL_DWELL,
+    CL_EVENT,
+    CL_ANOMALY,
+    CL_SAVE,
+    CL_RESTORE,
+    CL_RECORD,
     CL_NVERBS
 };
 

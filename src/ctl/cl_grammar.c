@@ -202,6 +202,83 @@ static const struct cl_verbspec grammar[] = {
         .nargs = 1,
         .instructor = true,
     },
+    {
+        .word = "event",
+        .verb = CL_EVENT,
+        .synopsis = "event load|list|abort [FILE]",
+        .summary = "run an event file, show its progress, or abort it",
+        .help = "'event load FILE' reads and checks the whole event file FILE (time-tagged "
+                "commands, waits and expectations; see docs/event-files.md) and starts it at "
+                "the current simulation time: a malformed file is refused, naming file, line "
+                "and reason, and nothing runs. 'event list' shows every line of the running or "
+                "last file with its result; 'event abort' stops it. Loading a file aborts the "
+                "one running.",
+        .args = {{"load|list|abort", CL_K_WORD, 0, 0, 0}, {"FILE", CL_K_FILE, CL_OPTIONAL, 0, 0}},
+        .nargs = 2,
+        .instructor = true,
+    },
+    {
+        .word = "anomaly",
+        .verb = CL_ANOMALY,
+        .synopsis = "anomaly list|inject|clear [NAME] [PARAM=VALUE...]",
+        .summary = "list, inject or clear the failure modes of the models",
+        .help = "'anomaly list' shows every anomaly the models declare: qualified name "
+                "(model.name), model, parameters with default and range, description. "
+                "'anomaly inject NAME [PARAM=VALUE...]' starts one (NAME alone when it is "
+                "unique, else model.name; parameters left out take their defaults); injecting "
+                "an active anomaly again changes its parameters. 'anomaly clear NAME' ends it. "
+                "Active anomalies appear in 'status' and the log, and are saved with 'save'.",
+        .args = {{"list|inject|clear", CL_K_WORD, 0, 0, 0},
+                 {"NAME", CL_K_WORD, CL_OPTIONAL, 0, 0},
+                 {"PARAM=VALUE", CL_K_WORD, CL_OPTIONAL | CL_REPEAT, 0, 0}},
+        .nargs = 3,
+        .instructor = true,
+    },
+    {
+        .word = "save",
+        .verb = CL_SAVE,
+        .synopsis = "save FILE",
+        .summary = "save the whole simulation state to a snapshot file",
+        .help = "Writes the whole simulation state (model states with their random "
+                "generators, the data pool with forced telemetry, simulation time and "
+                "counters, TM/TC service state, active anomalies) to FILE, atomically: a crash "
+                "leaves the old file or the new one, never half a file. The file names its "
+                "format version, spacecraft and a layout fingerprint and carries a checksum.",
+        .args = {{"FILE", CL_K_FILE, 0, 0, 0}},
+        .nargs = 1,
+        .instructor = true,
+    },
+    {
+        .word = "restore",
+        .verb = CL_RESTORE,
+        .synopsis = "restore FILE",
+        .summary = "set the simulation to the state of a snapshot file",
+        .help = "Reads FILE (written by 'save') and, only when it is a complete snapshot of "
+                "this spacecraft with this build's state layout and its checksum matches, "
+                "replaces the simulation state with it; otherwise the running simulation is "
+                "untouched and the reply says why. The run state (running or paused) and the "
+                "speed stay as they are.",
+        .args = {{"FILE", CL_K_FILE, 0, 0, 0}},
+        .nargs = 1,
+        .instructor = true,
+    },
+    {
+        .word = "record",
+        .verb = CL_RECORD,
+        .synopsis = "record start|stop [PATTERN...] [--file FILE]",
+        .summary = "record pool entries, telemetry and the log into an SQLite file",
+        .help = "'record start [PATTERN...]' records the pool entries matching the PATTERNs "
+                "(all when none is given) every time they are written, every telemetry packet "
+                "and the event log into a new SQLite database (WAL mode, committed at least "
+                "every second, so a crash loses at most the last second). 'record stop' ends "
+                "the recording. 'artss export FILE --csv' turns a recording into CSV.",
+        .args = {{"start|stop", CL_K_WORD, 0, 0, 0},
+                 {"PATTERN", CL_K_PATTERN, CL_OPTIONAL | CL_REPEAT, 0, 0}},
+        .nargs = 2,
+        .opts = {{"file", CL_K_FILE, "FILE", 0, 0}},
+        .nopts = 1,
+        .instructor = true,
+    },
 };
 
 #define NGRAMMAR ((int)(sizeof(grammar) / sizeof(grammar[0])))

@@ -2,6 +2,7 @@
  * modification, the log, help. */
 #include "ctl/ctl_exec.h"
 
+#include "ops/ops.h"
 #include "tmtc/tms.h"
 
 #include <stdarg.h>
@@ -80,6 +81,7 @@ static void status(struct sim *s, struct ctl_out *o)
     for (pool_id i = 0; i < c->pool.count; i++)
         if (c->pool.e[i].forced)
             ctl_out_line(o, "forced_entry %s %.10g", c->pool.e[i].name, c->pool.e[i].forced_eng);
+    ops_status(s, o);
 }
 
 static void list_cb(const struct pool_entry *e, void *ctx)
@@ -307,6 +309,12 @@ int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return telecommand(s, cmd, user, out, err, errlen);
     case CL_DWELL:
         return dwell(s, cmd, user, out, err, errlen);
+    case CL_EVENT:
+    case CL_ANOMALY:
+    case CL_SAVE:
+    case CL_RESTORE:
+    case CL_RECORD:
+        return ops_exec(s, cmd, user, out, err, errlen);
     default:
         snprintf(err, errlen, "%s: not handled here", cl_verb_word(cmd->verb));
         return -1;

@@ -40,6 +40,7 @@ struct sim_kernel_io {
 };
 
 struct tms;
+struct ops;
 
 struct sim_core {
     struct cfg cfg;
@@ -76,6 +77,10 @@ struct sim {
     bool rt_active;
 
     struct evlog log;
+
+    /* Operations features (src/ops): called on the sim thread after every tick, lock held. */
+    void (*tick_hook)(struct sim *s);
+    struct ops *ops;
 };
 
 /* Builds a core from SCENARIO (path or name). Returns NULL with the reason in err. */

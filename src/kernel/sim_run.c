@@ -176,6 +176,8 @@ static void run_tick(struct sim *s)
         s->health.win_cpu0_ns = rth_thread_cpu_ns();
     sim_core_tick(s->core, &s->log);
     write_kernel_entries(s);
+    if (s->tick_hook != NULL)
+        s->tick_hook(s);
     rth_after_tick(&s->health, rth_now_ns(), s->core->t_ns);
 }
 

@@ -54,7 +54,8 @@ static void test_instructor_marks(void **st)
     (void)st;
     /* Telecommands (tc) are the operator's; dwell forces the formatter's mode: instructor. */
     const char *instructor[] = {"init",     "start", "pause",   "continue", "speed",
-                                "shutdown", "set",   "release", "dwell"};
+                                "shutdown", "set",   "release", "dwell",    "event",
+                                "anomaly",  "save",  "restore", "record"};
     int n;
     const struct cl_verbspec *g = cl_grammar(&n);
     for (int i = 0; i < n; i++) {
@@ -126,7 +127,7 @@ static void test_complete(void **st)
     char out[512]; /* complete_all's result */
     assert_string_equal(complete_all("", CL_COMP_VERB, out),
                         "status init start pause continue speed shutdown list get watch unwatch "
-                        "set release log help tc dwell");
+                        "set release log help tc dwell event anomaly save restore record");
     assert_string_equal(complete_all("st", CL_COMP_VERB, out), "status start");
     assert_string_equal(complete_all("  ST", CL_COMP_VERB, out), "status start");
     assert_string_equal(complete_all("get ", CL_COMP_NAME, out),

@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "config/cfg.h"
+#include "ops/evf.h"
+#include "ops/rec_export.h"
 #include "subcmd.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
@@ -18,7 +20,12 @@ static void usage(FILE *f)
             "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document.\n"
             "  --spacecraft NAME  spacecraft to export (default: artss-geo)\n"
             "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else %s)\n"
-            "  -o, --output FILE  where to write (default: standard output)\n",
+            "  -o, --output FILE  where to write (default: standard output)\n"
+            "usage: artss export FILE --params A,B,... [--from T] [--to T] [--every SECONDS] "
+            "--csv\n"
+            "Prints pool entries of the recording FILE (record start, artss run --record) as "
+            "CSV;\n"
+            "T and SECONDS in seconds from the scenario epoch or [HH:]MM:SS.\n",
             ARTSS_DATA_DIR);
 }
 
@@ -76,8 +83,62 @@ static int export_xtce(int argc, char **argv)
     return rc;
 }
 
+/* `artss export FILE --params A,B --csv`: a recording as CSV. */
+static int export_csv(int argc, char **argv)
+{
+    static const struct option longs[] = {
+        {"params", required_argument, NULL, 'p'}, {"from", required_argument, NULL, 'f'},
+        {"to", required_argument, NULL, 't'},     {"every", required_argument, NULL, 'e'},
+        {"csv", no_argument, NULL, 'c'},          {NULL, 0, NULL, 0},
+    };
+    struct rec_csv_opts o = {.db = argv[1], .from_ns = INT64_MIN, .to_ns = INT64_MAX};
+    int ch, csv = 0;
+    optind = 2;
+    while ((ch = getopt_long(argc, argv, "", longs, NULL)) != -1) {
+        int64_t *dst = ch == 'f' ? &o.from_ns : ch == 't' ? &o.to_ns : &o.every_ns;
+        switch (ch) {
+        case 'p':
+            o.params = optarg;
+            break;
+        case 'f':
+        case 't':
+        case 'e':
+            if (evf_parse_duration(optarg, dst) != 0 || (ch == 'e' && *dst <= 0)) {
+                fprintf(stderr,
+                        "artss export: --%s: expected seconds from the epoch or [HH:]MM:SS%s, "
+                        "got '%s'\n",
+                        ch == 'f'   ? "from"
+                        : ch == 't' ? "to"
+                                    : "every",
+                        ch == 'e' ? " above 0" : "", optarg);
+                return 2;
+            }
+            break;
+        case 'c':
+            csv = 1;
+            break;
+        default:
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (!csv || o.params == NULL || optind < argc) {
+        fprintf(stderr, "artss export: usage: artss export FILE --params A,B,... [--from T] "
+                        "[--to T] [--every SECONDS] --csv\n");
+        return 2;
+    }
+    char err[600];
+    if (rec_export_csv(&o, stdout, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss export: %s\n", err);
+        return 1;
+    }
+    return 0;
+}
+
 int cmd_export(int argc, char **argv)
 {
+    if (argc >= 2 && argv[1][0] != '-' && strcmp(argv[1], "xtce") != 0)
+        return export_csv(argc, argv);
     if (argc >= 2 && strcmp(argv[1], "xtce") == 0)
         return export_xtce(argc - 1, argv + 1);
     if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {

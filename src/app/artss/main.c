@@ -14,6 +14,7 @@
 #include "iface/ttc.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
+#include "ops/ops.h"
 #include "subcmd.h"
 #include "util/ioloop.h"
 
@@ -289,6 +290,10 @@ int main(int argc, char **argv)
     signal(SIGPIPE, SIG_IGN);
     int sfd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
 
+    if (ops_attach(s, false, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", err);
+        return 1;
+    }
     pthread_t th;
     if (pthread_create(&th, NULL, sim_thread_main, s) != 0) {
         fprintf(stderr, "artss: cannot start the simulation thread\n");
@@ -324,6 +329,7 @@ int main(int argc, char **argv)
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", NULL, "artss stopping: %s", why);
     sim_unlock(s);
     pthread_join(th, NULL);
+    ops_detach(s);
     ctl_server_close(srv, why);
     if (ttc != NULL)
         ttc_close(ttc);

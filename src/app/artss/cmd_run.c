@@ -1,0 +1,98 @@
+/* `artss run`: batch procedure validation. Parses the options and hands over to batch_run(). */
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "config/cfg.h"
+#include "ops/batch.h"
+#include "ops/evf.h"
+#include "subcmd.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: artss run --scenario S --events E [--until DURATION] [--speed FACTOR|max]\n"
+            "                 [--record FILE] [--junit FILE] [--log FILE] [--data-dir DIR]\n"
+            "Runs scenario S headless with event file E, prints each expectation's result and a\n"
+            "summary, and exits 0 only when every expectation held (1 when one failed, 2 when\n"
+            "the run could not start).\n"
+            "  --scenario S        scenario name or .yaml path (default: default)\n"
+            "  --events E          event file (docs/event-files.md)\n"
+            "  --until DURATION    simulated time to run, seconds or [HH:]MM:SS (default: until\n"
+            "                      the event file is done)\n"
+            "  --speed FACTOR|max  0.1 to 100 times real time, or max (default: max)\n"
+            "  --record FILE       record everything into the new SQLite database FILE\n"
+            "  --junit FILE        write a JUnit XML report\n"
+            "  --log FILE          append the event log to FILE\n"
+            "  --data-dir DIR      data directory (default: $ARTSS_DATA_DIR, else %s)\n",
+            ARTSS_DATA_DIR);
+}
+
+int cmd_run(int argc, char **argv)
+{
+    static const struct option longs[] = {
+        {"scenario", required_argument, NULL, 's'}, {"events", required_argument, NULL, 'e'},
+        {"until", required_argument, NULL, 'u'},    {"speed", required_argument, NULL, 'v'},
+        {"record", required_argument, NULL, 'r'},   {"junit", required_argument, NULL, 'j'},
+        {"log", required_argument, NULL, 'l'},      {"data-dir", required_argument, NULL, 'd'},
+        {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0},
+    };
+    struct batch_opts o = {
+        .data_dir = cfg_default_data_dir(), .scenario = "default", .until_ns = -1, .speed = 0};
+    int ch;
+    optind = 1;
+    while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
+        switch (ch) {
+        case 's':
+            o.scenario = optarg;
+            break;
+        case 'e':
+            o.events = optarg;
+            break;
+        case 'u':
+            if (evf_parse_duration(optarg, &o.until_ns) != 0) {
+                fprintf(stderr, "artss run: --until: expected seconds or [HH:]MM:SS, got '%s'\n",
+                        optarg);
+                return 2;
+            }
+            break;
+        case 'v':
+            if (cfg_parse_speed(optarg, &o.speed) != 0) {
+                fprintf(stderr,
+                        "artss run: --speed: expected a factor from 0.1 to 100 or 'max', got "
+                        "'%s'\n",
+                        optarg);
+                return 2;
+            }
+            break;
+        case 'r':
+            o.record = optarg;
+            break;
+        case 'j':
+            o.junit = optarg;
+            break;
+        case 'l':
+            o.log_path = optarg;
+            break;
+        case 'd':
+            o.data_dir = optarg;
+            break;
+        case 'h':
+            usage(stdout);
+            return 0;
+        default:
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "artss run: unexpected argument '%s' (see artss run --help)\n",
+                argv[optind]);
+        return 2;
+    }
+    if (o.events == NULL && o.until_ns < 0) {
+        fprintf(stderr, "artss run: give --events FILE, --until DURATION or both\n");
+        return 2;
+    }
+    return batch_run(&o);
+}

@@ -1,0 +1,117 @@
+/* Event files: a line-based script of control-language commands with time tags, waits on
+ * conditions and expectations (docs/event-files.md is the user's reference). evf_load() reads and
+ * checks the whole file (and its includes) before anything runs; evf_tick() runs the due lines on
+ * the simulation thread at a tick boundary, with the simulator lock held, through cl_parse and
+ * ctl_exec like the control port. */
+#ifndef ARTSS_EVF_H
+#define ARTSS_EVF_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "kernel/pool.h"
+
+struct sim;
+struct simtime_epoch;
+
+#define EVF_COND_NODES 24
+#define EVF_MAX_FILES  32
+#define EVF_MAX_DEPTH  8
+#define EVF_MAX_LINES  20000
+#define EVF_PENDING    64 /* expectations with 'within' checked at the same time */
+#define EVF_MSG_MAX    200
+
+enum evf_cmp { EVF_LT, EVF_LE, EVF_GT, EVF_GE, EVF_EQ, EVF_NE };
+enum evf_node_kind { EVF_N_CMP, EVF_N_AND, EVF_N_OR, EVF_N_NOT };
+
+struct evf_operand {
+    pool_id id; /* >= 0: a pool entry (its reported engineering value); < 0: the number */
+    double num;
+};
+
+struct evf_node {
+    enum evf_node_kind kind;
+    enum evf_cmp cmp;
+    struct evf_operand lhs, rhs;
+    int a, b; /* operand nodes of AND / OR (a, b) and NOT (a) */
+};
+
+/* A condition over pool entries, resolved to pool ids when the file is loaded. */
+struct evf_cond {
+    int n;
+    struct evf_node node[EVF_COND_NODES]; /* the root is node[n - 1] */
+};
+
+/* Parses TEXT against POOL. Returns 0, or -1 with the reason in why. */
+int evf_cond_parse(const char *text, const struct pool *pool, struct evf_cond *c, char *why,
+                   size_t whylen);
+bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool);
+/* The names and values of the entries C reads ("FDM.ROLL=0.012 TC.ACC_COUNT=2"), for reports. */
+void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *buf, size_t len);
+
+enum evf_kind { EVF_CMD, EVF_WAIT, EVF_EXPECT };
+enum evf_tag { EVF_NEXT, EVF_AFTER_PREV, EVF_FROM_START, EVF_ABS };
+enum evf_result { EVF_NOT_RUN, EVF_RUNNING, EVF_PASS, EVF_FAIL };
+
+struct evf_line {
+    int file; /* index into evf_prog.files */
+    int lineno;
+    enum evf_tag tag;
+    int64_t tag_ns; /* the offset (AFTER_PREV, FROM_START) or the simulation time (ABS) */
+    enum evf_kind kind;
+    char *text;         /* the command, or the condition of a wait/expect */
+    int64_t timeout_ns; /* wait 'timeout' / expect 'within'; -1: none */
+    struct evf_cond cond;
+    /* Outcome. */
+    enum evf_result result;
+    int64_t t_done_ns;
+    char msg[EVF_MSG_MAX];
+};
+
+struct evf_prog {
+    char files[EVF_MAX_FILES][256];
+    int nfiles;
+    struct evf_line *line;
+    int n, cap;
+};
+
+/* Reads PATH and its includes and checks every line: syntax, time tags, that every command
+ * parses and may run from an event file, that every condition names existing pool entries.
+ * Returns a program to free with evf_free, or NULL with "file:line: reason" in err. */
+struct evf_prog *evf_load(const char *path, const struct pool *pool,
+                          const struct simtime_epoch *epoch, char *err, size_t errlen);
+void evf_free(struct evf_prog *p);
+
+/* A program being run. */
+struct evf_run {
+    struct evf_prog *prog; /* NULL: no event file */
+    int next;              /* the next line to start */
+    int64_t start_ns, last_ns;
+    bool waiting; /* line[next] is a wait in progress */
+    int64_t wait_deadline;
+    int npending;
+    int pending[EVF_PENDING];
+    int64_t pending_deadline[EVF_PENDING];
+    bool done, aborted;
+    int passed, failed, cmd_errors;
+};
+
+/* Starts P (taking ownership) at the current simulation time; a program already running is
+ * aborted first. */
+void evf_start(struct evf_run *r, struct evf_prog *p, struct sim *s);
+/* Runs the lines that are due at the current simulation time. Lock held. */
+void evf_tick(struct evf_run *r, struct sim *s);
+/* Stops the program: what has not run stays NOT_RUN, waits and pending expectations fail. */
+void evf_abort(struct evf_run *r, struct sim *s, const char *why);
+/* Marks what is still waiting as failed ("not met by the end of the run"). */
+void evf_finish(struct evf_run *r, struct sim *s);
+void evf_run_free(struct evf_run *r);
+
+/* "file:line" of line L. */
+void evf_where(const struct evf_prog *p, const struct evf_line *l, char *buf, size_t len);
+
+/* Parses a duration: seconds ("600", "0.5") or [HH:]MM:SS[.sss]. Returns 0 or -1. */
+int evf_parse_duration(const char *text, int64_t *ns);
+
+#endif

@@ -1,0 +1,210 @@
+/* Running an event file on the simulation thread: at each tick boundary, the lines whose time
+ * has come run in order through cl_parse and ctl_exec (as from the control port), waits hold the
+ * following lines until their condition holds or times out, and expectations are checked now or
+ * within their window. Every line's result goes to the event log. Lock held throughout. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ctl/ctl_exec.h"
+#include "kernel/sim.h"
+#include "ops/evf.h"
+
+#define EVF_USER "event"
+
+static int64_t round_up_tick(int64_t t)
+{
+    return (t + MODEL_TICK_NS - 1) / MODEL_TICK_NS * MODEL_TICK_NS;
+}
+
+static void result(struct evf_run *r, struct sim *s, struct evf_line *l, enum evf_result res,
+                   const char *fmt, const char *detail)
+{
+    char where[300];
+    evf_where(r->prog, l, where, sizeof(where));
+    l->result = res;
+    l->t_done_ns = s->core->t_ns;
+    snprintf(l->msg, sizeof(l->msg), fmt, detail);
+    if (l->kind != EVF_CMD) {
+        if (res == EVF_PASS)
+            r->passed++;
+        else
+            r->failed++;
+    } else if (res == EVF_FAIL) {
+        r->cmd_errors++;
+    }
+    const char *what = l->kind == EVF_WAIT ? "wait until " : l->kind == EVF_EXPECT ? "expect " : "";
+    evlog_add(&s->log, s->core->t_ns, res == EVF_PASS ? EV_INFO : EV_ERROR, "event", EVF_USER,
+              "%s: %s%s: %s%s", where, what, l->text,
+              l->kind == EVF_CMD ? (res == EVF_PASS ? "" : "error: ")
+                                 : (res == EVF_PASS ? "passed: " : "FAILED: "),
+              l->msg);
+}
+
+static void run_command(struct evf_run *r, struct sim *s, struct evf_line *l)
+{
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    char err[600] = "";
+    struct ctl_out out;
+    ctl_out_init(&out);
+    int rc = cmd != NULL ? cl_parse(l->text, cmd, err, sizeof(err)) : -1;
+    if (rc == 0)
+        rc = ctl_exec(s, cmd, EVF_USER, &out, err, sizeof(err));
+    if (rc == 0) {
+        /* The first data line is the useful part of a reply (one line in the log per line). */
+        char first[EVF_MSG_MAX] = "ok";
+        if (out.n > 0 && out.sb.p != NULL) {
+            size_t n = strcspn(out.sb.p, "\n");
+            snprintf(first, sizeof(first), "%.*s%s", (int)n, out.sb.p, out.n > 1 ? " ..." : "");
+        }
+        result(r, s, l, EVF_PASS, "%s", first);
+    } else {
+        result(r, s, l, EVF_FAIL, "%s", cmd == NULL ? "out of memory" : err);
+    }
+    ctl_out_free(&out);
+    free(cmd);
+}
+
+static int64_t due_time(const struct evf_run *r, const struct evf_line *l)
+{
+    switch (l->tag) {
+    case EVF_AFTER_PREV:
+        return round_up_tick(r->last_ns + l->tag_ns);
+    case EVF_FROM_START:
+        return round_up_tick(r->start_ns + l->tag_ns);
+    case EVF_ABS:
+        return round_up_tick(l->tag_ns);
+    case EVF_NEXT:
+        break;
+    }
+    return r->last_ns;
+}
+
+static void check_pending(struct evf_run *r, struct sim *s)
+{
+    const struct pool *pool = &s->core->pool;
+    int k = 0;
+    for (int i = 0; i < r->npending; i++) {
+        struct evf_line *l = &r->prog->line[r->pending[i]];
+        char vals[EVF_MSG_MAX];
+        evf_cond_values(&l->cond, pool, vals, sizeof(vals));
+        if (evf_cond_eval(&l->cond, pool)) {
+            result(r, s, l, EVF_PASS, "%s", vals);
+        } else if (s->core->t_ns >= r->pending_deadline[i]) {
+            result(r, s, l, EVF_FAIL, "not met within the window: %s", vals);
+        } else {
+            r->pending[k] = r->pending[i];
+            r->pending_deadline[k++] = r->pending_deadline[i];
+        }
+    }
+    r->npending = k;
+}
+
+void evf_tick(struct evf_run *r, struct sim *s)
+{
+    if (r->prog == NULL || r->done)
+        return;
+    struct sim_core *c = s->core;
+    int64_t t = c->t_ns;
+    check_pending(r, s);
+    while (r->next < r->prog->n) {
+        struct evf_line *l = &r->prog->line[r->next];
+        char vals[EVF_MSG_MAX];
+        if (r->waiting) {
+            evf_cond_values(&l->cond, &c->pool, vals, sizeof(vals));
+            if (evf_cond_eval(&l->cond, &c->pool))
+                result(r, s, l, EVF_PASS, "%s", vals);
+            else if (t >= r->wait_deadline)
+                result(r, s, l, EVF_FAIL, "timed out: %s", vals);
+            else
+                return;
+            r->waiting = false;
+            r->last_ns = t;
+            r->next++;
+            continue;
+        }
+        if (due_time(r, l) > t)
+            return;
+        r->last_ns = t;
+        if (l->kind == EVF_CMD) {
+            r->next++; /* first: the command may abort or restart this very program */
+            run_command(r, s, l);
+            if (r->prog == NULL || r->done)
+                return;
+            continue;
+        }
+        evf_cond_values(&l->cond, &c->pool, vals, sizeof(vals));
+        bool now = evf_cond_eval(&l->cond, &c->pool);
+        if (now) {
+            result(r, s, l, EVF_PASS, "%s", vals);
+        } else if (l->kind == EVF_WAIT) {
+            l->result = EVF_RUNNING;
+            r->waiting = true;
+            r->wait_deadline = l->timeout_ns >= 0 ? t + l->timeout_ns : INT64_MAX;
+            return;
+        } else if (l->timeout_ns <= 0) {
+            result(r, s, l, EVF_FAIL, "%s", vals);
+        } else if (r->npending == EVF_PENDING) {
+            result(r, s, l, EVF_FAIL, "more than 64 expectations pending at once%s", "");
+        } else {
+            l->result = EVF_RUNNING;
+            r->pending[r->npending] = r->next;
+            r->pending_deadline[r->npending++] = t + l->timeout_ns;
+        }
+        r->next++;
+    }
+    if (r->npending == 0 && !r->waiting && !r->done) {
+        r->done = true;
+        evlog_add(&s->log, t, r->failed + r->cmd_errors > 0 ? EV_WARNING : EV_INFO, "event",
+                  EVF_USER, "event file %s done: %d checks passed, %d failed, %d command errors",
+                  r->prog->files[0], r->passed, r->failed, r->cmd_errors);
+    }
+}
+
+void evf_start(struct evf_run *r, struct evf_prog *p, struct sim *s)
+{
+    if (r->prog != NULL && !r->done)
+        evf_abort(r, s, "replaced by a new event file");
+    evf_run_free(r);
+    memset(r, 0, sizeof(*r));
+    r->prog = p;
+    r->start_ns = r->last_ns = s->core->t_ns;
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "event", EVF_USER,
+              "event file %s loaded: %d lines from %d files", p->files[0], p->n, p->nfiles);
+    evf_tick(r, s); /* what is due now runs now, not one tick later */
+}
+
+static void fail_open(struct evf_run *r, struct sim *s, const char *why)
+{
+    for (int i = 0; i < r->npending; i++)
+        result(r, s, &r->prog->line[r->pending[i]], EVF_FAIL, "%s", why);
+    r->npending = 0;
+    if (r->waiting)
+        result(r, s, &r->prog->line[r->next], EVF_FAIL, "%s", why);
+    r->waiting = false;
+}
+
+void evf_abort(struct evf_run *r, struct sim *s, const char *why)
+{
+    if (r->prog == NULL || r->done)
+        return;
+    fail_open(r, s, why);
+    r->done = r->aborted = true;
+    evlog_add(&s->log, s->core->t_ns, EV_WARNING, "event", EVF_USER,
+              "event file %s aborted at line %d of %d: %s", r->prog->files[0], r->next, r->prog->n,
+              why);
+}
+
+void evf_finish(struct evf_run *r, struct sim *s)
+{
+    if (r->prog == NULL || r->done)
+        return;
+    fail_open(r, s, "not met by the end of the run");
+    r->done = true;
+}
+
+void evf_run_free(struct evf_run *r)
+{
+    evf_free(r->prog);
+    r->prog = NULL;
+}

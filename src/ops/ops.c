@@ -1,0 +1,301 @@
+/* The operations commands and the per-tick hook that drives event files, recording and the end
+ * of batch runs. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ctl/cl.h"
+#include "ctl/ctl_exec.h"
+#include "kernel/rthealth.h"
+#include "kernel/sim.h"
+#include "ops/ops.h"
+#include "ops/rec.h"
+#include "ops/snap.h"
+
+/* `init` builds a new core: what belonged to the old one (its event file, anomalies and
+ * recording, whose pool ids no longer mean anything) ends here. */
+static void sync_generation(struct sim *s)
+{
+    struct ops *o = s->ops;
+    if (o->generation == s->generation)
+        return;
+    o->generation = s->generation;
+    if (o->evf.prog != NULL && !o->evf.done)
+        evf_abort(&o->evf, s, "the simulation was initialised");
+    o->anom.n = 0;
+    if (o->rec != NULL) {
+        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "rec", NULL,
+                  "recording to %s stopped: the simulation was initialised", rec_path(o->rec));
+        rec_stop(o->rec);
+        o->rec = NULL;
+    }
+}
+
+static void finish_batch(struct sim *s)
+{
+    struct ops *o = s->ops;
+    evf_finish(&o->evf, s);
+    char err[200];
+    if (s->state == SIM_RUNNING)
+        sim_pause(s, "run", err, sizeof(err));
+    atomic_store(&o->finished, true);
+}
+
+void ops_tick(struct sim *s)
+{
+    struct ops *o = s->ops;
+    sync_generation(s);
+    evf_tick(&o->evf, s);
+    if (o->rec != NULL)
+        rec_tick(o->rec, s->core);
+    if (o->batch && !atomic_load(&o->finished)) {
+        bool evf_done = o->evf.prog == NULL || o->evf.done;
+        if (o->until_ns >= 0 ? s->core->t_ns >= o->until_ns : evf_done)
+            finish_batch(s);
+    }
+}
+
+int ops_attach(struct sim *s, bool batch, char *err, size_t errlen)
+{
+    struct ops *o = calloc(1, sizeof(*o));
+    if (o == NULL) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    o->generation = s->generation;
+    o->batch = batch;
+    o->until_ns = -1;
+    s->ops = o;
+    s->tick_hook = ops_tick;
+    return 0;
+}
+
+void ops_detach(struct sim *s)
+{
+    struct ops *o = s->ops;
+    if (o == NULL)
+        return;
+    rec_stop(o->rec);
+    evf_run_free(&o->evf);
+    free(o);
+    s->ops = NULL;
+    s->tick_hook = NULL;
+}
+
+static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+                     char *err, size_t errlen)
+{
+    struct ops *o = s->ops;
+    const char *sub = cmd->args[0];
+    if (strcmp(sub, "load") == 0) {
+        if (cmd->nargs < 2) {
+            snprintf(err, errlen, "event load: expected the event FILE");
+            return -1;
+        }
+        char why[800];
+        struct evf_prog *p =
+            evf_load(cmd->args[1], &s->core->pool, &s->core->epoch, why, sizeof(why));
+        if (p == NULL) {
+            snprintf(err, errlen, "event load: %s", why);
+            evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
+                      why);
+            return -1;
+        }
+        ctl_out_line(out, "loaded %s: %d lines from %d files", cmd->args[1], p->n, p->nfiles);
+        evf_start(&o->evf, p, s);
+        return 0;
+    }
+    if (cmd->nargs > 1) {
+        snprintf(err, errlen, "event %s: takes no FILE", sub);
+        return -1;
+    }
+    if (strcmp(sub, "abort") == 0) {
+        if (o->evf.prog == NULL || o->evf.done) {
+            snprintf(err, errlen, "event abort: no event file is running");
+            return -1;
+        }
+        evf_abort(&o->evf, s, "aborted by 'event abort'");
+        ctl_out_line(out, "aborted %s at line %d of %d", o->evf.prog->files[0], o->evf.next,
+                     o->evf.prog->n);
+        return 0;
+    }
+    if (strcmp(sub, "list") == 0) {
+        const struct evf_prog *p = o->evf.prog;
+        if (p == NULL)
+            return 0;
+        static const char *const res[] = {"-", "running", "pass", "FAIL"};
+        static const char *const kinds[] = {"", "wait until ", "expect "};
+        for (int i = 0; i < p->n; i++) {
+            const struct evf_line *l = &p->line[i];
+            char where[300];
+            evf_where(p, l, where, sizeof(where));
+            ctl_out_line(out, "%s %s%s %s%s", where, i == o->evf.next && !o->evf.done ? "> " : "",
+                         res[l->result], kinds[l->kind], l->text);
+        }
+        return 0;
+    }
+    snprintf(err, errlen, "event: expected load, list or abort, got '%s'", sub);
+    return -1;
+}
+
+static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                       struct ctl_out *out, char *err, size_t errlen)
+{
+    struct ops *o = s->ops;
+    const char *sub = cmd->args[0];
+    if (strcmp(sub, "list") == 0) {
+        if (cmd->nargs > 1) {
+            snprintf(err, errlen, "anomaly list: takes no arguments");
+            return -1;
+        }
+        anom_list(s->core, out);
+        return 0;
+    }
+    if (cmd->nargs < 2) {
+        snprintf(err, errlen, "anomaly %s: expected the anomaly NAME (see 'anomaly list')", sub);
+        return -1;
+    }
+    if (strcmp(sub, "inject") == 0)
+        return anom_inject(&o->anom, s, cmd->args[1], cmd->args + 2, cmd->nargs - 2, user, out, err,
+                           errlen);
+    if (strcmp(sub, "clear") == 0) {
+        if (cmd->nargs > 2) {
+            snprintf(err, errlen, "anomaly clear: takes only the NAME");
+            return -1;
+        }
+        return anom_clear(&o->anom, s, cmd->args[1], user, out, err, errlen);
+    }
+    snprintf(err, errlen, "anomaly: expected list, inject or clear, got '%s'", sub);
+    return -1;
+}
+
+static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                      struct ctl_out *out, char *err, size_t errlen)
+{
+    struct ops *o = s->ops;
+    const char *sub = cmd->args[0];
+    const struct cl_opt *file = cl_get_opt(cmd, "file");
+    if (strcmp(sub, "stop") == 0) {
+        if (cmd->nargs > 1 || file != NULL) {
+            snprintf(err, errlen, "record stop: takes no patterns and no --file");
+            return -1;
+        }
+        if (o->rec == NULL) {
+            snprintf(err, errlen, "record stop: not recording");
+            return -1;
+        }
+        char d[1400];
+        rec_describe(o->rec, d, sizeof(d));
+        rec_stop(o->rec);
+        o->rec = NULL;
+        /* The writer has drained everything: the counts are final. */
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording stopped: %s", d);
+        ctl_out_line(out, "stopped %s", d);
+        return 0;
+    }
+    if (strcmp(sub, "start") != 0) {
+        snprintf(err, errlen, "record: expected start or stop, got '%s'", sub);
+        return -1;
+    }
+    if (o->rec != NULL) {
+        snprintf(err, errlen, "record start: already recording to %s ('record stop' first)",
+                 rec_path(o->rec));
+        return -1;
+    }
+    char path[CL_TOKEN_MAX + 40];
+    if (file != NULL) {
+        snprintf(path, sizeof(path), "%s", file->value);
+    } else {
+        time_t now = time(NULL);
+        struct tm tm;
+        gmtime_r(&now, &tm);
+        strftime(path, sizeof(path), "artss-%Y%m%dT%H%M%SZ.db", &tm);
+    }
+    o->rec = rec_start(s, path, cmd->args + 1, cmd->nargs - 1, o->batch, err, errlen);
+    if (o->rec == NULL)
+        return -1;
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording started: %s", path);
+    ctl_out_line(out, "recording %s", path);
+    return 0;
+}
+
+int ops_record(struct sim *s, const char *path, char *err, size_t errlen)
+{
+    struct ops *o = s->ops;
+    o->rec = rec_start(s, path, NULL, 0, o->batch, err, errlen);
+    if (o->rec == NULL)
+        return -1;
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", "run", "recording started: %s", path);
+    return 0;
+}
+
+int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+             char *err, size_t errlen)
+{
+    const char *word = cl_verb_word(cmd->verb);
+    if (s->ops == NULL) {
+        snprintf(err, errlen, "%s: not available in this program", word);
+        return -1;
+    }
+    sync_generation(s);
+    struct ops *o = s->ops;
+    switch (cmd->verb) {
+    case CL_EVENT:
+        return event_cmd(s, cmd, user, out, err, errlen);
+    case CL_ANOMALY:
+        return anomaly_cmd(s, cmd, user, out, err, errlen);
+    case CL_RECORD:
+        return record_cmd(s, cmd, user, out, err, errlen);
+    case CL_SAVE:
+        if (snap_save(s, &o->anom, cmd->args[0], err, errlen) != 0)
+            return -1;
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user, "state saved to %s at t=%.3f s",
+                  cmd->args[0], NS_TO_S(s->core->t_ns));
+        ctl_out_line(out, "saved %s t=%.3f layout %016llx", cmd->args[0], NS_TO_S(s->core->t_ns),
+                     (unsigned long long)snap_layout(s));
+        return 0;
+    case CL_RESTORE:
+        if (snap_restore(s, &o->anom, cmd->args[0], err, errlen) != 0) {
+            evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
+            return -1;
+        }
+        /* Simulation time jumped: pacing starts again from here. */
+        s->anchor_wall_ns = rth_now_ns();
+        s->anchor_sim_ns = s->core->t_ns;
+        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "kernel", user,
+                  "state restored from %s: t=%.3f s, %d anomalies active", cmd->args[0],
+                  NS_TO_S(s->core->t_ns), o->anom.n);
+        ctl_out_line(out, "restored %s t=%.3f", cmd->args[0], NS_TO_S(s->core->t_ns));
+        return 0;
+    default:
+        snprintf(err, errlen, "%s: not an operations command", word);
+        return -1;
+    }
+}
+
+void ops_status(struct sim *s, struct ctl_out *out)
+{
+    struct ops *o = s->ops;
+    if (o == NULL)
+        return;
+    sync_generation(s);
+    const struct evf_run *r = &o->evf;
+    if (r->prog == NULL)
+        ctl_out_line(out, "event_file none");
+    else
+        ctl_out_line(out, "event_file %s %s line %d of %d, %d passed, %d failed, %d command errors",
+                     r->prog->files[0],
+                     r->aborted ? "aborted"
+                     : r->done  ? "done"
+                                : "running",
+                     r->next, r->prog->n, r->passed, r->failed, r->cmd_errors);
+    anom_status(&o->anom, s->core, out);
+    if (o->rec != NULL) {
+        char d[1400];
+        rec_describe(o->rec, d, sizeof(d));
+        ctl_out_line(out, "%s", d);
+    } else {
+        ctl_out_line(out, "recording off");
+    }
+}

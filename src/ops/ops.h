@@ -1,0 +1,50 @@
+/* Operations features of a running simulator (issue 6): event files, anomalies, save/restore and
+ * recording. One struct ops hangs off struct sim (sim->ops); the kernel calls ops_tick() after
+ * every tick through sim->tick_hook, and ctl_exec() hands the commands event, anomaly, save,
+ * restore and record to ops_exec(). Everything here runs with the simulator lock held. */
+#ifndef ARTSS_OPS_H
+#define ARTSS_OPS_H
+
+#include <stdatomic.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "ops/anom.h"
+#include "ops/evf.h"
+
+struct sim;
+struct rec;
+struct cl_cmd;
+struct ctl_out;
+
+struct ops {
+    uint64_t generation; /* of the core the state below belongs to */
+    struct evf_run evf;
+    struct anom_set anom;
+    struct rec *rec;
+    /* Batch runs (artss run): record without loss; stop at until_ns, or when the event file is
+     * done when until_ns < 0. */
+    bool batch;
+    int64_t until_ns;
+    atomic_bool finished;
+};
+
+/* Creates the ops state of S and installs the tick hook (before the sim thread starts). */
+int ops_attach(struct sim *s, bool batch, char *err, size_t errlen);
+/* Stops recording and frees it (after the sim thread has ended). */
+void ops_detach(struct sim *s);
+
+/* The tick hook. */
+void ops_tick(struct sim *s);
+
+/* event, anomaly, save, restore, record. Returns 0 or -1 with err, like ctl_exec. */
+int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+             char *err, size_t errlen);
+/* Lines for `status`: event file, anomalies, recording. */
+void ops_status(struct sim *s, struct ctl_out *o);
+
+/* Starts recording everything into PATH (artss run --record). */
+int ops_record(struct sim *s, const char *path, char *err, size_t errlen);
+
+#endif
