@@ -357,8 +357,8 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
             rec_free(r);
             return NULL;
         }
-    snprintf(r->meta[0], sizeof(r->meta[0]), "%s", c->cfg.sc->name);
-    snprintf(r->meta[1], sizeof(r->meta[1]), "%s", c->cfg.scen->name);
+    snprintf(r->meta[0], sizeof(r->meta[0]), "%s", c->cfg.sc != NULL ? c->cfg.sc->name : "");
+    snprintf(r->meta[1], sizeof(r->meta[1]), "%s", c->cfg.scen != NULL ? c->cfg.scen->name : "");
     simtime_format_utc(&c->epoch, 0, r->meta[2], sizeof(r->meta[2]));
     snprintf(r->meta[3], sizeof(r->meta[3]), "artss-recording 1");
     /* The TM packets from now on, not those already in the link's ring. */

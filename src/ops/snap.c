@@ -96,8 +96,9 @@ static void header_for(struct sim *s, struct snap_header *h, size_t payload)
     memcpy(h->magic, SNAP_MAGIC, 8);
     h->version = SNAP_VERSION;
     h->header_bytes = (uint32_t)sizeof(*h);
-    snprintf(h->spacecraft, sizeof(h->spacecraft), "%s", c->cfg.sc->name);
-    snprintf(h->scenario, sizeof(h->scenario), "%s", c->cfg.scen->name);
+    /* A core built without files (unit tests, benchmarks) has no names. */
+    snprintf(h->spacecraft, sizeof(h->spacecraft), "%s", c->cfg.sc != NULL ? c->cfg.sc->name : "");
+    snprintf(h->scenario, sizeof(h->scenario), "%s", c->cfg.scen != NULL ? c->cfg.scen->name : "");
     h->layout = snap_layout(s);
     h->payload_bytes = payload;
     h->t_ns = c->t_ns;
