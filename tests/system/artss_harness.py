@@ -115,6 +115,13 @@ class Artss:
         return subprocess.run([CLI, "--port", str(self.port)] + list(words), capture_output=True,
                               text=True, timeout=timeout)
 
+    def kill9(self):
+        """SIGKILL: no shutdown, no flushing; what a crash leaves behind."""
+        self.proc.kill()
+        self.proc.wait()
+        self.proc.stdout.close()
+        self.proc.stderr.close()
+
     def alive(self):
         return self.proc.poll() is None
 
@@ -144,3 +151,10 @@ def late_ticks(client):
     """(late, paced, slips) from `status`."""
     m = re.match(r"(\d+) of (\d+) paced, slips (\d+)", status(client).field("late_ticks"))
     return tuple(int(x) for x in m.groups())
+
+
+def run_batch(*args, timeout=120):
+    """Runs `artss run` (headless batch validation) with the test data; returns the
+    CompletedProcess (returncode 0 all checks held, 1 one failed, 2 could not start)."""
+    return subprocess.run([ARTSS, "run", "--data-dir", DATA] + list(args), capture_output=True,
+                          text=True, timeout=timeout)
