@@ -45,10 +45,11 @@ struct rec {
     struct rec_sample *samples;
     struct rec_packet *packets;
     _Atomic uint64_t s_head, s_tail, p_head, p_tail;
-    uint64_t tm_after; /* last TM packet seq copied (producer only) */
-    uint64_t tm_count; /* packets recorded: their seq in the file */
-    bool first;        /* producer: the first tick samples every entry */
-    _Atomic uint64_t dropped, written_samples, written_packets, written_events;
+    uint64_t tm_after;        /* last TM packet seq copied (producer only) */
+    uint64_t tm_count;        /* packets recorded: their seq in the file */
+    bool first;               /* producer: the first tick samples every entry */
+    _Atomic uint64_t dropped; /* ticks whose samples were dropped; packets dropped */
+    _Atomic uint64_t dropped_packets, written_samples, written_packets, written_events;
 
     pthread_t th;
     atomic_bool stop, failed;
@@ -80,7 +81,7 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
     if (r->lossless)
         wait_space(r, &r->p_head, &r->p_tail, REC_PACKETS);
     if (h - atomic_load_explicit(&r->p_tail, memory_order_acquire) >= REC_PACKETS) {
-        atomic_fetch_add(&r->dropped, 1);
+        atomic_fetch_add(&r->dropped_packets, 1);
         return;
     }
     struct rec_packet *slot = &r->packets[h % REC_PACKETS];
@@ -96,22 +97,23 @@ void rec_tick(struct rec *r, const struct sim_core *c)
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
     uint64_t h = atomic_load_explicit(&r->s_head, memory_order_relaxed);
-    uint64_t tail = atomic_load_explicit(&r->s_tail, memory_order_acquire);
+    uint64_t room = REC_SAMPLES - (h - atomic_load_explicit(&r->s_tail, memory_order_acquire));
+    if (room < (uint64_t)r->nids) {
+        if (!r->lossless) {
+            /* The writer is behind: this tick's samples are dropped, counted as one dropped
+             * tick, so that a full ring costs the tick almost nothing. */
+            atomic_store_explicit(&r->dropped,
+                                  atomic_load_explicit(&r->dropped, memory_order_relaxed) + 1,
+                                  memory_order_relaxed);
+            goto packets;
+        }
+        wait_space(r, &r->s_head, &r->s_tail, REC_SAMPLES - (uint64_t)r->nids + 1);
+    }
+    const struct pool_entry *pe = c->pool.e;
     for (int32_t i = 0; i < r->nids; i++) {
-        const struct pool_entry *e = &c->pool.e[r->ids[i]];
+        const struct pool_entry *e = &pe[r->ids[i]];
         if (e->t_ns != c->t_ns && !r->first)
             continue;
-        if (h - tail >= REC_SAMPLES) {
-            if (!r->lossless) {
-                atomic_fetch_add_explicit(&r->dropped, 1, memory_order_relaxed);
-                continue;
-            }
-            atomic_store_explicit(&r->s_head, h, memory_order_release);
-            wait_space(r, &r->s_head, &r->s_tail, REC_SAMPLES);
-            tail = atomic_load_explicit(&r->s_tail, memory_order_acquire);
-            if (h - tail >= REC_SAMPLES)
-                return;
-        }
         struct rec_sample *sl = &r->samples[h % REC_SAMPLES];
         sl->t_ns = c->t_ns;
         sl->id = i;
@@ -121,10 +123,10 @@ void rec_tick(struct rec *r, const struct sim_core *c)
     }
     r->first = false;
     atomic_store_explicit(&r->s_head, h, memory_order_release);
-    if (c->tms != NULL) {
-        uint64_t lost = 0, last = r->tm_after;
-        last = tms_read(c->tms, last, &lost, push_packet, r);
-        r->tm_after = last;
+packets:
+    if (c->tms != NULL && c->tms->next_seq != r->tm_after) {
+        uint64_t lost = 0;
+        r->tm_after = tms_read(c->tms, r->tm_after, &lost, push_packet, r);
     }
 }
 
@@ -155,8 +157,9 @@ static const char schema[] =
 static int w_open(struct rec *r, struct writer *w)
 {
     static const char *const keys[4] = {"spacecraft", "scenario", "epoch_utc", "format"};
-    if (sqlite3_open_v2(r->path, &w->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL) !=
-            SQLITE_OK ||
+    if (sqlite3_open_v2(r->path, &w->db,
+                        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                        NULL) != SQLITE_OK ||
         exec(w->db, schema) != 0 || exec(w->db, "BEGIN") != 0)
         return -1;
     sqlite3_stmt *st;
@@ -344,6 +347,9 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
         rec_free(r);
         return NULL;
     }
+    /* Touch the rings now, not page by page inside ticks. */
+    memset(r->samples, 0, sizeof(*r->samples) * REC_SAMPLES);
+    memset(r->packets, 0, sizeof(*r->packets) * REC_PACKETS);
     r->sim = s;
     r->lossless = lossless;
     r->first = true;
@@ -392,11 +398,14 @@ void rec_stop(struct rec *r)
 
 void rec_describe(const struct rec *r, char *buf, size_t len)
 {
-    snprintf(buf, len, "recording %s entries %d samples %llu tm %llu events %llu dropped %llu%s",
+    snprintf(buf, len,
+             "recording %s entries %d samples %llu tm %llu events %llu dropped_ticks %llu "
+             "dropped_tm %llu%s",
              r->path, r->nids, (unsigned long long)atomic_load(&r->written_samples),
              (unsigned long long)atomic_load(&r->written_packets),
              (unsigned long long)atomic_load(&r->written_events),
              (unsigned long long)atomic_load(&r->dropped),
+             (unsigned long long)atomic_load(&r->dropped_packets),
              atomic_load(&r->failed) ? " FAILED" : "");
 }
 
