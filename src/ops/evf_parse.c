@@ -93,6 +93,19 @@ static char *split_keyword(char *body, const char *kw)
     return d;
 }
 
+/* Cuts TEXT at a '#' that starts a word (a comment, as in the control language). */
+static void strip_comment(char *text)
+{
+    for (char *q = text; *q != '\0'; q++) {
+        if (*q == '#' && (q == text || isspace((unsigned char)q[-1]))) {
+            *q = '\0';
+            while (q > text && isspace((unsigned char)q[-1]))
+                *--q = '\0';
+            return;
+        }
+    }
+}
+
 static const char *const refused[] = {"init", "shutdown", "watch", "unwatch", "event"};
 
 static int load_file(struct loader *ld, const char *path, const char *from, int from_line);
@@ -141,6 +154,9 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
     char *rest = s + wl;
     while (isspace((unsigned char)*rest))
         rest++;
+    if (strcasecmp(word, "include") == 0 || strcasecmp(word, "wait") == 0 ||
+        strcasecmp(word, "expect") == 0)
+        strip_comment(rest); /* commands keep theirs: cl_parse knows quoting */
     if (strcasecmp(word, "include") == 0) {
         if (l.tag != EVF_NEXT) {
             snprintf(why, whylen, "include takes no time tag");

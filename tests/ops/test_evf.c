@@ -139,7 +139,7 @@ static void test_run_timing(void **st)
     const char *path =
         write_file("proc.evt", "# a procedure\n"
                                "T+0.5 anomaly inject probe.bias offset=2\n"
-                               "expect PROBE.BIAS == 2 within 0.05\n"
+                               "expect PROBE.BIAS == 2 within 0.05 # at once\n"
                                "wait until PROBE.LEVEL > 3.5 timeout 10\n"
                                "+00:00:01 anomaly inject probe.stuck\n"
                                "+0.2 expect PROBE.LEVEL > 4.5 and PROBE.LEVEL < 4.52\n"

@@ -199,6 +199,21 @@ class OpsSystem(unittest.TestCase):
             self.assertFalse(r.ok)
             self.assertIn("damaged (checksum mismatch)", r.error)
             self.assertEqual(c.ok("status").field("elapsed_s"), t)
+            # init still returns to the initial state, and ends what belonged to the old core.
+            db = self.path("i.db")
+            c.ok("continue")
+            c.ok("event load " + self.write("w.evt", "wait until SIM.TIME < 0\n"))
+            c.ok("record start FDM.* --file " + db)
+            c.ok("init")
+            st = c.ok("status")
+            self.assertEqual(st.field("elapsed_s"), "0.000")
+            self.assertTrue(st.field("event_file").endswith("aborted line 0 of 1, 0 passed, "
+                                                            "1 failed, 0 command errors"))
+            self.assertEqual(st.field("recording"), "off")
+            self.assertEqual(st.field("anomalies"), "0")
+            con = sqlite3.connect(db)
+            self.assertEqual(con.execute("PRAGMA integrity_check").fetchone()[0], "ok")
+            self.assertGreater(con.execute("SELECT count(*) FROM param").fetchone()[0], 40)
             c.close()
         finally:
             a.stop()
