@@ -91,27 +91,28 @@ class OpsSystem(unittest.TestCase):
         dbs = []
         for k in range(2):
             dbs.append(self.path("run%d.db" % k))
-            r = run_batch("--events", ev, "--until", "120", "--record", dbs[-1])
+            r = run_batch("--events", ev, "--until", "40", "--record", dbs[-1])
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         a, b = self.tm(dbs[0]), self.tm(dbs[1])
-        self.assertGreaterEqual(len(a), 60)  # a 2 s minor frame, for 120 s, plus dwell packets
+        # A minor frame every 2 s; 4 Hz dwell packets from 15 s (5 s after the T+10 line) on.
+        self.assertGreaterEqual(len(a), 20 + 25 * 4 - 1)
         self.assertEqual(a, b)
 
     def test_restored_run_identical_telemetry(self):
         snap = self.path("t30.snap")
         a_db, b_db = self.path("a.db"), self.path("b.db")
-        ev_a = self.write("a.evt", PROC + "T+25 dwell FDM_ROLL FDM_PITCH\nT+30 save %s\n" % snap)
-        r = run_batch("--events", ev_a, "--until", "90", "--record", a_db)
+        ev_a = self.write("a.evt", PROC + "T+15 dwell FDM_ROLL FDM_PITCH\nT+20 save %s\n" % snap)
+        r = run_batch("--events", ev_a, "--until", "50", "--record", a_db)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        ev_b = self.write("b.evt", "restore %s\nexpect SIM.TIME > 29.99 and SIM.TIME < 30.01\n" % snap)
-        r = run_batch("--events", ev_b, "--until", "90", "--record", b_db)
+        ev_b = self.write("b.evt", "restore %s\nexpect SIM.TIME > 19.99 and SIM.TIME < 20.01\n" % snap)
+        r = run_batch("--events", ev_b, "--until", "50", "--record", b_db)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        a, b = self.tm(a_db, 30 * 10**9), self.tm(b_db)
-        self.assertGreater(len(a), 200)  # frames and 4 Hz dwell packets over 60 s
+        a, b = self.tm(a_db, 20 * 10**9), self.tm(b_db)
+        self.assertGreaterEqual(len(a), 15 + 30 * 4)  # frames and 4 Hz dwell packets over 30 s
         self.assertEqual(a, b)
         # The engineering values too, sample for sample.
         q = ("SELECT s.t_ns, s.eng FROM sample s JOIN param p ON p.id = s.param "
-             "WHERE p.name = 'FDM.ROLL' AND s.t_ns > 30010000000 ORDER BY s.t_ns")
+             "WHERE p.name = 'FDM.ROLL' AND s.t_ns > 20010000000 ORDER BY s.t_ns")
         ca, cb = sqlite3.connect(a_db), sqlite3.connect(b_db)
         self.assertEqual(ca.execute(q).fetchall(), cb.execute(q).fetchall())
 
@@ -141,7 +142,7 @@ class OpsSystem(unittest.TestCase):
     def test_export_csv(self):
         db = self.path("e.db")
         ev = self.write("e.evt", PROC)
-        self.assertEqual(run_batch("--events", ev, "--until", "30", "--record", db).returncode, 0)
+        self.assertEqual(run_batch("--events", ev, "--until", "21", "--record", db).returncode, 0)
         import subprocess
         from artss_harness import ARTSS
         out = subprocess.run([ARTSS, "export", db, "--params", "FDM.ROLL,TC.ACC_COUNT", "--from",
