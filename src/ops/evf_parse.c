@@ -113,6 +113,7 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
 static int parse_line(struct loader *ld, int file, int lineno, char *s, char *why, size_t whylen)
 {
     struct evf_line l = {.file = file, .lineno = lineno, .timeout_ns = -1};
+    char shown[CL_LINE_MAX];
     /* The time tag. */
     if (*s == '+' || (*s == 'T' && s[1] == '+') || *s == '@') {
         char *tag = s;
@@ -187,6 +188,8 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
             rest += 6;
         }
         const char *kw = is_wait ? "timeout" : "within";
+        /* Reports show the line as written, timeout or window included. */
+        snprintf(shown, sizeof(shown), "%s", rest);
         char *d = split_keyword(rest, kw);
         if (d != NULL && evf_parse_duration(d, &l.timeout_ns) != 0) {
             snprintf(why, whylen, "%s: expected seconds or [HH:]MM:SS[.sss], got '%s'", kw, d);
@@ -219,7 +222,7 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
             return -1;
         rest = s;
     }
-    l.text = strdup(l.kind == EVF_CMD ? s : rest);
+    l.text = strdup(l.kind == EVF_CMD ? s : shown);
     if (l.text == NULL || add_line(ld, &l) != 0) {
         free(l.text);
         snprintf(why, whylen, "out of memory or more than %d lines", EVF_MAX_LINES);

@@ -51,7 +51,7 @@ class OpsSystem(unittest.TestCase):
         ev = self.write("proc.evt", PROC)
         r = run_batch("--events", ev, "--junit", self.path("j.xml"))
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertIn("PASS  %s:6: expect TC.ACC_COUNT == 2" % ev, r.stdout)
+        self.assertIn("PASS  %s:6: expect TC.ACC_COUNT == 2 within 1  (t=3.000 s" % ev, r.stdout)
         self.assertIn("4 checks, 4 passed, 0 failed", r.stdout)
         suite = ET.parse(self.path("j.xml")).getroot().find("testsuite")
         self.assertEqual((suite.get("tests"), suite.get("failures")), ("4", "0"))
@@ -61,7 +61,7 @@ class OpsSystem(unittest.TestCase):
         r = run_batch("--events", ev, "--junit", self.path("j.xml"))
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         # The report names the line, the time the window closed and the value seen.
-        self.assertIn("FAIL  %s:6: expect TC.ACC_COUNT == 3  (t=4.000 s: not met within the "
+        self.assertIn("FAIL  %s:6: expect TC.ACC_COUNT == 3 within 1  (t=4.000 s: not met within the "
                       "window: TC.ACC_COUNT=2)" % ev, r.stdout)
         self.assertIn("4 checks, 3 passed, 1 failed", r.stdout)
         suite = ET.parse(self.path("j.xml")).getroot().find("testsuite")
@@ -183,9 +183,9 @@ class OpsSystem(unittest.TestCase):
                 time.sleep(0.05)
             self.assertIn("done line 2 of 2, 1 passed, 0 failed", c.ok("status").field("event_file"))
             lines = c.ok("event list").lines
-            self.assertEqual(lines[1], "%s:2 pass expect TC.ACC_COUNT == 1" % ev)
+            self.assertEqual(lines[1], "%s:2 pass expect TC.ACC_COUNT == 1 within 1" % ev)
             log = "\n".join(c.ok("log --last 50").lines)
-            self.assertIn("%s:2: expect TC.ACC_COUNT == 1: passed" % ev, log)
+            self.assertIn("%s:2: expect TC.ACC_COUNT == 1 within 1: passed" % ev, log)
             # Save, damage, restore refused, the simulation untouched.
             snap = self.path("x.snap")
             c.ok("pause")
