@@ -44,15 +44,23 @@ struct rec {
 
     struct rec_sample *samples;
     struct rec_packet *packets;
-    _Atomic uint64_t s_head, s_tail, p_head, p_tail;
-    uint64_t tm_after;        /* last TM packet seq copied (producer only) */
-    uint64_t tm_count;        /* packets recorded: their seq in the file */
-    bool first;               /* producer: the first tick samples every entry */
-    _Atomic uint64_t dropped; /* ticks whose samples were dropped; packets dropped */
-    _Atomic uint64_t dropped_packets, written_samples, written_packets, written_events;
-
+    /* What the simulation thread writes, what the writer writes, and the flags, each on its own
+     * cache line: sharing one would bounce it between the cores on every tick. */
+    struct {
+        _Alignas(64) _Atomic uint64_t s_head, p_head;
+        _Atomic uint64_t dropped;         /* ticks whose samples were dropped */
+        _Atomic uint64_t dropped_packets; /* TM packets dropped */
+        uint64_t tm_after;                /* last TM packet seq copied */
+        uint64_t tm_count;                /* packets recorded: their seq in the file */
+        bool first;                       /* the first tick samples every entry */
+    } prod;
+    struct {
+        _Alignas(64) _Atomic uint64_t s_tail, p_tail;
+        _Atomic uint64_t written_samples, written_packets, written_events;
+    } cons;
+    _Alignas(64) atomic_bool stop;
+    atomic_bool failed;
     pthread_t th;
-    atomic_bool stop, failed;
 };
 
 static int64_t mono_ns(void)
@@ -77,42 +85,42 @@ static void wait_space(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *
 static void push_packet(void *ctx, const uint8_t *p, size_t n)
 {
     struct rec *r = ctx;
-    uint64_t h = atomic_load_explicit(&r->p_head, memory_order_relaxed);
+    uint64_t h = atomic_load_explicit(&r->prod.p_head, memory_order_relaxed);
     if (r->lossless)
-        wait_space(r, &r->p_head, &r->p_tail, REC_PACKETS);
-    if (h - atomic_load_explicit(&r->p_tail, memory_order_acquire) >= REC_PACKETS) {
-        atomic_fetch_add(&r->dropped_packets, 1);
+        wait_space(r, &r->prod.p_head, &r->cons.p_tail, REC_PACKETS);
+    if (h - atomic_load_explicit(&r->cons.p_tail, memory_order_acquire) >= REC_PACKETS) {
+        atomic_fetch_add(&r->prod.dropped_packets, 1);
         return;
     }
     struct rec_packet *slot = &r->packets[h % REC_PACKETS];
     slot->t_ns = r->sim->core->t_ns;
-    slot->seq = ++r->tm_count;
+    slot->seq = ++r->prod.tm_count;
     slot->len = (uint16_t)(n < TMS_PKT_MAX ? n : TMS_PKT_MAX);
     memcpy(slot->data, p, slot->len);
-    atomic_store_explicit(&r->p_head, h + 1, memory_order_release);
+    atomic_store_explicit(&r->prod.p_head, h + 1, memory_order_release);
 }
 
 void rec_tick(struct rec *r, const struct sim_core *c)
 {
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
-    uint64_t h = atomic_load_explicit(&r->s_head, memory_order_relaxed);
-    uint64_t room = REC_SAMPLES - (h - atomic_load_explicit(&r->s_tail, memory_order_acquire));
+    uint64_t h = atomic_load_explicit(&r->prod.s_head, memory_order_relaxed);
+    uint64_t room = REC_SAMPLES - (h - atomic_load_explicit(&r->cons.s_tail, memory_order_acquire));
     if (room < (uint64_t)r->nids) {
         if (!r->lossless) {
             /* The writer is behind: this tick's samples are dropped, counted as one dropped
              * tick, so that a full ring costs the tick almost nothing. */
-            atomic_store_explicit(&r->dropped,
-                                  atomic_load_explicit(&r->dropped, memory_order_relaxed) + 1,
+            atomic_store_explicit(&r->prod.dropped,
+                                  atomic_load_explicit(&r->prod.dropped, memory_order_relaxed) + 1,
                                   memory_order_relaxed);
             goto packets;
         }
-        wait_space(r, &r->s_head, &r->s_tail, REC_SAMPLES - (uint64_t)r->nids + 1);
+        wait_space(r, &r->prod.s_head, &r->cons.s_tail, REC_SAMPLES - (uint64_t)r->nids + 1);
     }
     const struct pool_entry *pe = c->pool.e;
     for (int32_t i = 0; i < r->nids; i++) {
         const struct pool_entry *e = &pe[r->ids[i]];
-        if (e->t_ns != c->t_ns && !r->first)
+        if (e->t_ns != c->t_ns && !r->prod.first)
             continue;
         struct rec_sample *sl = &r->samples[h % REC_SAMPLES];
         sl->t_ns = c->t_ns;
@@ -121,12 +129,12 @@ void rec_tick(struct rec *r, const struct sim_core *c)
         sl->eng = e->eng;
         h++;
     }
-    r->first = false;
-    atomic_store_explicit(&r->s_head, h, memory_order_release);
+    r->prod.first = false;
+    atomic_store_explicit(&r->prod.s_head, h, memory_order_release);
 packets:
-    if (c->tms != NULL && c->tms->next_seq != r->tm_after) {
+    if (c->tms != NULL && c->tms->next_seq != r->prod.tm_after) {
         uint64_t lost = 0;
-        r->tm_after = tms_read(c->tms, r->tm_after, &lost, push_packet, r);
+        r->prod.tm_after = tms_read(c->tms, r->prod.tm_after, &lost, push_packet, r);
     }
 }
 
@@ -205,8 +213,8 @@ static int w_pass(struct rec *r, struct writer *w)
 {
     int64_t t0 = mono_ns();
     bool ok = exec(w->db, "BEGIN") == 0;
-    uint64_t tail = atomic_load_explicit(&r->s_tail, memory_order_relaxed);
-    uint64_t head = atomic_load_explicit(&r->s_head, memory_order_acquire);
+    uint64_t tail = atomic_load_explicit(&r->cons.s_tail, memory_order_relaxed);
+    uint64_t head = atomic_load_explicit(&r->prod.s_head, memory_order_acquire);
     uint64_t n = 0;
     while (ok && tail != head) {
         const struct rec_sample *sl = &r->samples[tail % REC_SAMPLES];
@@ -217,25 +225,25 @@ static int w_pass(struct rec *r, struct writer *w)
         ok = step_ok(w->ins_sample);
         tail++;
         if (++n % 4096 == 0) {
-            atomic_store_explicit(&r->s_tail, tail, memory_order_release);
+            atomic_store_explicit(&r->cons.s_tail, tail, memory_order_release);
             if (mono_ns() - t0 > REC_COMMIT_NS)
                 break;
-            head = atomic_load_explicit(&r->s_head, memory_order_acquire);
+            head = atomic_load_explicit(&r->prod.s_head, memory_order_acquire);
         }
     }
-    atomic_store_explicit(&r->s_tail, tail, memory_order_release);
-    atomic_fetch_add(&r->written_samples, n);
-    uint64_t pt = atomic_load_explicit(&r->p_tail, memory_order_relaxed);
-    uint64_t ph = atomic_load_explicit(&r->p_head, memory_order_acquire);
+    atomic_store_explicit(&r->cons.s_tail, tail, memory_order_release);
+    atomic_fetch_add(&r->cons.written_samples, n);
+    uint64_t pt = atomic_load_explicit(&r->cons.p_tail, memory_order_relaxed);
+    uint64_t ph = atomic_load_explicit(&r->prod.p_head, memory_order_acquire);
     for (; ok && pt != ph; pt++) {
         const struct rec_packet *p = &r->packets[pt % REC_PACKETS];
         sqlite3_bind_int64(w->ins_tm, 1, (sqlite3_int64)p->seq);
         sqlite3_bind_int64(w->ins_tm, 2, p->t_ns);
         sqlite3_bind_blob(w->ins_tm, 3, p->data, p->len, SQLITE_STATIC);
         ok = step_ok(w->ins_tm);
-        atomic_fetch_add(&r->written_packets, 1);
+        atomic_fetch_add(&r->cons.written_packets, 1);
     }
-    atomic_store_explicit(&r->p_tail, pt, memory_order_release);
+    atomic_store_explicit(&r->cons.p_tail, pt, memory_order_release);
     struct ev_entry ev[REC_EVENTS];
     int ne;
     while (ok && (ne = evlog_since(&r->sim->log, w->ev_after, ev, REC_EVENTS)) > 0) {
@@ -251,7 +259,7 @@ static int w_pass(struct rec *r, struct writer *w)
             ok = step_ok(st);
             w->ev_after = ev[i].seq;
         }
-        atomic_fetch_add(&r->written_events, (uint64_t)ne);
+        atomic_fetch_add(&r->cons.written_events, (uint64_t)ne);
     }
     ok = ok && exec(w->db, "COMMIT") == 0;
     return ok ? 0 : -1;
@@ -271,14 +279,14 @@ static void *writer_main(void *arg)
         what = "write";
         ok = w_pass(r, &w) == 0;
         /* After stop nothing new arrives: drain the rings to the end. */
-        if (last && (atomic_load(&r->s_head) != atomic_load(&r->s_tail) ||
-                     atomic_load(&r->p_head) != atomic_load(&r->p_tail)))
+        if (last && (atomic_load(&r->prod.s_head) != atomic_load(&r->cons.s_tail) ||
+                     atomic_load(&r->prod.p_head) != atomic_load(&r->cons.p_tail)))
             continue;
         if (last)
             break;
         struct timespec ts = {0, 50000000};
-        if (atomic_load_explicit(&r->s_head, memory_order_acquire) ==
-            atomic_load_explicit(&r->s_tail, memory_order_relaxed))
+        if (atomic_load_explicit(&r->prod.s_head, memory_order_acquire) ==
+            atomic_load_explicit(&r->cons.s_tail, memory_order_relaxed))
             nanosleep(&ts, NULL);
     }
     if (ok)
@@ -336,7 +344,9 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
         snprintf(err, errlen, "record: %s exists already: record into a new file", path);
         return NULL;
     }
-    struct rec *r = calloc(1, sizeof(*r));
+    struct rec *r = aligned_alloc(64, (sizeof(struct rec) + 63) / 64 * 64);
+    if (r != NULL)
+        memset(r, 0, sizeof(*r));
     size_t cap = (size_t)c->pool.count + 1;
     if (r == NULL || (r->ids = calloc(cap, sizeof(*r->ids))) == NULL ||
         (r->names = calloc(cap, sizeof(*r->names))) == NULL ||
@@ -352,7 +362,7 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
     memset(r->packets, 0, sizeof(*r->packets) * REC_PACKETS);
     r->sim = s;
     r->lossless = lossless;
-    r->first = true;
+    r->prod.first = true;
     snprintf(r->path, sizeof(r->path), "%s", path);
     struct match_ctx m = {r, &c->pool};
     if (n == 0)
@@ -369,7 +379,7 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
     snprintf(r->meta[3], sizeof(r->meta[3]), "artss-recording 1");
     /* The TM packets from now on, not those already in the link's ring. */
     if (c->tms != NULL)
-        r->tm_after = c->tms->next_seq;
+        r->prod.tm_after = c->tms->next_seq;
     /* Make sure the file can be created before saying yes. */
     FILE *probe = fopen(path, "wx");
     if (probe == NULL) {
@@ -401,11 +411,11 @@ void rec_describe(const struct rec *r, char *buf, size_t len)
     snprintf(buf, len,
              "recording %s entries %d samples %llu tm %llu events %llu dropped_ticks %llu "
              "dropped_tm %llu%s",
-             r->path, r->nids, (unsigned long long)atomic_load(&r->written_samples),
-             (unsigned long long)atomic_load(&r->written_packets),
-             (unsigned long long)atomic_load(&r->written_events),
-             (unsigned long long)atomic_load(&r->dropped),
-             (unsigned long long)atomic_load(&r->dropped_packets),
+             r->path, r->nids, (unsigned long long)atomic_load(&r->cons.written_samples),
+             (unsigned long long)atomic_load(&r->cons.written_packets),
+             (unsigned long long)atomic_load(&r->cons.written_events),
+             (unsigned long long)atomic_load(&r->prod.dropped),
+             (unsigned long long)atomic_load(&r->prod.dropped_packets),
              atomic_load(&r->failed) ? " FAILED" : "");
 }
 
