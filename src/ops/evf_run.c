@@ -131,6 +131,7 @@ void evf_tick(struct evf_run *r, struct sim *s)
             run_command(r, s, l);
             if (r->prog == NULL || r->done)
                 return;
+            t = c->t_ns; /* a restore may have moved simulation time */
             continue;
         }
         evf_cond_values(&l->cond, &c->pool, vals, sizeof(vals));
