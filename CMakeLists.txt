@@ -35,8 +35,8 @@ add_library(artss_core STATIC)
 target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(artss_core PUBLIC ARTSS_DATA_DIR="${ARTSS_DATA_DIR}"
                            ARTSS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML PkgConfig::SQLITE3
-                      Threads::Threads ${MATH_LIB})
+target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
+                      PkgConfig::SQLITE3 Threads::Threads ${MATH_LIB})
 
 # Each area adds its own sources to artss_core (or its programs) in its own CMakeLists.txt.
 file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/src/*" "${CMAKE_SOURCE_DIR}/src/models/*")
