@@ -19,3 +19,15 @@ initial:
     attitude: nadir           # nadir (rpy_deg offsets) or quaternion (q_gcrs2body)
     rpy_deg: [0.0, 0.0, 0.0]
     wheel_rpm: [5000.0, 0.0]
+  eps:
+    soc: 1.0                  # battery full
+    stowed: false             # solar array deployed (on station)
+    sada_hold: false          # solar array drive tracking the Sun
+  payload:
+    operational: true         # RX1 and all four TWTAs on at the top gain step
+    link:                     # serial link to the transponder's M&C port (docs/transponder-link.md)
+      enabled: false          # true: payload telemetry from the hardware (or artss-xpdsim)
+      device: /dev/ttyUSB0    # artss --xpd-device PATH overrides this and enables the link
+      baud: 9600
+      parity: none            # none | even | odd
+      stop_bits: 1

@@ -1,1 +1,1 @@
-target_sources(artss_core PRIVATE ttc.c)
+target_sources(artss_core PRIVATE ttc.c xpd.c xpd_proto.c xpd_serial.c)

@@ -5,10 +5,17 @@
 
 #include <string.h>
 
+#include "models/eps/eps_model.h"
 #include "models/fdm/fdm_model.h"
+#include "models/payload/pld_model.h"
+#include "models/tcrs/tcrs_model.h"
+#include "models/thermal/thm_model.h"
 
 static const struct model_def *const models[] = {
-    &fdm_model, NULL, /* keeps the table non-empty; models are added above this line */
+    &fdm_model,
+    /* EPS, thermal, TC&R, payload (issue 7): after the AOCS block. */
+    &eps_model, &thermal_model, &tcrs_model, &payload_model,
+    NULL, /* keeps the table non-empty; models are added above this line */
 };
 
 const struct model_def *const *registry_models(int *count)

@@ -4,7 +4,7 @@
 # `models`; its parameters are the section of the same name. Units are SI unless a key says so.
 name: artss-geo
 description: Geostationary communications satellite, momentum-bias three-axis stabilised
-models: [fdm]
+models: [fdm, eps, thermal, tcrs, payload]
 
 # Flight dynamics (docs/models/fdm.md). Body axes: x roll (east on station, along velocity),
 # y pitch (south, negative orbit normal), z yaw (nadir). Values are of a 1990s ~1500 kg
@@ -54,3 +54,123 @@ fdm:
   force_inputs: []            # [N], e.g. [{name: AKM.FORCE_B, lever_m: [0.003, -0.002, 0.0]}]
   dipole_inputs: []           # [A m^2], e.g. [RYT.DIPOLE_B]
   mass_flow_inputs: []        # [kg/s], e.g. [REA.MASS_FLOW, AKM.MASS_FLOW]
+
+# --- EPS, thermal, TC&R, payload (issue 7) ------------------------------------------------------
+# Electrical power (docs/models/eps.md): unregulated bus, shunt-regulated at bus_voltage_v in
+# sunlight, battery on the bus through the discharge diode in eclipse. Sized for ~770 W of load:
+# 48 strings give ~1.3 kW at 41 degC after 3 years; a 50 Ah NiH2 battery of 27 cells sees ~55 %
+# depth of discharge in the longest (72 min) eclipse.
+eps:
+  solar_array:
+    strings: 48
+    string_current_a: 0.70      # per string at 1 AU, normal incidence, 28 degC, BOL
+    ref_temp_c: 28.0
+    temp_coeff_per_c: -0.002    # relative current change per degC at the operating voltage
+    degradation_per_year: 0.02
+    years_in_orbit: 3.0
+    stowed_fraction: 0.10       # outer panels lit while stowed (transfer orbit)
+    stowed_normal: [1.0, 0.0, 0.0]
+    drive_axis: [0.0, 1.0, 0.0] # the solar array drive turns the wings about pitch
+    drive_rate_dps: 0.1
+    temp_input: THM.SOLAR_ARRAY.TEMP
+    nominal_temp_c: 40.0
+  battery:
+    cells: 27
+    capacity_ah: 50.0
+    ocv_table:                  # NiH2 open-circuit cell voltage at 10 degC
+      - {soc: 0.0, volt_v: 1.10}
+      - {soc: 0.1, volt_v: 1.20}
+      - {soc: 0.3, volt_v: 1.24}
+      - {soc: 0.5, volt_v: 1.26}
+      - {soc: 0.7, volt_v: 1.29}
+      - {soc: 0.9, volt_v: 1.34}
+      - {soc: 1.0, volt_v: 1.42}
+    resistance_ohm_per_cell: 0.002
+    temp_coeff_v_per_c: -0.0010
+    ref_temp_c: 10.0
+    charge_efficiency: 0.85
+    max_charge_a: 5.0           # C/10; also the pull-up rate after reconditioning
+    trickle_a: 0.8              # about C/60
+    full_soc: 0.995
+    recharge_soc: 0.97
+    self_discharge_per_day: 0.05
+    temp_input: THM.BATTERY.TEMP
+    nominal_temp_c: 5.0
+    recond_resistor_ohm: 3.0
+    recond_end_v_per_cell: 1.0
+  bus_voltage_v: 42.0
+  discharge_diode_v: 0.8
+  base_load_w: 250.0            # data handling, AOCS electronics until the AOCS models declare theirs
+  # Pool entries [W] summed as the bus load. Add AOCS.MWA1.POWER etc. here when those models exist.
+  loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER]
+  eht_firing_input: ""          # e.g. AOCS.EHT.FIRING (> 0.5 = firing) once the EHT model exists
+  eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
+  eht_power_w: 600.0            # one EHT pair
+
+# Thermal (docs/models/thermal.md). Temperatures in degC; nodes are lumps of the structure.
+thermal:
+  nodes:
+    - {name: SOLAR_ARRAY, capacity_j_per_k: 30000, radiator_area_m2: 40.0, emissivity: 0.80,
+       solar_area_m2: 20.0, absorptivity: 0.65, track_axis: [0.0, 1.0, 0.0], initial_c: 40.0}
+    - {name: NORTH_PANEL, capacity_j_per_k: 80000, radiator_area_m2: 0.85, emissivity: 0.80,
+       solar_area_m2: 0.85, absorptivity: 0.10, normal: [0.0, -1.0, 0.0], internal_w: 250.0,
+       dissipation_input: TCRS.POWER, initial_c: 20.0}
+    - {name: SOUTH_PANEL, capacity_j_per_k: 60000, radiator_area_m2: 0.80, emissivity: 0.80,
+       solar_area_m2: 0.80, absorptivity: 0.10, normal: [0.0, 1.0, 0.0], internal_w: 30.0,
+       dissipation_input: PLD.HEAT, initial_c: 20.0}
+    - {name: BATTERY, capacity_j_per_k: 60000, radiator_area_m2: 0.15, emissivity: 0.80,
+       dissipation_input: EPS.BATT.HEAT, initial_c: 5.0}
+    - {name: PROP_TANK, capacity_j_per_k: 2000000, radiator_area_m2: 0.0, emissivity: 0.0,
+       initial_c: 15.0}
+    - {name: EARTH_DECK, capacity_j_per_k: 40000, radiator_area_m2: 2.5, emissivity: 0.30,
+       solar_area_m2: 2.5, absorptivity: 0.30, normal: [0.0, 0.0, 1.0], initial_c: 0.0}
+  links:
+    - {a: SOLAR_ARRAY, b: NORTH_PANEL, conductance_w_per_k: 0.1}
+    - {a: NORTH_PANEL, b: SOUTH_PANEL, conductance_w_per_k: 2.0}
+    - {a: BATTERY, b: NORTH_PANEL, conductance_w_per_k: 1.5}
+    - {a: PROP_TANK, b: NORTH_PANEL, conductance_w_per_k: 2.0}
+    - {a: PROP_TANK, b: SOUTH_PANEL, conductance_w_per_k: 2.0}
+    - {a: EARTH_DECK, b: NORTH_PANEL, conductance_w_per_k: 1.0}
+    - {a: EARTH_DECK, b: SOUTH_PANEL, conductance_w_per_k: 1.0}
+  heaters:                      # numbered from 1 in this order (THM_HTR_ENA / THM_HTR_DIS)
+    - {name: BATT_A, node: BATTERY, power_w: 20.0, on_below_c: 3.0, off_above_c: 8.0, hcu: 0,
+       enabled: true}
+    - {name: BATT_B, node: BATTERY, power_w: 20.0, on_below_c: 3.0, off_above_c: 8.0, hcu: 1,
+       enabled: true}
+    - {name: TANK, node: PROP_TANK, power_w: 15.0, on_below_c: 10.0, off_above_c: 15.0, hcu: 0,
+       enabled: true}
+    - {name: SOUTH, node: SOUTH_PANEL, power_w: 30.0, on_below_c: -10.0, off_above_c: -5.0,
+       hcu: 1, enabled: true}
+    - {name: EARTH, node: EARTH_DECK, power_w: 20.0, on_below_c: -20.0, off_above_c: -15.0,
+       hcu: 1, enabled: true}
+  heater_control_units: 2       # hcu 0 = HCU1, 1 = HCU2
+  open_thermistor_c: -150.0     # an open thermistor reads the bottom of its range
+
+# TC&R switching (docs/models/tcrs.md); units numbered from 1 in this order.
+tcrs:
+  units:
+    - {name: RX1, power_w: 5.0, on: true, essential: true}
+    - {name: RX2, power_w: 5.0, on: true}
+    - {name: CMD_DEC1, power_w: 1.5, on: true, essential: true}
+    - {name: CMD_DEC2, power_w: 1.5, on: true}
+    - {name: TX1, power_w: 18.0, on: true}
+    - {name: TX2, power_w: 18.0, on: false}
+    - {name: BEACON1, power_w: 6.0, on: true}
+    - {name: BEACON2, power_w: 6.0, on: false}
+
+# Ku-band payload (docs/models/payload.md): 2 receivers, 4 channels with 50 W TWTAs.
+payload:
+  receivers: 2
+  channels: 4
+  receiver_power_w: 12.0
+  twta_sat_rf_w: 50.0
+  twta_efficiency: 0.55         # RF out / (DC in - idle)
+  twta_idle_w: 15.0
+  gain_steps: 16                # 0..15, the top step saturates the tube
+  gain_step_db: 1.0
+  twta_thermal_r_k_per_w: 0.25  # tube over baseplate, per dissipated watt
+  twta_tau_s: 600.0
+  baseplate_input: THM.SOUTH_PANEL.TEMP
+  baseplate_c: 20.0
+  link_timeout_s: 1.5           # wall-clock time without a valid reply: link lost
+  poll_interval_s: 0.2          # wall-clock status poll period

@@ -63,3 +63,100 @@ commands:
     handler: frame_reset
     critical: true
     arm_window_s: 30
+  # --- EPS, thermal, TC&R, payload (opcodes 0x0200-0x02FF) ----------------------------------
+  - mnemonic: EPS_SA_DEPLOY
+    opcode: 0x0200
+    description: Deploy the solar array (transfer orbit to station)
+    target: eps
+    handler: deploy
+    critical: true
+    arm_window_s: 30
+    verify: {param: EPS_SA_DEPLOYED, expect: DEPLOYED}
+  - mnemonic: EPS_SADA
+    opcode: 0x0201
+    description: "Solar array drive: hold the angle or track the Sun"
+    target: eps
+    handler: drive
+    data: {states: [{raw: 0, state: HOLD}, {raw: 1, state: TRACK}]}
+    verify: {param: EPS_SA_DRIVE_TRACK, expect: data}
+  - mnemonic: EPS_EHT_MODE
+    opcode: 0x0202
+    description: "EHT power mode: battery off the array and onto the EHTs (before N/S station keeping)"
+    target: eps
+    handler: eht_mode
+    data: {states: [{raw: 0, state: OFF}, {raw: 1, state: ON}]}
+    verify: {param: EPS_EHT_ENABLED, expect: data}
+  - mnemonic: EPS_RECOND
+    opcode: 0x0203
+    description: "Battery reconditioning: deep discharge then pull-up (before the eclipse season)"
+    target: eps
+    handler: recondition
+    data: {states: [{raw: 0, state: STOP}, {raw: 1, state: START}]}
+    critical: true
+    arm_window_s: 30
+  - mnemonic: THM_HTR_ENA
+    opcode: 0x0210
+    description: Enable a heater (data word = heater number from 1)
+    target: thermal
+    handler: heater_enable
+    data: {range: [1, 16]}
+  - mnemonic: THM_HTR_DIS
+    opcode: 0x0211
+    description: Disable a heater (data word = heater number from 1)
+    target: thermal
+    handler: heater_disable
+    data: {range: [1, 16]}
+  - mnemonic: THM_HCU_ENA
+    opcode: 0x0212
+    description: Enable a heater control unit (data word = HCU number from 1)
+    target: thermal
+    handler: hcu_enable
+    data: {range: [1, 4]}
+  - mnemonic: THM_HCU_DIS
+    opcode: 0x0213
+    description: Disable a heater control unit (data word = HCU number from 1)
+    target: thermal
+    handler: hcu_disable
+    data: {range: [1, 4]}
+  - mnemonic: TCRS_ON
+    opcode: 0x0220
+    description: Switch a TC&R unit on (data word = unit number from 1)
+    target: tcrs
+    handler: unit_on
+    data: {range: [1, 16]}
+  - mnemonic: TCRS_OFF
+    opcode: 0x0221
+    description: Switch a TC&R unit off (data word = unit number from 1)
+    target: tcrs
+    handler: unit_off
+    data: {range: [1, 16]}
+  - mnemonic: PLD_RX_ON
+    opcode: 0x0230
+    description: Switch a payload receiver on (data word = receiver number)
+    target: payload
+    handler: rx_on
+    data: {range: [1, 4]}
+  - mnemonic: PLD_RX_OFF
+    opcode: 0x0231
+    description: Switch a payload receiver off (data word = receiver number)
+    target: payload
+    handler: rx_off
+    data: {range: [1, 4]}
+  - mnemonic: PLD_TWTA_ON
+    opcode: 0x0232
+    description: Switch a channel's TWTA on (data word = channel number)
+    target: payload
+    handler: twta_on
+    data: {range: [1, 12]}
+  - mnemonic: PLD_TWTA_OFF
+    opcode: 0x0233
+    description: Switch a channel's TWTA off; resets a trip (data word = channel number)
+    target: payload
+    handler: twta_off
+    data: {range: [1, 12]}
+  - mnemonic: PLD_GAIN
+    opcode: 0x0234
+    description: Set a channel's gain step (data word = 16 x channel + step)
+    target: payload
+    handler: gain
+    data: {range: [16, 207]}

@@ -392,3 +392,651 @@ parameters:
     unit: s
     commutation: {every: 5, start: 4}
     calibration: {poly: [0, 1]}
+  # --- EPS, thermal, TC&R, payload ---------------------------------------------------------
+  # EPS, thermal, TC&R, payload (issue 7): words 160-220, all prime (every 2 s minor frame).
+  - name: EPS_MODE
+    description: Power mode of the charge regulator and power supply electronics
+    source: EPS.MODE
+    word: 160
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISCHARGE}
+        - {raw: 1, state: CHARGE}
+        - {raw: 2, state: TRICKLE}
+        - {raw: 3, state: EHT}
+        - {raw: 4, state: RECOND}
+        - {raw: 5, state: PULLUP}
+  - name: EPS_SA_DEPLOYED
+    description: Solar array deployed
+    source: EPS.SA.DEPLOYED
+    word: 161
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: STOWED}
+        - {raw: 1, state: DEPLOYED}
+  - name: EPS_SA_DRIVE_TRACK
+    description: Solar array drive mode
+    source: EPS.SA.DRIVE_TRACK
+    word: 161
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: HOLD}
+        - {raw: 1, state: TRACK}
+  - name: EPS_EHT_ENABLED
+    description: EHT power mode commanded
+    source: EPS.EHT.ENABLED
+    word: 161
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: EPS_BUS_UNDERVOLT
+    description: Bus undervoltage (array or battery cannot carry the load)
+    source: EPS.BUS.UNDERVOLT
+    word: 161
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NO}
+        - {raw: 1, state: YES}
+  - name: EPS_SA_CURRENT
+    description: Solar array current (1 mA per count)
+    source: EPS.SA.CURRENT
+    word: 162
+    bits: 16
+    type: unsigned
+    unit: A
+    calibration: {poly: [0, 0.001]}
+  - name: EPS_SA_POWER
+    description: Solar array power available at the bus (0.1 W per count)
+    source: EPS.SA.POWER
+    word: 164
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.1]}
+  - name: EPS_SA_DRIVE_ANGLE
+    description: Solar array drive angle (0.01 deg per count)
+    source: EPS.SA.DRIVE_ANGLE
+    word: 166
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.01]}
+  - name: EPS_BATT_VOLTAGE
+    description: Battery voltage (1 mV per count)
+    source: EPS.BATT.VOLTAGE
+    word: 168
+    bits: 16
+    type: unsigned
+    unit: V
+    calibration: {poly: [0, 0.001]}
+    limits: {soft: [31.0, 40.0], hard: [29.0, 41.0]}
+  - name: EPS_BATT_CURRENT
+    description: Battery current, positive charging (1 mA per count)
+    source: EPS.BATT.CURRENT
+    word: 170
+    bits: 16
+    type: signed
+    unit: A
+    calibration: {poly: [0, 0.001]}
+  - name: EPS_BATT_SOC
+    description: Battery state of charge (fraction, 1e-4 per count)
+    source: EPS.BATT.SOC
+    word: 172
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 0.0001]}
+    limits: {soft: [0.35, 1.01], hard: [0.2, 1.01]}
+  - name: EPS_BATT_DOD_LAST
+    description: Depth of discharge of the last discharge (fraction, 1e-4 per count)
+    source: EPS.BATT.DOD_LAST
+    word: 174
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 0.0001]}
+  - name: EPS_BATT_TEMP
+    description: Battery temperature (0.01 degC per count)
+    source: EPS.BATT.TEMP
+    word: 176
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+    limits: {soft: [-2.0, 20.0], hard: [-10.0, 30.0]}
+  - name: EPS_BUS_VOLTAGE
+    description: Bus voltage (1 mV per count)
+    source: EPS.BUS.VOLTAGE
+    word: 178
+    bits: 16
+    type: unsigned
+    unit: V
+    calibration: {poly: [0, 0.001]}
+    limits: {soft: [30.0, 43.0], hard: [28.0, 44.0]}
+  - name: EPS_BUS_LOAD
+    description: Bus load (0.1 W per count)
+    source: EPS.BUS.LOAD
+    word: 180
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.1]}
+  - name: EPS_SHUNT_POWER
+    description: Power dissipated in the shunt regulator (0.1 W per count)
+    source: EPS.SHUNT.POWER
+    word: 182
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.1]}
+  - name: EPS_SA_STRINGS
+    description: Solar array strings working
+    source: EPS.SA.STRINGS
+    word: 184
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: EPS_BATT_CELLS
+    description: Battery cells working
+    source: EPS.BATT.CELLS
+    word: 185
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: THM_SOLAR_ARRAY_TEMP
+    description: Solar Array thermistor (0.01 degC per count)
+    source: THM.SOLAR_ARRAY.TEMP
+    word: 186
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_NORTH_PANEL_TEMP
+    description: North Panel thermistor (0.01 degC per count)
+    source: THM.NORTH_PANEL.TEMP
+    word: 188
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_SOUTH_PANEL_TEMP
+    description: South Panel thermistor (0.01 degC per count)
+    source: THM.SOUTH_PANEL.TEMP
+    word: 190
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_BATTERY_TEMP
+    description: Battery thermistor (0.01 degC per count)
+    source: THM.BATTERY.TEMP
+    word: 192
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_PROP_TANK_TEMP
+    description: Prop Tank thermistor (0.01 degC per count)
+    source: THM.PROP_TANK.TEMP
+    word: 194
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_EARTH_DECK_TEMP
+    description: Earth Deck thermistor (0.01 degC per count)
+    source: THM.EARTH_DECK.TEMP
+    word: 196
+    bits: 16
+    type: signed
+    unit: degC
+    calibration: {poly: [0, 0.01]}
+  - name: THM_HTR_BATT_A
+    description: Heater BATT_A switch
+    source: THM.HTR.BATT_A.ON
+    word: 198
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: THM_HTR_BATT_B
+    description: Heater BATT_B switch
+    source: THM.HTR.BATT_B.ON
+    word: 198
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: THM_HTR_TANK
+    description: Heater TANK switch
+    source: THM.HTR.TANK.ON
+    word: 198
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: THM_HTR_SOUTH
+    description: Heater SOUTH switch
+    source: THM.HTR.SOUTH.ON
+    word: 198
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: THM_HTR_EARTH
+    description: Heater EARTH switch
+    source: THM.HTR.EARTH.ON
+    word: 198
+    bit: 4
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: THM_HTR_BATT_A_ENA
+    description: Heater BATT_A enabled
+    source: THM.HTR.BATT_A.ENABLED
+    word: 199
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HTR_BATT_B_ENA
+    description: Heater BATT_B enabled
+    source: THM.HTR.BATT_B.ENABLED
+    word: 199
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HTR_TANK_ENA
+    description: Heater TANK enabled
+    source: THM.HTR.TANK.ENABLED
+    word: 199
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HTR_SOUTH_ENA
+    description: Heater SOUTH enabled
+    source: THM.HTR.SOUTH.ENABLED
+    word: 199
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HTR_EARTH_ENA
+    description: Heater EARTH enabled
+    source: THM.HTR.EARTH.ENABLED
+    word: 199
+    bit: 4
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HCU1_ENA
+    description: Heater control unit 1 enabled
+    source: THM.HCU1.ENABLED
+    word: 200
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HCU2_ENA
+    description: Heater control unit 2 enabled
+    source: THM.HCU2.ENABLED
+    word: 200
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: ENABLED}
+  - name: THM_HEATER_POWER
+    description: Heater power drawn (0.1 W per count)
+    source: THM.HEATER_POWER
+    word: 201
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.1]}
+  - name: TCRS_RX1
+    description: TC&R unit RX1
+    source: TCRS.RX1.ON
+    word: 203
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_RX2
+    description: TC&R unit RX2
+    source: TCRS.RX2.ON
+    word: 203
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_CMD_DEC1
+    description: TC&R unit CMD_DEC1
+    source: TCRS.CMD_DEC1.ON
+    word: 203
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_CMD_DEC2
+    description: TC&R unit CMD_DEC2
+    source: TCRS.CMD_DEC2.ON
+    word: 203
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_TX1
+    description: TC&R unit TX1
+    source: TCRS.TX1.ON
+    word: 203
+    bit: 4
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_TX2
+    description: TC&R unit TX2
+    source: TCRS.TX2.ON
+    word: 203
+    bit: 5
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_BEACON1
+    description: TC&R unit BEACON1
+    source: TCRS.BEACON1.ON
+    word: 203
+    bit: 6
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_BEACON2
+    description: TC&R unit BEACON2
+    source: TCRS.BEACON2.ON
+    word: 203
+    bit: 7
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: TCRS_POWER
+    description: TC&R power drawn (0.01 W per count)
+    source: TCRS.POWER
+    word: 204
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.01]}
+  - name: PLD_RX1
+    description: Payload receiver 1
+    source: PLD.RX1.ON
+    word: 206
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: PLD_RX2
+    description: Payload receiver 2
+    source: PLD.RX2.ON
+    word: 206
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+  - name: PLD_SOURCE
+    description: Where the payload telemetry comes from
+    source: PLD.SOURCE
+    word: 206
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: MODEL}
+        - {raw: 1, state: HARDWARE}
+  - name: PLD_LINK
+    description: Transponder serial link
+    source: PLD.LINK
+    word: 207
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: DISABLED}
+        - {raw: 1, state: OK}
+        - {raw: 2, state: LOST}
+  - name: PLD_CH1_TWTA
+    description: Channel 1 TWTA
+    source: PLD.CH1.TWTA
+    word: 208
+    bit: 0
+    bits: 2
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+        - {raw: 2, state: TRIPPED}
+  - name: PLD_CH2_TWTA
+    description: Channel 2 TWTA
+    source: PLD.CH2.TWTA
+    word: 208
+    bit: 2
+    bits: 2
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+        - {raw: 2, state: TRIPPED}
+  - name: PLD_CH3_TWTA
+    description: Channel 3 TWTA
+    source: PLD.CH3.TWTA
+    word: 208
+    bit: 4
+    bits: 2
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+        - {raw: 2, state: TRIPPED}
+  - name: PLD_CH4_TWTA
+    description: Channel 4 TWTA
+    source: PLD.CH4.TWTA
+    word: 208
+    bit: 6
+    bits: 2
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: OFF}
+        - {raw: 1, state: ON}
+        - {raw: 2, state: TRIPPED}
+  - name: PLD_CH1_GAIN
+    description: Channel 1 gain step
+    source: PLD.CH1.GAIN_STEP
+    word: 209
+    bit: 0
+    bits: 4
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: PLD_CH2_GAIN
+    description: Channel 2 gain step
+    source: PLD.CH2.GAIN_STEP
+    word: 209
+    bit: 4
+    bits: 4
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: PLD_CH3_GAIN
+    description: Channel 3 gain step
+    source: PLD.CH3.GAIN_STEP
+    word: 210
+    bit: 0
+    bits: 4
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: PLD_CH4_GAIN
+    description: Channel 4 gain step
+    source: PLD.CH4.GAIN_STEP
+    word: 210
+    bit: 4
+    bits: 4
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: PLD_CH1_RF_POWER
+    description: Channel 1 TWTA RF output (0.5 W per count)
+    source: PLD.CH1.RF_POWER
+    word: 211
+    bits: 8
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.5]}
+  - name: PLD_CH2_RF_POWER
+    description: Channel 2 TWTA RF output (0.5 W per count)
+    source: PLD.CH2.RF_POWER
+    word: 212
+    bits: 8
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.5]}
+  - name: PLD_CH3_RF_POWER
+    description: Channel 3 TWTA RF output (0.5 W per count)
+    source: PLD.CH3.RF_POWER
+    word: 213
+    bits: 8
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.5]}
+  - name: PLD_CH4_RF_POWER
+    description: Channel 4 TWTA RF output (0.5 W per count)
+    source: PLD.CH4.RF_POWER
+    word: 214
+    bits: 8
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.5]}
+  - name: PLD_CH1_TEMP
+    description: Channel 1 TWTA temperature (0.5 degC per count from -40)
+    source: PLD.CH1.TEMP
+    word: 215
+    bits: 8
+    type: unsigned
+    unit: degC
+    calibration: {poly: [-40, 0.5]}
+    limits: {soft: [-10.0, 75.0], hard: [-20.0, 85.0]}
+  - name: PLD_CH2_TEMP
+    description: Channel 2 TWTA temperature (0.5 degC per count from -40)
+    source: PLD.CH2.TEMP
+    word: 216
+    bits: 8
+    type: unsigned
+    unit: degC
+    calibration: {poly: [-40, 0.5]}
+    limits: {soft: [-10.0, 75.0], hard: [-20.0, 85.0]}
+  - name: PLD_CH3_TEMP
+    description: Channel 3 TWTA temperature (0.5 degC per count from -40)
+    source: PLD.CH3.TEMP
+    word: 217
+    bits: 8
+    type: unsigned
+    unit: degC
+    calibration: {poly: [-40, 0.5]}
+    limits: {soft: [-10.0, 75.0], hard: [-20.0, 85.0]}
+  - name: PLD_CH4_TEMP
+    description: Channel 4 TWTA temperature (0.5 degC per count from -40)
+    source: PLD.CH4.TEMP
+    word: 218
+    bits: 8
+    type: unsigned
+    unit: degC
+    calibration: {poly: [-40, 0.5]}
+    limits: {soft: [-10.0, 75.0], hard: [-20.0, 85.0]}
+  - name: PLD_POWER
+    description: Payload DC power (0.1 W per count)
+    source: PLD.POWER
+    word: 219
+    bits: 16
+    type: unsigned
+    unit: W
+    calibration: {poly: [0, 0.1]}

@@ -12,6 +12,7 @@
 #include "config/cfg.h"
 #include "ctl/ctl_server.h"
 #include "iface/ttc.h"
+#include "iface/xpd.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
 #include "subcmd.h"
@@ -23,6 +24,7 @@ struct opts {
     const char *addr[4]; /* control, tm, tc, console: NULL = from the scenario */
     const char *speed;
     const char *log_path;
+    const char *xpd_device;
     int paused;
     int check;
     int rt_priority;
@@ -53,6 +55,8 @@ static void usage(FILE *f)
             "  --paused              load but do not start; wait for `start` (default: the\n"
             "                        scenario's autostart)\n"
             "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --xpd-device PATH     enable the transponder serial link on PATH (a tty, or the\n"
+            "                        pty artss-xpdsim prints); line settings from the scenario\n"
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
             "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
             "                        back to normal scheduling when the system refuses)\n"
@@ -79,7 +83,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_LOG,
         O_MODELS,
         O_VERSION,
-        O_RT
+        O_RT,
+        O_XPD
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -91,6 +96,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"speed", required_argument, NULL, O_SPEED},
         {"log", required_argument, NULL, O_LOG},
         {"rt-priority", required_argument, NULL, O_RT},
+        {"xpd-device", required_argument, NULL, O_XPD},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -129,6 +135,9 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             break;
         case O_LOG:
             o->log_path = optarg;
+            break;
+        case O_XPD:
+            o->xpd_device = optarg;
             break;
         case 'p':
             o->paused = 1;
@@ -280,6 +289,11 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    struct xpd_link *xpd = calloc(1, sizeof(*xpd));
+    if (xpd == NULL || xpd_open(xpd, s, o.xpd_device, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", xpd != NULL ? err : "out of memory");
+        return 1;
+    }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
     sigemptyset(&mask);
@@ -302,6 +316,8 @@ int main(int argc, char **argv)
         sim_start(s, NULL, err, sizeof(err));
         sim_unlock(s);
     }
+    if (xpd->enabled) /* before the banner, whose last line tells scripts it is complete */
+        printf("  transponder    %s   (%u baud, serial M&C link)\n", xpd->device, xpd->baud);
     banner(s, &o, srv, ttc);
 
     const char *why = "shutdown";
@@ -310,6 +326,7 @@ int main(int argc, char **argv)
         ctl_server_poll(srv);
         if (ttc != NULL)
             ttc_poll(ttc);
+        xpd_poll(xpd);
         evlog_flush_file(&s->log);
         struct signalfd_siginfo si;
         if (sfd >= 0 && read(sfd, &si, sizeof(si)) == (ssize_t)sizeof(si)) {
@@ -328,6 +345,8 @@ int main(int argc, char **argv)
     if (ttc != NULL)
         ttc_close(ttc);
     free(ttc);
+    xpd_close(xpd);
+    free(xpd);
     io_close(&loop);
     if (sfd >= 0)
         close(sfd);

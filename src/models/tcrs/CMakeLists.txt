@@ -1,0 +1,1 @@
+target_sources(artss_core PRIVATE tcrs_model.c)
