@@ -121,8 +121,11 @@ static void test_subcommutation(void **s)
     double want[TMDB_MAX_PARAMS];
     for (int i = 0; i < db->nparams; i++) {
         const struct tm_param *p = &db->p[i];
-        want[i] = p->type == TM_RAW_FLOAT32 ? 1000.5 + i
-                                            : tm_calib_eng(&p->cal, p->bits == 1 ? 1 : 3 + 7 * i);
+        /* A raw value that fits the field: parameters appended late in the list have large i. */
+        uint32_t raw = p->bits == 1    ? 1
+                       : p->bits >= 16 ? (uint32_t)(3 + 7 * i)
+                                       : (uint32_t)(3 + 7 * i) % (1u << p->bits);
+        want[i] = p->type == TM_RAW_FLOAT32 ? 1000.5 + i : tm_calib_eng(&p->cal, raw);
         pool_put(pool, fmt->src[i], want[i], 0);
     }
     uint8_t frames[TM_MINOR_FRAMES][TM_FRAME_WORDS];
