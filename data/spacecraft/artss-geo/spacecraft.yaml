@@ -78,7 +78,8 @@ eps:
     cells: 27
     capacity_ah: 50.0
     ocv_table:                  # NiH2 open-circuit cell voltage at 10 degC
-      - {soc: 0.0, volt_v: 1.10}
+      - {soc: 0.0, volt_v: 0.90}  # the knee of a deep discharge
+      - {soc: 0.05, volt_v: 1.15}
       - {soc: 0.1, volt_v: 1.20}
       - {soc: 0.3, volt_v: 1.24}
       - {soc: 0.5, volt_v: 1.26}

@@ -206,6 +206,13 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
 
     double i_b = 0.0, bus_v = vreg, p_used_sa;
     bool uv = false;
+    if (st->recond && p_sa < load) {
+        /* Reconditioning belongs outside the eclipse seasons: an eclipse (or a load above the
+         * array) ends it, and the battery goes back on the bus. */
+        st->recond = false;
+        evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "eps", NULL,
+                  "reconditioning aborted: the array no longer carries the load");
+    }
     if (st->recond) {
         if (st->mode != EPS_RECOND && st->mode != EPS_PULLUP)
             set_mode(st, EPS_RECOND, ctx);
