@@ -2,6 +2,7 @@
 #include "iface/xpd.h"
 
 #include <errno.h>
+#include <poll.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -198,6 +199,13 @@ static bool receive(struct xpd_link *x, bool cut, struct xpd_status *st, int64_t
         if (cut)
             continue; /* the anomaly cut the cable: nothing arrives */
         x->inlen += (size_t)n;
+    }
+    /* A pty whose emulator exited reports a hang-up (a real line with CLOCAL never does). */
+    struct pollfd pf = {.fd = x->fd, .events = POLLIN};
+    if (poll(&pf, 1, 0) == 1 && (pf.revents & (POLLHUP | POLLERR))) {
+        x->why_lost = "device hung up";
+        close_fd(x);
+        return got;
     }
     x->in[x->inlen] = 0;
     char *start = x->in;

@@ -7,3 +7,13 @@ foreach(t eps_power thm pld)
   artss_unit_test(test_${t} test_${t}.c LABELS eps)
   target_link_libraries(test_${t} PRIVATE eps_core)
 endforeach()
+
+# System tests: the real artss (and artss-xpdsim) at max speed, through the control port.
+find_program(PYTHON3 python3 REQUIRED)
+set(_eps_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+foreach(t power_day subsystems xpd_link)
+  add_test(NAME system_eps_${t} COMMAND ${PYTHON3} -m unittest -v test_${t}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(system_eps_${t} PROPERTIES LABELS "system;eps" ENVIRONMENT "${_eps_env}"
+                       TIMEOUT 120)
+endforeach()

@@ -1,0 +1,56 @@
+"""Helpers for the EPS/thermal/payload system tests: the shared harness (tests/system) plus
+running the real artss at max speed to a simulation time."""
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "system"))
+from artss_harness import Artss, BUILD, Client, DATA, status  # noqa: E402,F401
+
+
+def values(client, *names):
+    r = client.ok("get " + " ".join(names))
+    out = {}
+    for line in r.lines:
+        parts = line.split()
+        out[parts[0]] = float(parts[1])
+    return out
+
+
+def sim_time(client):
+    return values(client, "SIM.TIME")["SIM.TIME"]
+
+
+def command(client, *tcs):
+    """Sends telecommands (they need a running simulator) and runs ~3.5 s of simulation at 10x
+    so that they execute (next 250 ms subsystem tick) and the 2 s models publish their effect,
+    then pauses. Starts the simulation if it is not yet."""
+    client.ok("speed 10")
+    st = status(client).field("state")
+    if st != "running":
+        client.ok("continue" if st == "paused" else "start")
+    for t in tcs:
+        client.ok("tc " + t)
+    time.sleep(0.35)
+    client.ok("pause")
+
+
+start_with = command
+
+
+def run_until(client, t_s, sample=None, names=(), timeout=120):
+    """Runs at max speed until SIM.TIME >= t_s, then pauses. sample(dict) sees every poll."""
+    client.ok("speed max")
+    st = status(client).field("state")
+    if st != "running":
+        client.ok("continue" if st == "paused" else "start")
+    deadline = time.time() + timeout
+    while True:
+        v = values(client, "SIM.TIME", *names)
+        if sample is not None:
+            sample(v)
+        if v["SIM.TIME"] >= t_s:
+            client.ok("pause")
+            return values(client, "SIM.TIME", *names)
+        assert time.time() < deadline, "simulation too slow to reach t=%g s" % t_s
+        time.sleep(0.002)
