@@ -7,9 +7,12 @@ from eps_sys import Artss, command, run_until, values
 HEATERS = {"BATT_A": 20.0, "BATT_B": 20.0, "TANK": 15.0, "SOUTH": 30.0, "EARTH": 20.0}
 
 
-def heater_sum(c):
-    v = values(c, *("THM.HTR.%s.ON" % h for h in HEATERS))
+def heater_sum_of(v):
     return sum(w * v["THM.HTR.%s.ON" % h] for h, w in HEATERS.items())
+
+
+def heater_sum(c):
+    return heater_sum_of(values(c, *("THM.HTR.%s.ON" % h for h in HEATERS)))
 
 
 class Subsystems(unittest.TestCase):
@@ -70,18 +73,25 @@ class Subsystems(unittest.TestCase):
         print("battery %.2f -> %.2f degC in 6 h without heaters" % (t0, t1))
         self.assertLess(t1, t0 - 2.0)
         self.assertLess(t1, 3.0)  # below the thermostat's on point
-        before = values(c, "THM.HEATER_POWER", "EPS.BUS.LOAD")
+        before = values(c, "THM.HEATER_POWER")
+        before_states = values(c, *("THM.HTR.%s.ON" % h for h in HEATERS))
+        self.assertEqual(before_states["THM.HTR.BATT_A.ON"], 0.0)
         command(c, "THM_HTR_ENA 1", "THM_HTR_ENA 2")
+        command(c)  # 3.5 s more, so that the EPS (which runs before the thermal model in a
+        #             tick) has summed the heater power of at least one step since the switch
         after = values(c, "THM.HEATER_POWER", "EPS.BUS.LOAD", "THM.HTR.BATT_A.ON",
-                       "THM.HTR.BATT_B.ON")
-        # Enabled below their on point, both switch on: 40 W more heater power, and the EPS
-        # load follows (other heaters may switch meanwhile: compare with the switch states).
+                       "THM.HTR.BATT_B.ON", "PLD.POWER", "TCRS.POWER")
+        # Enabled below their on point, both switch on (and stay on for hours at -0.4 degC):
+        # 40 W more heater power, and the bus load is the declared loads plus the 250 W base
+        # (a third heater switching in the last 2 s would break the equality: rare, the
+        # thermostats switch about hourly).
         self.assertEqual(after["THM.HTR.BATT_A.ON"], 1.0)
         self.assertEqual(after["THM.HTR.BATT_B.ON"], 1.0)
         self.assertEqual(after["THM.HEATER_POWER"], heater_sum(c))
-        self.assertAlmostEqual(after["EPS.BUS.LOAD"] - before["EPS.BUS.LOAD"],
-                               after["THM.HEATER_POWER"] - before["THM.HEATER_POWER"],
-                               delta=1e-6)
+        self.assertEqual(before["THM.HEATER_POWER"], heater_sum_of(before_states))
+        self.assertGreaterEqual(after["THM.HEATER_POWER"], 40.0)
+        self.assertAlmostEqual(after["EPS.BUS.LOAD"], 250.0 + after["THM.HEATER_POWER"] +
+                               after["PLD.POWER"] + after["TCRS.POWER"], delta=1e-6)
         v = run_until(c, 12 * 3600.0, None, ("THM.BATTERY.TEMP",))
         print("battery back to %.2f degC after 6 h with heaters" % v["THM.BATTERY.TEMP"])
         self.assertGreater(v["THM.BATTERY.TEMP"], t1 + 2.0)
