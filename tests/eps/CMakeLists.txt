@@ -14,6 +14,8 @@ set(_eps_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DI
 foreach(t power_day subsystems xpd_link)
   add_test(NAME system_eps_${t} COMMAND ${PYTHON3} -m unittest -v test_${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # RUN_SERIAL: a day at max speed keeps a core busy for ~10 s; alone it cannot make the
+  # real-time tests of the kernel (test_sched, system_control) late.
   set_tests_properties(system_eps_${t} PROPERTIES LABELS "system;eps" ENVIRONMENT "${_eps_env}"
-                       TIMEOUT 120)
+                       TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
