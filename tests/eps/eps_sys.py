@@ -38,9 +38,11 @@ def command(client, *tcs):
 start_with = command
 
 
-def run_until(client, t_s, sample=None, names=(), timeout=120):
-    """Runs at max speed until SIM.TIME >= t_s, then pauses. sample(dict) sees every poll."""
-    client.ok("speed max")
+def run_until(client, t_s, sample=None, names=(), timeout=120, speed="max"):
+    """Runs at SPEED (default max) until SIM.TIME >= t_s, then pauses. sample(dict) sees every
+    poll; how many polls fall in a span depends on the speed, so a test that needs many samples
+    runs that span slower."""
+    client.ok("speed " + speed)
     st = status(client).field("state")
     if st != "running":
         client.ok("continue" if st == "paused" else "start")

@@ -219,8 +219,7 @@ class Robustness(unittest.TestCase):
 
     def test_client_that_never_reads(self):
         before = late_ticks(self.c)
-        t0 = float(status(self.c).field("elapsed_s"))
-        w0 = time.monotonic()
+        t0, w0 = timed_elapsed(self.c)
         mute = socket.create_connection(("127.0.0.1", self.sim.port))
         mute.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
         mute.settimeout(2.0)
@@ -238,8 +237,8 @@ class Robustness(unittest.TestCase):
         self.assertTrue(dropped, "the server kept a client that never reads")
         time.sleep(0.5)
         # Simulation time kept pace with wall time throughout (within a few ticks).
-        t1 = float(status(self.c).field("elapsed_s"))
-        self.assertAlmostEqual(t1 - t0, time.monotonic() - w0, delta=0.2)
+        t1, w1 = timed_elapsed(self.c)
+        self.assertAlmostEqual(t1 - t0, w1 - w0, delta=0.2)
         log = self.c.ok("log --last 50 --severity warning").lines
         self.assertTrue(any("not reading" in line for line in log), log)
         mute.close()

@@ -155,6 +155,9 @@ static struct sim *start_sim(pthread_t *th)
     pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
     pthread_cond_init(&s->wake, &ca);
     s->speed = 0; /* max */
+    /* As artss runs it: real-time priority while paced (normal scheduling where refused), so a
+     * busy machine cannot make the paced checks below miss their marks. */
+    s->rt_priority = 20;
     assert_int_equal(pthread_create(th, NULL, sim_thread_main, s), 0);
     return s;
 }
