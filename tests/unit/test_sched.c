@@ -159,6 +159,13 @@ static struct sim *start_sim(pthread_t *th)
      * busy machine cannot make the paced checks below miss their marks. */
     s->rt_priority = 20;
     assert_int_equal(pthread_create(th, NULL, sim_thread_main, s), 0);
+    /* Wait for the thread to be in its loop (it reads its CPU clock there first): a new thread
+     * on a busy machine may not run for a while, and the checks below time the pacing only. */
+    for (bool up = false; !up; sleep_ms(1)) {
+        sim_lock(s);
+        up = s->health.win_cpu0_ns != 0;
+        sim_unlock(s);
+    }
     return s;
 }
 
@@ -222,12 +229,16 @@ static void test_speed_change(void **st)
     sim_lock(s);
     sim_set_speed(s, 1.0, "t");
     sim_start(s, "t", err, sizeof(err));
+    int64_t w0 = rth_now_ns();
     sim_unlock(s);
     sleep_ms(200);
-    /* Real time: the paced clock cannot run ahead of wall time (at most one tick early). */
     int64_t t1 = sim_time(s);
-    assert_true(t1 <= MS_TO_NS(200) + MODEL_TICK_NS);
-    assert_true(t1 >= MS_TO_NS(100)); /* even on a loaded machine it keeps up roughly */
+    int64_t wall = rth_now_ns() - w0;
+    /* Real time: the paced clock cannot run ahead of wall time (a tick is due at its deadline,
+     * not before), and it keeps up: at least half of the wall time even on a loaded machine. */
+    if (t1 > wall + MODEL_TICK_NS || t1 < wall / 2)
+        fail_msg("paced at 1x for %lld ns of wall time, simulation time is %lld ns",
+                 (long long)wall, (long long)t1);
     sim_lock(s);
     sim_set_speed(s, 0.1, "t");
     int64_t t2 = s->core->t_ns;
