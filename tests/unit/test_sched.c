@@ -242,10 +242,15 @@ static void test_speed_change(void **st)
     sim_lock(s);
     sim_set_speed(s, 0.1, "t");
     int64_t t2 = s->core->t_ns;
+    w0 = rth_now_ns();
     sim_unlock(s);
     sleep_ms(200);
-    /* 0.1x: 200 ms of wall time is 20 ms of simulation, two ticks (three with rounding). */
-    assert_true(sim_time(s) - t2 <= 3 * MODEL_TICK_NS);
+    int64_t dt = sim_time(s) - t2;
+    wall = rth_now_ns() - w0;
+    /* 0.1x: a tenth of the wall time, plus the one tick that may fall due at the start. */
+    if (dt > wall / 10 + MODEL_TICK_NS)
+        fail_msg("at 0.1x for %lld ns of wall time, simulation advanced %lld ns", (long long)wall,
+                 (long long)dt);
     sim_lock(s);
     sim_set_speed(s, 0, "t");
     int64_t t3 = s->core->t_ns;
