@@ -141,6 +141,16 @@ static int64_t sim_time(struct sim *s)
 }
 
 /* A sim around a test core, with the real thread. */
+/* Waits up to 2 s of wall time for simulation time to pass T: a busy machine may take a while to
+ * give the thread its turn, but a running simulation must advance. */
+static bool advances_past(struct sim *s, int64_t t)
+{
+    for (int i = 0; i < 2000; i++, sleep_ms(1))
+        if (sim_time(s) > t)
+            return true;
+    return false;
+}
+
 static struct sim *start_sim(pthread_t *th)
 {
     struct sim *s = calloc(1, sizeof(*s));
@@ -194,9 +204,7 @@ static void test_pause_continue(void **st)
     assert_non_null(strstr(err, "not paused"));
     assert_int_equal(sim_start(s, "t", err, sizeof(err)), 0);
     sim_unlock(s);
-    sleep_ms(50);
-    int64_t t1 = sim_time(s);
-    assert_true(t1 > 0);
+    assert_true(advances_past(s, 0));
     sim_lock(s);
     assert_int_equal(sim_pause(s, "t", err, sizeof(err)), 0);
     int64_t tp = s->core->t_ns;
@@ -209,7 +217,7 @@ static void test_pause_continue(void **st)
     assert_int_equal(sim_continue(s, "t", err, sizeof(err)), 0);
     sim_unlock(s);
     sleep_ms(50);
-    assert_true(sim_time(s) > tp);
+    assert_true(advances_past(s, tp));
     /* The multi-rate invariants held through pause and continue. */
     sim_lock(s);
     sim_pause(s, "t", err, sizeof(err));
