@@ -5,10 +5,14 @@
 
 #include <string.h>
 
+#include "models/aocs/aocs_models.h"
 #include "models/fdm/fdm_model.h"
 
 static const struct model_def *const models[] = {
-    &fdm_model, NULL, /* keeps the table non-empty; models are added above this line */
+    &fdm_model,
+    /* AOCS: sensors, control electronics, actuators */
+    &esa_model, &rma_model, &ace_model, &ryt_model, &mwa_model, &cps_model,
+    NULL, /* keeps the table non-empty; models are added above this line */
 };
 
 const struct model_def *const *registry_models(int *count)

@@ -4,7 +4,7 @@
 # `models`; its parameters are the section of the same name. Units are SI unless a key says so.
 name: artss-geo
 description: Geostationary communications satellite, momentum-bias three-axis stabilised
-models: [fdm]
+models: [fdm, esa, rma, ace, ryt, mwa, cps]
 
 # Flight dynamics (docs/models/fdm.md). Body axes: x roll (east on station, along velocity),
 # y pitch (south, negative orbit normal), z yaw (nadir). Values are of a 1990s ~1500 kg
@@ -27,8 +27,8 @@ fdm:
       spin_axis: [0.0, -1.0, 0.0]  # positive speed: momentum along the orbit normal
       pivot_axis: [1.0, 0.0, 0.0]
       nominal_rpm: 5000.0
-      motor_torque_input: ""       # e.g. MWA.MWA1_TORQUE once the wheel model exists
-      pivot_angle_input: ""        # e.g. MWA.MWA1_PIVOT [deg]
+      motor_torque_input: MWA.MWA1_TORQUE # net wheel torque from the MWA model [N m]
+      pivot_angle_input: MWA.MWA1_PIVOT  # [deg]
     - spin_inertia_kgm2: 0.0955
       transverse_inertia_kgm2: 0.052
       mass_kg: 7.5
@@ -36,6 +36,8 @@ fdm:
       spin_axis: [0.0, -1.0, 0.0]
       pivot_axis: [1.0, 0.0, 0.0]
       nominal_rpm: 0.0
+      motor_torque_input: MWA.MWA2_TORQUE
+      pivot_angle_input: MWA.MWA2_PIVOT
   srp:
     model: cannonball         # or flat_plate (area_m2, specular, diffuse, normal)
     area_m2: 28.0             # solar wings plus body
@@ -50,7 +52,84 @@ fdm:
   ephem_interval_s: 3600.0    # Sun, Moon, precession-nutation node spacing
   field_interval_s: 1.0       # Sun direction, shadow and magnetic field update period
   # Actuator inputs, summed every tick (vectors are NAME_X/_Y/_Z in body axes):
-  torque_inputs: []           # [N m], e.g. [REA.TORQUE_B]
-  force_inputs: []            # [N], e.g. [{name: AKM.FORCE_B, lever_m: [0.003, -0.002, 0.0]}]
-  dipole_inputs: []           # [A m^2], e.g. [RYT.DIPOLE_B]
-  mass_flow_inputs: []        # [kg/s], e.g. [REA.MASS_FLOW, AKM.MASS_FLOW]
+  torque_inputs: [CPS.TORQUE_B]              # [N m] thrusters, from the torque-force table
+  force_inputs: [{name: CPS.FORCE_B}]        # [N] (its torque is in CPS.TORQUE_B: no lever)
+  dipole_inputs: [RYT.DIPOLE_B]              # [A m^2] roll/yaw torquer
+  mass_flow_inputs: [CPS.MASS_FLOW]          # [kg/s]
+
+# AOCS (docs/models/aocs.md). Values of a 1990s momentum-bias GEO comsat; sources and
+# assumptions are in the document.
+esa:
+  noise_deg: 0.015            # 1 sigma per axis (typical 0.01-0.02 deg)
+  bias_roll_deg: 0.0
+  bias_pitch_deg: 0.0
+  fov_deg: 2.5                # linear range of the scanned chords
+  sun_intrusion_deg: 9.5      # Earth radius 8.7 deg plus the beam's 0.8 deg (lit Sun only)
+  moon_intrusion_deg: 10.0
+  resolution_deg: 0.001
+rma:
+  quantum_deg: 0.0001         # 0.36 arcsec per pulse
+  arw_deg_rts: 0.00005        # angle random walk (0.003 deg/sqrt(h))
+  drift_dph: [0.8, -0.6]      # roll, yaw stable drifts [deg/h]
+  warm_drift_dph: 3.0         # at switch-on, decaying
+  warm_tau_s: 900.0
+  warmup_s: 180.0
+ace:
+  pitch_kp: 88.0              # wheel rad/s per rad: 0.02 rad/s loop, damping 0.7 (Iyy ~300)
+  pitch_ki: 1.26
+  pitch_filter_s: 2.0
+  wheel_min_rpm: 4000.0
+  wheel_max_rpm: 6000.0
+  roll_filter_s: 600.0        # keeps the loop gain at nutation (0.035 rad/s) 20x down
+  ryt_gain_per_deg: -125.0    # full duty at 0.008 deg of filtered roll
+  ryt_pwm_period_s: 8.0
+  sk_kp_nm_rad: 14.5          # 0.1 rad/s roll/yaw bandwidth during stationkeeping
+  sk_kd_nms_rad: 203.0
+  rea_torque_nm: 3.0
+  rea_roll_pos: [1]
+  rea_roll_neg: [2]
+  rea_yaw_pos: [3]
+  rea_yaw_neg: [4]
+  cal_window_s: 8.0
+  nutation_period_s: 180.5    # 2 pi / 0.034806 rad/s (docs/models/fdm.md)
+  default_interval_s: 256
+ryt:
+  dipole_am2: 100.0
+  dipole_axis: [0.31, 0.0, 0.95] # yaw axis skewed 18 deg toward roll: yaw torque damps
+mwa:
+  k_t: 0.025                  # N m/A
+  k_b: 0.025                  # V s/rad
+  r_ohm: 3.0
+  tau_s: 0.002
+  a_fb: 1.0                   # V/A current feedback
+  g_amp: 4.0
+  k_a: 100.0
+  k_c: 1.0
+  k_f: 0.02                   # V s/rad
+  v_bias: 0.0393              # V: nulls the speed error at 5000 rpm (friction, back-EMF)
+  va_limit: 10.0              # V: ~0.12 N m at 5000 rpm
+  f_v: 2.0e-5                 # N m s/rad
+  t_coulomb: 0.003            # N m
+  max_rpm: 6500.0
+  pivot_limit_deg: 2.3
+  pivot_rate_dps: 0.01
+  power_on: [1, 0]
+cps:
+  timer_s: 11.0
+  thrusters:                  # 1-12 REA (10 N, Isp 220 s), 13-16 EHT (0.4 N, Isp 300 s)
+    - {position_m: [0.0, 0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 1 +roll
+    - {position_m: [0.0, -0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 2 -roll
+    - {position_m: [-0.3, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 3 +yaw
+    - {position_m: [0.3, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}   # 4 -yaw
+    - {position_m: [-1.0, 0.05, 0.0], direction: [1, 0, 0], thrust_n: 10.0, isp_s: 220}  # 5 east
+    - {position_m: [-1.0, -0.05, 0.0], direction: [1, 0, 0], thrust_n: 10.0, isp_s: 220} # 6 east
+    - {position_m: [1.0, 0.05, 0.0], direction: [-1, 0, 0], thrust_n: 10.0, isp_s: 220}  # 7 west
+    - {position_m: [1.0, -0.05, 0.0], direction: [-1, 0, 0], thrust_n: 10.0, isp_s: 220} # 8 west
+    - {position_m: [0.0, 0.32, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 9 +roll B
+    - {position_m: [0.0, -0.32, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220} # 10 -roll B
+    - {position_m: [-0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220} # 11 +yaw B
+    - {position_m: [0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 12 -yaw B
+    - {position_m: [0.26, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300}  # 13 north
+    - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 14 south
+    - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 15 north
+    - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 16 south
