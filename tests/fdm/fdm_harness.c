@@ -39,6 +39,12 @@ int fdm_h_load(struct fdm_harness *h, const char *epoch_utc)
     /* Keep the parameters in plain malloc'd memory (the struct holds no pointers). */
     h->params = malloc(sizeof(*h->params));
     memcpy(h->params, doc->fdm, sizeof(*h->params));
+    /* The spacecraft file wires the FDM to the AOCS actuator models, which this harness does not
+     * run: the tests name their own TST.* inputs instead. */
+    h->params->n_torque_inputs = h->params->n_force_inputs = 0;
+    h->params->n_dipole_inputs = h->params->n_mass_flow_inputs = 0;
+    for (unsigned w = 0; w < h->params->n_wheels; w++)
+        h->params->wheels[w].motor_torque_input[0] = h->params->wheels[w].pivot_angle_input[0] = 0;
     cyaml_free(&conf, &doc_top, doc, 0);
     if (fdm_params_check(h->params, field, sizeof(field), err, sizeof(err)) != 0) {
         fprintf(stderr, "%s: fdm.%s: %s\n", path, field, err);

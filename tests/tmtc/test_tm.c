@@ -121,8 +121,10 @@ static void test_subcommutation(void **s)
     double want[TMDB_MAX_PARAMS];
     for (int i = 0; i < db->nparams; i++) {
         const struct tm_param *p = &db->p[i];
-        want[i] = p->type == TM_RAW_FLOAT32 ? 1000.5 + i
-                                            : tm_calib_eng(&p->cal, p->bits == 1 ? 1 : 3 + 7 * i);
+        /* Non-zero raw values that fit the field (positive also for signed fields). */
+        uint32_t span = p->bits >= 31 ? 0x7FFFFFFFu : (1u << (p->bits - 1)) - 1u;
+        uint32_t raw = p->bits == 1 ? 1u : 1u + (uint32_t)(3 + 7 * i) % (span > 1 ? span : 1u);
+        want[i] = p->type == TM_RAW_FLOAT32 ? 1000.5 + i : tm_calib_eng(&p->cal, raw);
         pool_put(pool, fmt->src[i], want[i], 0);
     }
     uint8_t frames[TM_MINOR_FRAMES][TM_FRAME_WORDS];

@@ -49,7 +49,11 @@ static bool have_shipped(void *ctx, const char *name)
 {
     (void)ctx;
     return strncmp(name, "FDM.", 4) == 0 || strncmp(name, "TC.", 3) == 0 ||
-           strncmp(name, "TM.", 3) == 0 || strcmp(name, "SIM.TIME") == 0;
+           strncmp(name, "TM.", 3) == 0 || strcmp(name, "SIM.TIME") == 0 ||
+           /* AOCS unit models */
+           strncmp(name, "ESA.", 4) == 0 || strncmp(name, "RMA.", 4) == 0 ||
+           strncmp(name, "ACE.", 4) == 0 || strncmp(name, "RYT.", 4) == 0 ||
+           strncmp(name, "MWA.", 4) == 0 || strncmp(name, "CPS.", 4) == 0;
 }
 
 static void test_shipped_load(void **st)

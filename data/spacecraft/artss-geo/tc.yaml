@@ -63,3 +63,155 @@ commands:
     handler: frame_reset
     critical: true
     arm_window_s: 30
+  # --- AOCS (docs/models/aocs.md): opcodes 0x0100-0x01FF ----------------------------------
+  - mnemonic: ESA_POWER
+    opcode: 0x0100
+    description: "Earth sensor on/off"
+    target: esa
+    handler: power
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+  - mnemonic: RMA_ROLL_POWER
+    opcode: 0x0101
+    description: "Roll RMA on/off (warm-up 180 s, drift settles in ~1 h)"
+    target: rma
+    handler: roll_power
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+    verify: {param: RMA_ROLL_ON, expect: data}
+  - mnemonic: RMA_YAW_POWER
+    opcode: 0x0102
+    description: "Yaw RMA on/off"
+    target: rma
+    handler: yaw_power
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+    verify: {param: RMA_YAW_ON, expect: data}
+  - mnemonic: ACE_POWER
+    opcode: 0x0110
+    description: "ACE on/off (switch-on defaults: normal mode, 256 s update)"
+    target: ace
+    handler: power
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+  - mnemonic: ACE_MODE
+    opcode: 0x0111
+    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    target: ace
+    handler: mode
+    data: {range: [0, 2], poly: [0, 1]}
+    verify: {param: ACE_MODE, expect: data}
+  - mnemonic: ACE_CAL_START
+    opcode: 0x0112
+    description: "Start the RMA bias calibration and estimate initialisation"
+    target: ace
+    handler: cal_start
+  - mnemonic: ACE_UPD_INTERVAL
+    opcode: 0x0113
+    description: "Roll gyro update interval from the ESA: 64, 128, 256 or 8192 s"
+    target: ace
+    handler: interval
+    data: {range: [64, 8192], poly: [0, 1]}
+  - mnemonic: ACE_EHT_PAIR
+    opcode: 0x0114
+    description: "EHT pair for N/S burns: 1 odd (13/15), 2 even (14/16)"
+    target: ace
+    handler: eht_pair
+    data: {range: [1, 2], poly: [0, 1]}
+  - mnemonic: ACE_NS_BURN
+    opcode: 0x0115
+    description: "N/S burn of the selected EHT pair for the given seconds"
+    target: ace
+    handler: ns_burn
+    data: {range: [0, 20000], poly: [0, 1]}
+  - mnemonic: RYT_POWER
+    opcode: 0x0120
+    description: "Roll/yaw torquer on/off"
+    target: ryt
+    handler: power
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+    verify: {param: RYT_ON, expect: data}
+  - mnemonic: RYT_MODE
+    opcode: 0x0121
+    description: "Roll/yaw torquer polarity source: 0 ACE, 1 ground"
+    target: ryt
+    handler: mode
+    data: {range: [0, 1], poly: [0, 1]}
+  - mnemonic: RYT_POLARITY
+    opcode: 0x0122
+    description: "Ground polarity of the roll/yaw torquer: -1, 0, +1"
+    target: ryt
+    handler: polarity
+    data: {range: [-1, 1], poly: [-1, 1]}
+    verify: {param: RYT_POLARITY, expect: data}
+  - mnemonic: MWA1_POWER
+    opcode: 0x0130
+    description: "MWA1 drive on/off"
+    target: mwa
+    handler: power1
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+    verify: {param: MWA1_ON, expect: data}
+  - mnemonic: MWA2_POWER
+    opcode: 0x0131
+    description: "MWA2 drive on/off"
+    target: mwa
+    handler: power2
+    data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
+  - mnemonic: MWA1_SPEED_GND
+    opcode: 0x0132
+    description: "MWA1 ground speed demand [rpm]"
+    target: mwa
+    handler: speed_gnd1
+    data: {range: [-6500, 6500], poly: [-6500, 1]}
+  - mnemonic: MWA1_SPEED_ACE
+    opcode: 0x0133
+    description: "MWA1 speed demand from the ACE"
+    target: mwa
+    handler: speed_ace1
+  - mnemonic: MWA1_PIVOT
+    opcode: 0x0134
+    description: "MWA1 pivot angle [deg] (limited to +-2.3)"
+    target: mwa
+    handler: pivot1
+    data: {range: [-3, 3], poly: [-3, 0.001]}
+  - mnemonic: MWA1_PIVOT_ZERO
+    opcode: 0x0135
+    description: "Drive the MWA1 pivot to zero"
+    target: mwa
+    handler: pivot_zero1
+  - mnemonic: REA_FIRE
+    opcode: 0x0140
+    description: "Manual steady-state firing of one REA (1-12); sets the 11 s timer"
+    target: cps
+    handler: rea_fire
+    data: {range: [1, 12], poly: [0, 1]}
+  - mnemonic: REA_STOP
+    opcode: 0x0141
+    description: "Stop a manual REA firing (0 = all)"
+    target: cps
+    handler: rea_stop
+    data: {range: [0, 12], poly: [0, 1]}
+  - mnemonic: REA_TIMER_START
+    opcode: 0x0142
+    description: "Start (reset) the eleven-second timer"
+    target: cps
+    handler: timer_start
+  - mnemonic: ECA_ENABLE
+    opcode: 0x0150
+    description: "EHT control assembly: enable pair 1 odd (13/15) or 2 even (14/16)"
+    target: cps
+    handler: eca_enable
+    data: {range: [1, 2], poly: [0, 1]}
+  - mnemonic: ECA_DISABLE
+    opcode: 0x0151
+    description: "EHT control assembly: disable a pair"
+    target: cps
+    handler: eca_disable
+    data: {range: [1, 2], poly: [0, 1]}
+  - mnemonic: EHT_FIRE
+    opcode: 0x0152
+    description: "Ground firing of an EHT pair (1 odd, 2 even), steady state"
+    target: cps
+    handler: eht_fire
+    data: {range: [1, 2], poly: [0, 1]}
+  - mnemonic: EHT_STOP
+    opcode: 0x0153
+    description: "Stop a ground EHT firing"
+    target: cps
+    handler: eht_stop

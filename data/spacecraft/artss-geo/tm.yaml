@@ -392,3 +392,174 @@ parameters:
     unit: s
     commutation: {every: 5, start: 4}
     calibration: {poly: [0, 1]}
+  # --- AOCS (docs/models/aocs.md): words 72-95 -------------------------------------------
+  - name: ESA_ROLL
+    description: "ESA roll error (0.001 deg per count)"
+    source: ESA.ROLL
+    word: 72
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: ESA_PITCH
+    description: "ESA pitch error (0.001 deg per count)"
+    source: ESA.PITCH
+    word: 74
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: ESA_VALID
+    description: "ESA output valid (Earth present, no Sun or Moon intrusion)"
+    source: ESA.VALID
+    word: 76
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: ESA_SUN_INTR
+    description: "ESA Sun intrusion"
+    source: ESA.SUN_INTRUSION
+    word: 76
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: RMA_ROLL_ON
+    description: "Roll RMA power"
+    source: RMA.ROLL_ON
+    word: 76
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: RMA_YAW_ON
+    description: "Yaw RMA power"
+    source: RMA.YAW_ON
+    word: 76
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: CPS_ECA_ODD
+    description: "EHT odd pair (13/15) enabled"
+    source: CPS.ECA_ODD
+    word: 76
+    bit: 4
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: CPS_ECA_EVEN
+    description: "EHT even pair (14/16) enabled"
+    source: CPS.ECA_EVEN
+    word: 76
+    bit: 5
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: RYT_ON
+    description: "Roll/yaw torquer power"
+    source: RYT.ON
+    word: 76
+    bit: 6
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: MWA1_ON
+    description: "MWA1 power"
+    source: MWA.MWA1_ON
+    word: 76
+    bit: 7
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: ACE_MODE
+    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    source: ACE.MODE
+    word: 77
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: ACE_CAL_STATE
+    description: "RMA calibration: 0 idle, 1 running, 2 done"
+    source: ACE.CAL_STATE
+    word: 78
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: ACE_WHEEL_DEMAND
+    description: "ACE wheel speed demand (0.1 rpm per count)"
+    source: ACE.WHEEL_DEMAND
+    word: 79
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.1]}
+  - name: RYT_POLARITY
+    description: "Roll/yaw torquer polarity (-1, 0, +1)"
+    source: RYT.POLARITY
+    word: 81
+    bits: 8
+    type: signed
+    calibration: {poly: [0, 1]}
+  - name: CPS_REA_MASK
+    description: "REAs firing (bit n-1 = REA n)"
+    source: CPS.REA_MASK
+    word: 82
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: CPS_EHT_MASK
+    description: "EHTs firing (bit 0 = EHT 13 .. bit 3 = EHT 16)"
+    source: CPS.EHT_MASK
+    word: 84
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: CPS_TIMER
+    description: "Eleven-second timer remaining (0.1 s per count)"
+    source: CPS.TIMER
+    word: 85
+    bits: 8
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 0.1]}
+  - name: MWA1_CURRENT
+    description: "MWA1 motor current (0.001 A per count)"
+    source: MWA.MWA1_CURRENT
+    word: 86
+    bits: 16
+    type: signed
+    unit: A
+    calibration: {poly: [0, 0.001]}
+  - name: MWA1_PIVOT
+    description: "MWA1 pivot angle (0.001 deg per count)"
+    source: MWA.MWA1_PIVOT
+    word: 88
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: ACE_ROLL_EST
+    description: "ACE roll estimate from the RMA (0.001 deg per count)"
+    source: ACE.ROLL_EST
+    word: 90
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: ACE_YAW_EST
+    description: "ACE yaw estimate from the RMA (0.001 deg per count)"
+    source: ACE.YAW_EST
+    word: 92
+    bits: 16
+    type: signed
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: CPS_EHT_REJECTS
+    description: "EHT firings refused (pair not enabled)"
+    source: CPS.EHT_REJECTS
+    word: 94
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
