@@ -85,6 +85,7 @@ ace:
   ryt_pwm_period_s: 8.0
   sk_kp_nm_rad: 14.5          # 0.1 rad/s roll/yaw bandwidth during stationkeeping
   sk_kd_nms_rad: 203.0
+  sk_ki_nm_rads: 0.3          # integral corner at 0.02 rad/s
   rea_torque_nm: 3.0
   rea_roll_pos: [1]
   rea_roll_neg: [2]

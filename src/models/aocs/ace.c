@@ -26,7 +26,7 @@ struct ace_params {
     double roll_filter_s;    /* filter on the ESA roll for magnetic torquing */
     double ryt_gain_per_deg; /* PWM duty per degree of filtered roll (signed: design sign) */
     double ryt_pwm_period_s;
-    double sk_kp_nm_rad, sk_kd_nms_rad; /* roll/yaw PD during stationkeeping */
+    double sk_kp_nm_rad, sk_kd_nms_rad, sk_ki_nm_rads; /* roll/yaw PID in stationkeeping */
     double rea_torque_nm; /* torque of one selected REA set about its axis (table value) */
     unsigned rea_roll_pos[MAX_SELECT], rea_roll_neg[MAX_SELECT];
     unsigned rea_yaw_pos[MAX_SELECT], rea_yaw_neg[MAX_SELECT];
@@ -60,6 +60,7 @@ struct ace_state {
     unsigned interval_s;
     double since_update_s;
     double imp_acc[2]; /* REA impulse accumulators, roll and yaw [N m s] */
+    double sk_int[2];  /* integral of the roll and yaw estimates [rad s] */
     int eht_pair;      /* 1 odd, 2 even */
     double burn_left_s;
 };
@@ -76,6 +77,7 @@ static const cyaml_schema_field_t ace_fields[] = {
     CYAML_FIELD_FLOAT("ryt_pwm_period_s", CYAML_FLAG_DEFAULT, struct ace_params, ryt_pwm_period_s),
     CYAML_FIELD_FLOAT("sk_kp_nm_rad", CYAML_FLAG_DEFAULT, struct ace_params, sk_kp_nm_rad),
     CYAML_FIELD_FLOAT("sk_kd_nms_rad", CYAML_FLAG_DEFAULT, struct ace_params, sk_kd_nms_rad),
+    CYAML_FIELD_FLOAT("sk_ki_nm_rads", CYAML_FLAG_DEFAULT, struct ace_params, sk_ki_nm_rads),
     CYAML_FIELD_FLOAT("rea_torque_nm", CYAML_FLAG_DEFAULT, struct ace_params, rea_torque_nm),
     CYAML_FIELD_SEQUENCE_COUNT("rea_roll_pos", CYAML_FLAG_DEFAULT, struct ace_params, rea_roll_pos,
                                n_rp, &u_entry, 1, MAX_SELECT),
@@ -108,7 +110,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("wheel_min_rpm", "needs wheel_min_rpm < wheel_max_rpm <= 20000");
     if (!aocs_range(p->ryt_gain_per_deg, -1e4, 1e4) || !aocs_range(p->ryt_pwm_period_s, 0.5, 600.0))
         AOCS_BAD("ryt_pwm_period_s", "must be 0.5..600 s (gain within +-1e4)");
-    if (!aocs_range(p->sk_kp_nm_rad, 0.0, 1e5) || !aocs_range(p->sk_kd_nms_rad, 0.0, 1e6))
+    if (!aocs_range(p->sk_kp_nm_rad, 0.0, 1e5) || !aocs_range(p->sk_kd_nms_rad, 0.0, 1e6) ||
+        !aocs_range(p->sk_ki_nm_rads, 0.0, 1e4))
         AOCS_BAD("sk_kp_nm_rad", "stationkeeping gains must be non-negative and finite");
     if (!aocs_range(p->rea_torque_nm, 1e-3, 1e3))
         AOCS_BAD("rea_torque_nm", "must be 0.001..1000 N m");
@@ -288,10 +291,14 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                 st->since_update_s = 0.0;
             }
             if (st->mode != ACE_MODE_NORMAL) {
-                double tr =
-                    -p->sk_kp_nm_rad * st->est_deg[0] * AOCS_DEG - p->sk_kd_nms_rad * rr * AOCS_DEG;
-                double ty =
-                    -p->sk_kp_nm_rad * st->est_deg[1] * AOCS_DEG - p->sk_kd_nms_rad * yr * AOCS_DEG;
+                /* The integral takes up the EHT pair's steady disturbance torque (~0.02 N m),
+                 * which a PD alone would leave as a 0.1 deg offset. */
+                for (int k = 0; k < 2; k++)
+                    st->sk_int[k] += st->est_deg[k] * AOCS_DEG * dt;
+                double tr = -p->sk_kp_nm_rad * st->est_deg[0] * AOCS_DEG -
+                            p->sk_kd_nms_rad * rr * AOCS_DEG - p->sk_ki_nm_rads * st->sk_int[0];
+                double ty = -p->sk_kp_nm_rad * st->est_deg[1] * AOCS_DEG -
+                            p->sk_kd_nms_rad * yr * AOCS_DEG - p->sk_ki_nm_rads * st->sk_int[1];
                 rea_axis(st, p, 0, tr, dt, on);
                 rea_axis(st, p, 1, ty, dt, on);
             }
@@ -358,6 +365,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             AOCS_WHY("stationkeeping needs a completed RMA calibration (ACE_CAL_START)");
         st->mode = (int)v;
         st->imp_acc[0] = st->imp_acc[1] = 0.0;
+        st->sk_int[0] = st->sk_int[1] = 0.0;
         if (st->mode == ACE_MODE_NORMAL)
             st->burn_left_s = 0.0;
         break;
