@@ -64,9 +64,11 @@ esa:
   bias_roll_deg: 0.0
   bias_pitch_deg: 0.0
   fov_deg: 2.5                # linear range of the scanned chords
-  sun_intrusion_deg: 9.5      # Earth radius 8.7 deg plus the beam's 0.8 deg (lit Sun only)
+  sun_intrusion_deg: 12.0     # E/W scan extent: Earth radius 8.7 deg plus margin
   moon_intrusion_deg: 10.0
   resolution_deg: 0.001
+  chord_deg: 4.0              # north and south scan chords
+  beam_deg: 1.3               # 1 deg beam half-width + the Sun's 0.27 deg radius
 rma:
   quantum_deg: 0.0001         # 0.36 arcsec per pulse
   arw_deg_rts: 0.00005        # angle random walk (0.003 deg/sqrt(h))

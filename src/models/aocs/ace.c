@@ -37,7 +37,7 @@ struct ace_params {
 };
 
 struct ace_io {
-    pool_id esa_roll, esa_pitch, esa_valid, rma_rate[2], rma_ready[2], wheel_speed;
+    pool_id esa_roll, esa_pitch, esa_valid, esa_pitch_valid, rma_rate[2], rma_ready[2], wheel_speed;
     pool_id on, mode, wheel_demand, ryt_cmd, rea_on[CPS_NUM_REA], eht_cmd, roll_est, yaw_est,
         bias[2], cal_state, interval, esa_avg, burn_left, pitch_int;
 };
@@ -135,6 +135,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     int rc = model_in(s, &io->esa_roll, "ESA.ROLL");
     rc |= model_in(s, &io->esa_pitch, "ESA.PITCH");
     rc |= model_in(s, &io->esa_valid, "ESA.VALID");
+    rc |= model_in(s, &io->esa_pitch_valid, "ESA.PITCH_VALID");
     rc |= model_in(s, &io->rma_rate[0], "RMA.ROLL_RATE");
     rc |= model_in(s, &io->rma_rate[1], "RMA.YAW_RATE");
     rc |= model_in(s, &io->rma_ready[0], "RMA.ROLL_READY");
@@ -257,11 +258,14 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     if (st->on) {
         int esa_ok = pool_get(pool, io->esa_valid) > 0.5;
         double er = pool_get(pool, io->esa_roll), ep = pool_get(pool, io->esa_pitch);
-        /* Pitch: PI through the wheel speed demand; held while the ESA is invalid. */
+        int pitch_ok = pool_get(pool, io->esa_pitch_valid) > 0.5;
         if (esa_ok) {
             esa_average(st, er);
-            st->pitch_f = lowpass(st->pitch_f, ep * AOCS_DEG, p->pitch_filter_s, dt);
             st->roll_f = lowpass(st->roll_f, er, p->roll_filter_s, dt);
+        }
+        /* Pitch: PI through the wheel speed demand; held while the ESA has no pitch. */
+        if (pitch_ok) {
+            st->pitch_f = lowpass(st->pitch_f, ep * AOCS_DEG, p->pitch_filter_s, dt);
             double d = st->wheel_ref_rads - p->pitch_kp * st->pitch_f -
                        p->pitch_ki * (st->pitch_int + st->pitch_f * dt);
             double lo = p->wheel_min_rpm * AOCS_RPM, hi = p->wheel_max_rpm * AOCS_RPM;

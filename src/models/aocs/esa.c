@@ -16,14 +16,16 @@ struct esa_params {
     double noise_deg; /* 1 sigma per axis */
     double bias_roll_deg, bias_pitch_deg;
     double fov_deg;           /* linear range: |roll|, |pitch| above it = Earth not seen */
-    double sun_intrusion_deg; /* Sun this close to the boresight corrupts the scan */
+    double sun_intrusion_deg; /* E/W extent of the scans from the boresight (Earth + margin) */
     double moon_intrusion_deg;
     double resolution_deg; /* output quantum */
+    double chord_deg;      /* the two beams scan chords this far north and south */
+    double beam_deg;       /* half-width of a beam plus the Sun's or Moon's radius */
 };
 
 struct esa_io {
     pool_id nadir[3], sun[3], r[3], q[4], illum;
-    pool_id roll, pitch, valid, earth, sun_intr, moon_intr, power;
+    pool_id roll, pitch, valid, pitch_valid, earth, sun_intr, moon_intr, power;
 };
 
 struct esa_state {
@@ -49,6 +51,8 @@ static const cyaml_schema_field_t esa_fields[] = {
     CYAML_FIELD_FLOAT("moon_intrusion_deg", CYAML_FLAG_DEFAULT, struct esa_params,
                       moon_intrusion_deg),
     CYAML_FIELD_FLOAT("resolution_deg", CYAML_FLAG_DEFAULT, struct esa_params, resolution_deg),
+    CYAML_FIELD_FLOAT("chord_deg", CYAML_FLAG_DEFAULT, struct esa_params, chord_deg),
+    CYAML_FIELD_FLOAT("beam_deg", CYAML_FLAG_DEFAULT, struct esa_params, beam_deg),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -65,6 +69,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("sun_intrusion_deg", "intrusion angles must be between 0 and 90 deg");
     if (!aocs_range(p->resolution_deg, 0.0, 0.1))
         AOCS_BAD("resolution_deg", "must be between 0 (none) and 0.1 deg");
+    if (!aocs_range(p->chord_deg, 0.0, 8.0) || !aocs_range(p->beam_deg, 0.1, 5.0))
+        AOCS_BAD("chord_deg", "chord_deg 0..8 deg (inside the Earth disc), beam_deg 0.1..5 deg");
     return 0;
 }
 
@@ -82,6 +88,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->roll, "ESA.ROLL", "deg");
     rc |= model_out(s, &io->pitch, "ESA.PITCH", "deg");
     rc |= model_out(s, &io->valid, "ESA.VALID", "");
+    rc |= model_out(s, &io->pitch_valid, "ESA.PITCH_VALID", "");
     rc |= model_out(s, &io->earth, "ESA.EARTH_PRESENT", "");
     rc |= model_out(s, &io->sun_intr, "ESA.SUN_INTRUSION", "");
     rc |= model_out(s, &io->moon_intr, "ESA.MOON_INTRUSION", "");
@@ -112,6 +119,15 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     return 0;
 }
 
+static int blinded(const struct esa_params *p, const double u[3], double extent_deg)
+{
+    if (u[2] <= cos(extent_deg * AOCS_DEG))
+        return 0;
+    double ns = asin(aocs_clamp(u[1], -1.0, 1.0)) / AOCS_DEG;
+    return (fabs(ns + p->chord_deg) < p->beam_deg ? 1 : 0) |
+           (fabs(ns - p->chord_deg) < p->beam_deg ? 2 : 0);
+}
+
 static double quantise(double v, double q)
 {
     return q > 0.0 ? q * round(v / q) : v;
@@ -135,9 +151,10 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     double pitch = asin(aocs_clamp(-n[0], -1.0, 1.0)) / AOCS_DEG;
     int earth =
         n[2] > 0.0 && fabs(roll) <= p->fov_deg && fabs(pitch) <= p->fov_deg && !st->loss_of_earth;
-    /* Behind the Earth (eclipse) the Sun is hidden: it intrudes only near the limb, lit. */
-    int sun_in = sun[2] > cos(p->sun_intrusion_deg * AOCS_DEG) && pool_get(pool, io->illum) > 0.0;
-    /* Moon direction from the spacecraft in body axes. */
+    /* A body (unit vector u, body axes) blinds the beams whose chord it lies on: within the E/W
+     * scan extent of the boresight and within beam_deg of the chord's north/south offset
+     * (beam 0 north = -y, beam 1 south = +y). Behind the Earth (eclipse) the Sun is hidden. */
+    int lit = pool_get(pool, io->illum) > 0.0;
     double r[3], q[4], a[3][3], d[3], u[3], mb[3];
     aocs_get3(pool, io->r, r);
     for (int i = 0; i < 4; i++)
@@ -147,19 +164,25 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         d[i] = st->moon_gcrs_m[i] - r[i] * 1e3;
     v3_unit(d, u);
     m3_mul_v(a, u, mb);
-    int moon_in = mb[2] > cos(p->moon_intrusion_deg * AOCS_DEG);
-    int valid = st->on && earth && !sun_in && !moon_in;
+    int sun_beams = lit ? blinded(p, sun, p->sun_intrusion_deg) : 0;
+    int moon_beams = blinded(p, mb, p->moon_intrusion_deg);
+    int beams = sun_beams | moon_beams;
+    int sun_in = sun_beams != 0, moon_in = moon_beams != 0;
+    /* Roll needs both chords (their lengths differ with roll); pitch comes from either. */
+    int valid = st->on && earth && !beams;
+    int pitch_ok = st->on && earth && beams != 3;
     double s = p->noise_deg * st->noise_factor;
     double mr = 0.0, mp = 0.0;
-    if (valid) {
-        mr = quantise(roll + p->bias_roll_deg + st->bias_add_deg[0] + s * rng_gauss(&st->rng),
-                      p->resolution_deg);
-        mp = quantise(pitch + p->bias_pitch_deg + st->bias_add_deg[1] + s * rng_gauss(&st->rng),
-                      p->resolution_deg);
+    double n0 = rng_gauss(&st->rng), n1 = rng_gauss(&st->rng);
+    if (valid)
+        mr = quantise(roll + p->bias_roll_deg + st->bias_add_deg[0] + s * n0, p->resolution_deg);
+    if (pitch_ok) {
+        mp = quantise(pitch + p->bias_pitch_deg + st->bias_add_deg[1] + s * n1, p->resolution_deg);
     }
     pool_put(pool, io->roll, mr, t);
     pool_put(pool, io->pitch, mp, t);
     pool_put(pool, io->valid, valid, t);
+    pool_put(pool, io->pitch_valid, pitch_ok, t);
     pool_put(pool, io->earth, st->on && earth, t);
     pool_put(pool, io->sun_intr, st->on && sun_in, t);
     pool_put(pool, io->moon_intr, st->on && moon_in, t);
