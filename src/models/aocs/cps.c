@@ -44,6 +44,7 @@ struct cps_state {
     int ace_eht_prev;
     double rejects, impulse_ns, firings;
     unsigned prev_mask;
+    int ace_any; /* an ACE pulse is pending */
 };
 
 static const cyaml_schema_value_t f64_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
@@ -152,9 +153,15 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     struct pool *pool = ctx->pool;
     double dt = NS_TO_S(ctx->dt_ns);
     /* The ACE writes its pulse on-times every 250 ms, in the same tick before us. */
-    if (ctx->t_ns % MS_TO_NS(250) == 0)
+    int cycle = ctx->t_ns % MS_TO_NS(250) == 0;
+    /* Nothing firing or about to: the outputs already say so (most ticks on station). */
+    if (!cycle && !st->prev_mask && !st->manual && !st->stuck_open && !st->eht_gnd &&
+        !st->ace_eht_prev && !st->ace_any)
+        return;
+    st->ace_any = 0;
+    if (cycle)
         for (int i = 0; i < CPS_NUM_REA; i++)
-            st->ace_left[i] = pool_get(pool, io->ace_on[i]);
+            st->ace_any |= (st->ace_left[i] = pool_get(pool, io->ace_on[i])) > 0.0;
     if (st->manual) {
         st->timer_left_s -= dt;
         if (st->timer_left_s <= 1e-9 && !st->timer_failed) {
@@ -170,6 +177,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         if (st->ace_left[i] > 1e-9) {
             mask |= 1u << i;
             st->ace_left[i] -= dt;
+            st->ace_any = 1;
         }
     mask = (mask | st->stuck_open) & ~st->failed_closed & ((1u << CPS_NUM_REA) - 1u);
     int ace_pair = (int)pool_get(pool, io->ace_eht);
