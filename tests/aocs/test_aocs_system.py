@@ -96,11 +96,13 @@ class Propulsion(unittest.TestCase):
     def test_eleven_second_timer_ends_ground_firing(self):
         stop, seen = self.fire_and_time(30.0)
         self.assertIsNotNone(seen, "REA 5 never fired")
-        # Executed on the next 250 ms tick (<= 0.25 s after the command), ended 11 s later; the
-        # port is polled every ~0.2-0.5 s of simulated time at speed 10.
+        # Executed on the next 250 ms tick (<= 0.25 s after the command), ended 11 s later.
+        # SIM.TIME is written every 250 ms, so each reading (t_cmd included) lags the true time
+        # by up to 0.25 s: firing seen at most 11.25 + 0.25 s after t_cmd, off at least
+        # 11 - 0.25 s after it; the port is polled every ~0.2-0.5 s of simulated time.
         self.assertIsNotNone(stop, "firing not ended")
-        self.assertLessEqual(seen, 11.26)
-        self.assertGreaterEqual(stop, 11.0)
+        self.assertLessEqual(seen, 11.51)
+        self.assertGreaterEqual(stop, 10.75)
         self.assertLess(stop - seen, 1.0)
 
     def test_timer_failure_keeps_firing(self):
