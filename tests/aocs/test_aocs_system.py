@@ -67,7 +67,7 @@ class Propulsion(unittest.TestCase):
     def setUpClass(cls):
         cls.sim = Artss()
         cls.c = cls.sim.client()
-        cls.c.ok("speed 10")
+        cls.c.ok("speed 2")  # fine enough polling in simulated time, even on a busy machine
 
     @classmethod
     def tearDownClass(cls):
@@ -80,7 +80,7 @@ class Propulsion(unittest.TestCase):
         t_cmd = values(self.c, "SIM.TIME")["SIM.TIME"]
         self.c.ok("tc REA_FIRE 5")
         seen_on = last_on = None
-        deadline = time.time() + wait_s / 10.0 + 5
+        deadline = time.time() + wait_s / 2.0 + 5
         while time.time() < deadline:
             v = values(self.c, "SIM.TIME", "CPS.REA_MASK")
             if int(v["CPS.REA_MASK"]) & 16:
