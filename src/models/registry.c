@@ -11,8 +11,8 @@
 static const struct model_def *const models[] = {
     &fdm_model,
     /* AOCS: sensors, control electronics, actuators */
-    &esa_model, &rma_model, &ace_model, &ryt_model, &mwa_model, &cps_model,
-    NULL, /* keeps the table non-empty; models are added above this line */
+    &esa_model, &rma_model, &ssa_model, &hsa_model, &ace_model, &ryt_model, &mwa_model, &cps_model,
+    &akm_model, NULL, /* keeps the table non-empty; models are added above this line */
 };
 
 const struct model_def *const *registry_models(int *count)

@@ -1,6 +1,8 @@
 # AOCS tests: unit behaviour and anomalies on a core from the real spacecraft files (C), and the
 # closed loop with the real binary over its control port (Python, reusing tests/system).
 artss_unit_test(test_aocs_units test_aocs_units.c LABELS aocs)
+artss_unit_test(test_aocs_spin test_aocs_spin.c LABELS aocs)
+target_compile_definitions(test_aocs_spin PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 artss_unit_test(test_aocs_sk test_aocs_sk.c LABELS aocs)
 find_program(PYTHON3 python3 REQUIRED)
 add_test(NAME system_aocs COMMAND ${PYTHON3} -m unittest -v test_aocs_system

@@ -16,16 +16,21 @@ struct aocs_t {
     struct sim_core *c;
 };
 
-static inline void at_build(struct aocs_t *t)
+static inline void at_build_scenario(struct aocs_t *t, const char *scenario)
 {
     char err[512];
     t->log = malloc(sizeof(*t->log));
     assert_non_null(t->log);
     assert_int_equal(evlog_init(t->log, NULL, err, sizeof(err)), 0);
     const char *dd = getenv("ARTSS_DATA_DIR");
-    t->c = sim_core_build(dd ? dd : ARTSS_DATA_DIR, "default", t->log, err, sizeof(err));
+    t->c = sim_core_build(dd ? dd : ARTSS_DATA_DIR, scenario, t->log, err, sizeof(err));
     if (!t->c)
         fail_msg("%s", err);
+}
+
+static inline void at_build(struct aocs_t *t)
+{
+    at_build_scenario(t, "default");
 }
 
 static inline void at_free(struct aocs_t *t)

@@ -4,7 +4,7 @@
 # `models`; its parameters are the section of the same name. Units are SI unless a key says so.
 name: artss-geo
 description: Geostationary communications satellite, momentum-bias three-axis stabilised
-models: [fdm, esa, rma, ace, ryt, mwa, cps]
+models: [fdm, esa, rma, ssa, hsa, ace, ryt, mwa, cps, akm]
 
 # Flight dynamics (docs/models/fdm.md). Body axes: x roll (east on station, along velocity),
 # y pitch (south, negative orbit normal), z yaw (nadir). Values are of a 1990s ~1500 kg
@@ -52,10 +52,10 @@ fdm:
   ephem_interval_s: 3600.0    # Sun, Moon, precession-nutation node spacing
   field_interval_s: 1.0       # Sun direction, shadow and magnetic field update period
   # Actuator inputs, summed every tick (vectors are NAME_X/_Y/_Z in body axes):
-  torque_inputs: [CPS.TORQUE_B]              # [N m] thrusters, from the torque-force table
-  force_inputs: [{name: CPS.FORCE_B}]        # [N] (its torque is in CPS.TORQUE_B: no lever)
+  torque_inputs: [CPS.TORQUE_B, AKM.TORQUE_B] # [N m] thrusters (torque-force table), AKM
+  force_inputs: [{name: CPS.FORCE_B}, {name: AKM.FORCE_B}] # [N] torques come separately
   dipole_inputs: [RYT.DIPOLE_B]              # [A m^2] roll/yaw torquer
-  mass_flow_inputs: [CPS.MASS_FLOW]          # [kg/s]
+  mass_flow_inputs: [CPS.MASS_FLOW, AKM.MASS_FLOW] # [kg/s]
 
 # AOCS (docs/models/aocs.md). Values of a 1990s momentum-bias GEO comsat; sources and
 # assumptions are in the document.
@@ -96,6 +96,19 @@ ace:
   cal_window_s: 8.0
   nutation_period_s: 180.5    # 2 pi / 0.034806 rad/s (docs/models/fdm.md)
   default_interval_s: 256
+ssa:                          # transfer orbit: spin about the pitch axis (y)
+  spin_axis: [0.0, 1.0, 0.0]
+  ref_axis: [1.0, 0.0, 0.0]
+  slit_azimuth_deg: [0.0, 180.0] # heads A and B on opposite sides
+  fov_deg: 60.0               # sun angles 30..150 deg from the spin axis
+  noise_deg: 0.05
+hsa:
+  spin_axis: [0.0, 1.0, 0.0]
+  ref_axis: [1.0, 0.0, 0.0]
+  cone_deg: [85.0, 95.0]      # the two telescopes straddle the spin-normal plane
+  azimuth_deg: [0.0, 45.0]    # rotated 45 deg about the spin axis from each other
+  slit_azimuth_deg: 0.0       # counted from SSA head A's pulse
+  horizon_km: 6418.0          # CO2 layer ~40 km above the surface
 ryt:
   dipole_am2: 100.0
   dipole_axis: [0.31, 0.0, 0.95] # yaw axis skewed 18 deg toward roll: yaw torque damps
@@ -136,3 +149,12 @@ cps:
     - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 14 south
     - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 15 north
     - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 16 south
+akm:
+  thrust_n: 27000.0           # a STAR-30-class solid motor
+  burn_s: 55.0
+  isp_s: 292.0
+  direction: [0.0, 1.0, 0.0]
+  misalignment_deg: 0.25
+  misalign_axis: [1.0, 0.0, 0.0]
+  lever_m: [0.002, 0.0, -0.003]
+  propellant_kg: 0.0          # spent: this spacecraft file is the on-station configuration
