@@ -382,7 +382,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         memset(st->cal_sum, 0, sizeof(st->cal_sum));
         break;
     case 3:
-        if (!valid_interval((unsigned)v) || v != floor(v))
+        if (!(v >= 0.0 && v <= 8192.0) || v != floor(v) || !valid_interval((unsigned)v))
             AOCS_WHY("interval %g s: 64, 128, 256 or 8192", v);
         st->interval_s = (unsigned)v;
         break;

@@ -222,7 +222,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     struct cps_state *st = sv;
     const struct cps_params *p = pv;
     (void)iov;
-    int v = (int)cmd->value;
+    /* Out-of-range values become -1 (refused below) rather than an undefined conversion. */
+    int v = cmd->value >= 0.0 && cmd->value <= 100.0 ? (int)cmd->value : -1;
     switch (cmd->handler) {
     case 0:
         if (v < 1 || v > CPS_NUM_REA)
@@ -279,7 +280,7 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
 {
     struct cps_state *st = sv;
     (void)pv;
-    int a = args ? (int)args[0] : 1;
+    int a = args && args[0] >= 0.0 && args[0] <= 100.0 ? (int)args[0] : (args ? -1 : 1);
     switch (index) {
     case 0:
     case 1: {
