@@ -78,8 +78,10 @@ static inline int at_cmd(struct aocs_t *t, const char *model, const char *handle
             h = i;
     if (h < 0)
         fail_msg("%s has no handler %s", model, handler);
-    struct model_cmd mc = {
-        .handler = h, .value = value, .raw = (uint32_t)value, .mnemonic = handler};
+    struct model_cmd mc = {.handler = h,
+                           .value = value,
+                           .raw = value >= 0.0 && value < 4294967296.0 ? (uint32_t)value : 0u,
+                           .mnemonic = handler};
     struct model_ctx ctx = at_ctx(t, m);
     char why[200] = "";
     int rc = m->def->command(m->state, m->params, m->io, &mc, &ctx, why, sizeof(why));

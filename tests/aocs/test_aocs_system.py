@@ -40,7 +40,8 @@ class NormalMode24h(unittest.TestCase):
                     for k in ext:
                         ext[k][0] = min(ext[k][0], v[k])
                         ext[k][1] = max(ext[k][1], v[k])
-                self.assertLess(time.time() - t0, 120, "24 h took over 2 min of wall time")
+                # A hang guard only (ctest's TIMEOUT is 300 s; a sanitizer build is ~10x slower).
+                self.assertLess(time.time() - t0, 280, "24 h took over 280 s of wall time")
                 time.sleep(0.001)  # leave the simulator its lock most of the time
             c.ok("pause")
             wall = time.time() - t0
