@@ -243,13 +243,38 @@ static void test_ryt_polarity_stuck(void **s)
     assert_int_equal(at_cmd(&T, "ryt", "mode", 0), 0);
 }
 
+/* Switch-on defaults (paper: update interval 256 s when the ACE is first switched on). */
+static void test_ace_defaults_and_interval(void **s)
+{
+    (void)s;
+    assert_true(at_get(&T, "ACE.UPD_INTERVAL") == 256.0);
+    assert_true(at_get(&T, "ACE.MODE") == 0.0);
+    assert_int_equal(at_cmd(&T, "ace", "interval", 64), 0);
+    assert_int_not_equal(at_cmd(&T, "ace", "interval", 100), 0);
+    at_run(&T, 0.5);
+    assert_true(at_get(&T, "ACE.UPD_INTERVAL") == 64.0);
+    assert_int_equal(at_cmd(&T, "ace", "power", 0), 0);
+    at_run(&T, 0.5);
+    assert_true(at_get(&T, "ACE.ON") == 0.0);
+    assert_int_equal(at_cmd(&T, "ace", "power", 1), 0);
+    at_run(&T, 0.5);
+    assert_true(at_get(&T, "ACE.UPD_INTERVAL") == 256.0);
+    /* demand restarts at the measured speed: no kick to the wheel (1 rpm: two 250 ms PI steps on
+     * a 0.01 deg pitch move it by ~0.1 rpm; the wheel tracks its demand within ~0.2 rpm) */
+    assert_near(at_get(&T, "ACE.WHEEL_DEMAND"), at_get(&T, "FDM.MWA1_SPEED"), 1.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_esa_noise_bias_loss), cmocka_unit_test(test_rma_drift_step),
-        cmocka_unit_test(test_eleven_second_timer), cmocka_unit_test(test_eht_enable),
-        cmocka_unit_test(test_rea_valve_anomalies), cmocka_unit_test(test_wheel_anomalies),
+        cmocka_unit_test(test_esa_noise_bias_loss),
+        cmocka_unit_test(test_rma_drift_step),
+        cmocka_unit_test(test_eleven_second_timer),
+        cmocka_unit_test(test_eht_enable),
+        cmocka_unit_test(test_rea_valve_anomalies),
+        cmocka_unit_test(test_wheel_anomalies),
         cmocka_unit_test(test_ryt_polarity_stuck),
+        cmocka_unit_test(test_ace_defaults_and_interval),
     };
     return cmocka_run_group_tests(tests, setup_core, free_core);
 }
