@@ -5,6 +5,7 @@
 
 #include <string.h>
 
+#include "models/aocs/aocs_models.h"
 #include "models/eps/eps_model.h"
 #include "models/fdm/fdm_model.h"
 #include "models/payload/pld_model.h"
@@ -13,7 +14,10 @@
 
 static const struct model_def *const models[] = {
     &fdm_model,
-    /* EPS, thermal, TC&R, payload (issue 7): after the AOCS block. */
+    /* AOCS: sensors, control electronics, actuators */
+    &esa_model, &rma_model, &ssa_model, &hsa_model, &ace_model, &ryt_model, &mwa_model, &cps_model,
+    &akm_model,
+    /* EPS, thermal, TC&R, payload */
     &eps_model, &thermal_model, &tcrs_model, &payload_model,
     NULL, /* keeps the table non-empty; models are added above this line */
 };

@@ -121,10 +121,9 @@ static void test_subcommutation(void **s)
     double want[TMDB_MAX_PARAMS];
     for (int i = 0; i < db->nparams; i++) {
         const struct tm_param *p = &db->p[i];
-        /* A raw value that fits the field: parameters appended late in the list have large i. */
-        uint32_t raw = p->bits == 1    ? 1
-                       : p->bits >= 16 ? (uint32_t)(3 + 7 * i)
-                                       : (uint32_t)(3 + 7 * i) % (1u << p->bits);
+        /* Non-zero raw values that fit the field (positive also for signed fields). */
+        uint32_t span = p->bits >= 31 ? 0x7FFFFFFFu : (1u << (p->bits - 1)) - 1u;
+        uint32_t raw = p->bits == 1 ? 1u : 1u + (uint32_t)(3 + 7 * i) % (span > 1 ? span : 1u);
         want[i] = p->type == TM_RAW_FLOAT32 ? 1000.5 + i : tm_calib_eng(&p->cal, raw);
         pool_put(pool, fmt->src[i], want[i], 0);
     }
