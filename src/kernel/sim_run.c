@@ -93,8 +93,12 @@ int sim_start(struct sim *s, const char *user, char *err, size_t errlen)
     anchor(s);
     s->health.win_wall0_ns = s->anchor_wall_ns;
     s->health.win_sim0_ns = s->core->t_ns;
-    evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user, "simulation started (speed %s%g)",
-              s->speed == 0 ? "max" : "", s->speed == 0 ? 0.0 : s->speed);
+    if (s->speed == 0)
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user,
+                  "simulation started (speed max)");
+    else
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user, "simulation started (speed %g)",
+                  s->speed);
     pthread_cond_signal(&s->wake);
     return 0;
 }

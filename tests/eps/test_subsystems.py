@@ -33,9 +33,11 @@ class Subsystems(unittest.TestCase):
         names = ("EPS.MODE", "EPS.BUS.VOLTAGE", "EPS.BATT.CURRENT", "EPS.BATT.VOLTAGE",
                  "EPS.EHT.ENABLED", "EPS.BUS.UNDERVOLT")
         # 100 s of the firing at 100x (about 1 s of wall time) gives hundreds of samples
-        # whatever the machine's speed; the rest of it at max speed.
-        run_until(c, 700.0, lambda x: bus.append(x), names, speed="100")
-        v = run_until(c, 1800.0, lambda x: bus.append(x), names)
+        # whatever the machine's speed; the rest of it at max speed. Spans count from where the
+        # simulation stands: at max speed the polls overshoot a target by minutes.
+        t_on = values(c, "SIM.TIME")["SIM.TIME"]
+        run_until(c, t_on + 100.0, lambda x: bus.append(x), names, speed="100")
+        v = run_until(c, t_on + 1200.0, lambda x: bus.append(x), names)
         self.assertEqual(v["EPS.MODE"], 3.0)  # EHT
         self.assertEqual(v["EPS.EHT.ENABLED"], 1.0)
         # The battery feeds the 600 W EHT pair alone: I = -600 W / V (V of the step before,
