@@ -80,7 +80,7 @@ static int key_line(const char *path, const char *key, int from)
 }
 
 int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
-                   size_t errlen)
+            size_t errlen)
 {
     struct ylog l;
     memset(&l, 0, sizeof(l));

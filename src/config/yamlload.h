@@ -10,7 +10,7 @@
 /* Loads PATH with SCHEMA into *out (free with yl_free). On a schema error returns -1 with
  * err = "PATH:LINE: FIELD: reason" built from libcyaml's message and its backtrace. */
 int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
-                   size_t errlen);
+            size_t errlen);
 void yl_free(const cyaml_schema_value_t *schema, void *data);
 
 /* Formats "PATH:LINE: KEYPATH: why" with LINE from yamlpos_line(PATH, KEYPATH) and returns -1,

@@ -126,8 +126,8 @@ static int convert_data(const char *path, int i, const struct y_data *y, struct 
     }
     if ((y->states != NULL) == (y->range != NULL))
         return yl_fail(err, errlen, path, kp,
-                         "give either states or range (leave data out for a command without a "
-                         "data word)");
+                       "give either states or range (leave data out for a command without a "
+                       "data word)");
     copy_str(c->unit, sizeof(c->unit), y->unit);
     if (y->states != NULL) {
         if (y->poly != NULL)
@@ -138,7 +138,7 @@ static int convert_data(const char *path, int i, const struct y_data *y, struct 
             snprintf(kp, sizeof(kp), "commands[%d].data.states[%d]", i, k);
             if (y->states[k].raw < 0 || y->states[k].raw > 0xFFFFFFFFll)
                 return yl_fail(err, errlen, path, kp, "raw %lld is not a 32-bit data word",
-                                 (long long)y->states[k].raw);
+                               (long long)y->states[k].raw);
             c->states[k].raw = y->states[k].raw;
             copy_str(c->states[k].name, sizeof(c->states[k].name), y->states[k].state);
             for (int j = 0; j < k; j++)
@@ -164,8 +164,8 @@ static int convert_data(const char *path, int i, const struct y_data *y, struct 
     if (fmin(r1, r2) < -0.5 || fmax(r1, r2) > 4294967295.5) {
         snprintf(kp, sizeof(kp), "commands[%d].data.range", i);
         return yl_fail(err, errlen, path, kp,
-                         "[%g, %g] needs raw words %.0f to %.0f, outside 0 to 4294967295", c->min,
-                         c->max, fmin(r1, r2), fmax(r1, r2));
+                       "[%g, %g] needs raw words %.0f to %.0f, outside 0 to 4294967295", c->min,
+                       c->max, fmin(r1, r2), fmax(r1, r2));
     }
     return 0;
 }
@@ -213,25 +213,25 @@ static int convert_cmd(const char *path, int i, const struct y_cmd *y, struct tc
     for (const char *ch = c->mnemonic; *ch != '\0'; ch++)
         if (!((*ch >= 'A' && *ch <= 'Z') || (*ch >= '0' && *ch <= '9') || *ch == '_'))
             return yl_fail(err, errlen, path, kp, "'%s': a mnemonic is A-Z, 0-9 and _ only",
-                             c->mnemonic);
+                           c->mnemonic);
     snprintf(kp, sizeof(kp), "commands[%d].opcode", i);
     if (y->opcode < 1 || y->opcode > 0xFFFF)
         return yl_fail(err, errlen, path, kp, "%lld: an opcode is 1 to 65535 (0 is reserved)",
-                         (long long)y->opcode);
+                       (long long)y->opcode);
     c->opcode = (uint16_t)y->opcode;
     c->critical = y->critical != 0;
     c->arm_window_s = y->arm_window_s;
     snprintf(kp, sizeof(kp), "commands[%d].arm_window_s", i);
     if (c->critical && !(c->arm_window_s > 0.0 && c->arm_window_s <= 600.0))
         return yl_fail(err, errlen, path, kp,
-                         "a critical command needs an arm window of more than 0 and at most "
-                         "600 s");
+                       "a critical command needs an arm window of more than 0 and at most "
+                       "600 s");
     if (!c->critical && c->arm_window_s != 0.0)
         return yl_fail(err, errlen, path, kp, "only a critical command has an arm window");
     if (strcmp(c->target, TC_TARGET_LOCAL) == 0 && !tc_local_handler_known(c->handler)) {
         snprintf(kp, sizeof(kp), "commands[%d].handler", i);
         return yl_fail(err, errlen, path, kp, "'%s' is not a handler of target tmtc (%s)",
-                         c->handler, tc_local_handler_list());
+                       c->handler, tc_local_handler_list());
     }
     if (convert_data(path, i, y->data, c, err, errlen) != 0)
         return -1;
@@ -247,14 +247,14 @@ static int check_unique(const struct tcdb *db, char *err, size_t errlen)
             if (strcmp(db->c[i].mnemonic, db->c[j].mnemonic) == 0) {
                 snprintf(kp, sizeof(kp), "commands[%d].mnemonic", i);
                 return yl_fail(err, errlen, db->path, kp,
-                                 "duplicate mnemonic '%s' (first at line %d)", db->c[i].mnemonic,
-                                 yamlpos_line(db->path, kj));
+                               "duplicate mnemonic '%s' (first at line %d)", db->c[i].mnemonic,
+                               yamlpos_line(db->path, kj));
             }
             if (db->c[i].opcode == db->c[j].opcode) {
                 snprintf(kp, sizeof(kp), "commands[%d].opcode", i);
                 return yl_fail(err, errlen, db->path, kp,
-                                 "duplicate opcode 0x%04X: already %s (line %d)", db->c[i].opcode,
-                                 db->c[j].mnemonic, yamlpos_line(db->path, kj));
+                               "duplicate opcode 0x%04X: already %s (line %d)", db->c[i].opcode,
+                               db->c[j].mnemonic, yamlpos_line(db->path, kj));
             }
         }
     }
@@ -277,7 +277,7 @@ int tcdb_load(const char *path, struct tcdb *db, char *err, size_t errlen)
     copy_str(db->spacecraft, sizeof(db->spacecraft), y->spacecraft);
     if (y->apid < 0 || y->apid >= 0x7FF)
         rc = yl_fail(err, errlen, path, "apid",
-                       "%lld: an APID is 0 to 2046 (2047 is the idle packet)", (long long)y->apid);
+                     "%lld: an APID is 0 to 2046 (2047 is the idle packet)", (long long)y->apid);
     db->apid = (uint16_t)(rc == 0 ? y->apid : 0);
     for (unsigned i = 0; i < y->commands_count && rc == 0; i++) {
         rc = convert_cmd(path, (int)i, &y->commands[i], &db->c[i], err, errlen);
@@ -302,7 +302,7 @@ int tcdb_check_tm(const struct tcdb *db, const struct tmdb *tm, char *err, size_
         int k = tmdb_find(tm, c->verify_param);
         if (k < 0)
             return yl_fail(err, errlen, db->path, kp, "'%s' is not a parameter of %s",
-                             c->verify_param, tm->path);
+                           c->verify_param, tm->path);
         if (c->verify == TC_VERIFY_STATE) {
             const struct tm_calib *cal = &tm->p[k].cal;
             bool found = false;
@@ -311,9 +311,9 @@ int tcdb_check_tm(const struct tcdb *db, const struct tmdb *tm, char *err, size_
             if (!found) {
                 snprintf(kp, sizeof(kp), "commands[%d].verify.expect", i);
                 return yl_fail(err, errlen, db->path, kp,
-                                 "'%s' is not a state of %s (nor a number, 'data' or "
-                                 "'increment')",
-                                 c->verify_state, c->verify_param);
+                               "'%s' is not a state of %s (nor a number, 'data' or "
+                               "'increment')",
+                               c->verify_state, c->verify_param);
             }
         }
     }
@@ -330,8 +330,8 @@ int tcdb_check_handlers(const struct tcdb *db, tcdb_handler_fn have, void *ctx, 
         char kp[64];
         snprintf(kp, sizeof(kp), "commands[%d].handler", i);
         return yl_fail(err, errlen, db->path, kp,
-                         "model '%s' has no command handler '%s' (or is not on this spacecraft)",
-                         c->target, c->handler);
+                       "model '%s' has no command handler '%s' (or is not on this spacecraft)",
+                       c->target, c->handler);
     }
     return 0;
 }

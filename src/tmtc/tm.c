@@ -19,8 +19,8 @@ int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool
             char kp[64];
             snprintf(kp, sizeof(kp), "parameters[%d].source", i);
             return yl_fail(err, errlen, db->path, kp,
-                             "'%s' (for %s) is not an entry of the data pool", db->p[i].source,
-                             db->p[i].name);
+                           "'%s' (for %s) is not an entry of the data pool", db->p[i].source,
+                           db->p[i].name);
         }
     }
     return 0;

@@ -18,20 +18,19 @@ static int check_name(const struct tmdb *db, int i, char *err, size_t errlen)
     for (const char *c = p->name; *c != '\0'; c++)
         if (!((*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_'))
             return yl_fail(err, errlen, db->path, kp,
-                             "'%s': a telemetry name is A-Z, 0-9 and _ only", p->name);
+                           "'%s': a telemetry name is A-Z, 0-9 and _ only", p->name);
     for (int j = 0; j < i; j++) {
         if (strcmp(db->p[j].name, p->name) == 0) {
             char kj[64];
             snprintf(kj, sizeof(kj), "parameters[%d]", j);
             return yl_fail(err, errlen, db->path, kp, "duplicate name '%s' (first at line %d)",
-                             p->name, yamlpos_line(db->path, kj));
+                           p->name, yamlpos_line(db->path, kj));
         }
     }
     snprintf(kp, sizeof(kp), "parameters[%d].source", i);
     if (!pool_name_ok(p->source))
         return yl_fail(err, errlen, db->path, kp,
-                         "'%s' is not a data-pool name (upper-case words joined by dots)",
-                         p->source);
+                       "'%s' is not a data-pool name (upper-case words joined by dots)", p->source);
     return 0;
 }
 
@@ -42,18 +41,18 @@ static int check_position(const struct tmdb *db, int i, char *err, size_t errlen
     snprintf(kp, sizeof(kp), "parameters[%d].word", i);
     if (p->word < TM_HEADER_WORDS)
         return yl_fail(err, errlen, db->path, kp,
-                         "word %d is a header word (0-2 sync, 3 minor frame ID, 4-5 frame "
-                         "counter); parameters start at word %d",
-                         p->word, TM_HEADER_WORDS);
+                       "word %d is a header word (0-2 sync, 3 minor frame ID, 4-5 frame "
+                       "counter); parameters start at word %d",
+                       p->word, TM_HEADER_WORDS);
     int end = p->word * 8 + p->bit + p->bits;
     if (end > FRAME_BITS)
         return yl_fail(err, errlen, db->path, kp,
-                         "%d bits from word %d bit %d run past the end of the %d-word frame",
-                         p->bits, p->word, p->bit, TM_FRAME_WORDS);
+                       "%d bits from word %d bit %d run past the end of the %d-word frame", p->bits,
+                       p->word, p->bit, TM_FRAME_WORDS);
     if (p->type == TM_RAW_FLOAT32 && (p->bits != 32 || p->bit != 0)) {
         snprintf(kp, sizeof(kp), "parameters[%d].bits", i);
         return yl_fail(err, errlen, db->path, kp,
-                         "a float32 parameter occupies 4 whole words: bit 0, bits 32");
+                       "a float32 parameter occupies 4 whole words: bit 0, bits 32");
     }
     return 0;
 }
@@ -77,10 +76,10 @@ static int check_overlaps(const struct tmdb *db, char *err, size_t errlen)
                     snprintf(kp, sizeof(kp), "parameters[%d].word", i);
                     snprintf(kj, sizeof(kj), "parameters[%d]", owner[b]);
                     return yl_fail(err, errlen, db->path, kp,
-                                     "'%s' overlaps '%s' (line %d) in minor frame %d at word %d "
-                                     "bit %d",
-                                     p->name, db->p[owner[b]].name, yamlpos_line(db->path, kj), k,
-                                     b / 8, b % 8);
+                                   "'%s' overlaps '%s' (line %d) in minor frame %d at word %d "
+                                   "bit %d",
+                                   p->name, db->p[owner[b]].name, yamlpos_line(db->path, kj), k,
+                                   b / 8, b % 8);
                 }
                 owner[b] = (int16_t)i;
             }
@@ -126,13 +125,13 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
                 return yl_fail(err, errlen, db->path, kp, "coefficient %d is not finite", k);
         if (p->type == TM_RAW_FLOAT32 && (c->n != 2 || c->poly[1] == 0.0))
             return yl_fail(err, errlen, db->path, kp,
-                             "a float32 parameter takes a first-degree polynomial [c0, c1] with "
-                             "c1 != 0");
+                           "a float32 parameter takes a first-degree polynomial [c0, c1] with "
+                           "c1 != 0");
         if (c->n < 2 || !poly_monotonic(c, (double)p->raw_min, (double)p->raw_max))
             return yl_fail(err, errlen, db->path, kp,
-                             "not strictly monotonic over the raw range %lld to %lld (the "
-                             "inverse would be ambiguous)",
-                             (long long)p->raw_min, (long long)p->raw_max);
+                           "not strictly monotonic over the raw range %lld to %lld (the "
+                           "inverse would be ambiguous)",
+                           (long long)p->raw_min, (long long)p->raw_max);
         break;
     case TM_CAL_TABLE:
         snprintf(kp, sizeof(kp), "parameters[%d].calibration.table", i);
@@ -144,8 +143,8 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
                 !(up ? c->t_eng[k] > c->t_eng[k - 1] : c->t_eng[k] < c->t_eng[k - 1])) {
                 snprintf(kp, sizeof(kp), "parameters[%d].calibration.table[%d]", i, k);
                 return yl_fail(err, errlen, db->path, kp,
-                                 "points must increase strictly in raw and be strictly "
-                                 "monotonic in eng");
+                               "points must increase strictly in raw and be strictly "
+                               "monotonic in eng");
             }
         }
         break;
@@ -158,13 +157,13 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
             snprintf(kp, sizeof(kp), "parameters[%d].calibration.states[%d]", i, k);
             if (c->states[k].raw < p->raw_min || c->states[k].raw > p->raw_max)
                 return yl_fail(err, errlen, db->path, kp, "raw %lld does not fit in %d %s bits",
-                                 (long long)c->states[k].raw, p->bits,
-                                 p->type == TM_RAW_SIGNED ? "signed" : "unsigned");
+                               (long long)c->states[k].raw, p->bits,
+                               p->type == TM_RAW_SIGNED ? "signed" : "unsigned");
             for (int j = 0; j < k; j++)
                 if (c->states[j].raw == c->states[k].raw ||
                     strcmp(c->states[j].name, c->states[k].name) == 0)
                     return yl_fail(err, errlen, db->path, kp, "state %lld '%s' repeats state %d",
-                                     (long long)c->states[k].raw, c->states[k].name, j);
+                                   (long long)c->states[k].raw, c->states[k].name, j);
         }
         break;
     }
@@ -178,15 +177,14 @@ static int check_limits(const struct tmdb *db, int i, char *err, size_t errlen)
     snprintf(kp, sizeof(kp), "parameters[%d].limits.soft", i);
     if (l->has_soft && !(l->soft_lo < l->soft_hi))
         return yl_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->soft_lo,
-                         l->soft_hi);
+                       l->soft_hi);
     snprintf(kp, sizeof(kp), "parameters[%d].limits.hard", i);
     if (l->has_hard && !(l->hard_lo < l->hard_hi))
         return yl_fail(err, errlen, db->path, kp, "[%g, %g]: low must be below high", l->hard_lo,
-                         l->hard_hi);
+                       l->hard_hi);
     if (l->has_soft && l->has_hard && !(l->hard_lo <= l->soft_lo && l->soft_hi <= l->hard_hi))
-        return yl_fail(err, errlen, db->path, kp,
-                         "[%g, %g] must enclose the soft limits [%g, %g]", l->hard_lo, l->hard_hi,
-                         l->soft_lo, l->soft_hi);
+        return yl_fail(err, errlen, db->path, kp, "[%g, %g] must enclose the soft limits [%g, %g]",
+                       l->hard_lo, l->hard_hi, l->soft_lo, l->soft_hi);
     return 0;
 }
 
@@ -208,9 +206,9 @@ int tmdb_check_sources(const struct tmdb *db, tmdb_have_fn have, void *ctx, char
             char kp[64];
             snprintf(kp, sizeof(kp), "parameters[%d].source", i);
             return yl_fail(err, errlen, db->path, kp,
-                             "'%s' (for %s) is not an entry of the data pool: is its model in "
-                             "the spacecraft's model list?",
-                             db->p[i].source, db->p[i].name);
+                           "'%s' (for %s) is not an entry of the data pool: is its model in "
+                           "the spacecraft's model list?",
+                           db->p[i].source, db->p[i].name);
         }
     }
     return 0;

@@ -151,17 +151,17 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
     if (y->word < 0 || y->word >= TM_FRAME_WORDS) {
         snprintf(kp, sizeof(kp), "parameters[%d].word", i);
         return yl_fail(err, errlen, path, kp, "word %lld is outside the frame (0 to %d)",
-                         (long long)y->word, TM_FRAME_WORDS - 1);
+                       (long long)y->word, TM_FRAME_WORDS - 1);
     }
     if (y->bit < 0 || y->bit > 7) {
         snprintf(kp, sizeof(kp), "parameters[%d].bit", i);
         return yl_fail(err, errlen, path, kp, "bit %lld: a bit offset is 0 (MSB) to 7",
-                         (long long)y->bit);
+                       (long long)y->bit);
     }
     if (y->bits < 1 || y->bits > 32) {
         snprintf(kp, sizeof(kp), "parameters[%d].bits", i);
         return yl_fail(err, errlen, path, kp, "length %lld bits: must be 1 to 32",
-                         (long long)y->bits);
+                       (long long)y->bits);
     }
     p->word = (int)y->word;
     p->bit = (int)y->bit;
@@ -182,24 +182,24 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
         snprintf(kp, sizeof(kp), "parameters[%d].commutation", i);
         if ((c->every != 0) == (c->frames != NULL))
             return yl_fail(err, errlen, path, kp,
-                             "give either every (with optional start) or a frames list");
+                           "give either every (with optional start) or a frames list");
         if (c->frames != NULL) {
             for (unsigned k = 0; k < c->frames_count; k++) {
                 int64_t f = c->frames[k];
                 if (f < 0 || f >= TM_MINOR_FRAMES || ((p->frames >> f) & 1u)) {
                     snprintf(kp, sizeof(kp), "parameters[%d].commutation.frames[%u]", i, k);
                     return yl_fail(err, errlen, path, kp,
-                                     "minor frame %lld: must be 0 to %d and listed once",
-                                     (long long)f, TM_MINOR_FRAMES - 1);
+                                   "minor frame %lld: must be 0 to %d and listed once",
+                                   (long long)f, TM_MINOR_FRAMES - 1);
                 }
                 p->frames |= 1u << f;
             }
         } else {
             if (c->every < 1 || c->every > TM_MINOR_FRAMES || c->start < 0 || c->start >= c->every)
                 return yl_fail(err, errlen, path, kp,
-                                 "every %lld start %lld: need 1 <= every <= %d and "
-                                 "0 <= start < every",
-                                 (long long)c->every, (long long)c->start, TM_MINOR_FRAMES);
+                               "every %lld start %lld: need 1 <= every <= %d and "
+                               "0 <= start < every",
+                               (long long)c->every, (long long)c->start, TM_MINOR_FRAMES);
             p->every = (int)c->every;
             p->start = (int)c->start;
             for (int k = p->start; k < TM_MINOR_FRAMES; k += p->every)
@@ -212,8 +212,8 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
     snprintf(kp, sizeof(kp), "parameters[%d]", i);
     if (yc == NULL)
         return yl_fail(err, errlen, path, kp,
-                         "calibration: missing (give poly, table or states; poly: [0, 1] for "
-                         "a plain count)");
+                       "calibration: missing (give poly, table or states; poly: [0, 1] for "
+                       "a plain count)");
     int kinds = (yc->poly != NULL) + (yc->table != NULL) + (yc->states != NULL);
     snprintf(kp, sizeof(kp), "parameters[%d].calibration", i);
     if (kinds != 1)
