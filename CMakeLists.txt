@@ -23,17 +23,24 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+# The web console: libwebsockets serves HTTP and WebSocket; libsodium hashes passwords (argon2id)
+# and draws session ids.
+pkg_check_modules(LWS REQUIRED IMPORTED_TARGET libwebsockets)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(Threads REQUIRED)
 find_library(READLINE_LIB readline REQUIRED)
 find_library(MATH_LIB m REQUIRED)
 
 # Where the programs find data/ by default: the source tree, so `make run` works from a clone.
 set(ARTSS_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding spacecraft/ and scenarios/")
+# Where artss finds the built console page by default (make builds it from web/).
+set(ARTSS_WEB_DIR "${CMAKE_SOURCE_DIR}/web/dist" CACHE PATH "Directory holding the built web console")
 
 add_library(artss_core STATIC)
 target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(artss_core PUBLIC ARTSS_DATA_DIR="${ARTSS_DATA_DIR}"
-                           ARTSS_VERSION="${PROJECT_VERSION}")
+                           ARTSS_VERSION="${PROJECT_VERSION}"
+                           ARTSS_WEB_DIR="${ARTSS_WEB_DIR}")
 target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
                       Threads::Threads ${MATH_LIB})
 

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "config/cfg.h"
+#include "console/con_server.h"
+#include "console/con_users.h"
 #include "ctl/ctl_server.h"
 #include "iface/ttc.h"
 #include "kernel/sim.h"
@@ -23,6 +25,8 @@ struct opts {
     const char *addr[4]; /* control, tm, tc, console: NULL = from the scenario */
     const char *speed;
     const char *log_path;
+    const char *users_path;
+    const char *web_dir;
     int paused;
     int check;
     int rt_priority;
@@ -53,6 +57,9 @@ static void usage(FILE *f)
             "  --paused              load but do not start; wait for `start` (default: the\n"
             "                        scenario's autostart)\n"
             "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
+            "                        %s; manage with `artss user`)\n"
+            "  --web-dir DIR         the built console page (default: %s)\n"
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
             "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
             "                        back to normal scheduling when the system refuses)\n"
@@ -61,7 +68,8 @@ static void usage(FILE *f)
             "  --version             print the version and exit\n"
             "  --help                print this help and exit\n\n"
             "Subcommands:\n",
-            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3]);
+            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3],
+            CON_USERS_DEFAULT, ARTSS_WEB_DIR);
     for (const struct subcmd *c = artss_subcmds; c->name != NULL; c++)
         fprintf(f, "  %s\n", c->synopsis);
 }
@@ -79,7 +87,9 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_LOG,
         O_MODELS,
         O_VERSION,
-        O_RT
+        O_RT,
+        O_USERS,
+        O_WEB
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -91,6 +101,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"speed", required_argument, NULL, O_SPEED},
         {"log", required_argument, NULL, O_LOG},
         {"rt-priority", required_argument, NULL, O_RT},
+        {"users", required_argument, NULL, O_USERS},
+        {"web-dir", required_argument, NULL, O_WEB},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -103,6 +115,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     o->data_dir = cfg_default_data_dir();
     o->log_path = "artss.log";
     o->rt_priority = 20;
+    o->users_path = getenv("ARTSS_USERS") != NULL ? getenv("ARTSS_USERS") : CON_USERS_DEFAULT;
+    o->web_dir = ARTSS_WEB_DIR;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
@@ -129,6 +143,12 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             break;
         case O_LOG:
             o->log_path = optarg;
+            break;
+        case O_USERS:
+            o->users_path = optarg;
+            break;
+        case O_WEB:
+            o->web_dir = optarg;
             break;
         case 'p':
             o->paused = 1;
@@ -177,7 +197,7 @@ static const char *endpoint(const struct opts *o, const struct sim_core *c, int 
 }
 
 static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv,
-                   const struct ttc_server *ttc)
+                   const struct ttc_server *ttc, const struct con_server *con)
 {
     const struct sim_core *c = s->core;
     char utc[40];
@@ -195,8 +215,8 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
         printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
                c->cfg.sc->name);
     }
-    printf("  console        http://%s/   (web console; not served by this build yet)\n",
-           endpoint(o, c, 3));
+    printf("  console        http://%s:%u/   (web console; users in %s)\n", con_server_host(con),
+           con_server_port(con), o->users_path);
     printf("  event log      %s\n", o->log_path);
     fflush(stdout);
 }
@@ -280,6 +300,14 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    char users_dir[1100];
+    snprintf(users_dir, sizeof(users_dir), "%s.layouts", o.users_path);
+    struct con_config ccfg = {endpoint(&o, s->core, 3), o.users_path, o.web_dir, users_dir};
+    struct con_server *con = con_server_start(s, &ccfg, err, sizeof(err));
+    if (con == NULL) {
+        fprintf(stderr, "artss: %s\n", err);
+        return 1;
+    }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
     sigemptyset(&mask);
@@ -302,10 +330,10 @@ int main(int argc, char **argv)
         sim_start(s, NULL, err, sizeof(err));
         sim_unlock(s);
     }
-    banner(s, &o, srv, ttc);
+    banner(s, &o, srv, ttc, con);
 
     const char *why = "shutdown";
-    while (!srv->shutdown) {
+    while (!srv->shutdown && !con_server_shutdown_requested(con)) {
         io_run_once(&loop, 20);
         ctl_server_poll(srv);
         if (ttc != NULL)
@@ -324,6 +352,7 @@ int main(int argc, char **argv)
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", NULL, "artss stopping: %s", why);
     sim_unlock(s);
     pthread_join(th, NULL);
+    con_server_stop(con);
     ctl_server_close(srv, why);
     if (ttc != NULL)
         ttc_close(ttc);

@@ -13,5 +13,6 @@ struct subcmd {
 extern const struct subcmd artss_subcmds[];
 
 int cmd_export(int argc, char **argv);
+int cmd_user(int argc, char **argv);
 
 #endif

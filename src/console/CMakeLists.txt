@@ -1,0 +1,2 @@
+target_sources(artss_core PRIVATE con_util.c con_users.c con_server.c con_ws.c)
+target_link_libraries(artss_core PUBLIC PkgConfig::LWS PkgConfig::SODIUM)

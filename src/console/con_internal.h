@@ -1,0 +1,72 @@
+/* What the console's HTTP side (con_server.c) and WebSocket side (con_ws.c) share. */
+#ifndef ARTSS_CON_INTERNAL_H
+#define ARTSS_CON_INTERNAL_H
+
+#include <libwebsockets.h>
+#include <pthread.h>
+#include <stdatomic.h>
+
+#include "console/con_server.h"
+#include "console/con_util.h"
+#include "ctl/cl.h"
+#include "kernel/sim.h"
+#include "util/strbuf.h"
+
+#define CON_PATH_MAX   1024
+#define CON_COOKIE     "artss_session"
+#define CON_MAX_SUB    256    /* values one client may subscribe to */
+#define CON_QUEUE      64     /* messages waiting to be sent to one client */
+#define CON_LIVE_SKIP  2      /* with this many messages waiting, live updates are dropped */
+#define CON_LIVE_US    200000 /* live update period: 5 Hz */
+#define CON_IN_MAX     (64 * 1024)
+#define CON_LAYOUT_MAX (48 * 1024)
+
+struct con_server {
+    struct sim *sim;
+    struct lws_context *ctx;
+    pthread_t th;
+    atomic_bool stop, shutdown_req;
+    char host[64];
+    uint16_t port;
+    char users_path[CON_PATH_MAX], web_dir[CON_PATH_MAX], state_dir[CON_PATH_MAX];
+    struct lws_http_mount mount_api, mount_files;
+    struct lws_protocols protocols[4];
+    struct con_sessions sessions;
+    struct con_ratelimit rl;
+    int nclients;
+};
+
+/* One WebSocket client. */
+struct con_ws {
+    struct con_server *srv;
+    struct lws *wsi;
+    char user[CON_USER_MAX];
+    enum con_role role;
+    char peer[48];
+    char *in; /* a message arriving in fragments */
+    size_t inlen;
+    bool in_overflow;
+    struct strbuf q[CON_QUEUE]; /* each starts with LWS_PRE bytes of headroom */
+    int qhead, qn;
+    uint64_t dropped;
+    uint64_t ev_seq;
+    int nsub;
+    char (*sub)[POOL_NAME_MAX];
+    pool_id *sub_id;
+    int *sub_tm; /* index of the TM parameter whose source it is, -1 for none */
+    uint64_t sub_gen;
+};
+
+int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
+                    size_t len);
+int con_api_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
+                     size_t len);
+
+/* The session of the request's cookie, or NULL. */
+struct con_session *con_request_session(struct con_server *srv, struct lws *wsi);
+int64_t con_now_ns(void);
+/* Adds a console event to the log, stamped with the current simulation time. */
+void con_log(struct con_server *srv, enum ev_severity sev, const char *user, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+#endif

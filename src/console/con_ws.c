@@ -1,0 +1,579 @@
+/* The console's WebSocket side: one connection per browser window set. The browser sends text
+ * requests of the form "VERB ARGS" (check, cmd, sub, layout-get, layout-set) and receives JSON
+ * messages (hello, check, reply, sub, live, layout). Live updates go out every CON_LIVE_US; a
+ * client that has not taken the previous ones loses the new ones (counted), never our time. */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "console/con_internal.h"
+#include "ctl/ctl_exec.h"
+#include "tmtc/tms.h"
+
+/* Values copied out of the pool under the lock, formatted after it is released. */
+struct val {
+    double eng;
+    int64_t raw;
+    bool known, valid, raw_valid, forced;
+};
+
+static void msg_new(struct strbuf *b)
+{
+    static const char pad[LWS_PRE] = {0};
+    sb_init(b);
+    sb_add(b, pad, LWS_PRE);
+}
+
+static void q_push(struct con_ws *w, struct strbuf *b, bool live)
+{
+    if (b->oom || w->qn >= CON_QUEUE || (live && w->qn >= CON_LIVE_SKIP)) {
+        w->dropped++;
+        sb_free(b);
+        return;
+    }
+    w->q[(w->qhead + w->qn) % CON_QUEUE] = *b;
+    w->qn++;
+    lws_callback_on_writable(w->wsi);
+}
+
+static void send_error(struct con_ws *w, const char *type, long id, const char *msg)
+{
+    struct strbuf b;
+    msg_new(&b);
+    sb_printf(&b, "{\"t\":\"%s\",\"id\":%ld,\"ok\":false,\"error\":", type, id);
+    con_json_str(&b, msg);
+    sb_add(&b, "}", 1);
+    q_push(w, &b, false);
+}
+
+static void send_hello(struct con_ws *w)
+{
+    struct sim *s = w->srv->sim;
+    struct strbuf b;
+    msg_new(&b);
+    sb_add(&b, "{\"t\":\"hello\",\"user\":", 20);
+    con_json_str(&b, w->user);
+    sb_printf(&b, ",\"role\":\"%s\",\"version\":\"%s\",\"grammar\":[", con_role_name(w->role),
+              ARTSS_VERSION);
+    int nv;
+    const struct cl_verbspec *g = cl_grammar(&nv);
+    for (int i = 0; i < nv; i++) {
+        sb_add(&b, i ? ",{\"word\":" : "{\"word\":", i ? 9 : 8);
+        con_json_str(&b, g[i].word);
+        sb_add(&b, ",\"synopsis\":", 12);
+        con_json_str(&b, g[i].synopsis);
+        sb_add(&b, ",\"summary\":", 11);
+        con_json_str(&b, g[i].summary);
+        sb_printf(&b, ",\"instructor\":%s}", g[i].instructor ? "true" : "false");
+    }
+    sb_add(&b, "],\"names\":[", 11);
+    /* Names and units are copied under the lock and formatted after it. */
+    sim_lock(s);
+    int n = s->core->pool.count;
+    struct name_unit {
+        char name[POOL_NAME_MAX], unit[POOL_UNIT_MAX];
+    } *nu = malloc((size_t)(n > 0 ? n : 1) * sizeof(*nu));
+    for (int i = 0; nu != NULL && i < n; i++) {
+        memcpy(nu[i].name, s->core->pool.e[i].name, POOL_NAME_MAX);
+        memcpy(nu[i].unit, s->core->pool.e[i].unit, POOL_UNIT_MAX);
+    }
+    char sc[64];
+    snprintf(sc, sizeof(sc), "%s", s->core->cfg.sc->name);
+    sim_unlock(s);
+    for (int i = 0; nu != NULL && i < n; i++) {
+        sb_add(&b, i ? ",[" : "[", i ? 2 : 1);
+        con_json_str(&b, nu[i].name);
+        sb_add(&b, ",", 1);
+        con_json_str(&b, nu[i].unit);
+        sb_add(&b, "]", 1);
+    }
+    free(nu);
+    sb_add(&b, "],\"spacecraft\":", 15);
+    con_json_str(&b, sc);
+    sb_add(&b, "}", 1);
+    q_push(w, &b, false);
+}
+
+/* Finds the pool ids and TM limits of the subscription (again after an init). Lock held. */
+static void resolve(struct con_ws *w, struct tm_limits *lim)
+{
+    struct sim *s = w->srv->sim;
+    const struct tmdb *db = s->core->tms != NULL ? s->core->tms->tmdb : NULL;
+    for (int i = 0; i < w->nsub; i++) {
+        w->sub_id[i] = pool_find(&s->core->pool, w->sub[i]);
+        w->sub_tm[i] = -1;
+        memset(&lim[i], 0, sizeof(lim[i]));
+        for (int k = 0; db != NULL && k < db->nparams && w->sub_tm[i] < 0; k++)
+            if (strcmp(db->p[k].source, w->sub[i]) == 0) {
+                w->sub_tm[i] = k;
+                lim[i] = db->p[k].lim;
+            }
+    }
+    w->sub_gen = s->generation;
+}
+
+static int lim_state(const struct tm_limits *l, double v)
+{
+    if (l->has_hard && (v < l->hard_lo || v > l->hard_hi))
+        return 2;
+    if (l->has_soft && (v < l->soft_lo || v > l->soft_hi))
+        return 1;
+    return 0;
+}
+
+static void send_live(struct con_ws *w)
+{
+    if (w->qn >= CON_LIVE_SKIP) { /* still sending the previous ones: skip without the lock */
+        w->dropped++;
+        return;
+    }
+    struct sim *s = w->srv->sim;
+    struct val *v = calloc((size_t)w->nsub + 1, sizeof(*v));
+    struct tm_limits *lim = calloc((size_t)w->nsub + 1, sizeof(*lim));
+    struct ev_entry *evs = malloc(64 * sizeof(*evs));
+    if (v == NULL || lim == NULL || evs == NULL) {
+        free(v), free(lim), free(evs);
+        return;
+    }
+    char utc[48], state[16];
+    sim_lock(s);
+    if (w->sub_gen != s->generation)
+        resolve(w, lim);
+    else
+        /* Limits are refreshed from the TM database each time: it is small and constant. */
+        for (int i = 0; i < w->nsub; i++)
+            if (w->sub_tm[i] >= 0 && s->core->tms != NULL)
+                lim[i] = s->core->tms->tmdb->p[w->sub_tm[i]].lim;
+    for (int i = 0; i < w->nsub; i++) {
+        pool_id id = w->sub_id[i];
+        if (id < 0)
+            continue;
+        const struct pool_entry *e = &s->core->pool.e[id];
+        v[i] = (struct val){
+            pool_reported(&s->core->pool, id), e->raw, true, e->valid, e->raw_valid, e->forced};
+    }
+    double sim_s = (double)s->core->t_ns * 1e-9, speed = s->speed;
+    simtime_format_utc(&s->core->epoch, s->core->t_ns, utc, sizeof(utc));
+    snprintf(state, sizeof(state), "%s", sim_state_name(s->state));
+    uint64_t gen = s->generation;
+    sim_unlock(s);
+    int nev = evlog_since(&s->log, w->ev_seq, evs, 64);
+
+    struct strbuf b;
+    msg_new(&b);
+    sb_add(&b, "{\"t\":\"live\",\"sim_s\":", 20);
+    con_json_num(&b, sim_s);
+    sb_add(&b, ",\"utc\":", 7);
+    con_json_str(&b, utc);
+    sb_printf(&b, ",\"state\":\"%s\",\"speed\":", state);
+    con_json_num(&b, speed);
+    sb_printf(&b, ",\"gen\":%llu,\"dropped\":%llu,\"v\":[", (unsigned long long)gen,
+              (unsigned long long)w->dropped);
+    for (int i = 0; i < w->nsub; i++) {
+        if (i)
+            sb_add(&b, ",", 1);
+        if (!v[i].known) {
+            sb_add(&b, "null", 4);
+            continue;
+        }
+        sb_add(&b, "[", 1);
+        con_json_num(&b, v[i].eng);
+        if (v[i].raw_valid)
+            sb_printf(&b, ",%lld", (long long)v[i].raw);
+        else
+            sb_add(&b, ",null", 5);
+        sb_printf(&b, ",%d,%d,%d]", v[i].valid ? 1 : 0, lim_state(&lim[i], v[i].eng),
+                  v[i].forced ? 1 : 0);
+    }
+    sb_add(&b, "],\"ev\":[", 8);
+    for (int k = 0; k < nev; k++) {
+        const struct ev_entry *e = &evs[k];
+        sb_printf(&b, "%s{\"seq\":%llu,\"sim_s\":", k ? "," : "", (unsigned long long)e->seq);
+        con_json_num(&b, (double)e->sim_ns * 1e-9);
+        sb_printf(&b,
+                  ",\"wall_ms\":%lld,\"sev\":\"%s\",\"src\":", (long long)(e->wall_ns / 1000000),
+                  ev_severity_name(e->sev));
+        con_json_str(&b, e->source);
+        sb_add(&b, ",\"user\":", 8);
+        con_json_str(&b, e->user);
+        sb_add(&b, ",\"text\":", 8);
+        con_json_str(&b, e->text);
+        sb_add(&b, "}", 1);
+    }
+    sb_add(&b, "]}", 2);
+    if (nev > 0)
+        w->ev_seq = evs[nev - 1].seq;
+    free(v), free(lim), free(evs);
+    q_push(w, &b, true);
+}
+
+/* "sub NAME NAME ...": replaces the client's subscription. */
+static void do_sub(struct con_ws *w, char *args)
+{
+    w->nsub = 0;
+    for (char *save = NULL, *t = strtok_r(args, " ", &save); t != NULL && w->nsub < CON_MAX_SUB;
+         t = strtok_r(NULL, " ", &save))
+        if (strlen(t) < POOL_NAME_MAX)
+            snprintf(w->sub[w->nsub++], POOL_NAME_MAX, "%s", t);
+    struct tm_limits *lim = calloc((size_t)w->nsub + 1, sizeof(*lim));
+    char(*mnem)[64] = calloc((size_t)w->nsub + 1, sizeof(*mnem));
+    char(*unit)[POOL_UNIT_MAX] = calloc((size_t)w->nsub + 1, sizeof(*unit));
+    if (lim == NULL || mnem == NULL || unit == NULL) {
+        free(lim), free(mnem), free(unit);
+        w->nsub = 0;
+        return;
+    }
+    struct sim *s = w->srv->sim;
+    sim_lock(s);
+    resolve(w, lim);
+    for (int i = 0; i < w->nsub; i++) {
+        if (w->sub_tm[i] >= 0)
+            snprintf(mnem[i], sizeof(mnem[i]), "%s", s->core->tms->tmdb->p[w->sub_tm[i]].name);
+        if (w->sub_id[i] >= 0)
+            memcpy(unit[i], s->core->pool.e[w->sub_id[i]].unit, POOL_UNIT_MAX);
+    }
+    sim_unlock(s);
+    struct strbuf b;
+    msg_new(&b);
+    sb_add(&b, "{\"t\":\"sub\",\"items\":[", 20);
+    for (int i = 0; i < w->nsub; i++) {
+        sb_add(&b, i ? ",{\"name\":" : "{\"name\":", i ? 9 : 8);
+        con_json_str(&b, w->sub[i]);
+        sb_add(&b, ",\"unit\":", 8);
+        con_json_str(&b, unit[i]);
+        sb_add(&b, ",\"tm\":", 6);
+        con_json_str(&b, mnem[i]);
+        sb_printf(&b, ",\"known\":%s,\"lim\":", w->sub_id[i] >= 0 ? "true" : "false");
+        const struct tm_limits *l = &lim[i];
+        if (!l->has_soft && !l->has_hard) {
+            sb_add(&b, "null}", 5);
+            continue;
+        }
+        sb_add(&b, "{\"soft\":", 8);
+        if (l->has_soft) {
+            sb_add(&b, "[", 1);
+            con_json_num(&b, l->soft_lo);
+            sb_add(&b, ",", 1);
+            con_json_num(&b, l->soft_hi);
+            sb_add(&b, "]", 1);
+        } else
+            sb_add(&b, "null", 4);
+        sb_add(&b, ",\"hard\":", 8);
+        if (l->has_hard) {
+            sb_add(&b, "[", 1);
+            con_json_num(&b, l->hard_lo);
+            sb_add(&b, ",", 1);
+            con_json_num(&b, l->hard_hi);
+            sb_add(&b, "]", 1);
+        } else
+            sb_add(&b, "null", 4);
+        sb_add(&b, "}}", 2);
+    }
+    sb_add(&b, "]}", 2);
+    free(lim), free(mnem), free(unit);
+    q_push(w, &b, false);
+}
+
+static void layout_path(const struct con_ws *w, char *out, size_t len)
+{
+    snprintf(out, len, "%s/%s.layout.json", w->srv->state_dir, w->user);
+}
+
+static void do_layout_get(struct con_ws *w)
+{
+    char path[CON_PATH_MAX + 64];
+    layout_path(w, path, sizeof(path));
+    char *text = calloc(1, CON_LAYOUT_MAX + 1);
+    FILE *f = text != NULL ? fopen(path, "r") : NULL;
+    size_t n = f != NULL ? fread(text, 1, CON_LAYOUT_MAX, f) : 0;
+    if (f != NULL)
+        fclose(f);
+    struct strbuf b;
+    msg_new(&b);
+    sb_add(&b, "{\"t\":\"layout\",\"layout\":", 23);
+    if (n > 0) {
+        text[n] = '\0';
+        con_json_str(&b, text);
+    } else
+        sb_add(&b, "null", 4);
+    sb_add(&b, "}", 1);
+    free(text);
+    q_push(w, &b, false);
+}
+
+static void do_layout_set(struct con_ws *w, const char *text)
+{
+    char path[CON_PATH_MAX + 64], tmp[CON_PATH_MAX + 80];
+    layout_path(w, path, sizeof(path));
+    snprintf(tmp, sizeof(tmp), "%s.tmp", path);
+    size_t n = strlen(text);
+    if (n > CON_LAYOUT_MAX) {
+        send_error(w, "layout", 0, "layout too large");
+        return;
+    }
+    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    bool ok = fd >= 0 && write(fd, text, n) == (ssize_t)n;
+    if (fd >= 0)
+        ok = close(fd) == 0 && ok;
+    ok = ok && rename(tmp, path) == 0;
+    if (!ok) {
+        char msg[CON_PATH_MAX + 200];
+        snprintf(msg, sizeof(msg), "cannot save the layout to %s: %s", path, strerror(errno));
+        send_error(w, "layout", 0, msg);
+        return;
+    }
+    struct strbuf b;
+    msg_new(&b);
+    sb_printf(&b, "{\"t\":\"layout-saved\",\"bytes\":%zu}", n);
+    q_push(w, &b, false);
+}
+
+static void do_check(struct con_ws *w, long id, const char *line)
+{
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    char err[600];
+    int rc = cmd != NULL ? cl_parse(line, cmd, err, sizeof(err)) : -1;
+    if (cmd == NULL)
+        snprintf(err, sizeof(err), "out of memory");
+    struct strbuf b;
+    msg_new(&b);
+    sb_printf(&b, "{\"t\":\"check\",\"id\":%ld,\"ok\":%s", id, rc >= 0 ? "true" : "false");
+    if (rc < 0) {
+        sb_add(&b, ",\"error\":", 9);
+        con_json_str(&b, err);
+    } else if (rc == 0) {
+        const struct cl_verbspec *v = cl_lookup(cl_verb_word(cmd->verb));
+        sb_add(&b, ",\"verb\":", 8);
+        con_json_str(&b, cl_verb_word(cmd->verb));
+        sb_printf(&b, ",\"instructor\":%s", v != NULL && v->instructor ? "true" : "false");
+    }
+    sb_add(&b, "}", 1);
+    free(cmd);
+    q_push(w, &b, false);
+}
+
+/* `init` loads files without the lock, as the control port does, then swaps between ticks. */
+static int do_init(struct con_ws *w, const struct cl_cmd *cmd, struct ctl_out *o, char *err,
+                   size_t errlen)
+{
+    struct sim *s = w->srv->sim;
+    char scenario[CFG_PATH_MAX + 32];
+    sim_lock(s);
+    snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);
+    sim_unlock(s);
+    if (cmd->nargs > 0)
+        snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
+    int pre = snprintf(err, errlen, "init: ");
+    struct sim_core *fresh =
+        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
+    if (fresh == NULL)
+        return -1;
+    sim_lock(s);
+    struct sim_core *old = sim_replace_core(s, fresh, w->user);
+    ctl_out_line(o, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
+                 fresh->cfg.sc->name);
+    sim_unlock(s);
+    sim_core_free(old);
+    return 0;
+}
+
+static void do_cmd(struct con_ws *w, long id, const char *line)
+{
+    struct sim *s = w->srv->sim;
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    char err[600];
+    struct ctl_out o;
+    ctl_out_init(&o);
+    int rc = cmd != NULL ? cl_parse(line, cmd, err, sizeof(err)) : -1;
+    if (cmd == NULL)
+        snprintf(err, sizeof(err), "out of memory");
+    if (rc == 0) {
+        const struct cl_verbspec *v = cl_lookup(cl_verb_word(cmd->verb));
+        if (v != NULL && v->instructor && w->role != CON_ROLE_INSTRUCTOR) {
+            snprintf(err, sizeof(err), "%s: refused: needs the instructor role (%s is an operator)",
+                     v->word, w->user);
+            con_log(w->srv, EV_WARNING, w->user, "refused instructor command: %.150s", line);
+            rc = -1;
+        }
+    }
+    if (rc == 0) {
+        con_log(w->srv, EV_INFO, w->user, "command: %.170s", line);
+        switch (cmd->verb) {
+        case CL_INIT:
+            rc = do_init(w, cmd, &o, err, sizeof(err));
+            break;
+        case CL_SHUTDOWN:
+            atomic_store(&w->srv->shutdown_req, true);
+            ctl_out_line(&o, "shutting down");
+            con_log(w->srv, EV_INFO, w->user, "shutdown requested");
+            break;
+        case CL_WATCH:
+        case CL_UNWATCH:
+            snprintf(err, sizeof(err),
+                     "%s: the console's telemetry and trend windows watch values; add the "
+                     "parameter there",
+                     cl_verb_word(cmd->verb));
+            rc = -1;
+            break;
+        default:
+            sim_lock(s);
+            rc = ctl_exec(s, cmd, w->user, &o, err, sizeof(err));
+            sim_unlock(s);
+        }
+    }
+    struct strbuf b;
+    msg_new(&b);
+    if (rc < 0) {
+        ctl_out_free(&o);
+        free(cmd);
+        send_error(w, "reply", id, err);
+        sb_free(&b);
+        return;
+    }
+    sb_printf(&b, "{\"t\":\"reply\",\"id\":%ld,\"ok\":true,\"lines\":[", id);
+    const char *p = o.sb.len > 0 ? o.sb.p : "";
+    size_t left = o.sb.len;
+    for (int k = 0; left > 0; k++) {
+        const char *nl = memchr(p, '\n', left);
+        size_t n = nl != NULL ? (size_t)(nl - p) : left;
+        char *line_copy = strndup(p, n);
+        if (k)
+            sb_add(&b, ",", 1);
+        con_json_str(&b, line_copy != NULL ? line_copy : "");
+        free(line_copy);
+        p += n + (nl != NULL);
+        left -= n + (nl != NULL);
+    }
+    sb_add(&b, "]}", 2);
+    ctl_out_free(&o);
+    free(cmd);
+    q_push(w, &b, false);
+}
+
+static void handle_msg(struct con_ws *w, char *msg)
+{
+    char *sp = strchr(msg, ' ');
+    char *args = sp != NULL ? sp + 1 : msg + strlen(msg);
+    if (sp != NULL)
+        *sp = '\0';
+    if (strcmp(msg, "check") == 0 || strcmp(msg, "cmd") == 0) {
+        char *end = NULL;
+        long id = strtol(args, &end, 10);
+        const char *line = end != NULL && *end == ' ' ? end + 1 : "";
+        if (msg[1] == 'h')
+            do_check(w, id, line);
+        else
+            do_cmd(w, id, line);
+    } else if (strcmp(msg, "sub") == 0) {
+        do_sub(w, args);
+    } else if (strcmp(msg, "layout-get") == 0) {
+        do_layout_get(w);
+    } else if (strcmp(msg, "layout-set") == 0) {
+        do_layout_set(w, args);
+    } else {
+        send_error(w, "error", 0, "unknown request");
+    }
+}
+
+static int ws_open(struct con_ws *w, struct lws *wsi)
+{
+    struct con_server *srv = lws_context_user(lws_get_context(wsi));
+    memset(w, 0, sizeof(*w));
+    w->srv = srv;
+    w->wsi = wsi;
+    struct con_session *ses = con_request_session(srv, wsi);
+    if (ses == NULL)
+        return -1; /* the page asks /api/whoami and shows the login */
+    snprintf(w->user, sizeof(w->user), "%s", ses->user);
+    w->role = ses->role;
+    lws_get_peer_simple(wsi, w->peer, sizeof(w->peer));
+    w->in = malloc(CON_IN_MAX + 1);
+    w->sub = calloc(CON_MAX_SUB, sizeof(*w->sub));
+    w->sub_id = calloc(CON_MAX_SUB, sizeof(*w->sub_id));
+    w->sub_tm = calloc(CON_MAX_SUB, sizeof(*w->sub_tm));
+    if (w->in == NULL || w->sub == NULL || w->sub_id == NULL || w->sub_tm == NULL)
+        return -1;
+    /* The new window starts with the recent history of the log. */
+    uint64_t last = evlog_last_seq(&srv->sim->log);
+    w->ev_seq = last > 200 ? last - 200 : 0;
+    srv->nclients++;
+    con_log(srv, EV_INFO, w->user, "console connected from %s (%d open)", w->peer, srv->nclients);
+    send_hello(w);
+    lws_set_timer_usecs(wsi, CON_LIVE_US);
+    return 0;
+}
+
+static void ws_close(struct con_ws *w)
+{
+    if (w->srv == NULL)
+        return;
+    if (w->in != NULL) { /* was fully opened */
+        w->srv->nclients--;
+        con_log(w->srv, EV_INFO, w->user, "console disconnected (%llu live updates dropped)",
+                (unsigned long long)w->dropped);
+    }
+    for (int i = 0; i < w->qn; i++)
+        sb_free(&w->q[(w->qhead + i) % CON_QUEUE]);
+    free(w->in), free(w->sub), free(w->sub_id), free(w->sub_tm);
+    w->in = NULL;
+    w->srv = NULL;
+}
+
+int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
+                    size_t len)
+{
+    struct con_ws *w = user;
+    switch (reason) {
+    case LWS_CALLBACK_ESTABLISHED:
+        return ws_open(w, wsi);
+    case LWS_CALLBACK_CLOSED:
+        ws_close(w);
+        return 0;
+    case LWS_CALLBACK_RECEIVE:
+        if (w->in == NULL)
+            return -1;
+        if (w->inlen + len > CON_IN_MAX)
+            w->in_overflow = true;
+        else {
+            memcpy(w->in + w->inlen, in, len);
+            w->inlen += len;
+        }
+        if (!lws_is_final_fragment(wsi) || lws_remaining_packet_payload(wsi) > 0)
+            return 0;
+        if (w->in_overflow)
+            send_error(w, "error", 0, "request too long");
+        else {
+            w->in[w->inlen] = '\0';
+            handle_msg(w, w->in);
+        }
+        w->inlen = 0;
+        w->in_overflow = false;
+        return 0;
+    case LWS_CALLBACK_TIMER:
+        if (w->in == NULL)
+            return 0;
+        send_live(w);
+        lws_set_timer_usecs(wsi, CON_LIVE_US);
+        return 0;
+    case LWS_CALLBACK_SERVER_WRITEABLE: {
+        if (w->qn == 0)
+            return 0;
+        struct strbuf *b = &w->q[w->qhead];
+        size_t n = b->len - LWS_PRE;
+        int rc = lws_write(wsi, (unsigned char *)b->p + LWS_PRE, n, LWS_WRITE_TEXT);
+        sb_free(b);
+        w->qhead = (w->qhead + 1) % CON_QUEUE;
+        w->qn--;
+        if (rc < (int)n)
+            return -1;
+        if (w->qn > 0)
+            lws_callback_on_writable(wsi);
+        return 0;
+    }
+    default:
+        return 0;
+    }
+}

@@ -1,0 +1,182 @@
+// Browser tests of the web console: Debian's chromium, headless, driven by playwright-core,
+// against the real artss. Screenshots of every window are kept in $ARTSS_ARTEFACTS.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { mkdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { addUser, startArtss, launchBrowser, tempDir, login, command, status, control } from "./harness.mjs";
+
+const ART = process.env.ARTSS_ARTEFACTS || join(tempDir(), "artefacts");
+mkdirSync(ART, { recursive: true });
+const ALICE = ["alice", "instructor-pass-1"], BOB = ["bob", "operator-pass-1"];
+let dir, sim, browser, page;
+
+before(async () => {
+  dir = tempDir();
+  const users = join(dir, "users");
+  addUser(users, ALICE[0], "instructor", ALICE[1]);
+  addUser(users, BOB[0], "operator", BOB[1]);
+  sim = await startArtss(dir, users);
+  browser = await launchBrowser();
+  page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+  page.on("pageerror", (e) => console.log("page error:", e.message));
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (sim) sim.proc.kill("SIGTERM");
+  console.log("artefacts in " + ART);
+});
+
+const cell = (name) => page.locator(`[data-testid=tm-table-0] tr[data-name="${name}"] td.eng`);
+const simTime = async () => Number(await page.locator("[data-testid=sim-time]").textContent());
+
+test("a wrong password is refused, and the failure is logged", async () => {
+  await login(page, sim.url, ALICE[0], "not-the-password");
+  await page.waitForFunction(() => document.getElementById("login-error").textContent.length > 0);
+  await page.screenshot({ path: join(ART, "login.png") });
+  assert.match(await page.locator("#login-error").textContent(), /wrong user name or password/);
+  assert.equal(await page.locator("#console").isHidden(), true);
+  const log = await control(sim.control, "log --last 20");
+  assert.ok(log.some((l) => /failed login for 'alice'/.test(l)), log.join("\n"));
+});
+
+test("the instructor logs in and sees live time", async () => {
+  await login(page, sim.url, ...ALICE);
+  await page.waitForSelector("[data-testid=win-commander]");
+  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "running");
+  const t0 = await simTime();
+  await page.waitForTimeout(1200);
+  assert.ok((await simTime()) > t0, "simulation time advances on the page");
+});
+
+test("pause stops simulation time; continue resumes it", async () => {
+  const r = await command(page, "pause");
+  assert.doesNotMatch(r, /error/);
+  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "paused");
+  const t1 = await simTime();
+  await page.waitForTimeout(1500);
+  assert.equal(await simTime(), t1, "time stands still while paused");
+  await command(page, "continue");
+  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "running");
+  await page.waitForTimeout(800);
+  assert.ok((await simTime()) > t1);
+});
+
+test("a syntax error is shown before sending", async () => {
+  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", "speed fast");
+  await page.waitForFunction(() => /expected/.test(document.querySelector("[data-testid=cmd-check]").textContent));
+  assert.match(await page.locator("[data-testid=cmd-check]").textContent(), /speed: expected a number/);
+  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", "");
+});
+
+test("a telecommand is verified in the telemetry table (TC.ACC_COUNT)", async () => {
+  await page.waitForFunction(() => /^\d/.test(document.querySelector('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"] td.eng')?.textContent || ""));
+  const n0 = Number(await cell("TC.ACC_COUNT").textContent());
+  const r = await command(page, "tc TC_NOOP");
+  assert.match(r, /accepted TC_NOOP/);
+  await page.waitForFunction((n) => Number(document.querySelector('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"] td.eng').textContent) === n + 1, n0, { timeout: 10000 });
+});
+
+test("a parameter added to a table is still there after a reload", async () => {
+  await page.fill("[data-testid=tm-add-0]", "FDM.ALT");
+  await page.click("[data-testid=tm-add-btn-0]");
+  await page.waitForSelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"]');
+  await page.waitForTimeout(600); // the layout is saved 0.1 s after a change
+  await page.reload();
+  await page.waitForSelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"]', { timeout: 10000 });
+  await page.waitForFunction(() => /^\d/.test(document.querySelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"] td.eng').textContent));
+  const alt = Number(await cell("FDM.ALT").textContent());
+  assert.ok(alt > 35000 && alt < 36500, "geostationary altitude in km, got " + alt);
+});
+
+test("a trend plots a variable and grows", async () => {
+  await page.click("[data-testid=open-trends]");
+  const w = page.locator("[data-testid=win-trends]").last();
+  await w.locator("[data-testid=trend-add]").fill("SIM.TIME");
+  await w.locator("[data-testid=trend-add-btn]").click();
+  await w.locator("[data-testid=trend-add]").fill("FDM.ROLL");
+  await w.locator("[data-testid=trend-add-btn]").click();
+  await page.waitForTimeout(1000);
+  const n1 = Number(await w.locator("[data-testid=trend-plot]").getAttribute("data-points"));
+  await page.waitForTimeout(2000);
+  const n2 = Number(await w.locator("[data-testid=trend-plot]").getAttribute("data-points"));
+  assert.ok(n2 >= n1 + 8, `at 5 Hz, 2 s add about 10 points: ${n1} -> ${n2}`);
+});
+
+test("every window opens; screenshots are kept", async () => {
+  for (const k of ["log", "sensor", "attitude", "orbit"]) await page.click(`[data-testid=open-${k}]`);
+  await page.click("[data-testid=open-trends]");
+  const gt = page.locator("[data-testid=win-trends]").last();
+  await gt.locator("[data-testid=trend-mode]").selectOption("ground");
+  await page.waitForTimeout(2500);
+  await page.screenshot({ path: join(ART, "console.png") });
+  const kinds = ["commander", "telemetry", "log", "trends", "sensor", "attitude", "orbit"];
+  for (const k of kinds) {
+    const w = page.locator(`[data-testid=win-${k}]`).last();
+    await w.evaluate((el) => { el.style.zIndex = "9999"; });
+    await w.screenshot({ path: join(ART, k === "trends" ? "groundtrack.png" : k + ".png") });
+  }
+  const tr = page.locator("[data-testid=win-trends]").first();
+  await tr.evaluate((el) => { el.style.zIndex = "9999"; });
+  await tr.screenshot({ path: join(ART, "trends.png") });
+  assert.ok(Number(await gt.locator("[data-testid=ground-canvas]").getAttribute("data-points")) >= 1);
+  assert.match(await page.locator("[data-testid=win-log]").last().textContent(), /telecommand accepted: TC_NOOP/);
+  assert.equal(await page.locator("[data-testid=att-canvas]").count(), 1, "the 3D attitude view has a WebGL canvas");
+  assert.equal(await page.locator("[data-testid=orbit-canvas]").count(), 1, "the 3D orbit view has a WebGL canvas");
+});
+
+test("an operator is refused an instructor command but may send telecommands", async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1400, height: 900 } });
+  const p = await ctx.newPage();
+  await login(p, sim.url, ...BOB);
+  await p.waitForSelector("[data-testid=win-commander]");
+  assert.match(await command(p, "pause"), /refused: needs the instructor role/);
+  assert.match(await command(p, "tc TC_NOOP"), /accepted TC_NOOP/);
+  assert.equal((await status(sim.control)).state, "running");
+  const log = await control(sim.control, "log --last 50");
+  assert.ok(log.some((l) => /\[bob\].*refused instructor command: pause/.test(l)), log.join("\n"));
+  await ctx.close();
+});
+
+// The real-time figures from `status`: ticks run late (the loop's own threshold) and slips.
+const rt = async () => {
+  const m = (await status(sim.control)).late_ticks.match(/(\d+) of (\d+) paced, slips (\d+)/);
+  return m.slice(1).map(Number);
+};
+
+test("five browser clients do not change the simulator's real-time figures", async () => {
+  const span = 4000;
+  const [l0, p0, s0] = await rt();
+  await new Promise((r) => setTimeout(r, span));
+  const [l1, p1, s1] = await rt();
+  const ctxs = [];
+  for (let i = 0; i < 5; i++) {
+    const c = await browser.newContext({ viewport: { width: 1400, height: 900 } });
+    const p = await c.newPage();
+    await login(p, sim.url, ...BOB); // the operator's layout: commander, telemetry, log
+    await p.waitForSelector("[data-testid=win-telemetry]");
+    ctxs.push(c);
+  }
+  const [l2, p2, s2] = await rt();
+  await new Promise((r) => setTimeout(r, span));
+  const [l3, p3, s3] = await rt();
+  for (const c of ctxs) await c.close();
+  const base = (l1 - l0) / (p1 - p0), loaded = (l3 - l2) / (p3 - p2);
+  console.log(`late ticks: ${(100 * base).toFixed(2)} % without clients, ${(100 * loaded).toFixed(2)} % with five; slips ${s1 - s0} and ${s3 - s2}`);
+  assert.equal(s3 - s2, 0, "no slips with five clients");
+  // A tick counts as late past the loop's own threshold; chromium rendering on the same two
+  // cores may add a few, so the bound is 1 % of ticks, not the baseline exactly.
+  assert.ok(loaded <= base + 0.01, `late ticks ${loaded} vs ${base}`);
+});
+
+test("a dropped connection is reported, and the page reconnects", async () => {
+  // Restart nothing: closing the server side of this page's socket is enough. The console
+  // closes a client whose session ended, so log out from a second page of the same user.
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected");
+  await page.evaluate(() => window.__artssConn.ws.close());
+  await page.waitForFunction(() => /lost/.test(document.querySelector("[data-testid=conn]").textContent), null, { timeout: 5000 });
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 10000 });
+  const log = readFileSync(join(dir, "artss.log"), "utf8");
+  assert.match(log, /console connected/);
+});

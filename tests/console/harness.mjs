@@ -1,0 +1,88 @@
+// Starts the real artss for the browser tests (free ports, its own users file, log and layouts
+// in a temporary directory), speaks its control port, and launches Debian's chromium headless
+// through playwright-core. Nothing here is downloaded: the browser is /usr/bin/chromium.
+import { spawn, execFileSync } from "node:child_process";
+import { mkdtempSync } from "node:fs";
+import { createConnection } from "node:net";
+import { tmpdir } from "node:os";
+import { join, resolve } from "node:path";
+import { chromium } from "../../web/node_modules/playwright-core/index.mjs";
+
+export const ARTSS = resolve(process.env.ARTSS_BIN || "build/artss");
+
+export function addUser(file, name, role, password) {
+  execFileSync(ARTSS, ["user", "add", name, "--role", role, "--file", file, "--password-stdin"],
+    { input: password + "\n" });
+}
+
+export async function startArtss(dir, users) {
+  const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
+    "--console", "127.0.0.1:0", "--users", users, "--log", join(dir, "artss.log")],
+  { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
+  let out = "";
+  const ports = await new Promise((resolve, reject) => {
+    const t = setTimeout(() => reject(new Error("artss did not print its banner:\n" + out)), 15000);
+    p.stdout.on("data", (d) => {
+      out += d;
+      const con = out.match(/console\s+http:\/\/127\.0\.0\.1:(\d+)\//), ctl = out.match(/control port\s+127\.0\.0\.1:(\d+)/);
+      if (con && ctl) { clearTimeout(t); resolve({ console: Number(con[1]), control: Number(ctl[1]) }); }
+    });
+    p.stderr.on("data", (d) => { out += d; });
+    p.on("exit", (c) => reject(new Error("artss exited with " + c + ":\n" + out)));
+  });
+  return { proc: p, ...ports, url: `http://127.0.0.1:${ports.console}/`, output: () => out };
+}
+
+// One command on the control port; resolves with the reply's data lines.
+export function control(port, line) {
+  return new Promise((resolve, reject) => {
+    const s = createConnection(port, "127.0.0.1");
+    let buf = "";
+    s.on("data", (d) => {
+      buf += d;
+      const lines = buf.split("\n").filter((l) => !l.startsWith("* "));
+      const i = lines.findIndex((l) => /^ok \d+$/.test(l) || l.startsWith("error:"));
+      if (i < 0) return;
+      if (lines[i].startsWith("error:")) { s.end(); reject(new Error(lines[i])); return; }
+      const n = Number(lines[i].slice(3));
+      if (lines.length - i - 1 >= n) { s.end(); resolve(lines.slice(i + 1, i + 1 + n)); }
+    });
+    s.on("connect", () => s.write(line + "\n"));
+    s.on("error", reject);
+  });
+}
+
+export async function status(port) {
+  const kv = {};
+  for (const l of await control(port, "status")) { const k = l.indexOf(" "); kv[l.slice(0, k)] = l.slice(k + 1); }
+  return kv;
+}
+
+export function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+    // playwright gives every launch a new empty profile directory of its own.
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync",
+      "--enable-unsafe-swiftshader"],
+  });
+}
+
+export function tempDir() { return mkdtempSync(join(tmpdir(), "artss-console-")); }
+
+export async function login(page, url, user, password) {
+  await page.goto(url);
+  await page.fill("#login-user", user);
+  await page.fill("#login-password", password);
+  await page.click("#login-submit");
+}
+
+// Types a command into the commander window and waits for its reply's text.
+export async function command(page, line) {
+  const out = page.locator("[data-testid=win-commander] [data-testid=cmd-out]");
+  const before = await out.locator("div").count();
+  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", line);
+  await page.press("[data-testid=win-commander] [data-testid=cmd-input]", "Enter");
+  await page.waitForFunction(([n]) => document.querySelectorAll("[data-testid=win-commander] [data-testid=cmd-out] div").length >= n + 2, [before]);
+  return out.locator("div").last().textContent();
+}
