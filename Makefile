@@ -7,7 +7,11 @@ JOBS        ?= $(shell nproc 2>/dev/null || echo 2)
 SCENARIO    ?= data/scenarios/default.yaml
 ARTSS_FLAGS ?=
 
-.PHONY: all deps deps-test build build-san run test test-fast bench format clean
+.PHONY: all deps deps-test web build build-san run test test-fast bench format clean first-user
+
+# The web console's users file (make run creates a first instructor when it has none).
+USERS       ?= artss.users
+WEB_STAMP   := web/node_modules/.package-lock.json
 
 all: build
 
@@ -20,7 +24,15 @@ deps-test:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-build: deps $(BUILD)/CMakeCache.txt
+# The browser side: npm packages exactly as web/package-lock.json pins them, then one esbuild run.
+$(WEB_STAMP): web/package.json web/package-lock.json
+	cd web && npm ci --no-audit --no-fund
+	@touch $@
+
+web: deps $(WEB_STAMP)
+	cd web && node build.mjs
+
+build: deps web $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 $(BUILD_SAN)/CMakeCache.txt:
@@ -29,8 +41,19 @@ $(BUILD_SAN)/CMakeCache.txt:
 build-san: deps-test $(BUILD_SAN)/CMakeCache.txt
 	cmake --build $(BUILD_SAN) -j $(JOBS)
 
-run: build
-	$(BUILD)/artss --scenario $(SCENARIO) $(ARTSS_FLAGS)
+# With no users yet, creates the instructor 'admin' with a random password and says so once.
+first-user: build
+	@if ! grep -q '^[a-z]' $(USERS) 2>/dev/null; then \
+	    pw=$$(od -An -N12 -tx1 /dev/urandom | tr -d ' \n'); \
+	    echo "$$pw" | $(BUILD)/artss user add admin --role instructor --file $(USERS) --password-stdin && \
+	    echo "console: log in at http://127.0.0.1:8080/ as 'admin' with password '$$pw'" && \
+	    echo "         (change it: $(BUILD)/artss user passwd admin --file $(USERS))"; \
+	else \
+	    echo "console: users in $(USERS) (manage them with $(BUILD)/artss user add|remove|passwd NAME)"; \
+	fi
+
+run: build first-user
+	$(BUILD)/artss --scenario $(SCENARIO) --users $(USERS) $(ARTSS_FLAGS)
 
 # Every test, twice: an optimised build, then a build under AddressSanitizer and
 # UndefinedBehaviorSanitizer. The format check keeps the tree in the repository's style.

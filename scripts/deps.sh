@@ -6,9 +6,9 @@ set -eu
 # Build and run: compiler, CMake, the libraries named in the README's dependency table, and what
 # configuring the build needs because the tests are part of it (cmocka, xmllint, python3).
 RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
-         libcmocka-dev libxml2-utils python3"
+         libcmocka-dev libxml2-utils python3 libwebsockets-dev libsodium-dev"
 # Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test.
-TESTING="clang libclang-rt-14-dev clang-format tshark"
+TESTING="clang libclang-rt-14-dev clang-format tshark chromium"
 
 want="$RUNTIME"
 [ "${1:-}" = "--test" ] && want="$RUNTIME $TESTING"
@@ -17,6 +17,10 @@ missing=""
 for p in $want; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
 done
+# Node.js and npm build the console page. A machine that has them from elsewhere (a nodejs
+# package that bundles npm) keeps them; otherwise Debian's nodejs and npm come in.
+command -v node >/dev/null 2>&1 || missing="$missing nodejs"
+command -v npm >/dev/null 2>&1 || missing="$missing npm"
 [ -z "$missing" ] && exit 0
 
 echo "deps: installing:$missing"

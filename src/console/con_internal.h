@@ -34,6 +34,7 @@ struct con_server {
     struct con_sessions sessions;
     struct con_ratelimit rl;
     int nclients;
+    bool page_missing;
 };
 
 /* One WebSocket client. */

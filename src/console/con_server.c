@@ -237,14 +237,9 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     snprintf(c->web_dir, sizeof(c->web_dir), "%s", cfg->web_dir);
     snprintf(c->state_dir, sizeof(c->state_dir), "%s", cfg->state_dir);
     struct stat st;
-    if (stat(c->web_dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        snprintf(err, errlen,
-                 "console: the page is not built: no directory %s (run `make build`, or give "
-                 "--web-dir)",
-                 c->web_dir);
-        free(c);
-        return NULL;
-    }
+    /* Without the built page the login API and WebSocket still serve (and the banner says the
+     * page is missing), so that a build without npm can run the simulator. */
+    c->page_missing = stat(c->web_dir, &st) != 0 || !S_ISDIR(st.st_mode);
     if (mkdir(c->state_dir, 0700) != 0 && errno != EEXIST) {
         snprintf(err, errlen, "console: cannot create %s: %s", c->state_dir, strerror(errno));
         free(c);
@@ -304,6 +299,11 @@ const char *con_server_host(const struct con_server *c)
 uint16_t con_server_port(const struct con_server *c)
 {
     return c->port;
+}
+
+bool con_server_page_missing(const struct con_server *c)
+{
+    return c->page_missing;
 }
 
 bool con_server_shutdown_requested(const struct con_server *c)

@@ -26,6 +26,8 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
                                     size_t errlen);
 const char *con_server_host(const struct con_server *c);
 uint16_t con_server_port(const struct con_server *c);
+/* The web directory did not exist at start-up (the page was not built). */
+bool con_server_page_missing(const struct con_server *c);
 /* An instructor asked for `shutdown` from the console. */
 bool con_server_shutdown_requested(const struct con_server *c);
 /* Stops the thread, closes every connection, frees c. */

@@ -86,11 +86,12 @@ class Artss:
         self.dir = tempfile.mkdtemp(prefix="artss-test-")
         self.log = os.path.join(self.dir, "artss.log")
         cmd = [ARTSS, "--scenario", scenario, "--data-dir", DATA, "--control", "127.0.0.1:0",
-               "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0", "--log", self.log] + list(args)
+               "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0", "--console", "127.0.0.1:0",
+               "--users", os.path.join(self.dir, "users"), "--log", self.log] + list(args)
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                      text=True)
         self.banner = []
-        self.port = self.tm_port = self.tc_port = None
+        self.port = self.tm_port = self.tc_port = self.console_port = None
         deadline = time.time() + 20
         while not self.banner or not self.banner[-1].lstrip().startswith("event log"):
             line = self.proc.stdout.readline()
@@ -103,6 +104,9 @@ class Artss:
             m = re.search(r"telemetry\s+127\.0\.0\.1:(\d+)", line)
             if m:
                 self.tm_port = int(m.group(1))
+            m = re.search(r"console\s+http://127\.0\.0\.1:(\d+)/", line)
+            if m:
+                self.console_port = int(m.group(1))
             m = re.search(r"telecommands\s+127\.0\.0\.1:(\d+)", line)
             if m:
                 self.tc_port = int(m.group(1))

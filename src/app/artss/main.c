@@ -217,6 +217,9 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
     }
     printf("  console        http://%s:%u/   (web console; users in %s)\n", con_server_host(con),
            con_server_port(con), o->users_path);
+    if (con_server_page_missing(con))
+        printf("                 page not built: no %s (run `make build`, or give --web-dir)\n",
+               o->web_dir);
     printf("  event log      %s\n", o->log_path);
     fflush(stdout);
 }

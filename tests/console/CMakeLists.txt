@@ -1,0 +1,13 @@
+# The console: cmocka tests of the server's pure parts, and the browser test (Debian's chromium,
+# headless, through playwright-core from web/node_modules) against the real artss.
+artss_unit_test(test_con_util test_con_util.c)
+artss_unit_test(test_con_users test_con_users.c)
+
+find_program(NODE_EXE node)
+if(NODE_EXE)
+  add_test(NAME console_browser
+           COMMAND ${NODE_EXE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/console.test.mjs)
+  set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 300
+                       RUN_SERIAL TRUE
+                       ENVIRONMENT "ARTSS_BIN=$<TARGET_FILE:artss>;ARTSS_WEB_DIR=${ARTSS_WEB_DIR};ARTSS_ARTEFACTS=${CMAKE_BINARY_DIR}/artefacts/console;ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+endif()
