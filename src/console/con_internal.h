@@ -10,6 +10,7 @@
 #include "console/con_util.h"
 #include "ctl/cl.h"
 #include "kernel/sim.h"
+#include "tmtc/tmdb.h"
 #include "util/strbuf.h"
 
 #define CON_PATH_MAX   1024
@@ -20,6 +21,23 @@
 #define CON_LIVE_US    200000 /* live update period: 5 Hz */
 #define CON_IN_MAX     (64 * 1024)
 #define CON_LAYOUT_MAX (48 * 1024)
+
+/* One copy of every pool value, shared by all clients: whatever the number of clients, the
+ * console takes the simulator lock for it at most once per CON_SNAP_NS. */
+#define CON_SNAP_NS (150LL * 1000000LL)
+struct con_snap_entry {
+    double eng;
+    int64_t raw;
+    bool valid, raw_valid, forced;
+};
+struct con_snap {
+    int64_t taken_ns; /* CLOCK_MONOTONIC; 0 = never */
+    uint64_t gen;
+    int count;
+    double sim_s, speed;
+    char utc[48], state[16];
+    struct con_snap_entry e[POOL_CAPACITY];
+};
 
 struct con_server {
     struct sim *sim;
@@ -35,6 +53,7 @@ struct con_server {
     struct con_ratelimit rl;
     int nclients;
     bool page_missing;
+    struct con_snap *snap;
 };
 
 /* One WebSocket client. */
@@ -54,7 +73,8 @@ struct con_ws {
     int nsub;
     char (*sub)[POOL_NAME_MAX];
     pool_id *sub_id;
-    int *sub_tm; /* index of the TM parameter whose source it is, -1 for none */
+    int *sub_tm;               /* index of the TM parameter whose source it is, -1 for none */
+    struct tm_limits *sub_lim; /* its limits, copied at subscription */
     uint64_t sub_gen;
 };
 

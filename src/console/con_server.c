@@ -228,8 +228,15 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
         return NULL;
     }
     c->sim = s;
+    c->snap = calloc(1, sizeof(*c->snap));
+    if (c->snap == NULL) {
+        snprintf(err, errlen, "console: out of memory");
+        free(c);
+        return NULL;
+    }
     if (cfg_parse_addr(cfg->addr, c->host, sizeof(c->host), &c->port) != 0) {
         snprintf(err, errlen, "console address '%s': expected HOST:PORT", cfg->addr);
+        free(c->snap);
         free(c);
         return NULL;
     }
@@ -242,6 +249,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     c->page_missing = stat(c->web_dir, &st) != 0 || !S_ISDIR(st.st_mode);
     if (mkdir(c->state_dir, 0700) != 0 && errno != EEXIST) {
         snprintf(err, errlen, "console: cannot create %s: %s", c->state_dir, strerror(errno));
+        free(c->snap);
         free(c);
         return NULL;
     }
@@ -275,6 +283,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     if (c->ctx == NULL) {
         snprintf(err, errlen, "console: cannot listen on %s:%u (in use, or a bad address)", c->host,
                  c->port);
+        free(c->snap);
         free(c);
         return NULL;
     }
@@ -285,6 +294,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     if (pthread_create(&c->th, NULL, con_thread, c) != 0) {
         lws_context_destroy(c->ctx);
         snprintf(err, errlen, "console: cannot start its thread");
+        free(c->snap);
         free(c);
         return NULL;
     }
@@ -319,5 +329,6 @@ void con_server_stop(struct con_server *c)
     lws_cancel_service(c->ctx);
     pthread_join(c->th, NULL);
     lws_context_destroy(c->ctx);
+    free(c->snap);
     free(c);
 }

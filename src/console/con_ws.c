@@ -13,13 +13,6 @@
 #include "ctl/ctl_exec.h"
 #include "tmtc/tms.h"
 
-/* Values copied out of the pool under the lock, formatted after it is released. */
-struct val {
-    double eng;
-    int64_t raw;
-    bool known, valid, raw_valid, forced;
-};
-
 static void msg_new(struct strbuf *b)
 {
     static const char pad[LWS_PRE] = {0};
@@ -98,21 +91,46 @@ static void send_hello(struct con_ws *w)
 }
 
 /* Finds the pool ids and TM limits of the subscription (again after an init). Lock held. */
-static void resolve(struct con_ws *w, struct tm_limits *lim)
+static void resolve(struct con_ws *w)
 {
     struct sim *s = w->srv->sim;
     const struct tmdb *db = s->core->tms != NULL ? s->core->tms->tmdb : NULL;
     for (int i = 0; i < w->nsub; i++) {
         w->sub_id[i] = pool_find(&s->core->pool, w->sub[i]);
         w->sub_tm[i] = -1;
-        memset(&lim[i], 0, sizeof(lim[i]));
+        memset(&w->sub_lim[i], 0, sizeof(w->sub_lim[i]));
         for (int k = 0; db != NULL && k < db->nparams && w->sub_tm[i] < 0; k++)
             if (strcmp(db->p[k].source, w->sub[i]) == 0) {
                 w->sub_tm[i] = k;
-                lim[i] = db->p[k].lim;
+                w->sub_lim[i] = db->p[k].lim;
             }
     }
     w->sub_gen = s->generation;
+}
+
+/* Refreshes the shared snapshot when it is older than CON_SNAP_NS; one short lock. */
+static void snap_refresh(struct con_server *srv)
+{
+    struct con_snap *sn = srv->snap;
+    int64_t now = con_now_ns();
+    if (sn->taken_ns != 0 && now - sn->taken_ns < CON_SNAP_NS)
+        return;
+    struct sim *s = srv->sim;
+    sim_lock(s);
+    const struct pool *p = &s->core->pool;
+    sn->count = p->count;
+    for (int i = 0; i < p->count; i++) {
+        const struct pool_entry *e = &p->e[i];
+        sn->e[i] =
+            (struct con_snap_entry){pool_reported(p, i), e->raw, e->valid, e->raw_valid, e->forced};
+    }
+    sn->sim_s = (double)s->core->t_ns * 1e-9;
+    sn->speed = s->speed;
+    sn->gen = s->generation;
+    simtime_format_utc(&s->core->epoch, s->core->t_ns, sn->utc, sizeof(sn->utc));
+    snprintf(sn->state, sizeof(sn->state), "%s", sim_state_name(s->state));
+    sim_unlock(s);
+    sn->taken_ns = now;
 }
 
 static int lim_state(const struct tm_limits *l, double v)
@@ -130,36 +148,22 @@ static void send_live(struct con_ws *w)
         w->dropped++;
         return;
     }
-    struct sim *s = w->srv->sim;
-    struct val *v = calloc((size_t)w->nsub + 1, sizeof(*v));
-    struct tm_limits *lim = calloc((size_t)w->nsub + 1, sizeof(*lim));
+    struct con_server *srv = w->srv;
+    struct sim *s = srv->sim;
     struct ev_entry *evs = malloc(64 * sizeof(*evs));
-    if (v == NULL || lim == NULL || evs == NULL) {
-        free(v), free(lim), free(evs);
+    if (evs == NULL)
         return;
+    snap_refresh(srv);
+    const struct con_snap *sn = srv->snap;
+    if (w->sub_gen != sn->gen) { /* a new core: names may have moved (rare) */
+        sim_lock(s);
+        resolve(w);
+        sim_unlock(s);
     }
-    char utc[48], state[16];
-    sim_lock(s);
-    if (w->sub_gen != s->generation)
-        resolve(w, lim);
-    else
-        /* Limits are refreshed from the TM database each time: it is small and constant. */
-        for (int i = 0; i < w->nsub; i++)
-            if (w->sub_tm[i] >= 0 && s->core->tms != NULL)
-                lim[i] = s->core->tms->tmdb->p[w->sub_tm[i]].lim;
-    for (int i = 0; i < w->nsub; i++) {
-        pool_id id = w->sub_id[i];
-        if (id < 0)
-            continue;
-        const struct pool_entry *e = &s->core->pool.e[id];
-        v[i] = (struct val){
-            pool_reported(&s->core->pool, id), e->raw, true, e->valid, e->raw_valid, e->forced};
-    }
-    double sim_s = (double)s->core->t_ns * 1e-9, speed = s->speed;
-    simtime_format_utc(&s->core->epoch, s->core->t_ns, utc, sizeof(utc));
-    snprintf(state, sizeof(state), "%s", sim_state_name(s->state));
-    uint64_t gen = s->generation;
-    sim_unlock(s);
+    const struct tm_limits *lim = w->sub_lim;
+    double sim_s = sn->sim_s, speed = sn->speed;
+    const char *utc = sn->utc, *state = sn->state;
+    uint64_t gen = sn->gen;
     int nev = evlog_since(&s->log, w->ev_seq, evs, 64);
 
     struct strbuf b;
@@ -175,18 +179,20 @@ static void send_live(struct con_ws *w)
     for (int i = 0; i < w->nsub; i++) {
         if (i)
             sb_add(&b, ",", 1);
-        if (!v[i].known) {
+        pool_id id = w->sub_id[i];
+        if (id < 0 || id >= sn->count) {
             sb_add(&b, "null", 4);
             continue;
         }
+        const struct con_snap_entry *v = &sn->e[id];
         sb_add(&b, "[", 1);
-        con_json_num(&b, v[i].eng);
-        if (v[i].raw_valid)
-            sb_printf(&b, ",%lld", (long long)v[i].raw);
+        con_json_num(&b, v->eng);
+        if (v->raw_valid)
+            sb_printf(&b, ",%lld", (long long)v->raw);
         else
             sb_add(&b, ",null", 5);
-        sb_printf(&b, ",%d,%d,%d]", v[i].valid ? 1 : 0, lim_state(&lim[i], v[i].eng),
-                  v[i].forced ? 1 : 0);
+        sb_printf(&b, ",%d,%d,%d]", v->valid ? 1 : 0, lim_state(&lim[i], v->eng),
+                  v->forced ? 1 : 0);
     }
     sb_add(&b, "],\"ev\":[", 8);
     for (int k = 0; k < nev; k++) {
@@ -206,7 +212,7 @@ static void send_live(struct con_ws *w)
     sb_add(&b, "]}", 2);
     if (nev > 0)
         w->ev_seq = evs[nev - 1].seq;
-    free(v), free(lim), free(evs);
+    free(evs);
     q_push(w, &b, true);
 }
 
@@ -228,7 +234,7 @@ static void do_sub(struct con_ws *w, char *args)
     }
     struct sim *s = w->srv->sim;
     sim_lock(s);
-    resolve(w, lim);
+    resolve(w);
     for (int i = 0; i < w->nsub; i++) {
         if (w->sub_tm[i] >= 0)
             snprintf(mnem[i], sizeof(mnem[i]), "%s", s->core->tms->tmdb->p[w->sub_tm[i]].name);
@@ -273,7 +279,7 @@ static void do_sub(struct con_ws *w, char *args)
         sb_add(&b, "}}", 2);
     }
     sb_add(&b, "]}", 2);
-    free(lim), free(mnem), free(unit);
+    free(mnem), free(unit);
     q_push(w, &b, false);
 }
 
@@ -494,7 +500,9 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     w->sub = calloc(CON_MAX_SUB, sizeof(*w->sub));
     w->sub_id = calloc(CON_MAX_SUB, sizeof(*w->sub_id));
     w->sub_tm = calloc(CON_MAX_SUB, sizeof(*w->sub_tm));
-    if (w->in == NULL || w->sub == NULL || w->sub_id == NULL || w->sub_tm == NULL)
+    w->sub_lim = calloc(CON_MAX_SUB, sizeof(*w->sub_lim));
+    if (w->in == NULL || w->sub == NULL || w->sub_id == NULL || w->sub_tm == NULL ||
+        w->sub_lim == NULL)
         return -1;
     /* The new window starts with the recent history of the log. */
     uint64_t last = evlog_last_seq(&srv->sim->log);
@@ -517,7 +525,7 @@ static void ws_close(struct con_ws *w)
     }
     for (int i = 0; i < w->qn; i++)
         sb_free(&w->q[(w->qhead + i) % CON_QUEUE]);
-    free(w->in), free(w->sub), free(w->sub_id), free(w->sub_tm);
+    free(w->in), free(w->sub), free(w->sub_id), free(w->sub_tm), free(w->sub_lim);
     w->in = NULL;
     w->srv = NULL;
 }

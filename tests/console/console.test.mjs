@@ -117,6 +117,10 @@ test("every window opens; screenshots are kept", async () => {
     await w.evaluate((el) => { el.style.zIndex = "9999"; });
     await w.screenshot({ path: join(ART, k === "trends" ? "groundtrack.png" : k + ".png") });
   }
+  const sv = page.locator("[data-testid=win-sensor]").last();
+  await sv.locator("[data-testid=sensor-mode]").selectOption("transfer");
+  await page.waitForTimeout(600);
+  await sv.screenshot({ path: join(ART, "sensor-transfer.png") });
   const tr = page.locator("[data-testid=win-trends]").first();
   await tr.evaluate((el) => { el.style.zIndex = "9999"; });
   await tr.screenshot({ path: join(ART, "trends.png") });
@@ -139,6 +143,17 @@ test("an operator is refused an instructor command but may send telecommands", a
   await ctx.close();
 });
 
+test("a dropped connection is reported, and the page reconnects", async () => {
+  // The page's socket is closed under it, as a network drop would; the page must say so and
+  // connect again by itself, and the server must take the new connection.
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected");
+  await page.evaluate(() => window.__artssConn.ws.close());
+  await page.waitForFunction(() => /lost/.test(document.querySelector("[data-testid=conn]").textContent), null, { timeout: 5000 });
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 10000 });
+  const log = readFileSync(join(dir, "artss.log"), "utf8");
+  assert.match(log, /console connected/);
+});
+
 // The real-time figures from `status`: ticks run late (the loop's own threshold) and slips.
 const rt = async () => {
   const m = (await status(sim.control)).late_ticks.match(/(\d+) of (\d+) paced, slips (\d+)/);
@@ -147,6 +162,7 @@ const rt = async () => {
 
 test("five browser clients do not change the simulator's real-time figures", async () => {
   const span = 4000;
+  await page.close(); // the baseline is the simulator with no page open at all
   const [l0, p0, s0] = await rt();
   await new Promise((r) => setTimeout(r, span));
   const [l1, p1, s1] = await rt();
@@ -170,13 +186,3 @@ test("five browser clients do not change the simulator's real-time figures", asy
   assert.ok(loaded <= base + 0.01, `late ticks ${loaded} vs ${base}`);
 });
 
-test("a dropped connection is reported, and the page reconnects", async () => {
-  // Restart nothing: closing the server side of this page's socket is enough. The console
-  // closes a client whose session ended, so log out from a second page of the same user.
-  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected");
-  await page.evaluate(() => window.__artssConn.ws.close());
-  await page.waitForFunction(() => /lost/.test(document.querySelector("[data-testid=conn]").textContent), null, { timeout: 5000 });
-  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 10000 });
-  const log = readFileSync(join(dir, "artss.log"), "utf8");
-  assert.match(log, /console connected/);
-});
