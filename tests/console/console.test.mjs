@@ -109,6 +109,8 @@ test("every window opens; screenshots are kept", async () => {
   await page.click("[data-testid=open-trends]");
   const gt = page.locator("[data-testid=win-trends]").last();
   await gt.locator("[data-testid=trend-mode]").selectOption("ground");
+  await command(page, "get FDM.*");
+  await command(page, "status");
   await page.waitForTimeout(2500);
   await page.screenshot({ path: join(ART, "console.png") });
   const kinds = ["commander", "telemetry", "log", "trends", "sensor", "attitude", "orbit"];
