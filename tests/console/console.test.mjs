@@ -18,7 +18,7 @@ before(async () => {
   addUser(users, BOB[0], "operator", BOB[1]);
   sim = await startArtss(dir, users);
   browser = await launchBrowser();
-  page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+  page = await (await browser.newContext({ viewport: { width: 1600, height: 1000 } })).newPage();
   page.on("pageerror", (e) => console.log("page error:", e.message));
 });
 
@@ -130,6 +130,15 @@ test("every window opens; screenshots are kept", async () => {
   assert.match(await page.locator("[data-testid=win-log]").last().textContent(), /telecommand accepted: TC_NOOP/);
   assert.equal(await page.locator("[data-testid=att-canvas]").count(), 1, "the 3D attitude view has a WebGL canvas");
   assert.equal(await page.locator("[data-testid=orbit-canvas]").count(), 1, "the 3D orbit view has a WebGL canvas");
+});
+
+test("a window works on its own page (#only=KIND)", async () => {
+  const p = await page.context().newPage(); // the same browser context: already logged in
+  await p.goto(sim.url + "#only=telemetry");
+  await p.waitForSelector('[data-testid=win-telemetry] [data-testid=tm-table-0] tr[data-name="FDM.ALT"]');
+  assert.equal(await p.locator(".win").count(), 1, "just the one window");
+  await p.waitForFunction(() => /^\d/.test(document.querySelector('tr[data-name="TC.ACC_COUNT"] td.eng').textContent));
+  await p.close();
 });
 
 test("an operator is refused an instructor command but may send telecommands", async () => {

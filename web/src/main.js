@@ -106,6 +106,17 @@ function start(who) {
     ctx.layout.tables ||= [];
     if (!ctx.layout.tables.length) ctx.layout.tables.push({ title: "Main", names: ["SIM.TIME", "TC.ACC_COUNT", "TC.REJ_COUNT", "FDM.ROLL", "FDM.PITCH", "FDM.YAW"] });
     if (!l) ctx.layout.open.push({ kind: "commander" }, { kind: "telemetry" }, { kind: "log" });
+    // #only=KIND: that one window filling the page (e.g. a 3D monitor on its own screen). It
+    // shares the saved tables and window settings; the saved desk's open windows stay as they are.
+    const only = (location.hash.match(/^#only=(\w+)$/) || [])[1];
+    if (only && KINDS[only]) {
+      const saved = ctx.layout.open.find((e) => e.kind === only);
+      const entry = { kind: only, state: saved ? saved.state : {}, geom: { x: 0, y: 0, w: innerWidth - 2, h: innerHeight - 40 } };
+      buttons.hidden = true;
+      open(entry);
+      ctx.resubscribe();
+      return;
+    }
     for (const e of ctx.layout.open) open(e);
     ctx.resubscribe();
   });
