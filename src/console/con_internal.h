@@ -73,8 +73,9 @@ struct con_ws {
     int nsub;
     char (*sub)[POOL_NAME_MAX];
     pool_id *sub_id;
-    int *sub_tm;               /* index of the TM parameter whose source it is, -1 for none */
-    struct tm_limits *sub_lim; /* its limits, copied at subscription */
+    int *sub_tm;                /* index of the TM parameter whose source it is, -1 for none */
+    struct tm_limits *sub_lim;  /* its limits, copied at subscription */
+    struct tm_param *sub_param; /* the whole TM parameter, for its raw counts */
     uint64_t sub_gen;
 };
 

@@ -11,6 +11,7 @@
 
 #include "console/con_internal.h"
 #include "ctl/ctl_exec.h"
+#include "tmtc/tm_calib.h"
 #include "tmtc/tms.h"
 
 static void msg_new(struct strbuf *b)
@@ -103,6 +104,7 @@ static void resolve(struct con_ws *w)
             if (strcmp(db->p[k].source, w->sub[i]) == 0) {
                 w->sub_tm[i] = k;
                 w->sub_lim[i] = db->p[k].lim;
+                w->sub_param[i] = db->p[k];
             }
     }
     w->sub_gen = s->generation;
@@ -187,7 +189,11 @@ static void send_live(struct con_ws *w)
         const struct con_snap_entry *v = &sn->e[id];
         sb_add(&b, "[", 1);
         con_json_num(&b, v->eng);
-        if (v->raw_valid)
+        /* The raw count is the parameter's bits as the TM formatter would put this value into
+         * the frame (inverse calibration, clamped to the raw range). */
+        if (w->sub_tm[i] >= 0)
+            sb_printf(&b, ",%lu", (unsigned long)tm_param_raw(&w->sub_param[i], v->eng));
+        else if (v->raw_valid)
             sb_printf(&b, ",%lld", (long long)v->raw);
         else
             sb_add(&b, ",null", 5);
@@ -224,11 +230,11 @@ static void do_sub(struct con_ws *w, char *args)
          t = strtok_r(NULL, " ", &save))
         if (strlen(t) < POOL_NAME_MAX)
             snprintf(w->sub[w->nsub++], POOL_NAME_MAX, "%s", t);
-    struct tm_limits *lim = calloc((size_t)w->nsub + 1, sizeof(*lim));
+    const struct tm_limits *lim = w->sub_lim; /* filled by resolve() below */
     char(*mnem)[64] = calloc((size_t)w->nsub + 1, sizeof(*mnem));
     char(*unit)[POOL_UNIT_MAX] = calloc((size_t)w->nsub + 1, sizeof(*unit));
-    if (lim == NULL || mnem == NULL || unit == NULL) {
-        free(lim), free(mnem), free(unit);
+    if (mnem == NULL || unit == NULL) {
+        free(mnem), free(unit);
         w->nsub = 0;
         return;
     }
@@ -501,8 +507,9 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     w->sub_id = calloc(CON_MAX_SUB, sizeof(*w->sub_id));
     w->sub_tm = calloc(CON_MAX_SUB, sizeof(*w->sub_tm));
     w->sub_lim = calloc(CON_MAX_SUB, sizeof(*w->sub_lim));
+    w->sub_param = calloc(CON_MAX_SUB, sizeof(*w->sub_param));
     if (w->in == NULL || w->sub == NULL || w->sub_id == NULL || w->sub_tm == NULL ||
-        w->sub_lim == NULL)
+        w->sub_lim == NULL || w->sub_param == NULL)
         return -1;
     /* The new window starts with the recent history of the log. */
     uint64_t last = evlog_last_seq(&srv->sim->log);
@@ -526,6 +533,7 @@ static void ws_close(struct con_ws *w)
     for (int i = 0; i < w->qn; i++)
         sb_free(&w->q[(w->qhead + i) % CON_QUEUE]);
     free(w->in), free(w->sub), free(w->sub_id), free(w->sub_tm), free(w->sub_lim);
+    free(w->sub_param);
     w->in = NULL;
     w->srv = NULL;
 }

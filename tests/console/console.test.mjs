@@ -24,8 +24,15 @@ before(async () => {
 
 after(async () => {
   if (browser) await browser.close();
-  if (sim) sim.proc.kill("SIGTERM");
   console.log("artefacts in " + ART);
+  if (!sim) return;
+  // artss must stop cleanly on SIGTERM; under the sanitizer build this also reports any leak
+  // or memory error the console's server caused during the whole run.
+  const exited = new Promise((r) => sim.proc.on("exit", (code, sig) => r([code, sig])));
+  sim.proc.kill("SIGTERM");
+  const [code, sig] = await exited;
+  assert.doesNotMatch(sim.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
+  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${sim.output().slice(-3000)}`);
 });
 
 const cell = (name) => page.locator(`[data-testid=tm-table-0] tr[data-name="${name}"] td.eng`);
@@ -76,6 +83,29 @@ test("a telecommand is verified in the telemetry table (TC.ACC_COUNT)", async ()
   const r = await command(page, "tc TC_NOOP");
   assert.match(r, /accepted TC_NOOP/);
   await page.waitForFunction((n) => Number(document.querySelector('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"] td.eng').textContent) === n + 1, n0, { timeout: 10000 });
+});
+
+test("limit colours follow the TM database; raw counts on demand", async () => {
+  const row = page.locator('[data-testid=tm-table-0] tr[data-name="FDM.ROLL"]');
+  // tm.yaml: FDM_ROLL soft [-0.1, 0.1], hard [-0.5, 0.5] deg; `set` forces what displays report.
+  await command(page, "set FDM.ROLL 0.3");
+  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "lim1");
+  await command(page, "set FDM.ROLL -1");
+  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "lim2");
+  assert.match(await row.locator("td.eng").textContent(), /^-1\.0+ F$/);
+  await page.screenshot({ path: join(ART, "limits.png") });
+  await command(page, "release FDM.ROLL");
+  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "");
+  await page.check("[data-testid=tm-raw]");
+  // TC_ACC_COUNT is unsigned 16 bits with calibration eng = raw: its raw count is its value.
+  const acc = page.locator('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"]');
+  await page.waitForFunction(() => /^\d+ \(0x[0-9a-f]+\)$/.test(document.querySelector('tr[data-name="TC.ACC_COUNT"] td.raw').textContent));
+  assert.equal(await acc.locator("td.raw").isVisible(), true);
+  const [dec, hex] = (await acc.locator("td.raw").textContent()).match(/^(\d+) \(0x([0-9a-f]+)\)$/).slice(1);
+  assert.equal(Number(dec), Number(await acc.locator("td.eng").textContent()));
+  assert.equal(parseInt(hex, 16), Number(dec));
+  assert.match(await row.locator("td.raw").textContent(), /^\d+ \(0x[0-9a-f]+\)$/);
+  await page.uncheck("[data-testid=tm-raw]");
 });
 
 test("a parameter added to a table is still there after a reload", async () => {

@@ -63,7 +63,7 @@ export function telemetry(ctx, body) {
         if (meta) { c.m.textContent = meta.tm || ""; c.u.textContent = meta.unit || ""; }
         c.tr.className = !meta || !meta.known ? "unknown" : !v ? "" : !v.valid ? "invalid" : v.lim ? "lim" + v.lim : "";
         c.eng.textContent = !meta || meta.known ? (v ? fmt(v.eng) + (v.forced ? " F" : "") : "-") : "no such entry";
-        c.raw.textContent = v && v.raw !== null ? String(v.raw) : "-";
+        c.raw.textContent = v && v.raw !== null ? `${v.raw} (0x${v.raw.toString(16)})` : "-";
       }
     },
     rerender: render,

@@ -303,14 +303,6 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    char users_dir[1100];
-    snprintf(users_dir, sizeof(users_dir), "%s.layouts", o.users_path);
-    struct con_config ccfg = {endpoint(&o, s->core, 3), o.users_path, o.web_dir, users_dir};
-    struct con_server *con = con_server_start(s, &ccfg, err, sizeof(err));
-    if (con == NULL) {
-        fprintf(stderr, "artss: %s\n", err);
-        return 1;
-    }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
     sigemptyset(&mask);
@@ -319,6 +311,16 @@ int main(int argc, char **argv)
     pthread_sigmask(SIG_BLOCK, &mask, NULL);
     signal(SIGPIPE, SIG_IGN);
     int sfd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
+
+    char users_dir[1100];
+    snprintf(users_dir, sizeof(users_dir), "%s.layouts", o.users_path);
+    struct con_config ccfg = {endpoint(&o, s->core, 3), o.users_path, o.web_dir, users_dir};
+    /* After the signal mask: the console's thread inherits it, so SIGTERM reaches signalfd. */
+    struct con_server *con = con_server_start(s, &ccfg, err, sizeof(err));
+    if (con == NULL) {
+        fprintf(stderr, "artss: %s\n", err);
+        return 1;
+    }
 
     pthread_t th;
     if (pthread_create(&th, NULL, sim_thread_main, s) != 0) {
