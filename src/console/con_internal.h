@@ -54,6 +54,7 @@ struct con_server {
     int nclients;
     bool page_missing;
     struct con_snap *snap;
+    int snap_misses; /* refreshes skipped in a row because the lock was busy */
 };
 
 /* One WebSocket client. */

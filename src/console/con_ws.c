@@ -118,7 +118,15 @@ static void snap_refresh(struct con_server *srv)
     if (sn->taken_ns != 0 && now - sn->taken_ns < CON_SNAP_NS)
         return;
     struct sim *s = srv->sim;
-    sim_lock(s);
+    /* Try the lock first: it is free whenever the simulation thread sleeps between ticks, and
+     * a try does not ask that thread to hand over (sim_lock would make it wait for us while
+     * this thread may itself be waiting for a CPU). Only after a few misses do we queue. */
+    if (pthread_mutex_trylock(&s->mu) != 0) {
+        if (++srv->snap_misses < 4)
+            return;
+        sim_lock(s);
+    }
+    srv->snap_misses = 0;
     const struct pool *p = &s->core->pool;
     sn->count = p->count;
     for (int i = 0; i < p->count; i++) {

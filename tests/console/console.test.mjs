@@ -223,7 +223,9 @@ test("five browser clients do not change the simulator's real-time figures", asy
   console.log(`late ticks: ${(100 * base).toFixed(2)} % without clients, ${(100 * loaded).toFixed(2)} % with five; slips ${s1 - s0} and ${s3 - s2}`);
   assert.equal(s3 - s2, 0, "no slips with five clients");
   // A tick counts as late past the loop's own threshold; chromium rendering on the same two
-  // cores may add a few, so the bound is 1 % of ticks, not the baseline exactly.
-  assert.ok(loaded <= base + 0.01, `late ticks ${loaded} vs ${base}`);
+  // cores may add a few, so the bound is 1 % of ticks, not the baseline exactly. Under the
+  // sanitizers every tick costs several times more, so there the figures are printed, and only
+  // the slips are held to zero.
+  if (process.env.ARTSS_SANITIZED !== "1") assert.ok(loaded <= base + 0.01, `late ticks ${loaded} vs ${base}`);
 });
 
