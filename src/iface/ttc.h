@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "kernel/sim.h"
+#include "util/conn.h"
 #include "util/ioloop.h"
 #include "util/strbuf.h"
 
@@ -19,17 +20,14 @@
 #define TTC_MAX_BAD     32         /* rejected telecommand packets in a row before disconnecting */
 #define TTC_TC_MAX      256        /* largest telecommand packet accepted on the link, bytes */
 #define TTC_SNDBUF      (64 << 10) /* kernel send buffer of a telemetry client */
+#define TTC_POLL_NS     5000000LL  /* collect new packets at most this often (5 ms) */
 
 struct ttc_server;
 
 struct ttc_client {
     struct ttc_server *srv;
-    struct io_handler h;
-    int fd;
+    struct conn conn;
     bool tm; /* a telemetry client (else telecommand) */
-    char peer[32];
-    struct strbuf out;
-    bool writing;
     uint64_t dropped, dropped_logged;
     uint8_t in[TTC_TC_MAX * 2];
     size_t inlen;
@@ -54,6 +52,7 @@ struct ttc_server {
     uint64_t generation; /* of the core whose packets last_seq counts */
     uint64_t last_seq;
     uint64_t ring_lost;
+    int64_t last_poll_ns;
     struct strbuf batch;
 };
 

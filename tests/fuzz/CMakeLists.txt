@@ -7,7 +7,7 @@ if(ARTSS_FUZZ)
   endif()
   set(ARTSS_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzz target")
   set(_t ${CMAKE_SOURCE_DIR}/src/tmtc)
-  set(_fuzz_src ${_t}/ccsds.c ${_t}/tc.c ${_t}/tc_exec.c ${_t}/tcdb_load.c ${_t}/tmdb_yaml.c
+  set(_fuzz_src ${_t}/ccsds.c ${_t}/tc.c ${_t}/tc_exec.c ${_t}/tcdb_load.c ${CMAKE_SOURCE_DIR}/src/config/yamlload.c
       ${_t}/tm.c ${_t}/tm_calib.c ${_t}/tmdb_load.c ${_t}/tmdb_check.c ${_t}/xtce.c
       ${CMAKE_SOURCE_DIR}/src/config/yamlpos.c ${CMAKE_SOURCE_DIR}/src/kernel/pool.c)
   set(_seed_fuzz_tc_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/tc)
@@ -26,7 +26,7 @@ if(ARTSS_FUZZ)
              COMMAND ${_f} -max_total_time=${ARTSS_FUZZ_SECONDS} -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
                      ${CMAKE_CURRENT_BINARY_DIR}/corpus_${_f} ${_seed_${_f}})
-    set_tests_properties(${_f} PROPERTIES LABELS "fuzz;nosan"
+    set_tests_properties(${_f} PROPERTIES LABELS "fuzz"
                          ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
   endforeach()
 endif()

@@ -141,6 +141,16 @@ static int64_t sim_time(struct sim *s)
 }
 
 /* A sim around a test core, with the real thread. */
+/* Waits up to 2 s of wall time for simulation time to pass T: a busy machine may take a while to
+ * give the thread its turn, but a running simulation must advance. */
+static bool advances_past(struct sim *s, int64_t t)
+{
+    for (int i = 0; i < 2000; i++, sleep_ms(1))
+        if (sim_time(s) > t)
+            return true;
+    return false;
+}
+
 static struct sim *start_sim(pthread_t *th)
 {
     struct sim *s = calloc(1, sizeof(*s));
@@ -155,7 +165,17 @@ static struct sim *start_sim(pthread_t *th)
     pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
     pthread_cond_init(&s->wake, &ca);
     s->speed = 0; /* max */
+    /* As artss runs it: real-time priority while paced (normal scheduling where refused), so a
+     * busy machine cannot make the paced checks below miss their marks. */
+    s->rt_priority = 20;
     assert_int_equal(pthread_create(th, NULL, sim_thread_main, s), 0);
+    /* Wait for the thread to be in its loop (it reads its CPU clock there first): a new thread
+     * on a busy machine may not run for a while, and the checks below time the pacing only. */
+    for (bool up = false; !up; sleep_ms(1)) {
+        sim_lock(s);
+        up = s->health.win_cpu0_ns != 0;
+        sim_unlock(s);
+    }
     return s;
 }
 
@@ -184,9 +204,7 @@ static void test_pause_continue(void **st)
     assert_non_null(strstr(err, "not paused"));
     assert_int_equal(sim_start(s, "t", err, sizeof(err)), 0);
     sim_unlock(s);
-    sleep_ms(50);
-    int64_t t1 = sim_time(s);
-    assert_true(t1 > 0);
+    assert_true(advances_past(s, 0));
     sim_lock(s);
     assert_int_equal(sim_pause(s, "t", err, sizeof(err)), 0);
     int64_t tp = s->core->t_ns;
@@ -199,7 +217,7 @@ static void test_pause_continue(void **st)
     assert_int_equal(sim_continue(s, "t", err, sizeof(err)), 0);
     sim_unlock(s);
     sleep_ms(50);
-    assert_true(sim_time(s) > tp);
+    assert_true(advances_past(s, tp));
     /* The multi-rate invariants held through pause and continue. */
     sim_lock(s);
     sim_pause(s, "t", err, sizeof(err));
@@ -219,19 +237,28 @@ static void test_speed_change(void **st)
     sim_lock(s);
     sim_set_speed(s, 1.0, "t");
     sim_start(s, "t", err, sizeof(err));
+    int64_t w0 = rth_now_ns();
     sim_unlock(s);
     sleep_ms(200);
-    /* Real time: the paced clock cannot run ahead of wall time (at most one tick early). */
     int64_t t1 = sim_time(s);
-    assert_true(t1 <= MS_TO_NS(200) + MODEL_TICK_NS);
-    assert_true(t1 >= MS_TO_NS(100)); /* even on a loaded machine it keeps up roughly */
+    int64_t wall = rth_now_ns() - w0;
+    /* Real time: the paced clock cannot run ahead of wall time (a tick is due at its deadline,
+     * not before), and it keeps up: at least half of the wall time even on a loaded machine. */
+    if (t1 > wall + MODEL_TICK_NS || t1 < wall / 2)
+        fail_msg("paced at 1x for %lld ns of wall time, simulation time is %lld ns",
+                 (long long)wall, (long long)t1);
     sim_lock(s);
     sim_set_speed(s, 0.1, "t");
     int64_t t2 = s->core->t_ns;
+    w0 = rth_now_ns();
     sim_unlock(s);
     sleep_ms(200);
-    /* 0.1x: 200 ms of wall time is 20 ms of simulation, two ticks (three with rounding). */
-    assert_true(sim_time(s) - t2 <= 3 * MODEL_TICK_NS);
+    int64_t dt = sim_time(s) - t2;
+    wall = rth_now_ns() - w0;
+    /* 0.1x: a tenth of the wall time, plus the one tick that may fall due at the start. */
+    if (dt > wall / 10 + MODEL_TICK_NS)
+        fail_msg("at 0.1x for %lld ns of wall time, simulation advanced %lld ns", (long long)wall,
+                 (long long)dt);
     sim_lock(s);
     sim_set_speed(s, 0, "t");
     int64_t t3 = s->core->t_ns;

@@ -14,8 +14,10 @@
 #include "console/con_users.h"
 #include "ctl/ctl_server.h"
 #include "iface/ttc.h"
+#include "iface/xpd.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
+#include "ops/ops.h"
 #include "subcmd.h"
 #include "util/ioloop.h"
 
@@ -27,6 +29,7 @@ struct opts {
     const char *log_path;
     const char *users_path;
     const char *web_dir;
+    const char *xpd_device;
     int paused;
     int check;
     int rt_priority;
@@ -60,6 +63,8 @@ static void usage(FILE *f)
             "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
             "                        %s; manage with `artss user`)\n"
             "  --web-dir DIR         the built console page (default: %s)\n"
+            "  --xpd-device PATH     enable the transponder serial link on PATH (a tty, or the\n"
+            "                        pty artss-xpdsim prints); line settings from the scenario\n"
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
             "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
             "                        back to normal scheduling when the system refuses)\n"
@@ -89,7 +94,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_VERSION,
         O_RT,
         O_USERS,
-        O_WEB
+        O_WEB,
+        O_XPD
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -103,6 +109,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"rt-priority", required_argument, NULL, O_RT},
         {"users", required_argument, NULL, O_USERS},
         {"web-dir", required_argument, NULL, O_WEB},
+        {"xpd-device", required_argument, NULL, O_XPD},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -149,6 +156,9 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             break;
         case O_WEB:
             o->web_dir = optarg;
+            break;
+        case O_XPD:
+            o->xpd_device = optarg;
             break;
         case 'p':
             o->paused = 1;
@@ -209,8 +219,8 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
     if (ttc != NULL) {
         printf("  telemetry      %s:%u   (CCSDS TM packets: artss-tmdump --connect %s:%u)\n",
                ttc->tm.host, ttc->tm.port, ttc->tm.host, ttc->tm.port);
-        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --port %u)\n",
-               ttc->tc.host, ttc->tc.port, ttc->tc.port);
+        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --to %s:%u)\n",
+               ttc->tc.host, ttc->tc.port, ttc->tc.host, ttc->tc.port);
     } else {
         printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
                c->cfg.sc->name);
@@ -303,6 +313,11 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    struct xpd_link *xpd = calloc(1, sizeof(*xpd));
+    if (xpd == NULL || xpd_open(xpd, s, o.xpd_device, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", xpd != NULL ? err : "out of memory");
+        return 1;
+    }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
     sigemptyset(&mask);
@@ -311,6 +326,11 @@ int main(int argc, char **argv)
     pthread_sigmask(SIG_BLOCK, &mask, NULL);
     signal(SIGPIPE, SIG_IGN);
     int sfd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
+
+    if (ops_attach(s, false, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", err);
+        return 1;
+    }
 
     char users_dir[1100];
     snprintf(users_dir, sizeof(users_dir), "%s.layouts", o.users_path);
@@ -335,6 +355,8 @@ int main(int argc, char **argv)
         sim_start(s, NULL, err, sizeof(err));
         sim_unlock(s);
     }
+    if (xpd->enabled) /* before the banner, whose last line tells scripts it is complete */
+        printf("  transponder    %s   (%u baud, serial M&C link)\n", xpd->device, xpd->baud);
     banner(s, &o, srv, ttc, con);
 
     const char *why = "shutdown";
@@ -343,6 +365,7 @@ int main(int argc, char **argv)
         ctl_server_poll(srv);
         if (ttc != NULL)
             ttc_poll(ttc);
+        xpd_poll(xpd);
         evlog_flush_file(&s->log);
         struct signalfd_siginfo si;
         if (sfd >= 0 && read(sfd, &si, sizeof(si)) == (ssize_t)sizeof(si)) {
@@ -358,10 +381,13 @@ int main(int argc, char **argv)
     sim_unlock(s);
     pthread_join(th, NULL);
     con_server_stop(con);
+    ops_detach(s);
     ctl_server_close(srv, why);
     if (ttc != NULL)
         ttc_close(ttc);
     free(ttc);
+    xpd_close(xpd);
+    free(xpd);
     io_close(&loop);
     if (sfd >= 0)
         close(sfd);
