@@ -8,7 +8,8 @@ set -eu
 RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
          libsqlite3-dev libcmocka-dev libxml2-utils libnova-dev python3 libwebsockets-dev
          libsodium-dev"
-# Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test.
+# Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test, and
+# Debian's chromium for the web console's browser tests (playwright-core drives it headless).
 TESTING="clang libclang-rt-14-dev clang-format tshark chromium"
 
 want="$RUNTIME"
