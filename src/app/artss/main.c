@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "config/cfg.h"
+#include "console/con_server.h"
+#include "console/con_users.h"
 #include "ctl/ctl_server.h"
 #include "iface/ttc.h"
 #include "iface/xpd.h"
@@ -25,6 +27,8 @@ struct opts {
     const char *addr[4]; /* control, tm, tc, console: NULL = from the scenario */
     const char *speed;
     const char *log_path;
+    const char *users_path;
+    const char *web_dir;
     const char *xpd_device;
     int paused;
     int check;
@@ -56,6 +60,9 @@ static void usage(FILE *f)
             "  --paused              load but do not start; wait for `start` (default: the\n"
             "                        scenario's autostart)\n"
             "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
+            "                        %s; manage with `artss user`)\n"
+            "  --web-dir DIR         the built console page (default: %s)\n"
             "  --xpd-device PATH     enable the transponder serial link on PATH (a tty, or the\n"
             "                        pty artss-xpdsim prints); line settings from the scenario\n"
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
@@ -66,7 +73,8 @@ static void usage(FILE *f)
             "  --version             print the version and exit\n"
             "  --help                print this help and exit\n\n"
             "Subcommands:\n",
-            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3]);
+            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3],
+            CON_USERS_DEFAULT, ARTSS_WEB_DIR);
     for (const struct subcmd *c = artss_subcmds; c->name != NULL; c++)
         fprintf(f, "  %s\n", c->synopsis);
 }
@@ -85,6 +93,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_MODELS,
         O_VERSION,
         O_RT,
+        O_USERS,
+        O_WEB,
         O_XPD
     };
     static const struct option longs[] = {
@@ -97,6 +107,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"speed", required_argument, NULL, O_SPEED},
         {"log", required_argument, NULL, O_LOG},
         {"rt-priority", required_argument, NULL, O_RT},
+        {"users", required_argument, NULL, O_USERS},
+        {"web-dir", required_argument, NULL, O_WEB},
         {"xpd-device", required_argument, NULL, O_XPD},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
@@ -110,6 +122,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     o->data_dir = cfg_default_data_dir();
     o->log_path = "artss.log";
     o->rt_priority = 20;
+    o->users_path = getenv("ARTSS_USERS") != NULL ? getenv("ARTSS_USERS") : CON_USERS_DEFAULT;
+    o->web_dir = ARTSS_WEB_DIR;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
@@ -136,6 +150,12 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             break;
         case O_LOG:
             o->log_path = optarg;
+            break;
+        case O_USERS:
+            o->users_path = optarg;
+            break;
+        case O_WEB:
+            o->web_dir = optarg;
             break;
         case O_XPD:
             o->xpd_device = optarg;
@@ -187,7 +207,7 @@ static const char *endpoint(const struct opts *o, const struct sim_core *c, int 
 }
 
 static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv,
-                   const struct ttc_server *ttc)
+                   const struct ttc_server *ttc, const struct con_server *con)
 {
     const struct sim_core *c = s->core;
     char utc[40];
@@ -205,8 +225,11 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
         printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
                c->cfg.sc->name);
     }
-    printf("  console        http://%s/   (web console; not served by this build yet)\n",
-           endpoint(o, c, 3));
+    printf("  console        http://%s:%u/   (web console; users in %s)\n", con_server_host(con),
+           con_server_port(con), o->users_path);
+    if (con_server_page_missing(con))
+        printf("                 page not built: no %s (run `make build`, or give --web-dir)\n",
+               o->web_dir);
     printf("  event log      %s\n", o->log_path);
     fflush(stdout);
 }
@@ -308,6 +331,17 @@ int main(int argc, char **argv)
         fprintf(stderr, "artss: %s\n", err);
         return 1;
     }
+
+    char users_dir[1100];
+    snprintf(users_dir, sizeof(users_dir), "%s.layouts", o.users_path);
+    struct con_config ccfg = {endpoint(&o, s->core, 3), o.users_path, o.web_dir, users_dir};
+    /* After the signal mask: the console's thread inherits it, so SIGTERM reaches signalfd. */
+    struct con_server *con = con_server_start(s, &ccfg, err, sizeof(err));
+    if (con == NULL) {
+        fprintf(stderr, "artss: %s\n", err);
+        return 1;
+    }
+
     pthread_t th;
     if (pthread_create(&th, NULL, sim_thread_main, s) != 0) {
         fprintf(stderr, "artss: cannot start the simulation thread\n");
@@ -323,10 +357,10 @@ int main(int argc, char **argv)
     }
     if (xpd->enabled) /* before the banner, whose last line tells scripts it is complete */
         printf("  transponder    %s   (%u baud, serial M&C link)\n", xpd->device, xpd->baud);
-    banner(s, &o, srv, ttc);
+    banner(s, &o, srv, ttc, con);
 
     const char *why = "shutdown";
-    while (!srv->shutdown) {
+    while (!srv->shutdown && !con_server_shutdown_requested(con)) {
         io_run_once(&loop, 20);
         ctl_server_poll(srv);
         if (ttc != NULL)
@@ -346,6 +380,7 @@ int main(int argc, char **argv)
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", NULL, "artss stopping: %s", why);
     sim_unlock(s);
     pthread_join(th, NULL);
+    con_server_stop(con);
     ops_detach(s);
     ctl_server_close(srv, why);
     if (ttc != NULL)

@@ -12,5 +12,7 @@ const struct subcmd artss_subcmds[] = {
      "artss run --scenario S --events E [--until DURATION] [--speed FACTOR|max] [--record FILE] "
      "[--junit FILE]",
      cmd_run},
+    {"user", "artss user add|remove|passwd NAME [--role ROLE] [--file FILE] [--password-stdin]",
+     cmd_user},
     {NULL, NULL, NULL},
 };

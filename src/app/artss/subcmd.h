@@ -14,5 +14,6 @@ extern const struct subcmd artss_subcmds[];
 
 int cmd_export(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_user(int argc, char **argv);
 
 #endif
