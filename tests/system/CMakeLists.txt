@@ -1,6 +1,9 @@
 # System tests: Python's unittest drives the real binaries over their sockets.
 find_program(PYTHON3 python3 REQUIRED)
-set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# ARTSS_SANITIZED tells the tests that this build runs under ASan/UBSan: they check correctness
+# there, and leave real-time figures to the optimised build.
+set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data"
+    "ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>")
 add_test(NAME system_control COMMAND ${PYTHON3} -m unittest -v test_control
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_control PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)

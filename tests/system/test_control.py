@@ -192,10 +192,13 @@ class Robustness(unittest.TestCase):
     def assert_ticks_on_time(self, before, allowed_late):
         late, paced, slips = late_ticks(self.c)
         self.assertEqual(slips, before[2], "the pacer had to give up catching up")
+        self.assertGreater(paced, before[1])
         # A late tick started more than one 10 ms period after its deadline. On an idle machine
         # there are none; a few are tolerated for a CI machine running other tests at once.
-        self.assertLessEqual(late - before[0], allowed_late)
-        self.assertGreater(paced, before[1])
+        # Under the sanitizers every instruction costs several times more and the figure says
+        # more about the instrumentation than about the clients: the optimised build judges it.
+        if os.environ.get("ARTSS_SANITIZED") != "1":
+            self.assertLessEqual(late - before[0], allowed_late)
 
     def test_huge_line_and_garbage(self):
         before = late_ticks(self.c)
