@@ -1,7 +1,7 @@
 """AOCS system tests: the real artss binary with the real spacecraft files, driven over its
 control port. 24 simulated hours of normal-mode control on station at max speed (SRP, sensor
 noise, the March eclipse season), the eleven-second timer and the EHT enable logic through real
-telecommands, and anomalies through `anomaly inject` once the control language has it."""
+telecommands, and anomalies through `anomaly inject`."""
 import os
 import sys
 import time
@@ -107,15 +107,14 @@ class Propulsion(unittest.TestCase):
         self.assertLess(stop - seen, 1.0)
 
     def test_timer_failure_keeps_firing(self):
-        r = self.c.cmd("anomaly inject cps timer_failure")
-        if not r.ok:
-            self.skipTest("control language has no anomaly command yet: %s" % r.error)
+        self.c.ok("anomaly inject cps.timer_failure")
+        self.assertIn("cps.timer_failure", "\n".join(self.c.ok("status").lines))
         try:
             stop, seen = self.fire_and_time(20.0)
             self.assertIsNotNone(seen)
             self.assertIsNone(stop, "a failed timer ended the firing")
         finally:
-            self.c.cmd("anomaly clear cps timer_failure")
+            self.c.ok("anomaly clear cps.timer_failure")
             self.c.ok("tc REA_STOP 0")
 
     def test_eht_pair_not_enabled_does_nothing(self):
