@@ -8,7 +8,7 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "system"))
-from artss_harness import Artss  # noqa: E402
+from artss_harness import Artss, run_batch  # noqa: E402
 
 
 def values(c, *names):
@@ -128,6 +128,18 @@ class Propulsion(unittest.TestCase):
         self.assertEqual(v["CPS.EHT_REJECTS"], before + 1)
         with open(self.sim.log) as f:
             self.assertIn("not enabled by the ECA", f.read())
+
+
+class ScheduledAnomaly(unittest.TestCase):
+    """An anomaly scheduled in an event file takes effect at its time (docs/event-files.md)."""
+
+    def test_esa_loss_of_earth_at_its_time(self):
+        events = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "esa_loss.evt")
+        p = run_batch("--scenario", "default", "--events", events, "--until", "240")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        # Every expectation held: the sensor valid before, invalid within 0.5 s of the injection
+        # at 100 s and still at 160 s, valid again within 0.5 s of the clear at 200 s.
+        self.assertRegex(p.stdout, r"5 passed, 0 failed")
 
 
 if __name__ == "__main__":
