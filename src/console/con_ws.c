@@ -375,31 +375,6 @@ static void do_check(struct con_ws *w, long id, const char *line)
     q_push(w, &b, false);
 }
 
-/* `init` loads files without the lock, as the control port does, then swaps between ticks. */
-static int do_init(struct con_ws *w, const struct cl_cmd *cmd, struct ctl_out *o, char *err,
-                   size_t errlen)
-{
-    struct sim *s = w->srv->sim;
-    char scenario[CFG_PATH_MAX + 32];
-    sim_lock(s);
-    snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);
-    sim_unlock(s);
-    if (cmd->nargs > 0)
-        snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
-    int pre = snprintf(err, errlen, "init: ");
-    struct sim_core *fresh =
-        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
-    if (fresh == NULL)
-        return -1;
-    sim_lock(s);
-    struct sim_core *old = sim_replace_core(s, fresh, w->user);
-    ctl_out_line(o, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
-                 fresh->cfg.sc->name);
-    sim_unlock(s);
-    sim_core_free(old);
-    return 0;
-}
-
 static void do_cmd(struct con_ws *w, long id, const char *line)
 {
     struct sim *s = w->srv->sim;
@@ -423,7 +398,7 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
         con_log(w->srv, EV_INFO, w->user, "command: %.170s", line);
         switch (cmd->verb) {
         case CL_INIT:
-            rc = do_init(w, cmd, &o, err, sizeof(err));
+            rc = ctl_init(w->srv->sim, cmd, w->user, &o, err, sizeof(err));
             break;
         case CL_SHUTDOWN:
             atomic_store(&w->srv->shutdown_req, true);

@@ -272,6 +272,29 @@ static int dwell(struct sim *s, const struct cl_cmd *cmd, const char *user, stru
     return 0;
 }
 
+int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+             char *err, size_t errlen)
+{
+    char scenario[CFG_PATH_MAX + 32];
+    sim_lock(s);
+    snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);
+    sim_unlock(s);
+    if (cmd->nargs > 0)
+        snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
+    int pre = snprintf(err, errlen, "init: ");
+    struct sim_core *fresh =
+        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
+    if (fresh == NULL)
+        return -1;
+    sim_lock(s);
+    struct sim_core *old = sim_replace_core(s, fresh, user);
+    ctl_out_line(out, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
+                 fresh->cfg.sc->name);
+    sim_unlock(s);
+    sim_core_free(old);
+    return 0;
+}
+
 int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
              char *err, size_t errlen)
 {

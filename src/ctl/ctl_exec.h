@@ -26,6 +26,12 @@ void ctl_out_line(struct ctl_out *o, const char *fmt, ...) __attribute__((format
 int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
              char *err, size_t errlen);
 
+/* `init [SCENARIO]`, called WITHOUT the lock: builds the new instance while the old one runs
+ * (loading files takes milliseconds the simulation should not lose), then swaps it in between two
+ * ticks. A scenario that fails to load changes nothing. */
+int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+             char *err, size_t errlen);
+
 /* Formats one pool entry as a `get` data line. */
 void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len);
 

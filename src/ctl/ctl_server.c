@@ -119,32 +119,6 @@ static void unwatch(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_o
     ctl_out_line(o, "%d watches left", c->nwatch);
 }
 
-/* `init` builds the new core without the lock (loading files takes milliseconds the running
- * simulation should not lose), then swaps it in between two ticks. */
-static int do_init(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_out *o, char *err,
-                   size_t errlen)
-{
-    struct sim *s = c->srv->sim;
-    char scenario[CFG_PATH_MAX + 32];
-    sim_lock(s);
-    snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);
-    sim_unlock(s);
-    if (cmd->nargs > 0)
-        snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
-    int pre = snprintf(err, errlen, "init: ");
-    struct sim_core *fresh =
-        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
-    if (fresh == NULL)
-        return -1;
-    sim_lock(s);
-    struct sim_core *old = sim_replace_core(s, fresh, c->conn.peer);
-    ctl_out_line(o, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
-                 fresh->cfg.sc->name);
-    sim_unlock(s);
-    sim_core_free(old);
-    return 0;
-}
-
 static void handle_line(struct ctl_client *c, const char *line)
 {
     struct cl_cmd *cmd = malloc(sizeof(*cmd));
@@ -165,7 +139,7 @@ static void handle_line(struct ctl_client *c, const char *line)
     if (rc == 0) {
         switch (cmd->verb) {
         case CL_INIT:
-            rc = do_init(c, cmd, &o, err, sizeof(err));
+            rc = ctl_init(c->srv->sim, cmd, c->conn.peer, &o, err, sizeof(err));
             break;
         case CL_SHUTDOWN:
             c->srv->shutdown = true;
