@@ -93,6 +93,11 @@ int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, ch
     };
     *out = NULL;
     cyaml_err_t e = cyaml_load_file(path, &cfg, schema, (cyaml_data_t **)out, NULL);
+    if (e == CYAML_OK && *out == NULL) {
+        /* libcyaml accepts an empty document and gives no data: nothing to run on. */
+        snprintf(err, errlen, "%s:1: the file is empty", path);
+        return -1;
+    }
     if (e == CYAML_OK)
         return 0;
     if (e == CYAML_ERR_FILE_OPEN) {

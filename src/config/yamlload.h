@@ -7,8 +7,9 @@
 #include <cyaml/cyaml.h>
 #include <stddef.h>
 
-/* Loads PATH with SCHEMA into *out (free with yl_free). On a schema error returns -1 with
- * err = "PATH:LINE: FIELD: reason" built from libcyaml's message and its backtrace. */
+/* Loads PATH with SCHEMA into *out (free with yl_free); an empty document is an error. On a schema
+ * error returns -1 with err = "PATH:LINE: FIELD: reason" built from libcyaml's message and its
+ * backtrace. */
 int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
             size_t errlen);
 void yl_free(const cyaml_schema_value_t *schema, void *data);

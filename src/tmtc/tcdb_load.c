@@ -268,11 +268,6 @@ int tcdb_load(const char *path, struct tcdb *db, char *err, size_t errlen)
     struct y_tcdb *y = NULL;
     if (yl_load(path, &y_tcdb_schema, (void **)&y, err, errlen) != 0)
         return -1;
-    if (y == NULL) {
-        /* libcyaml accepts an empty document and gives no data. */
-        snprintf(err, errlen, "%s:1: the file is empty", path);
-        return -1;
-    }
     int rc = 0;
     copy_str(db->spacecraft, sizeof(db->spacecraft), y->spacecraft);
     if (y->apid < 0 || y->apid >= 0x7FF)

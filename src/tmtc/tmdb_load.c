@@ -262,11 +262,6 @@ int tmdb_load(const char *path, struct tmdb *db, char *err, size_t errlen)
     struct y_tmdb *y = NULL;
     if (yl_load(path, &y_tmdb_schema, (void **)&y, err, errlen) != 0)
         return -1;
-    if (y == NULL) {
-        /* libcyaml accepts an empty document and gives no data. */
-        snprintf(err, errlen, "%s:1: the file is empty", path);
-        return -1;
-    }
     int rc = 0;
     copy_str(db->spacecraft, sizeof(db->spacecraft), y->spacecraft);
     for (unsigned i = 0; i < y->parameters_count && rc == 0; i++) {

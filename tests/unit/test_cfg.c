@@ -96,6 +96,8 @@ static void test_bad_scenarios(void **st)
         {"name: s\nspacecraft: sc2\nepoch: 2027-03-15T00:00:00Z\n",
          {"sc2/spacecraft.yaml:3:", "models[0]", "warpdrive"}},
         {"name: [s\nspacecraft: sc1\n", {"bad.yaml", NULL, NULL}},
+        {"", {"bad.yaml:1:", "empty", NULL}},
+        {"# only a comment\n", {"bad.yaml:1:", "empty", NULL}},
     };
     for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
         put(DIR "/scenarios/bad.yaml", cases[i].text);
