@@ -28,9 +28,11 @@ static void slurp(int fd, char *buf, size_t len)
 }
 
 /* Runs artss-cli with ARGS (NULL-terminated), INPUT on its stdin (NULL: none), and sends it
- * signal SIG after DELAY_MS when SIG is not 0. */
+ * signal SIG when SIG is not 0: once its output holds WAIT_FOR (so it is in its loop, with its
+ * signal handling set up, however slowly a busy machine or a sanitizer started it), and
+ * DELAY_MS after that. */
 static void run_cli_signal(struct run *r, const char *input, char *const *args, int sig,
-                           int delay_ms)
+                           int delay_ms, const char *wait_for)
 {
     char outp[] = "/tmp/cli_outXXXXXX", errp[] = "/tmp/cli_errXXXXXX", inp[] = "/tmp/cli_inXXXXXX";
     int out = mkstemp(outp), err = mkstemp(errp), in = mkstemp(inp);
@@ -53,6 +55,13 @@ static void run_cli_signal(struct run *r, const char *input, char *const *args, 
     }
     close(in);
     if (sig != 0) {
+        char seen[4096] = "";
+        struct timespec tick = {0, 10000000L};
+        for (int i = 0; i < 3000 && strstr(seen, wait_for) == NULL; i++) { /* 30 s at most */
+            nanosleep(&tick, NULL);
+            ssize_t n = pread(out, seen, sizeof(seen) - 1, 0);
+            seen[n > 0 ? n : 0] = '\0';
+        }
         struct timespec ts = {delay_ms / 1000, (long)(delay_ms % 1000) * 1000000L};
         nanosleep(&ts, NULL);
         kill(pid, sig);
@@ -66,7 +75,7 @@ static void run_cli_signal(struct run *r, const char *input, char *const *args, 
 
 static void run_cli(struct run *r, const char *input, char *const *args)
 {
-    run_cli_signal(r, input, args, 0, 0);
+    run_cli_signal(r, input, args, 0, 0, NULL);
 }
 
 static void test_oneshot_syntax_error(void **st)
@@ -180,8 +189,8 @@ static void test_oneshot_watch_signal(void **st)
         snprintf(port, sizeof(port), "%d", f.port);
         struct run r;
         char *args[] = {"artss-cli", "--port", port, "watch", "A.B", NULL};
-        /* 600 ms: both lines are out long before, the program waits for more when signalled. */
-        run_cli_signal(&r, NULL, args, sig, 600);
+        /* Signalled 100 ms after both lines are out, while it waits for more. */
+        run_cli_signal(&r, NULL, args, sig, 100, "A.B=2");
         fake_join(&f);
         assert_int_equal(r.status, 0);
         assert_string_equal(r.out, "* watch t1 A.B=1 deg\n* watch t2 A.B=2 deg\n");
