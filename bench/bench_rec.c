@@ -56,7 +56,7 @@ static double mode(const char *data, long ticks, int rec, bool lossless, char *d
         close(fd);
         unlink(path);
         ops_attach(s, lossless, err, sizeof(err));
-        if (ops_record(s, path, err, sizeof(err)) != 0) {
+        if (ops_record(s, path, NULL, err, sizeof(err)) != 0) {
             fprintf(stderr, "bench_rec: %s\n", err);
             exit(1);
         }

@@ -265,18 +265,21 @@ static const struct cl_verbspec grammar[] = {
     {
         .word = "record",
         .verb = CL_RECORD,
-        .synopsis = "record start|stop [PATTERN...] [--file FILE]",
+        .synopsis = "record start|stop [PATTERN...] [--profile NAME] [--file FILE]",
         .summary = "record pool entries, telemetry and the log into an SQLite file",
-        .help = "'record start [PATTERN...]' records the pool entries matching the PATTERNs "
-                "(all when none is given) every time they are written, every telemetry packet "
-                "and the event log into a new SQLite database (WAL mode, committed at least "
-                "every second, so a crash loses at most the last second). 'record stop' ends "
-                "the recording. 'artss export FILE --csv' turns a recording into CSV.",
+        .help = "'record start' records what the recording profile NAME (default: 'default', "
+                "data/spacecraft/SC/recording/NAME.yaml) asks, or, with PATTERNs, the matching "
+                "pool entries every time they are written; plus every telemetry packet and the "
+                "event log, into a new SQLite database. Nothing the profile asks for is ever "
+                "dropped: when the writer falls behind, the simulation waits for it. A kill -9 "
+                "loses nothing that 'artss recover FILE' cannot bring back. 'record stop' ends "
+                "the recording. 'artss export FILE' turns a recording into CSV, a CCSDS packet "
+                "file or pcapng; 'artss replay FILE' serves its telemetry again.",
         .args = {{"start|stop", CL_K_WORD, 0, 0, 0},
                  {"PATTERN", CL_K_PATTERN, CL_OPTIONAL | CL_REPEAT, 0, 0}},
         .nargs = 2,
-        .opts = {{"file", CL_K_FILE, "FILE", 0, 0}},
-        .nopts = 1,
+        .opts = {{"file", CL_K_FILE, "FILE", 0, 0}, {"profile", CL_K_WORD, "NAME", 0, 0}},
+        .nopts = 2,
         .instructor = true,
     },
 };

@@ -11,6 +11,7 @@
 #include "kernel/sim.h"
 #include "ops/ops.h"
 #include "ops/rec.h"
+#include "ops/rec_profile.h"
 #include "ops/snap.h"
 
 /* `init` builds a new core: what belonged to the old one (its event file, anomalies and
@@ -170,6 +171,27 @@ static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user
     return -1;
 }
 
+/* PATTERNS: each entry matching one at its model's rate; else the profile (NULL: default). */
+static int start_recording(struct sim *s, const char *path, const char *profile,
+                           const char (*patterns)[256], int npatterns, char *err, size_t errlen)
+{
+    struct rec_profile *p = malloc(sizeof(*p));
+    char why[800];
+    int rc = p == NULL ? -1
+             : npatterns > 0
+                 ? rec_profile_patterns(patterns, npatterns, p, why, sizeof(why))
+                 : rec_profile_load(s->core->cfg.spacecraft_dir,
+                                    profile != NULL ? profile : "default", p, why, sizeof(why));
+    if (rc != 0) {
+        snprintf(err, errlen, "record: %s", p == NULL ? "out of memory" : why);
+    } else {
+        s->ops->rec = rec_start(s, path, p, err, errlen);
+        rc = s->ops->rec == NULL ? -1 : 0;
+    }
+    free(p);
+    return rc;
+}
+
 static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
                       struct ctl_out *out, char *err, size_t errlen)
 {
@@ -212,19 +234,22 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
         gmtime_r(&now, &tm);
         strftime(path, sizeof(path), "artss-%Y%m%dT%H%M%SZ.db", &tm);
     }
-    o->rec = rec_start(s, path, cmd->args + 1, cmd->nargs - 1, o->batch, err, errlen);
-    if (o->rec == NULL)
+    const struct cl_opt *prof = cl_get_opt(cmd, "profile");
+    if (prof != NULL && cmd->nargs > 1) {
+        snprintf(err, errlen, "record start: give PATTERNs or --profile, not both");
+        return -1;
+    }
+    if (start_recording(s, path, prof != NULL ? prof->value : NULL, cmd->args + 1,
+                        cmd->nargs - 1, err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording started: %s", path);
     ctl_out_line(out, "recording %s", path);
     return 0;
 }
 
-int ops_record(struct sim *s, const char *path, char *err, size_t errlen)
+int ops_record(struct sim *s, const char *path, const char *profile, char *err, size_t errlen)
 {
-    struct ops *o = s->ops;
-    o->rec = rec_start(s, path, NULL, 0, o->batch, err, errlen);
-    if (o->rec == NULL)
+    if (start_recording(s, path, profile, NULL, 0, err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", "run", "recording started: %s", path);
     return 0;

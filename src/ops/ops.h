@@ -44,7 +44,7 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
 /* Lines for `status`: event file, anomalies, recording. */
 void ops_status(struct sim *s, struct ctl_out *o);
 
-/* Starts recording everything into PATH (artss run --record). */
-int ops_record(struct sim *s, const char *path, char *err, size_t errlen);
+/* Starts recording into PATH with PROFILE (NULL: the default profile), for artss run --record. */
+int ops_record(struct sim *s, const char *path, const char *profile, char *err, size_t errlen);
 
 #endif

@@ -1,66 +1,75 @@
-/* The recorder: lock-free single-producer/single-consumer rings filled on the simulation thread
- * and a writer thread that owns the SQLite connection. */
+/* The recorder: the profile's schedule applied on the simulation thread, lock-free single-
+ * producer/single-consumer rings in a memory-mapped journal, and a writer thread that owns the
+ * SQLite connection (rec_store.c). */
+#include <fcntl.h>
+#include <math.h>
 #include <pthread.h>
-#include <sqlite3.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "kernel/sim.h"
 #include "ops/rec.h"
+#include "ops/rec_journal.h"
+#include "ops/rec_profile.h"
+#include "ops/rec_store.h"
 #include "tmtc/tms.h"
 
-#define REC_SAMPLES   (1u << 18) /* 6 MB: 2.6 s of a 1000-entry pool at 100 Hz */
-#define REC_PACKETS   1024u
-#define REC_EVENTS    256
-#define REC_COMMIT_NS 100000000LL /* a transaction per 100 ms of wall time at most */
+#define REC_EVENTS       256
+#define REC_PASS_NS      100000000LL       /* a transaction per 100 ms of wall time at most */
+#define REC_FLUSH_SIM_NS 60000000000LL     /* partial blocks written every 60 s simulated, */
+#define REC_FLUSH_WALL   30000000000LL     /* or 30 s of wall time, */
+#define REC_WAIT_NS      200000L           /* a full ring is polled every 0.2 ms */
 
-struct rec_sample {
-    int64_t t_ns;
-    int32_t id;
-    int32_t valid;
-    double eng;
+/* One recorded entry on the simulation thread. */
+struct rec_item {
+    pool_id id;
+    int32_t param; /* its id in the recording */
+    enum rec_kind kind;
+    bool has_last, last_valid;
+    double last, deadband;
 };
 
-struct rec_packet {
-    int64_t t_ns;
-    uint64_t seq;
-    uint16_t len;
-    uint8_t data[TMS_PKT_MAX];
+/* The entries checked on the same ticks (multiples of period). */
+struct rec_bucket {
+    int64_t period, next;
+    int32_t first, n; /* items[first .. first + n) */
+};
+
+struct writer {
+    struct rec_store st;
+    uint64_t ev_after, s_cons;
+    int64_t flushed_sim, flushed_wall, last_t;
 };
 
 struct rec {
     struct sim *sim;
     char path[1024];
-    bool lossless;
     int32_t nids;
-    pool_id *ids;
     char (*names)[POOL_NAME_MAX];
     char (*units)[POOL_UNIT_MAX];
-    char meta[4][200]; /* spacecraft, scenario, epoch, format */
+    char (*rules)[48];
+    char meta[6][1200];
 
-    struct rec_sample *samples;
-    struct rec_packet *packets;
-    /* What the simulation thread writes, what the writer writes, and the flags, each on its own
-     * cache line: sharing one would bounce it between the cores on every tick. */
-    struct {
-        _Alignas(64) _Atomic uint64_t s_head, p_head;
-        _Atomic uint64_t dropped;         /* ticks whose samples were dropped */
-        _Atomic uint64_t dropped_packets; /* TM packets dropped */
-        uint64_t tm_after;                /* last TM packet seq copied */
-        uint64_t tm_count;                /* packets recorded: their seq in the file */
-        bool first;                       /* the first tick samples every entry */
-    } prod;
-    struct {
-        _Alignas(64) _Atomic uint64_t s_tail, p_tail;
-        _Atomic uint64_t written_samples, written_packets, written_events;
-    } cons;
+    struct rec_item *items;
+    struct rec_bucket buckets[16];
+    int nbuckets;
+    int64_t last_tick;
+
+    struct rec_journal j;
+    /* Simulation thread only. */
+    uint64_t tm_after, tm_count;
+    _Alignas(64) _Atomic uint64_t waits, wait_ns; /* ticks that waited for the writer */
+    /* Writer only, read by status. */
+    _Alignas(64) _Atomic uint64_t written_samples, written_packets, written_events, rows;
     _Alignas(64) atomic_bool stop;
     atomic_bool failed;
     pthread_t th;
+    struct writer w; /* the writer thread's own */
 };
 
 static int64_t mono_ns(void)
@@ -70,274 +79,304 @@ static int64_t mono_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-static void wait_space(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *tail, uint64_t cap)
+/* Waits until the ring has room for n more (the writer makes room at its next flush). */
+static void wait_room(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *dur, uint64_t cap,
+                      uint64_t n)
 {
-    while (atomic_load_explicit(head, memory_order_relaxed) -
-               atomic_load_explicit(tail, memory_order_acquire) >=
+    if (atomic_load_explicit(head, memory_order_relaxed) + n -
+            atomic_load_explicit(dur, memory_order_acquire) <=
+        cap)
+        return;
+    int64_t t0 = mono_ns();
+    while (atomic_load_explicit(head, memory_order_relaxed) + n -
+               atomic_load_explicit(dur, memory_order_acquire) >
            cap) {
-        if (atomic_load(&r->failed) || atomic_load(&r->stop))
+        if (atomic_load(&r->failed))
             return;
-        struct timespec ts = {0, 200000};
+        struct timespec ts = {0, REC_WAIT_NS};
         nanosleep(&ts, NULL);
     }
+    atomic_fetch_add(&r->waits, 1);
+    atomic_fetch_add(&r->wait_ns, (uint64_t)(mono_ns() - t0));
 }
 
 static void push_packet(void *ctx, const uint8_t *p, size_t n)
 {
     struct rec *r = ctx;
-    uint64_t h = atomic_load_explicit(&r->prod.p_head, memory_order_relaxed);
-    if (r->lossless)
-        wait_space(r, &r->prod.p_head, &r->cons.p_tail, REC_PACKETS);
-    if (h - atomic_load_explicit(&r->cons.p_tail, memory_order_acquire) >= REC_PACKETS) {
-        atomic_fetch_add(&r->prod.dropped_packets, 1);
+    struct rec_jhdr *h = r->j.hdr;
+    wait_room(r, &h->p_head, &h->p_dur, h->p_cap, 1);
+    if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
-    }
-    struct rec_packet *slot = &r->packets[h % REC_PACKETS];
+    uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
+    struct rec_jpacket *slot = &r->j.packets[head % h->p_cap];
     slot->t_ns = r->sim->core->t_ns;
-    slot->seq = ++r->prod.tm_count;
-    slot->len = (uint16_t)(n < TMS_PKT_MAX ? n : TMS_PKT_MAX);
+    slot->seq = ++r->tm_count;
+    slot->len = (uint32_t)(n < TMS_PKT_MAX ? n : TMS_PKT_MAX);
     memcpy(slot->data, p, slot->len);
-    atomic_store_explicit(&r->prod.p_head, h + 1, memory_order_release);
+    atomic_store_explicit(&h->p_head, head + 1, memory_order_release);
+}
+
+static inline bool due(struct rec_item *it, const struct pool_entry *e, int64_t t)
+{
+    switch (it->kind) {
+    case REC_MODEL:
+        return e->t_ns == t || !it->has_last;
+    case REC_CHANGE:
+        /* fabs(NaN) <= d is false: a NaN is always recorded. */
+        return !it->has_last || e->valid != it->last_valid ||
+               (e->valid && !(fabs(e->eng - it->last) <= it->deadband));
+    case REC_EVERY:
+    case REC_OFF:
+        break;
+    }
+    return true;
+}
+
+/* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. */
+static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const struct rec_bucket *bk,
+                              uint64_t head, bool all)
+{
+    struct rec_jhdr *h = r->j.hdr;
+    const struct pool_entry *pe = c->pool.e;
+    atomic_store_explicit(&h->s_head, head, memory_order_release);
+    wait_room(r, &h->s_head, &h->s_dur, h->s_cap, (uint64_t)bk->n);
+    for (int32_t i = bk->first; i < bk->first + bk->n; i++) {
+        struct rec_item *it = &r->items[i];
+        const struct pool_entry *e = &pe[it->id];
+        if (!all && !due(it, e, c->t_ns))
+            continue;
+        struct rec_jsample *sl = &r->j.samples[head % h->s_cap];
+        sl->t_ns = c->t_ns;
+        sl->param = it->param;
+        sl->valid = e->valid;
+        sl->eng = e->eng;
+        it->has_last = true;
+        it->last_valid = e->valid;
+        it->last = e->eng;
+        head++;
+    }
+    return head;
+}
+
+/* Every entry at the current time (the start, and after simulation time went back), and the
+ * schedule from the next tick on. */
+static void sample_all(struct rec *r, const struct sim_core *c)
+{
+    struct rec_jhdr *h = r->j.hdr;
+    uint64_t head = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+    for (int b = 0; b < r->nbuckets; b++) {
+        struct rec_bucket *bk = &r->buckets[b];
+        head = sample_bucket(r, c, bk, head, true);
+        bk->next = (c->tick / bk->period + 1) * bk->period;
+    }
+    atomic_store_explicit(&h->s_head, head, memory_order_release);
+    r->last_tick = c->tick;
 }
 
 void rec_tick(struct rec *r, const struct sim_core *c)
 {
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
-    uint64_t h = atomic_load_explicit(&r->prod.s_head, memory_order_relaxed);
-    uint64_t room = REC_SAMPLES - (h - atomic_load_explicit(&r->cons.s_tail, memory_order_acquire));
-    if (room < (uint64_t)r->nids) {
-        if (!r->lossless) {
-            /* The writer is behind: this tick's samples are dropped, counted as one dropped
-             * tick, so that a full ring costs the tick almost nothing. */
-            atomic_store_explicit(&r->prod.dropped,
-                                  atomic_load_explicit(&r->prod.dropped, memory_order_relaxed) + 1,
-                                  memory_order_relaxed);
-            goto packets;
+    if (c->tick <= r->last_tick) {
+        /* Simulation time went back (restore): the recording starts again from here. */
+        sample_all(r, c);
+    } else {
+        r->last_tick = c->tick;
+        struct rec_jhdr *h = r->j.hdr;
+        uint64_t head = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+        for (int b = 0; b < r->nbuckets; b++) {
+            struct rec_bucket *bk = &r->buckets[b];
+            if (c->tick < bk->next)
+                continue;
+            bk->next = (c->tick / bk->period + 1) * bk->period;
+            head = sample_bucket(r, c, bk, head, false);
         }
-        wait_space(r, &r->prod.s_head, &r->cons.s_tail, REC_SAMPLES - (uint64_t)r->nids + 1);
+        atomic_store_explicit(&h->s_head, head, memory_order_release);
     }
-    const struct pool_entry *pe = c->pool.e;
-    for (int32_t i = 0; i < r->nids; i++) {
-        const struct pool_entry *e = &pe[r->ids[i]];
-        if (e->t_ns != c->t_ns && !r->prod.first)
-            continue;
-        struct rec_sample *sl = &r->samples[h % REC_SAMPLES];
-        sl->t_ns = c->t_ns;
-        sl->id = i;
-        sl->valid = e->valid;
-        sl->eng = e->eng;
-        h++;
-    }
-    r->prod.first = false;
-    atomic_store_explicit(&r->prod.s_head, h, memory_order_release);
-packets:
-    if (c->tms != NULL && c->tms->next_seq != r->prod.tm_after) {
+    if (c->tms != NULL && c->tms->next_seq != r->tm_after) {
         uint64_t lost = 0;
-        r->prod.tm_after = tms_read(c->tms, r->prod.tm_after, &lost, push_packet, r);
+        r->tm_after = tms_read(c->tms, r->tm_after, &lost, push_packet, r);
     }
 }
 
 /* ---- the writer thread ---- */
 
-struct writer {
-    sqlite3 *db;
-    sqlite3_stmt *ins_sample, *ins_tm, *ins_event;
-    uint64_t ev_after;
-};
-
-static int exec(sqlite3 *db, const char *sql)
+static int w_events(struct rec *r, struct writer *w)
 {
-    return sqlite3_exec(db, sql, NULL, NULL, NULL) == SQLITE_OK ? 0 : -1;
-}
-
-static const char schema[] =
-    "PRAGMA journal_mode=WAL;"
-    "PRAGMA synchronous=NORMAL;"
-    "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
-    "CREATE TABLE param(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL, unit TEXT);"
-    "CREATE TABLE sample(t_ns INTEGER NOT NULL, param INTEGER NOT NULL, eng REAL,"
-    " valid INTEGER NOT NULL);"
-    "CREATE TABLE tm(seq INTEGER NOT NULL, t_ns INTEGER NOT NULL, data BLOB NOT NULL);"
-    "CREATE TABLE event(seq INTEGER NOT NULL, sim_ns INTEGER NOT NULL, wall_ns INTEGER NOT NULL,"
-    " severity TEXT, source TEXT, user TEXT, text TEXT);";
-
-static int w_open(struct rec *r, struct writer *w)
-{
-    static const char *const keys[4] = {"spacecraft", "scenario", "epoch_utc", "format"};
-    if (sqlite3_open_v2(r->path, &w->db,
-                        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                        NULL) != SQLITE_OK ||
-        exec(w->db, schema) != 0 || exec(w->db, "BEGIN") != 0)
-        return -1;
-    sqlite3_stmt *st;
-    if (sqlite3_prepare_v2(w->db, "INSERT INTO meta VALUES(?,?)", -1, &st, NULL) != SQLITE_OK)
-        return -1;
-    for (int i = 0; i < 4; i++) {
-        sqlite3_bind_text(st, 1, keys[i], -1, SQLITE_STATIC);
-        sqlite3_bind_text(st, 2, r->meta[i], -1, SQLITE_STATIC);
-        sqlite3_step(st);
-        sqlite3_reset(st);
+    struct ev_entry ev[REC_EVENTS];
+    int ne;
+    while ((ne = evlog_since(&r->sim->log, w->ev_after, ev, REC_EVENTS)) > 0) {
+        for (int i = 0; i < ne; i++) {
+            if (rec_store_event(&w->st, ev[i].seq, ev[i].sim_ns, ev[i].wall_ns,
+                                ev_severity_name(ev[i].sev), ev[i].source, ev[i].user,
+                                ev[i].text) != 0)
+                return -1;
+            w->ev_after = ev[i].seq;
+        }
+        atomic_fetch_add(&r->written_events, (uint64_t)ne);
     }
-    sqlite3_finalize(st);
-    if (sqlite3_prepare_v2(w->db, "INSERT INTO param VALUES(?,?,?)", -1, &st, NULL) != SQLITE_OK)
-        return -1;
-    for (int32_t i = 0; i < r->nids; i++) {
-        sqlite3_bind_int(st, 1, i);
-        sqlite3_bind_text(st, 2, r->names[i], -1, SQLITE_STATIC);
-        sqlite3_bind_text(st, 3, r->units[i], -1, SQLITE_STATIC);
-        sqlite3_step(st);
-        sqlite3_reset(st);
-    }
-    sqlite3_finalize(st);
-    if (exec(w->db, "COMMIT") != 0 ||
-        sqlite3_prepare_v2(w->db, "INSERT INTO sample VALUES(?,?,?,?)", -1, &w->ins_sample, NULL) !=
-            SQLITE_OK ||
-        sqlite3_prepare_v2(w->db, "INSERT INTO tm VALUES(?,?,?)", -1, &w->ins_tm, NULL) !=
-            SQLITE_OK ||
-        sqlite3_prepare_v2(w->db, "INSERT INTO event VALUES(?,?,?,?,?,?,?)", -1, &w->ins_event,
-                           NULL) != SQLITE_OK)
-        return -1;
     return 0;
 }
 
-static bool step_ok(sqlite3_stmt *st)
+/* One transaction: the samples and packets in the rings now (up to REC_PASS_NS of work), new
+ * events, and, when due, the partial blocks, after which the samples' ring space is free. */
+static int w_pass(struct rec *r, struct writer *w, bool last)
 {
-    int rc = sqlite3_step(st);
-    sqlite3_reset(st);
-    return rc == SQLITE_DONE;
+    struct rec_jhdr *h = r->j.hdr;
+    int64_t t0 = mono_ns();
+    if (rec_store_begin(&w->st) != 0)
+        return -1;
+    uint64_t head = atomic_load_explicit(&h->s_head, memory_order_acquire);
+    uint64_t n = 0;
+    while (w->s_cons != head) {
+        const struct rec_jsample *sl = &r->j.samples[w->s_cons % h->s_cap];
+        if (rec_store_sample(&w->st, sl->param, sl->t_ns, sl->valid != 0, sl->eng) != 0)
+            return -1;
+        w->last_t = sl->t_ns;
+        w->s_cons++;
+        if (++n % 4096 == 0) {
+            if (mono_ns() - t0 > REC_PASS_NS)
+                break;
+            head = atomic_load_explicit(&h->s_head, memory_order_acquire);
+        }
+    }
+    atomic_fetch_add(&r->written_samples, n);
+    uint64_t pt = atomic_load_explicit(&h->p_dur, memory_order_relaxed);
+    uint64_t ph = atomic_load_explicit(&h->p_head, memory_order_acquire);
+    for (; pt != ph; pt++) {
+        const struct rec_jpacket *p = &r->j.packets[pt % h->p_cap];
+        if (rec_store_packet(&w->st, p->seq, p->t_ns, p->data, p->len) != 0)
+            return -1;
+        atomic_fetch_add(&r->written_packets, 1);
+    }
+    if (w_events(r, w) != 0)
+        return -1;
+    int64_t now = mono_ns();
+    bool flush = last || w->last_t - w->flushed_sim >= REC_FLUSH_SIM_NS ||
+                 now - w->flushed_wall >= REC_FLUSH_WALL ||
+                 w->s_cons - atomic_load_explicit(&h->s_dur, memory_order_relaxed) >= h->s_cap / 2;
+    if (flush && rec_store_flush(&w->st) != 0)
+        return -1;
+    if (rec_store_commit(&w->st) != 0)
+        return -1;
+    atomic_store(&r->rows, w->st.rows);
+    /* What is committed is what the rings no longer need to keep. */
+    atomic_store_explicit(&h->p_dur, pt, memory_order_release);
+    if (flush) {
+        w->flushed_sim = w->last_t;
+        w->flushed_wall = now;
+        atomic_store_explicit(&h->s_dur, w->s_cons, memory_order_release);
+    }
+    return 0;
 }
 
-/* One transaction: whatever is in the rings now (up to REC_COMMIT_NS of work) and new events. */
-static int w_pass(struct rec *r, struct writer *w)
+static bool rings_empty(struct rec *r, const struct writer *w)
 {
-    int64_t t0 = mono_ns();
-    bool ok = exec(w->db, "BEGIN") == 0;
-    uint64_t tail = atomic_load_explicit(&r->cons.s_tail, memory_order_relaxed);
-    uint64_t head = atomic_load_explicit(&r->prod.s_head, memory_order_acquire);
-    uint64_t n = 0;
-    while (ok && tail != head) {
-        const struct rec_sample *sl = &r->samples[tail % REC_SAMPLES];
-        sqlite3_bind_int64(w->ins_sample, 1, sl->t_ns);
-        sqlite3_bind_int(w->ins_sample, 2, sl->id);
-        sqlite3_bind_double(w->ins_sample, 3, sl->eng);
-        sqlite3_bind_int(w->ins_sample, 4, sl->valid);
-        ok = step_ok(w->ins_sample);
-        tail++;
-        if (++n % 4096 == 0) {
-            atomic_store_explicit(&r->cons.s_tail, tail, memory_order_release);
-            if (mono_ns() - t0 > REC_COMMIT_NS)
-                break;
-            head = atomic_load_explicit(&r->prod.s_head, memory_order_acquire);
-        }
-    }
-    atomic_store_explicit(&r->cons.s_tail, tail, memory_order_release);
-    atomic_fetch_add(&r->cons.written_samples, n);
-    uint64_t pt = atomic_load_explicit(&r->cons.p_tail, memory_order_relaxed);
-    uint64_t ph = atomic_load_explicit(&r->prod.p_head, memory_order_acquire);
-    for (; ok && pt != ph; pt++) {
-        const struct rec_packet *p = &r->packets[pt % REC_PACKETS];
-        sqlite3_bind_int64(w->ins_tm, 1, (sqlite3_int64)p->seq);
-        sqlite3_bind_int64(w->ins_tm, 2, p->t_ns);
-        sqlite3_bind_blob(w->ins_tm, 3, p->data, p->len, SQLITE_STATIC);
-        ok = step_ok(w->ins_tm);
-        atomic_fetch_add(&r->cons.written_packets, 1);
-    }
-    atomic_store_explicit(&r->cons.p_tail, pt, memory_order_release);
-    struct ev_entry ev[REC_EVENTS];
-    int ne;
-    while (ok && (ne = evlog_since(&r->sim->log, w->ev_after, ev, REC_EVENTS)) > 0) {
-        for (int i = 0; ok && i < ne; i++) {
-            sqlite3_stmt *st = w->ins_event;
-            sqlite3_bind_int64(st, 1, (sqlite3_int64)ev[i].seq);
-            sqlite3_bind_int64(st, 2, ev[i].sim_ns);
-            sqlite3_bind_int64(st, 3, ev[i].wall_ns);
-            sqlite3_bind_text(st, 4, ev_severity_name(ev[i].sev), -1, SQLITE_STATIC);
-            sqlite3_bind_text(st, 5, ev[i].source, -1, SQLITE_TRANSIENT);
-            sqlite3_bind_text(st, 6, ev[i].user, -1, SQLITE_TRANSIENT);
-            sqlite3_bind_text(st, 7, ev[i].text, -1, SQLITE_TRANSIENT);
-            ok = step_ok(st);
-            w->ev_after = ev[i].seq;
-        }
-        atomic_fetch_add(&r->cons.written_events, (uint64_t)ne);
-    }
-    ok = ok && exec(w->db, "COMMIT") == 0;
-    return ok ? 0 : -1;
+    struct rec_jhdr *h = r->j.hdr;
+    return atomic_load(&h->s_head) == w->s_cons && atomic_load(&h->p_head) == atomic_load(&h->p_dur);
 }
 
 static void *writer_main(void *arg)
 {
     struct rec *r = arg;
-    struct writer w = {0};
-    /* Events from just before the start (the "recording started" line) belong in the file. */
-    w.ev_after = evlog_last_seq(&r->sim->log);
-    w.ev_after = w.ev_after > 0 ? w.ev_after - 1 : 0;
-    const char *what = "open";
-    bool ok = w_open(r, &w) == 0;
+    struct writer *w = &r->w;
+    bool ok = true;
     while (ok) {
+        /* After stop the simulation thread adds nothing more: drain, flush, done. */
         bool last = atomic_load(&r->stop);
-        what = "write";
-        ok = w_pass(r, &w) == 0;
-        /* After stop nothing new arrives: drain the rings to the end. */
-        if (last && (atomic_load(&r->prod.s_head) != atomic_load(&r->cons.s_tail) ||
-                     atomic_load(&r->prod.p_head) != atomic_load(&r->cons.p_tail)))
-            continue;
-        if (last)
+        ok = w_pass(r, w, last) == 0;
+        if (last && rings_empty(r, w))
             break;
-        struct timespec ts = {0, 50000000};
-        if (atomic_load_explicit(&r->prod.s_head, memory_order_acquire) ==
-            atomic_load_explicit(&r->cons.s_tail, memory_order_relaxed))
+        struct timespec ts = {0, 20000000};
+        if (!last && rings_empty(r, w))
             nanosleep(&ts, NULL);
     }
-    if (ok)
-        exec(w.db, "CREATE INDEX IF NOT EXISTS sample_param_t ON sample(param, t_ns);");
-    else {
+    if (!ok) {
         atomic_store(&r->failed, true);
-        evlog_add(&r->sim->log, 0, EV_ERROR, "rec", NULL, "recording to %s failed (%s): %s",
-                  r->path, what, w.db != NULL ? sqlite3_errmsg(w.db) : "cannot open");
+        evlog_add(&r->sim->log, 0, EV_ERROR, "rec", NULL, "recording to %s failed: %s", r->path,
+                  rec_store_error(&w->st));
     }
-    sqlite3_finalize(w.ins_sample);
-    sqlite3_finalize(w.ins_tm);
-    sqlite3_finalize(w.ins_event);
-    sqlite3_close(w.db);
+    rec_store_close(&w->st);
+    /* Everything is in the database: the journal has done its job. */
+    if (ok)
+        rec_journal_remove(&r->j);
     return NULL;
 }
 
-/* ---- control ---- */
-
-struct match_ctx {
-    struct rec *r;
-    const struct pool *pool;
-};
-
-static void add_match(const struct pool_entry *e, void *ctx)
+/* Creates the database with the recording's meta and params (before the writer starts). */
+static int create_store(struct rec *r, char *err, size_t errlen)
 {
-    struct match_ctx *m = ctx;
-    pool_id id = (pool_id)(e - m->pool->e);
-    for (int32_t i = 0; i < m->r->nids; i++)
-        if (m->r->ids[i] == id)
-            return;
-    struct rec *r = m->r;
-    r->ids[r->nids] = id;
-    snprintf(r->names[r->nids], POOL_NAME_MAX, "%s", e->name);
-    snprintf(r->units[r->nids], POOL_UNIT_MAX, "%s", e->unit);
-    r->nids++;
+    const char *meta[2 * 6 + 1] = {"spacecraft", r->meta[0], "scenario", r->meta[1],
+                                   "epoch_utc",  r->meta[2], "format",   r->meta[3],
+                                   "profile",    r->meta[4], "tm_unit",  r->meta[5],
+                                   NULL};
+    struct rec_param_info *pi = calloc((size_t)r->nids + 1, sizeof(*pi));
+    if (pi == NULL) {
+        snprintf(err, errlen, "record: out of memory");
+        return -1;
+    }
+    for (int32_t i = 0; i < r->nids; i++)
+        pi[i] = (struct rec_param_info){r->names[i], r->units[i], r->rules[i]};
+    char why[400];
+    int rc = rec_store_create(&r->w.st, r->path, meta, pi, r->nids, why, sizeof(why));
+    free(pi);
+    if (rc != 0) {
+        snprintf(err, errlen, "record: %s", why);
+        rec_store_close(&r->w.st);
+        unlink(r->path);
+    }
+    return rc;
 }
+
+/* ---- control ---- */
 
 static void rec_free(struct rec *r)
 {
     if (r == NULL)
         return;
-    free(r->ids);
+    rec_journal_close(&r->j);
     free(r->names);
     free(r->units);
-    free(r->samples);
-    free(r->packets);
+    free(r->rules);
+    free(r->items);
     free(r);
 }
 
-struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[256], int n,
-                      bool lossless, char *err, size_t errlen)
+/* Groups the items by check period, so that a tick looks only at the entries due. */
+static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *err,
+                          size_t errlen)
+{
+    int32_t k = 0;
+    r->nbuckets = 0;
+    for (int32_t i = 0; i < r->nids; i++) {
+        bool seen = false;
+        for (int b = 0; b < r->nbuckets && !seen; b++)
+            seen = r->buckets[b].period == er[i].check_ticks;
+        if (seen)
+            continue;
+        if (r->nbuckets == (int)(sizeof(r->buckets) / sizeof(r->buckets[0]))) {
+            snprintf(err, errlen, "record: the profile has more than %d different periods",
+                     r->nbuckets);
+            return -1;
+        }
+        struct rec_bucket *bk = &r->buckets[r->nbuckets++];
+        bk->period = er[i].check_ticks;
+        bk->first = k;
+        for (int32_t j = i; j < r->nids; j++) {
+            if (er[j].check_ticks != bk->period)
+                continue;
+            r->items[k++] = (struct rec_item){.id = er[j].id,
+                                              .param = j,
+                                              .kind = er[j].kind,
+                                              .deadband = er[j].deadband};
+        }
+        bk->n = k - bk->first;
+    }
+    return 0;
+}
+
+struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile,
+                      char *err, size_t errlen)
 {
     const struct sim_core *c = s->core;
     if (access(path, F_OK) == 0) {
@@ -345,56 +384,72 @@ struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[25
         return NULL;
     }
     struct rec *r = aligned_alloc(64, (sizeof(struct rec) + 63) / 64 * 64);
-    if (r != NULL)
+    struct rec_entry_rule *er = calloc(POOL_CAPACITY, sizeof(*er));
+    if (r != NULL) {
         memset(r, 0, sizeof(*r));
-    size_t cap = (size_t)c->pool.count + 1;
-    if (r == NULL || (r->ids = calloc(cap, sizeof(*r->ids))) == NULL ||
-        (r->names = calloc(cap, sizeof(*r->names))) == NULL ||
-        (r->units = calloc(cap, sizeof(*r->units))) == NULL ||
-        (r->samples = malloc(sizeof(*r->samples) * REC_SAMPLES)) == NULL ||
-        (r->packets = malloc(sizeof(*r->packets) * REC_PACKETS)) == NULL) {
-        snprintf(err, errlen, "record: out of memory");
-        rec_free(r);
+        r->j.fd = -1;
+    }
+    r = r != NULL && er != NULL ? r : (free(r), NULL);
+    int32_t n = r != NULL ? rec_profile_resolve(profile, c, er, err, errlen) : -1;
+    if (r == NULL || n < 0) {
+        if (r == NULL)
+            snprintf(err, errlen, "record: out of memory");
+        free(er);
+        free(r);
         return NULL;
     }
-    /* Touch the rings now, not page by page inside ticks. */
-    memset(r->samples, 0, sizeof(*r->samples) * REC_SAMPLES);
-    memset(r->packets, 0, sizeof(*r->packets) * REC_PACKETS);
+    r->nids = n;
+    size_t cap = (size_t)n + 1;
+    if ((r->names = calloc(cap, sizeof(*r->names))) == NULL ||
+        (r->units = calloc(cap, sizeof(*r->units))) == NULL ||
+        (r->rules = calloc(cap, sizeof(*r->rules))) == NULL ||
+        (r->items = calloc(cap, sizeof(*r->items))) == NULL) {
+        snprintf(err, errlen, "record: out of memory");
+        goto fail;
+    }
+    for (int32_t i = 0; i < n; i++) {
+        snprintf(r->names[i], POOL_NAME_MAX, "%s", c->pool.e[er[i].id].name);
+        snprintf(r->units[i], POOL_UNIT_MAX, "%s", c->pool.e[er[i].id].unit);
+        snprintf(r->rules[i], sizeof(r->rules[i]), "%s", er[i].rule_text);
+    }
+    if (build_schedule(r, er, err, errlen) != 0)
+        goto fail;
     r->sim = s;
-    r->lossless = lossless;
-    r->prod.first = true;
     snprintf(r->path, sizeof(r->path), "%s", path);
-    struct match_ctx m = {r, &c->pool};
-    if (n == 0)
-        pool_match(&c->pool, NULL, add_match, &m);
-    for (int i = 0; i < n; i++)
-        if (pool_match(&c->pool, patterns[i], add_match, &m) == 0) {
-            snprintf(err, errlen, "record: no pool entry matches '%s' (see 'list')", patterns[i]);
-            rec_free(r);
-            return NULL;
-        }
     snprintf(r->meta[0], sizeof(r->meta[0]), "%s", c->cfg.sc != NULL ? c->cfg.sc->name : "");
     snprintf(r->meta[1], sizeof(r->meta[1]), "%s", c->cfg.scen != NULL ? c->cfg.scen->name : "");
     simtime_format_utc(&c->epoch, 0, r->meta[2], sizeof(r->meta[2]));
-    snprintf(r->meta[3], sizeof(r->meta[3]), "artss-recording 1");
+    snprintf(r->meta[3], sizeof(r->meta[3]), "%s", REC_FORMAT);
+    snprintf(r->meta[4], sizeof(r->meta[4]), "%s%s%s", profile->name,
+             profile->path[0] != '\0' ? " " : "", profile->path);
+    /* What the TM port sends, one unit per row of tm (docs/operations.md, "Replay"). */
+    snprintf(r->meta[5], sizeof(r->meta[5]), "ccsds-space-packet");
     /* The TM packets from now on, not those already in the link's ring. */
     if (c->tms != NULL)
-        r->prod.tm_after = c->tms->next_seq;
-    /* Make sure the file can be created before saying yes. */
-    FILE *probe = fopen(path, "wx");
-    if (probe == NULL) {
-        snprintf(err, errlen, "record: cannot create %s", path);
-        rec_free(r);
-        return NULL;
+        r->tm_after = c->tms->next_seq;
+    if (rec_journal_create(&r->j, path, n, err, errlen) != 0)
+        goto fail;
+    if (create_store(r, err, errlen) != 0) {
+        rec_journal_remove(&r->j);
+        goto fail;
     }
-    fclose(probe);
-    unlink(path);
+    r->w.flushed_wall = mono_ns();
+    /* Events from just before the start (the "recording started" line) belong in the file. */
+    r->w.ev_after = evlog_last_seq(&s->log);
+    sample_all(r, c);
     if (pthread_create(&r->th, NULL, writer_main, r) != 0) {
         snprintf(err, errlen, "record: cannot start the writer thread");
-        rec_free(r);
-        return NULL;
+        rec_store_close(&r->w.st);
+        unlink(path);
+        rec_journal_remove(&r->j);
+        goto fail;
     }
+    free(er);
     return r;
+fail:
+    free(er);
+    rec_free(r);
+    return NULL;
 }
 
 void rec_stop(struct rec *r)
@@ -409,13 +464,14 @@ void rec_stop(struct rec *r)
 void rec_describe(const struct rec *r, char *buf, size_t len)
 {
     snprintf(buf, len,
-             "recording %s entries %d samples %llu tm %llu events %llu dropped_ticks %llu "
-             "dropped_tm %llu%s",
-             r->path, r->nids, (unsigned long long)atomic_load(&r->cons.written_samples),
-             (unsigned long long)atomic_load(&r->cons.written_packets),
-             (unsigned long long)atomic_load(&r->cons.written_events),
-             (unsigned long long)atomic_load(&r->prod.dropped),
-             (unsigned long long)atomic_load(&r->prod.dropped_packets),
+             "recording %s profile %s entries %d samples %llu rows %llu tm %llu events %llu "
+             "writer_waits %llu (%.1f ms)%s",
+             r->path, r->meta[4], r->nids,
+             (unsigned long long)atomic_load(&r->written_samples),
+             (unsigned long long)atomic_load(&r->rows),
+             (unsigned long long)atomic_load(&r->written_packets),
+             (unsigned long long)atomic_load(&r->written_events),
+             (unsigned long long)atomic_load(&r->waits), (double)atomic_load(&r->wait_ns) * 1e-6,
              atomic_load(&r->failed) ? " FAILED" : "");
 }
 

@@ -1,8 +1,11 @@
-/* Recording: pool entries at their own rates (an entry is sampled on every tick it was written),
- * telemetry packets and the event log, into an SQLite database in WAL mode. The simulation thread
- * only copies samples into bounded single-producer rings (rec_tick); a recorder thread writes them
- * in transactions committed every 100 ms or sooner, so a crash or kill -9 loses at most the last
- * fraction of a second and never corrupts the file. docs/operations.md has the schema. */
+/* Recording: the pool entries a recording profile asks for, at the rates it asks (rec_profile.h),
+ * every telemetry packet and the event log, into an SQLite database (rec_store.h). The
+ * simulation thread only applies the profile's rules to the entries due this tick and copies the
+ * samples into rings; a writer thread packs them into blocks in SQLite. The rings live in a
+ * memory-mapped journal file beside the database (FILE.ring), so samples and packets survive a
+ * kill -9 of the process in the kernel's page cache and rec_recover() folds them into the
+ * database afterwards. Nothing the profile asks for is dropped: a tick that finds the ring full
+ * waits for the writer. docs/operations.md has the schema and the guarantees. */
 #ifndef ARTSS_REC_H
 #define ARTSS_REC_H
 
@@ -13,21 +16,28 @@
 struct sim;
 struct sim_core;
 struct rec;
+struct rec_profile;
 
-/* Starts recording the entries matching any of PATTERNS (all when n is 0) into PATH, which must
- * not exist yet. LOSSLESS: when the rings are full the simulation thread waits for the writer
- * (batch runs); otherwise samples are dropped and counted (the simulation's pace comes first).
+/* Starts recording what PROFILE asks for into PATH, which must not exist yet (nor PATH.ring).
  * Lock held. Returns the recorder, or NULL with the reason in err. */
-struct rec *rec_start(struct sim *s, const char *path, const char (*patterns)[256], int n,
-                      bool lossless, char *err, size_t errlen);
-/* Per tick on the simulation thread: copies what was written this tick. No allocation. */
+struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile,
+                      char *err, size_t errlen);
+/* Per tick on the simulation thread: the samples due this tick and new TM packets. No
+ * allocation. */
 void rec_tick(struct rec *r, const struct sim_core *c);
-/* Stops: the writer drains the rings, indexes, closes the database; then frees R. */
+/* Stops: the writer drains the rings into the database, closes it and removes the journal;
+ * then frees R. */
 void rec_stop(struct rec *r);
 /* One `status` line. */
 void rec_describe(const struct rec *r, char *buf, size_t len);
 const char *rec_path(const struct rec *r);
 /* True when the writer failed (it logged why); the recorder should be stopped. */
 bool rec_failed(const struct rec *r);
+
+/* After a crash: folds what PATH.ring holds beyond the database into PATH and removes the
+ * journal. Returns 1 when something was recovered (summary in msg), 0 when there was no
+ * journal, -1 with the reason (a recording still in progress, a damaged journal: the database is
+ * left as it was). */
+int rec_recover(const char *path, char *msg, size_t msglen);
 
 #endif

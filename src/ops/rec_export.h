@@ -1,8 +1,11 @@
-/* Reading a recording back: pool entries of an SQLite recording (rec.h) as CSV for analysis
- * tools, either at every sample time or on a regular grid with sample-and-hold. */
+/* Reading a recording back (rec_store.h): pool entries as CSV for analysis tools, on every sample
+ * time or on a grid of whole multiples of a step with sample-and-hold; the TM stream as a raw
+ * CCSDS packet file or as pcapng (link type Wireshark upper PDU, dissector "ccsds") that
+ * Wireshark and tshark open and decode as they are; and the TM rows for replay. */
 #ifndef ARTSS_REC_EXPORT_H
 #define ARTSS_REC_EXPORT_H
 
+#include <sqlite3.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -15,5 +18,16 @@ struct rec_csv_opts {
 
 /* Returns 0, or -1 with the reason in err. */
 int rec_export_csv(const struct rec_csv_opts *o, FILE *out, char *err, size_t errlen);
+
+enum rec_tm_format { REC_TM_RAW, REC_TM_PCAPNG };
+
+/* Writes the TM packets recorded between from_ns and to_ns, in order, to OUT. *count gets their
+ * number. Returns 0, or -1 with the reason. */
+int rec_export_tm(const char *db, enum rec_tm_format fmt, int64_t from_ns, int64_t to_ns, FILE *out,
+                  long *count, char *err, size_t errlen);
+
+/* Opens a recording read-only and checks its format; says on stderr when a journal of a crashed
+ * recording holds data the database does not have yet. Returns NULL with the reason. */
+sqlite3 *rec_open_read(const char *path, char *err, size_t errlen);
 
 #endif

@@ -22,9 +22,11 @@ static void usage(FILE *f)
             "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else %s)\n"
             "  -o, --output FILE  where to write (default: standard output)\n"
             "usage: artss export FILE --params A,B,... [--from T] [--to T] [--every SECONDS] "
-            "--csv\n"
-            "Prints pool entries of the recording FILE (record start, artss run --record) as "
-            "CSV;\n"
+            "--csv [-o OUT]\n"
+            "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n"
+            "Writes pool entries of the recording FILE (record start, artss run --record) as "
+            "CSV,\n"
+            "or its TM packets as sent: back to back (--ccsds) or as pcapng for Wireshark;\n"
             "T and SECONDS in seconds from the scenario epoch or [HH:]MM:SS.\n",
             ARTSS_DATA_DIR);
 }
@@ -83,18 +85,23 @@ static int export_xtce(int argc, char **argv)
     return rc;
 }
 
-/* `artss export FILE --params A,B --csv`: a recording as CSV. */
-static int export_csv(int argc, char **argv)
+/* `artss export FILE --params A,B --csv` (a recording's entries as CSV), `--ccsds` (its TM
+ * packets as sent) or `--pcapng` (the same for Wireshark). */
+static int export_recording(int argc, char **argv)
 {
     static const struct option longs[] = {
         {"params", required_argument, NULL, 'p'}, {"from", required_argument, NULL, 'f'},
         {"to", required_argument, NULL, 't'},     {"every", required_argument, NULL, 'e'},
-        {"csv", no_argument, NULL, 'c'},          {NULL, 0, NULL, 0},
+        {"csv", no_argument, NULL, 'c'},          {"ccsds", no_argument, NULL, 'r'},
+        {"pcapng", no_argument, NULL, 'n'},       {"output", required_argument, NULL, 'o'},
+        {NULL, 0, NULL, 0},
     };
     struct rec_csv_opts o = {.db = argv[1], .from_ns = INT64_MIN, .to_ns = INT64_MAX};
-    int ch, csv = 0;
+    int ch, formats = 0;
+    char fmt = 0;
+    const char *out_path = NULL;
     optind = 2;
-    while ((ch = getopt_long(argc, argv, "", longs, NULL)) != -1) {
+    while ((ch = getopt_long(argc, argv, "o:", longs, NULL)) != -1) {
         int64_t *dst = ch == 'f' ? &o.from_ns : ch == 't' ? &o.to_ns : &o.every_ns;
         switch (ch) {
         case 'p':
@@ -115,30 +122,53 @@ static int export_csv(int argc, char **argv)
             }
             break;
         case 'c':
-            csv = 1;
+        case 'r':
+        case 'n':
+            fmt = (char)ch;
+            formats++;
+            break;
+        case 'o':
+            out_path = optarg;
             break;
         default:
             usage(stderr);
             return 2;
         }
     }
-    if (!csv || o.params == NULL || optind < argc) {
+    if (formats != 1 || optind < argc || (fmt == 'c') != (o.params != NULL) ||
+        (fmt != 'c' && o.every_ns != 0)) {
         fprintf(stderr, "artss export: usage: artss export FILE --params A,B,... [--from T] "
-                        "[--to T] [--every SECONDS] --csv\n");
+                        "[--to T] [--every SECONDS] --csv [-o OUT]\n"
+                        "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n");
         return 2;
     }
+    FILE *out = stdout;
+    if (out_path != NULL && (out = fopen(out_path, "wb")) == NULL) {
+        fprintf(stderr, "artss export: cannot write %s\n", out_path);
+        return 1;
+    }
     char err[600];
-    if (rec_export_csv(&o, stdout, err, sizeof(err)) != 0) {
+    long n = 0;
+    int rc = fmt == 'c' ? rec_export_csv(&o, out, err, sizeof(err))
+                        : rec_export_tm(o.db, fmt == 'n' ? REC_TM_PCAPNG : REC_TM_RAW, o.from_ns,
+                                        o.to_ns, out, &n, err, sizeof(err));
+    if (out != stdout && fclose(out) != 0 && rc == 0) {
+        snprintf(err, sizeof(err), "cannot write %s", out_path);
+        rc = -1;
+    }
+    if (rc != 0) {
         fprintf(stderr, "artss export: %s\n", err);
         return 1;
     }
+    if (fmt != 'c')
+        fprintf(stderr, "artss export: %ld TM packets\n", n);
     return 0;
 }
 
 int cmd_export(int argc, char **argv)
 {
     if (argc >= 2 && argv[1][0] != '-' && strcmp(argv[1], "xtce") != 0)
-        return export_csv(argc, argv);
+        return export_recording(argc, argv);
     if (argc >= 2 && strcmp(argv[1], "xtce") == 0)
         return export_xtce(argc - 1, argv + 1);
     if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {

@@ -12,7 +12,8 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: artss run --scenario S --events E [--until DURATION] [--speed FACTOR|max]\n"
-            "                 [--record FILE] [--junit FILE] [--log FILE] [--data-dir DIR]\n"
+            "                 [--record FILE [--profile NAME]] [--junit FILE] [--log FILE]\n"
+            "                 [--data-dir DIR]\n"
             "Runs scenario S headless with event file E, prints each expectation's result and a\n"
             "summary, and exits 0 only when every expectation held (1 when one failed, 2 when\n"
             "the run could not start).\n"
@@ -21,7 +22,10 @@ static void usage(FILE *f)
             "  --until DURATION    simulated time to run, seconds or [HH:]MM:SS (default: until\n"
             "                      the event file is done)\n"
             "  --speed FACTOR|max  0.1 to 100 times real time, or max (default: max)\n"
-            "  --record FILE       record everything into the new SQLite database FILE\n"
+            "  --record FILE       record into the new SQLite database FILE, without loss\n"
+            "  --profile NAME      recording profile: a name under\n"
+            "                      DATA/spacecraft/SC/recording/ or a .yaml path (default:\n"
+            "                      default)\n"
             "  --junit FILE        write a JUnit XML report\n"
             "  --log FILE          append the event log to FILE\n"
             "  --data-dir DIR      data directory (default: $ARTSS_DATA_DIR, else %s)\n",
@@ -35,6 +39,7 @@ int cmd_run(int argc, char **argv)
         {"until", required_argument, NULL, 'u'},    {"speed", required_argument, NULL, 'v'},
         {"record", required_argument, NULL, 'r'},   {"junit", required_argument, NULL, 'j'},
         {"log", required_argument, NULL, 'l'},      {"data-dir", required_argument, NULL, 'd'},
+        {"profile", required_argument, NULL, 'p'},
         {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0},
     };
     struct batch_opts o = {
@@ -67,6 +72,9 @@ int cmd_run(int argc, char **argv)
             break;
         case 'r':
             o.record = optarg;
+            break;
+        case 'p':
+            o.profile = optarg;
             break;
         case 'j':
             o.junit = optarg;

@@ -6,11 +6,14 @@
 const struct subcmd artss_subcmds[] = {
     {"export",
      "artss export xtce [--spacecraft NAME] [--data-dir DIR] [-o FILE] | artss export FILE "
-     "--params A,B,... [--from T] [--to T] [--every SECONDS] --csv",
+     "--params A,B,... --csv | --ccsds | --pcapng [--from T] [--to T] [-o OUT]",
      cmd_export},
+    {"recover", "artss recover FILE (a recording after a crash)", cmd_recover},
+    {"replay", "artss replay FILE [--speed FACTOR] [--tm HOST:PORT] [--from T] [--to T]",
+     cmd_replay},
     {"run",
      "artss run --scenario S --events E [--until DURATION] [--speed FACTOR|max] [--record FILE] "
-     "[--junit FILE]",
+     "[--profile NAME] [--junit FILE]",
      cmd_run},
     {"user", "artss user add|remove|passwd NAME [--role ROLE] [--file FILE] [--password-stdin]",
      cmd_user},

@@ -13,6 +13,8 @@ struct subcmd {
 extern const struct subcmd artss_subcmds[];
 
 int cmd_export(int argc, char **argv);
+int cmd_recover(int argc, char **argv);
+int cmd_replay(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_user(int argc, char **argv);
 
