@@ -2,6 +2,7 @@
 #include "kernel/evlog.h"
 
 #include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 #include <time.h>
 
@@ -49,23 +50,59 @@ void evlog_close(struct evlog *l)
     pthread_mutex_destroy(&l->mu);
 }
 
+static void add_entry(struct evlog *l, const struct timespec *ts, int64_t sim_ns,
+                      enum ev_severity sev, const char *source, const char *user, const char *text,
+                      size_t len, const char *pre, const char *post)
+{
+    struct ev_entry *e = &l->ring[l->next_seq % EVLOG_RING];
+    e->seq = l->next_seq++;
+    e->sim_ns = sim_ns;
+    e->wall_ns = (int64_t)ts->tv_sec * 1000000000LL + ts->tv_nsec;
+    e->sev = sev;
+    snprintf(e->source, sizeof(e->source), "%s", source);
+    snprintf(e->user, sizeof(e->user), "%s", user != NULL ? user : "");
+    snprintf(e->text, sizeof(e->text), "%s%.*s%s", pre, (int)len, text, post);
+}
+
+/* A text longer than one entry holds is not cut: it continues in the entries that follow, each
+ * but the last ending in " ...", each but the first starting with "... " (split between UTF-8
+ * characters). Beyond EVLOG_ADD_MAX bytes the rest is replaced by a note of its length. */
 void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char *source,
                const char *user, const char *fmt, ...)
 {
     struct timespec ts;
     clock_gettime(CLOCK_REALTIME, &ts);
-    pthread_mutex_lock(&l->mu);
-    struct ev_entry *e = &l->ring[l->next_seq % EVLOG_RING];
-    e->seq = l->next_seq++;
-    e->sim_ns = sim_ns;
-    e->wall_ns = (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-    e->sev = sev;
-    snprintf(e->source, sizeof(e->source), "%s", source);
-    snprintf(e->user, sizeof(e->user), "%s", user != NULL ? user : "");
+    char text[EVLOG_ADD_MAX];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(e->text, sizeof(e->text), fmt, ap);
+    int full = vsnprintf(text, sizeof(text), fmt, ap);
     va_end(ap);
+    size_t len = strlen(text);
+    if (full > 0 && (size_t)full >= sizeof(text)) {
+        char note[64];
+        int nl = snprintf(note, sizeof(note), " [%d more bytes not logged]",
+                          full - (int)sizeof(text) + 64);
+        len = sizeof(text) - 64;
+        memcpy(text + len, note, (size_t)nl + 1);
+        len += (size_t)nl;
+    }
+    pthread_mutex_lock(&l->mu);
+    const size_t room = EVLOG_TEXT_MAX - 1, chunk = room - 8; /* "... " and " ..." */
+    if (len <= room) {
+        add_entry(l, &ts, sim_ns, sev, source, user, text, len, "", "");
+    } else {
+        for (size_t off = 0; off < len;) {
+            size_t n = len - off;
+            if (n > chunk) {
+                n = chunk;
+                while (n > 1 && ((unsigned char)text[off + n] & 0xC0) == 0x80)
+                    n--;
+            }
+            add_entry(l, &ts, sim_ns, sev, source, user, text + off, n, off > 0 ? "... " : "",
+                      off + n < len ? " ..." : "");
+            off += n;
+        }
+    }
     pthread_mutex_unlock(&l->mu);
 }
 

@@ -15,6 +15,7 @@ struct simtime_epoch;
 #define EVLOG_RING     4096 /* entries kept in memory */
 #define EVLOG_TEXT_MAX 200
 #define EVLOG_SRC_MAX  16
+#define EVLOG_ADD_MAX  16384 /* longest text one evlog_add takes whole (continued over entries) */
 
 enum ev_severity { EV_DEBUG, EV_INFO, EV_WARNING, EV_ERROR };
 

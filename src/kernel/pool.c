@@ -72,11 +72,13 @@ void pool_force(struct pool *p, pool_id id, double eng)
 {
     p->e[id].forced = true;
     p->e[id].forced_eng = eng;
+    p->forced_gen++;
 }
 
 void pool_release(struct pool *p, pool_id id)
 {
     p->e[id].forced = false;
+    p->forced_gen++;
 }
 
 int32_t pool_forced_count(const struct pool *p)

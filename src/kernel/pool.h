@@ -31,6 +31,9 @@ struct pool_entry {
 
 struct pool {
     int32_t count;
+    /* Incremented by every pool_force and pool_release: what the reported values depend on
+     * besides the entries' writes (event-file checks skip conditions nothing has touched). */
+    uint64_t forced_gen;
     struct pool_entry e[POOL_CAPACITY];
 };
 

@@ -96,10 +96,9 @@ static void format_args(const struct model_anomaly *a, const double *args, char 
         off += (size_t)snprintf(buf + off, len - off, " %s=%g", a->params[p].name, args[p]);
 }
 
-int anom_inject(struct anom_set *set, struct sim *s, const char *name, const char (*kv)[256],
-                int nkv, const char *user, struct ctl_out *o, char *err, size_t errlen)
+int anom_parse(const struct sim_core *c, const char *name, const char (*kv)[256], int nkv,
+               int *mp, int *kp, double *args, char *err, size_t errlen)
 {
-    struct sim_core *c = s->core;
     int m, k;
     char why[300];
     if (resolve(c, name, &m, &k, why, sizeof(why)) != 0) {
@@ -113,7 +112,6 @@ int anom_inject(struct anom_set *set, struct sim *s, const char *name, const cha
                  a->name, ANOM_MAX_PARAMS);
         return -1;
     }
-    double args[ANOM_MAX_PARAMS];
     for (int p = 0; p < a->nparams; p++)
         args[p] = a->params[p].def;
     for (int i = 0; i < nkv; i++) {
@@ -150,6 +148,22 @@ int anom_inject(struct anom_set *set, struct sim *s, const char *name, const cha
         }
         args[p] = v;
     }
+    *mp = m;
+    *kp = k;
+    return 0;
+}
+
+int anom_inject(struct anom_set *set, struct sim *s, const char *name, const char (*kv)[256],
+                int nkv, const char *user, struct ctl_out *o, char *err, size_t errlen)
+{
+    struct sim_core *c = s->core;
+    int m, k;
+    char why[300];
+    double args[ANOM_MAX_PARAMS];
+    if (anom_parse(c, name, kv, nkv, &m, &k, args, err, errlen) != 0)
+        return -1;
+    const struct model_def *d = c->models[m].def;
+    const struct model_anomaly *a = &d->anomalies[k];
     int slot = find_active(set, m, k);
     if (slot < 0 && set->n >= ANOM_MAX_ACTIVE) {
         snprintf(err, errlen, "anomaly inject: already %d anomalies active", ANOM_MAX_ACTIVE);

@@ -31,6 +31,10 @@ struct anom_set {
 void anom_list(const struct sim_core *c, struct ctl_out *o);
 /* NAME is "name" or "model.name"; KV are "PARAM=VALUE". Returns 0, or -1 with the reason (and
  * nothing changed). */
+/* Resolves NAME and its PARAM=VALUE arguments (defaults for those not given) without changing
+ * anything: what inject checks first, and what event files check when they are loaded. */
+int anom_parse(const struct sim_core *c, const char *name, const char (*kv)[256], int nkv, int *m,
+               int *k, double *args, char *err, size_t errlen);
 int anom_inject(struct anom_set *set, struct sim *s, const char *name, const char (*kv)[256],
                 int nkv, const char *user, struct ctl_out *o, char *err, size_t errlen);
 int anom_clear(struct anom_set *set, struct sim *s, const char *name, const char *user,

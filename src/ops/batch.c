@@ -52,15 +52,19 @@ static const char *detail(const struct evf_line *l)
     return l->result == EVF_NOT_RUN ? "not reached by the end of the run" : l->msg;
 }
 
-static void case_name(const struct evf_prog *p, const struct evf_line *l, char *buf, size_t len)
+/* "FILE:LINE: [wait until |expect ]TEXT", allocated (a line can be 4096 bytes: never cut). */
+static char *case_name(const struct evf_prog *p, const struct evf_line *l)
 {
     char where[300];
     evf_where(p, l, where, sizeof(where));
-    snprintf(buf, len, "%s: %s%s", where,
-             l->kind == EVF_WAIT     ? "wait until "
-             : l->kind == EVF_EXPECT ? "expect "
-                                     : "",
-             l->text);
+    const char *what = l->kind == EVF_WAIT     ? "wait until "
+                       : l->kind == EVF_EXPECT ? "expect "
+                                               : "";
+    size_t n = strlen(where) + strlen(what) + strlen(l->text) + 3;
+    char *name = malloc(n);
+    if (name != NULL)
+        snprintf(name, n, "%s: %s%s", where, what, l->text);
+    return name;
 }
 
 static int write_junit(const char *path, const struct evf_prog *p, int cases, int failures,
@@ -90,12 +94,12 @@ static int write_junit(const char *path, const struct evf_prog *p, int cases, in
         const struct evf_line *l = &p->line[i];
         if (!is_case(l))
             continue;
-        char name[600];
-        case_name(p, l, name, sizeof(name));
+        char *name = case_name(p, l);
         fprintf(f, "    <testcase classname=\"");
         xml_escape(f, p->files[l->file]);
         fprintf(f, "\" name=\"");
-        xml_escape(f, name);
+        xml_escape(f, name != NULL ? name : l->text);
+        free(name);
         fprintf(f, "\" time=\"0\"");
         if (passed(l)) {
             fprintf(f, "/>\n");
@@ -113,14 +117,18 @@ static int write_junit(const char *path, const struct evf_prog *p, int cases, in
 
 static void print_case(const struct evf_prog *p, const struct evf_line *l)
 {
-    char name[600];
-    case_name(p, l, name, sizeof(name));
+    char *name = case_name(p, l);
+    if (name == NULL) {
+        printf("FAIL  %s  (out of memory)\n", l->text);
+        return;
+    }
     if (passed(l))
         printf("PASS  %s  (t=%.3f s: %s)\n", name, NS_TO_S(l->t_done_ns), l->msg);
     else if (l->result == EVF_NOT_RUN)
         printf("FAIL  %s  (%s)\n", name, detail(l));
     else
         printf("FAIL  %s  (t=%.3f s: %s)\n", name, NS_TO_S(l->t_done_ns), detail(l));
+    free(name);
 }
 
 /* What the batch loop shows while the run goes on. */
@@ -240,7 +248,7 @@ int batch_run(const struct batch_opts *o)
     }
     s->ops->until_ns = o->until_ns;
     if (o->events != NULL &&
-        (prog = evf_load(o->events, &s->core->pool, &s->core->epoch, err, sizeof(err))) == NULL) {
+        (prog = evf_load_for(o->events, s->core, err, sizeof(err))) == NULL) {
         fprintf(stderr, "artss run: %s\n", err);
         goto out;
     }

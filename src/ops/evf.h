@@ -13,14 +13,15 @@
 #include "kernel/pool.h"
 
 struct sim;
+struct sim_core;
 struct simtime_epoch;
+struct cl_cmd;
 
 #define EVF_COND_NODES 24
 #define EVF_MAX_FILES  32
 #define EVF_MAX_DEPTH  8
 #define EVF_MAX_LINES  20000
 #define EVF_PENDING    64 /* expectations with 'within' checked at the same time */
-#define EVF_MSG_MAX    200
 
 enum evf_cmp { EVF_LT, EVF_LE, EVF_GT, EVF_GE, EVF_EQ, EVF_NE };
 enum evf_node_kind { EVF_N_CMP, EVF_N_AND, EVF_N_OR, EVF_N_NOT };
@@ -47,8 +48,13 @@ struct evf_cond {
 int evf_cond_parse(const char *text, const struct pool *pool, struct evf_cond *c, char *why,
                    size_t whylen);
 bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool);
-/* The names and values of the entries C reads ("FDM.ROLL=0.012 TC.ACC_COUNT=2"), for reports. */
+/* The names and values of the entries C reads ("FDM.ROLL=0.012 TC.ACC_COUNT=2"), for reports.
+ * evf_cond_values_max() is the longest that text can be for C: a buffer of that size never
+ * cuts it. */
 void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *buf, size_t len);
+size_t evf_cond_values_max(const struct evf_cond *c, const struct pool *pool);
+/* True when an entry C reads was written at or after T_NS (so the condition may have changed). */
+bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, int64_t t_ns);
 
 enum evf_kind { EVF_CMD, EVF_WAIT, EVF_EXPECT };
 enum evf_tag { EVF_NEXT, EVF_AFTER_PREV, EVF_FROM_START, EVF_ABS };
@@ -63,10 +69,12 @@ struct evf_line {
     char *text;         /* the command, or the condition of a wait/expect */
     int64_t timeout_ns; /* wait 'timeout' / expect 'within'; -1: none */
     struct evf_cond cond;
-    /* Outcome. */
+    /* Outcome. msg is allocated when the file is loaded for checks (as long as their report
+     * can be, so that it is never cut), when the line runs for commands. */
     enum evf_result result;
     int64_t t_done_ns;
-    char msg[EVF_MSG_MAX];
+    char *msg;
+    size_t msg_cap;
 };
 
 struct evf_prog {
@@ -81,6 +89,12 @@ struct evf_prog {
  * Returns a program to free with evf_free, or NULL with "file:line: reason" in err. */
 struct evf_prog *evf_load(const char *path, const struct pool *pool,
                           const struct simtime_epoch *epoch, char *err, size_t errlen);
+/* The same, and every command is also checked against CORE: the pool entries, telecommands
+ * (with their values), anomalies (with their parameters), dwell parameters and recording
+ * profiles it names must exist (evf_check_command). */
+struct evf_prog *evf_load_for(const char *path, const struct sim_core *core, char *err,
+                              size_t errlen);
+int evf_check_command(const struct sim_core *c, const struct cl_cmd *cmd, char *why, size_t len);
 void evf_free(struct evf_prog *p);
 
 /* A program being run. */
@@ -93,8 +107,13 @@ struct evf_run {
     int npending;
     int pending[EVF_PENDING];
     int64_t pending_deadline[EVF_PENDING];
+    int64_t pending_seen[EVF_PENDING]; /* last evaluated at this time; INT64_MIN: never */
     bool done, aborted;
     int passed, failed, cmd_errors;
+    int64_t last_tick_ns; /* the time of the previous evf_tick */
+    uint64_t forced_gen;  /* pool.forced_gen then */
+    char *scratch;        /* the values of a condition, as long as the longest can be */
+    size_t scratch_cap;
 };
 
 /* Starts P (taking ownership) at the current simulation time; a program already running is

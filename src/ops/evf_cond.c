@@ -260,3 +260,26 @@ void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *bu
         }
     }
 }
+
+size_t evf_cond_values_max(const struct evf_cond *c, const struct pool *pool)
+{
+    size_t n = 1;
+    for (int i = 0; i < c->n; i++) {
+        const struct evf_operand *ops[2] = {&c->node[i].lhs, &c->node[i].rhs};
+        for (int k = 0; k < 2 && c->node[i].kind == EVF_N_CMP; k++)
+            if (ops[k]->id >= 0) /* " NAME=" + %.10g (at most 17) + "(invalid)" */
+                n += 1 + strlen(pool->e[ops[k]->id].name) + 1 + 17 + 9;
+    }
+    return n;
+}
+
+bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, int64_t t_ns)
+{
+    for (int i = 0; i < c->n; i++) {
+        const struct evf_node *n = &c->node[i];
+        if (n->kind == EVF_N_CMP && ((n->lhs.id >= 0 && pool->e[n->lhs.id].t_ns >= t_ns) ||
+                                     (n->rhs.id >= 0 && pool->e[n->rhs.id].t_ns >= t_ns)))
+            return true;
+    }
+    return false;
+}

@@ -11,6 +11,7 @@
 
 #include "ctl/cl.h"
 #include "kernel/model.h"
+#include "kernel/sim.h"
 #include "kernel/simtime.h"
 #include "ops/evf.h"
 
@@ -49,6 +50,7 @@ int evf_parse_duration(const char *text, int64_t *ns)
 
 struct loader {
     struct evf_prog *p;
+    const struct sim_core *core; /* NULL: commands are checked for syntax only */
     const struct pool *pool;
     const struct simtime_epoch *epoch;
     char *err;
@@ -57,6 +59,7 @@ struct loader {
     int depth;
 };
 
+/* Returns 0, -1 past EVF_MAX_LINES, -2 out of memory. */
 static int add_line(struct loader *ld, struct evf_line *l)
 {
     struct evf_prog *p = ld->p;
@@ -66,7 +69,7 @@ static int add_line(struct loader *ld, struct evf_line *l)
         int cap = p->cap > 0 ? p->cap * 2 : 64;
         struct evf_line *nl = realloc(p->line, sizeof(*nl) * (size_t)cap);
         if (nl == NULL)
-            return -1;
+            return -2;
         p->line = nl;
         p->cap = cap;
     }
@@ -211,6 +214,11 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
         int rc = cl_parse(s, cmd, cerr, sizeof(cerr));
         if (rc < 0)
             snprintf(why, whylen, "%s", cerr);
+        /* What it names must exist now, not when the line comes to run. */
+        if (rc == 0 && ld->core != NULL && evf_check_command(ld->core, cmd, cerr, sizeof(cerr)) != 0) {
+            snprintf(why, whylen, "%s", cerr);
+            rc = -1;
+        }
         for (size_t k = 0; rc == 0 && k < sizeof(refused) / sizeof(refused[0]); k++)
             if (strcmp(cl_verb_word(cmd->verb), refused[k]) == 0) {
                 snprintf(why, whylen, "'%s' cannot run from an event file%s", refused[k],
@@ -223,9 +231,20 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
         rest = s;
     }
     l.text = strdup(l.kind == EVF_CMD ? s : shown);
-    if (l.text == NULL || add_line(ld, &l) != 0) {
+    if (l.kind != EVF_CMD) {
+        /* Room for the longest report: its values, a prefix or an abort reason. */
+        l.msg_cap = evf_cond_values_max(&l.cond, ld->pool) + 300;
+        l.msg = malloc(l.msg_cap);
+    }
+    int added = l.text == NULL || (l.kind != EVF_CMD && l.msg == NULL) ? -2 : add_line(ld, &l);
+    if (added != 0) {
         free(l.text);
-        snprintf(why, whylen, "out of memory or more than %d lines", EVF_MAX_LINES);
+        free(l.msg);
+        if (added == -1)
+            snprintf(why, whylen, "more than %d lines (with includes): split the procedure",
+                     EVF_MAX_LINES);
+        else
+            snprintf(why, whylen, "out of memory at line %d of the whole file", ld->p->n + 1);
         return -1;
     }
     return 0;
@@ -292,15 +311,16 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
     return rc == 0 ? 0 : -1;
 }
 
-struct evf_prog *evf_load(const char *path, const struct pool *pool,
-                          const struct simtime_epoch *epoch, char *err, size_t errlen)
+static struct evf_prog *load(const char *path, const struct sim_core *core, const struct pool *pool,
+                             const struct simtime_epoch *epoch, char *err, size_t errlen)
 {
     struct evf_prog *p = calloc(1, sizeof(*p));
     if (p == NULL) {
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    struct loader ld = {.p = p, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
+    struct loader ld = {
+        .p = p, .core = core, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
     if (load_file(&ld, path, NULL, 0) != 0) {
         evf_free(p);
         return NULL;
@@ -308,12 +328,26 @@ struct evf_prog *evf_load(const char *path, const struct pool *pool,
     return p;
 }
 
+struct evf_prog *evf_load(const char *path, const struct pool *pool,
+                          const struct simtime_epoch *epoch, char *err, size_t errlen)
+{
+    return load(path, NULL, pool, epoch, err, errlen);
+}
+
+struct evf_prog *evf_load_for(const char *path, const struct sim_core *core, char *err,
+                              size_t errlen)
+{
+    return load(path, core, &core->pool, &core->epoch, err, errlen);
+}
+
 void evf_free(struct evf_prog *p)
 {
     if (p == NULL)
         return;
-    for (int i = 0; i < p->n; i++)
+    for (int i = 0; i < p->n; i++) {
         free(p->line[i].text);
+        free(p->line[i].msg);
+    }
     free(p->line);
     free(p);
 }

@@ -17,6 +17,8 @@ static int64_t round_up_tick(int64_t t)
     return (t + MODEL_TICK_NS - 1) / MODEL_TICK_NS * MODEL_TICK_NS;
 }
 
+/* Records the outcome of L. A check's message buffer was sized at load for the longest report
+ * its condition can give; a command's is allocated here (the command path allocates anyway). */
 static void result(struct evf_run *r, struct sim *s, struct evf_line *l, enum evf_result res,
                    const char *fmt, const char *detail)
 {
@@ -24,7 +26,16 @@ static void result(struct evf_run *r, struct sim *s, struct evf_line *l, enum ev
     evf_where(r->prog, l, where, sizeof(where));
     l->result = res;
     l->t_done_ns = s->core->t_ns;
-    snprintf(l->msg, sizeof(l->msg), fmt, detail);
+    size_t need = strlen(fmt) + strlen(detail) + 1;
+    if (need > l->msg_cap) {
+        char *m = realloc(l->msg, need);
+        if (m != NULL) {
+            l->msg = m;
+            l->msg_cap = need;
+        }
+    }
+    if (l->msg != NULL)
+        snprintf(l->msg, l->msg_cap, fmt, detail);
     if (l->kind != EVF_CMD) {
         if (res == EVF_PASS)
             r->passed++;
@@ -38,13 +49,21 @@ static void result(struct evf_run *r, struct sim *s, struct evf_line *l, enum ev
               "%s: %s%s: %s%s", where, what, l->text,
               l->kind == EVF_CMD ? (res == EVF_PASS ? "" : "error: ")
                                  : (res == EVF_PASS ? "passed: " : "FAILED: "),
-              l->msg);
+              l->msg != NULL ? l->msg : "(out of memory)");
+}
+
+/* The values a check's condition reads, in the run's scratch buffer (sized at the start for the
+ * longest any condition of the file can give: never cut). */
+static const char *values(struct evf_run *r, const struct evf_line *l, const struct pool *pool)
+{
+    evf_cond_values(&l->cond, pool, r->scratch, r->scratch_cap);
+    return r->scratch;
 }
 
 static void run_command(struct evf_run *r, struct sim *s, struct evf_line *l)
 {
     struct cl_cmd *cmd = malloc(sizeof(*cmd));
-    char err[600] = "";
+    char err[1200] = "";
     struct ctl_out out;
     ctl_out_init(&out);
     int rc = cmd != NULL ? cl_parse(l->text, cmd, err, sizeof(err)) : -1;
@@ -52,12 +71,14 @@ static void run_command(struct evf_run *r, struct sim *s, struct evf_line *l)
         rc = ctl_exec(s, cmd, EVF_USER, &out, err, sizeof(err));
     if (rc == 0) {
         /* The first data line is the useful part of a reply (one line in the log per line). */
-        char first[EVF_MSG_MAX] = "ok";
+        char *first = NULL;
         if (out.n > 0 && out.sb.p != NULL) {
             size_t n = strcspn(out.sb.p, "\n");
-            snprintf(first, sizeof(first), "%.*s%s", (int)n, out.sb.p, out.n > 1 ? " ..." : "");
+            if ((first = malloc(n + 5)) != NULL)
+                snprintf(first, n + 5, "%.*s%s", (int)n, out.sb.p, out.n > 1 ? " ..." : "");
         }
-        result(r, s, l, EVF_PASS, "%s", first);
+        result(r, s, l, EVF_PASS, "%s", first != NULL ? first : "ok");
+        free(first);
     } else {
         result(r, s, l, EVF_FAIL, "%s", cmd == NULL ? "out of memory" : err);
     }
@@ -80,42 +101,44 @@ static int64_t due_time(const struct evf_run *r, const struct evf_line *l)
     return r->last_ns;
 }
 
+/* The expectations pending with 'within'. One is evaluated only when an entry it reads was
+ * written since its last evaluation, a forced value changed, or time did not just advance by a
+ * tick (a restore): otherwise its outcome cannot have changed. */
 static void check_pending(struct evf_run *r, struct sim *s)
 {
     const struct pool *pool = &s->core->pool;
+    int64_t t = s->core->t_ns;
+    bool all = t != r->last_tick_ns + MODEL_TICK_NS || pool->forced_gen != r->forced_gen;
     int k = 0;
     for (int i = 0; i < r->npending; i++) {
         struct evf_line *l = &r->prog->line[r->pending[i]];
-        char vals[EVF_MSG_MAX];
-        evf_cond_values(&l->cond, pool, vals, sizeof(vals));
-        if (evf_cond_eval(&l->cond, pool)) {
-            result(r, s, l, EVF_PASS, "%s", vals);
-        } else if (s->core->t_ns >= r->pending_deadline[i]) {
-            result(r, s, l, EVF_FAIL, "not met within the window: %s", vals);
+        bool expired = t >= r->pending_deadline[i];
+        bool look = all || expired || evf_cond_touched(&l->cond, pool, r->pending_seen[i]);
+        if (look && evf_cond_eval(&l->cond, pool)) {
+            result(r, s, l, EVF_PASS, "%s", values(r, l, pool));
+        } else if (expired) {
+            result(r, s, l, EVF_FAIL, "not met within the window: %s", values(r, l, pool));
         } else {
             r->pending[k] = r->pending[i];
-            r->pending_deadline[k++] = r->pending_deadline[i];
+            r->pending_deadline[k] = r->pending_deadline[i];
+            r->pending_seen[k++] = look ? t + 1 : r->pending_seen[i];
         }
     }
     r->npending = k;
 }
 
-void evf_tick(struct evf_run *r, struct sim *s)
+static void evf_run_lines(struct evf_run *r, struct sim *s)
 {
-    if (r->prog == NULL || r->done)
-        return;
     struct sim_core *c = s->core;
     int64_t t = c->t_ns;
     check_pending(r, s);
     while (r->next < r->prog->n) {
         struct evf_line *l = &r->prog->line[r->next];
-        char vals[EVF_MSG_MAX];
         if (r->waiting) {
-            evf_cond_values(&l->cond, &c->pool, vals, sizeof(vals));
             if (evf_cond_eval(&l->cond, &c->pool))
-                result(r, s, l, EVF_PASS, "%s", vals);
+                result(r, s, l, EVF_PASS, "%s", values(r, l, &c->pool));
             else if (t >= r->wait_deadline)
-                result(r, s, l, EVF_FAIL, "timed out: %s", vals);
+                result(r, s, l, EVF_FAIL, "timed out: %s", values(r, l, &c->pool));
             else
                 return;
             r->waiting = false;
@@ -134,22 +157,22 @@ void evf_tick(struct evf_run *r, struct sim *s)
             t = c->t_ns; /* a restore may have moved simulation time */
             continue;
         }
-        evf_cond_values(&l->cond, &c->pool, vals, sizeof(vals));
         bool now = evf_cond_eval(&l->cond, &c->pool);
         if (now) {
-            result(r, s, l, EVF_PASS, "%s", vals);
+            result(r, s, l, EVF_PASS, "%s", values(r, l, &c->pool));
         } else if (l->kind == EVF_WAIT) {
             l->result = EVF_RUNNING;
             r->waiting = true;
             r->wait_deadline = l->timeout_ns >= 0 ? t + l->timeout_ns : INT64_MAX;
             return;
         } else if (l->timeout_ns <= 0) {
-            result(r, s, l, EVF_FAIL, "%s", vals);
+            result(r, s, l, EVF_FAIL, "%s", values(r, l, &c->pool));
         } else if (r->npending == EVF_PENDING) {
             result(r, s, l, EVF_FAIL, "more than 64 expectations pending at once%s", "");
         } else {
             l->result = EVF_RUNNING;
             r->pending[r->npending] = r->next;
+            r->pending_seen[r->npending] = t + 1;
             r->pending_deadline[r->npending++] = t + l->timeout_ns;
         }
         r->next++;
@@ -162,6 +185,21 @@ void evf_tick(struct evf_run *r, struct sim *s)
     }
 }
 
+static void end_tick(struct evf_run *r, const struct sim *s)
+{
+    r->last_tick_ns = s->core->t_ns;
+    r->forced_gen = s->core->pool.forced_gen;
+}
+
+void evf_tick(struct evf_run *r, struct sim *s)
+{
+    if (r->prog == NULL || r->done)
+        return;
+    evf_run_lines(r, s);
+    if (r->prog != NULL)
+        end_tick(r, s);
+}
+
 void evf_start(struct evf_run *r, struct evf_prog *p, struct sim *s)
 {
     if (r->prog != NULL && !r->done)
@@ -169,6 +207,11 @@ void evf_start(struct evf_run *r, struct evf_prog *p, struct sim *s)
     evf_run_free(r);
     memset(r, 0, sizeof(*r));
     r->prog = p;
+    for (int i = 0; i < p->n; i++)
+        if (p->line[i].msg_cap > r->scratch_cap)
+            r->scratch_cap = p->line[i].msg_cap;
+    r->scratch = malloc(r->scratch_cap + 1);
+    r->scratch_cap = r->scratch != NULL ? r->scratch_cap + 1 : 0;
     r->start_ns = r->last_ns = s->core->t_ns;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "event", EVF_USER,
               "event file %s loaded: %d lines from %d files", p->files[0], p->n, p->nfiles);
@@ -208,4 +251,7 @@ void evf_run_free(struct evf_run *r)
 {
     evf_free(r->prog);
     r->prog = NULL;
+    free(r->scratch);
+    r->scratch = NULL;
+    r->scratch_cap = 0;
 }

@@ -96,7 +96,7 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
         }
         char why[800];
         struct evf_prog *p =
-            evf_load(cmd->args[1], &s->core->pool, &s->core->epoch, why, sizeof(why));
+            evf_load_for(cmd->args[1], s->core, why, sizeof(why));
         if (p == NULL) {
             snprintf(err, errlen, "event load: %s", why);
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
