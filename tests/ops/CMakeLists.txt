@@ -7,3 +7,6 @@ set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/d
 add_test(NAME system_ops COMMAND ${PYTHON3} -m unittest -v test_ops_system
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_ops PROPERTIES LABELS "system;ops" ENVIRONMENT "${_env}" TIMEOUT 300)
+add_test(NAME system_rec COMMAND ${PYTHON3} -m unittest -v test_rec_system
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_rec PROPERTIES LABELS "system;ops" ENVIRONMENT "${_env}" TIMEOUT 300)

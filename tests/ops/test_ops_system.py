@@ -1,7 +1,7 @@
 """System tests of the operations features on the real artss: a procedure validated by
 `artss run` (pass, a changed expectation failing with status 1, a malformed file refused),
 determinism of two runs and of a run restored from a snapshot (TM packets compared byte for
-byte), a kill -9 during recording, CSV export, and event files over the control port."""
+byte), CSV export, and event files over the control port."""
 import os
 import re
 import shutil
@@ -115,29 +115,6 @@ class OpsSystem(unittest.TestCase):
              "WHERE p.name = 'FDM.ROLL' AND s.t_ns > 20010000000 ORDER BY s.t_ns")
         ca, cb = sqlite3.connect(a_db), sqlite3.connect(b_db)
         self.assertEqual(ca.execute(q).fetchall(), cb.execute(q).fetchall())
-
-    def test_kill9_during_recording(self):
-        a = Artss("--speed", "1")
-        db = self.path("k.db")
-        c = a.client()
-        c.ok("record start --file %s" % db)
-        time.sleep(2.5)
-        t_before = c.value("SIM.TIME")
-        c.close()
-        a.kill9()
-        con = sqlite3.connect(db)
-        self.assertEqual(con.execute("PRAGMA integrity_check").fetchone()[0], "ok")
-        t0, t1, n = con.execute(
-            "SELECT min(t_ns), max(t_ns), count(*) FROM sample s JOIN param p ON p.id = s.param"
-            " WHERE p.name = 'FDM.ROLL'").fetchone()
-        # Committed at least once a second: at most the last second is lost (SIM.TIME is
-        # written every 0.25 s, hence the margin).
-        self.assertGreaterEqual(t1 / 1e9, t_before - 1.0)
-        # ... and nothing before it: one FDM.ROLL sample per 10 ms tick, without a gap.
-        self.assertEqual(n, (t1 - t0) // 10**7 + 1)
-        self.assertGreater(con.execute("SELECT count(*) FROM tm").fetchone()[0], 0)
-        texts = [r[0] for r in con.execute("SELECT text FROM event")]
-        self.assertTrue(any(t.startswith("recording started") for t in texts), texts)
 
     def test_export_csv(self):
         db = self.path("e.db")
