@@ -8,5 +8,7 @@ for b in "$BUILD"/bench/bench_*; do
     echo "== $(basename "$b")"
     "$b"
 done
+echo "== bench_rec"
+python3 "$(dirname "$0")/bench_rec.py" "$BUILD"
 echo "== bench_link"
 python3 "$(dirname "$0")/bench_link.py" "$BUILD" 10 10

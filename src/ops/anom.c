@@ -96,8 +96,8 @@ static void format_args(const struct model_anomaly *a, const double *args, char 
         off += (size_t)snprintf(buf + off, len - off, " %s=%g", a->params[p].name, args[p]);
 }
 
-int anom_parse(const struct sim_core *c, const char *name, const char (*kv)[256], int nkv,
-               int *mp, int *kp, double *args, char *err, size_t errlen)
+int anom_parse(const struct sim_core *c, const char *name, const char (*kv)[256], int nkv, int *mp,
+               int *kp, double *args, char *err, size_t errlen)
 {
     int m, k;
     char why[300];

@@ -57,9 +57,7 @@ static char *case_name(const struct evf_prog *p, const struct evf_line *l)
 {
     char where[300];
     evf_where(p, l, where, sizeof(where));
-    const char *what = l->kind == EVF_WAIT     ? "wait until "
-                       : l->kind == EVF_EXPECT ? "expect "
-                                               : "";
+    const char *what = l->kind == EVF_WAIT ? "wait until " : l->kind == EVF_EXPECT ? "expect " : "";
     size_t n = strlen(where) + strlen(what) + strlen(l->text) + 3;
     char *name = malloc(n);
     if (name != NULL)
@@ -178,8 +176,8 @@ static void show_progress(struct live *lv, const struct batch_opts *o, int64_t t
         double until = NS_TO_S(o->until_ns), left = speed > 0 ? (until - t) / speed : 0;
         n += snprintf(buf + n, sizeof(buf) - (size_t)n, " (%.1f %% of %.0f s)", 100 * t / until,
                       until);
-        snprintf(buf + n, sizeof(buf) - (size_t)n, ", %.0fx, %d:%02d left", speed,
-                 (int)(left / 60), (int)left % 60);
+        snprintf(buf + n, sizeof(buf) - (size_t)n, ", %.0fx, %d:%02d left", speed, (int)(left / 60),
+                 (int)left % 60);
     } else {
         snprintf(buf + n, sizeof(buf) - (size_t)n, ", %.0fx", speed);
     }
@@ -247,8 +245,7 @@ int batch_run(const struct batch_opts *o)
         goto out;
     }
     s->ops->until_ns = o->until_ns;
-    if (o->events != NULL &&
-        (prog = evf_load_for(o->events, s->core, err, sizeof(err))) == NULL) {
+    if (o->events != NULL && (prog = evf_load_for(o->events, s->core, err, sizeof(err))) == NULL) {
         fprintf(stderr, "artss run: %s\n", err);
         goto out;
     }

@@ -10,10 +10,10 @@
 struct batch_opts {
     const char *data_dir;
     const char *scenario;
-    const char *events; /* may be NULL when until_ns >= 0 */
+    const char *events;  /* may be NULL when until_ns >= 0 */
     const char *record;  /* NULL: no recording */
     const char *profile; /* recording profile, NULL: default */
-    const char *junit;  /* NULL: no report file */
+    const char *junit;   /* NULL: no report file */
     const char *log_path;
     int64_t until_ns; /* < 0: until the event file is done */
     double speed;     /* 0: as fast as possible */

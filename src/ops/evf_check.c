@@ -45,11 +45,11 @@ static int check_record(const struct sim_core *c, const struct cl_cmd *cmd, char
     struct rec_entry_rule *er = malloc(sizeof(*er) * POOL_CAPACITY);
     char e[800];
     int rc = p == NULL || er == NULL ? -1
-             : rec_profile_load(c->cfg.spacecraft_dir, prof != NULL ? prof->value : "default", p,
-                                e, sizeof(e)) != 0
+             : rec_profile_load(c->cfg.spacecraft_dir, prof != NULL ? prof->value : "default", p, e,
+                                sizeof(e)) != 0
                  ? -1
-                 : rec_profile_resolve(p, c, er, e, sizeof(e)) < 0 ? -1
-                                                                    : 0;
+             : rec_profile_resolve(p, c, er, e, sizeof(e)) < 0 ? -1
+                                                               : 0;
     if (rc != 0)
         snprintf(why, len, "record: %s", p == NULL || er == NULL ? "out of memory" : e);
     free(p);
@@ -96,8 +96,8 @@ int evf_check_command(const struct sim_core *c, const struct cl_cmd *cmd, char *
         int m, k;
         double args[ANOM_MAX_PARAMS];
         bool inject = strcmp(cmd->args[0], "inject") == 0;
-        if (anom_parse(c, cmd->args[1], cmd->args + 2, inject ? cmd->nargs - 2 : 0, &m, &k, args,
-                       e, sizeof(e)) != 0) {
+        if (anom_parse(c, cmd->args[1], cmd->args + 2, inject ? cmd->nargs - 2 : 0, &m, &k, args, e,
+                       sizeof(e)) != 0) {
             snprintf(why, len, "%s", e);
             return -1;
         }

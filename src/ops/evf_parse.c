@@ -215,7 +215,8 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
         if (rc < 0)
             snprintf(why, whylen, "%s", cerr);
         /* What it names must exist now, not when the line comes to run. */
-        if (rc == 0 && ld->core != NULL && evf_check_command(ld->core, cmd, cerr, sizeof(cerr)) != 0) {
+        if (rc == 0 && ld->core != NULL &&
+            evf_check_command(ld->core, cmd, cerr, sizeof(cerr)) != 0) {
             snprintf(why, whylen, "%s", cerr);
             rc = -1;
         }

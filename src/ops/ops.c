@@ -77,6 +77,12 @@ void ops_detach(struct sim *s)
     struct ops *o = s->ops;
     if (o == NULL)
         return;
+    if (o->rec != NULL) {
+        /* The simulation thread has ended: the counts (its waits for the writer) are final. */
+        char d[1400];
+        rec_describe(o->rec, d, sizeof(d));
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", NULL, "recording ends: %s", d);
+    }
     rec_stop(o->rec);
     evf_run_free(&o->evf);
     free(o);
@@ -95,8 +101,7 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
             return -1;
         }
         char why[800];
-        struct evf_prog *p =
-            evf_load_for(cmd->args[1], s->core, why, sizeof(why));
+        struct evf_prog *p = evf_load_for(cmd->args[1], s->core, why, sizeof(why));
         if (p == NULL) {
             snprintf(err, errlen, "event load: %s", why);
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
@@ -239,8 +244,8 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
         snprintf(err, errlen, "record start: give PATTERNs or --profile, not both");
         return -1;
     }
-    if (start_recording(s, path, prof != NULL ? prof->value : NULL, cmd->args + 1,
-                        cmd->nargs - 1, err, errlen) != 0)
+    if (start_recording(s, path, prof != NULL ? prof->value : NULL, cmd->args + 1, cmd->nargs - 1,
+                        err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording started: %s", path);
     ctl_out_line(out, "recording %s", path);

@@ -20,10 +20,10 @@
 #include "tmtc/tms.h"
 
 #define REC_EVENTS       256
-#define REC_PASS_NS      100000000LL       /* a transaction per 100 ms of wall time at most */
-#define REC_FLUSH_SIM_NS 60000000000LL     /* partial blocks written every 60 s simulated, */
-#define REC_FLUSH_WALL   30000000000LL     /* or 30 s of wall time, */
-#define REC_WAIT_NS      200000L           /* a full ring is polled every 0.2 ms */
+#define REC_PASS_NS      100000000LL    /* a transaction per 100 ms of wall time at most */
+#define REC_FLUSH_SIM_NS 600000000000LL /* partial blocks written every 10 min simulated, */
+#define REC_FLUSH_WALL   30000000000LL  /* or 30 s of wall time, */
+#define REC_WAIT_NS      200000L        /* a full ring is polled every 0.2 ms */
 
 /* One recorded entry on the simulation thread. */
 struct rec_item {
@@ -273,7 +273,8 @@ static int w_pass(struct rec *r, struct writer *w, bool last)
 static bool rings_empty(struct rec *r, const struct writer *w)
 {
     struct rec_jhdr *h = r->j.hdr;
-    return atomic_load(&h->s_head) == w->s_cons && atomic_load(&h->p_head) == atomic_load(&h->p_dur);
+    return atomic_load(&h->s_head) == w->s_cons &&
+           atomic_load(&h->p_head) == atomic_load(&h->p_dur);
 }
 
 static void *writer_main(void *arg)
@@ -306,10 +307,9 @@ static void *writer_main(void *arg)
 /* Creates the database with the recording's meta and params (before the writer starts). */
 static int create_store(struct rec *r, char *err, size_t errlen)
 {
-    const char *meta[2 * 6 + 1] = {"spacecraft", r->meta[0], "scenario", r->meta[1],
-                                   "epoch_utc",  r->meta[2], "format",   r->meta[3],
-                                   "profile",    r->meta[4], "tm_unit",  r->meta[5],
-                                   NULL};
+    const char *meta[2 * 6 + 1] = {"spacecraft", r->meta[0], "scenario", r->meta[1], "epoch_utc",
+                                   r->meta[2],   "format",   r->meta[3], "profile",  r->meta[4],
+                                   "tm_unit",    r->meta[5], NULL};
     struct rec_param_info *pi = calloc((size_t)r->nids + 1, sizeof(*pi));
     if (pi == NULL) {
         snprintf(err, errlen, "record: out of memory");
@@ -343,8 +343,7 @@ static void rec_free(struct rec *r)
 }
 
 /* Groups the items by check period, so that a tick looks only at the entries due. */
-static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *err,
-                          size_t errlen)
+static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *err, size_t errlen)
 {
     int32_t k = 0;
     r->nbuckets = 0;
@@ -365,18 +364,16 @@ static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *
         for (int32_t j = i; j < r->nids; j++) {
             if (er[j].check_ticks != bk->period)
                 continue;
-            r->items[k++] = (struct rec_item){.id = er[j].id,
-                                              .param = j,
-                                              .kind = er[j].kind,
-                                              .deadband = er[j].deadband};
+            r->items[k++] = (struct rec_item){
+                .id = er[j].id, .param = j, .kind = er[j].kind, .deadband = er[j].deadband};
         }
         bk->n = k - bk->first;
     }
     return 0;
 }
 
-struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile,
-                      char *err, size_t errlen)
+struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile, char *err,
+                      size_t errlen)
 {
     const struct sim_core *c = s->core;
     if (access(path, F_OK) == 0) {
@@ -466,8 +463,7 @@ void rec_describe(const struct rec *r, char *buf, size_t len)
     snprintf(buf, len,
              "recording %s profile %s entries %d samples %llu rows %llu tm %llu events %llu "
              "writer_waits %llu (%.1f ms)%s",
-             r->path, r->meta[4], r->nids,
-             (unsigned long long)atomic_load(&r->written_samples),
+             r->path, r->meta[4], r->nids, (unsigned long long)atomic_load(&r->written_samples),
              (unsigned long long)atomic_load(&r->rows),
              (unsigned long long)atomic_load(&r->written_packets),
              (unsigned long long)atomic_load(&r->written_events),

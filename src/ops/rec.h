@@ -20,8 +20,8 @@ struct rec_profile;
 
 /* Starts recording what PROFILE asks for into PATH, which must not exist yet (nor PATH.ring).
  * Lock held. Returns the recorder, or NULL with the reason in err. */
-struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile,
-                      char *err, size_t errlen);
+struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile, char *err,
+                      size_t errlen);
 /* Per tick on the simulation thread: the samples due this tick and new TM packets. No
  * allocation. */
 void rec_tick(struct rec *r, const struct sim_core *c);

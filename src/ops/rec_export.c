@@ -25,8 +25,8 @@ sqlite3 *rec_open_read(const char *path, char *err, size_t errlen)
     }
     close(fd);
     bool ok = sqlite3_open_v2(path, &db, SQLITE_OPEN_READONLY, NULL) == SQLITE_OK &&
-              sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = 'format'", -1, &q,
-                                 NULL) == SQLITE_OK &&
+              sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = 'format'", -1, &q, NULL) ==
+                  SQLITE_OK &&
               sqlite3_step(q) == SQLITE_ROW &&
               strcmp((const char *)sqlite3_column_text(q, 0), REC_FORMAT) == 0;
     if (!ok)
@@ -49,8 +49,7 @@ static char *meta(sqlite3 *db, const char *key, char *buf, size_t len)
 {
     sqlite3_stmt *q;
     buf[0] = '\0';
-    if (sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = ?", -1, &q, NULL) ==
-        SQLITE_OK) {
+    if (sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = ?", -1, &q, NULL) == SQLITE_OK) {
         sqlite3_bind_text(q, 1, key, -1, SQLITE_STATIC);
         if (sqlite3_step(q) == SQLITE_ROW && sqlite3_column_text(q, 0) != NULL)
             snprintf(buf, len, "%s", (const char *)sqlite3_column_text(q, 0));
@@ -202,8 +201,8 @@ int rec_export_csv(const struct rec_csv_opts *o, FILE *out, char *err, size_t er
     char ebuf[64];
     struct simtime_epoch ep, *epp = NULL;
     char why[100];
-    if (simtime_parse_utc(meta(db, "epoch_utc", ebuf, sizeof(ebuf)), 0.0, &ep, why,
-                          sizeof(why)) == 0)
+    if (simtime_parse_utc(meta(db, "epoch_utc", ebuf, sizeof(ebuf)), 0.0, &ep, why, sizeof(why)) ==
+        0)
         epp = &ep;
     fprintf(out, "t_s,utc");
     for (int i = 0; i < n; i++) {

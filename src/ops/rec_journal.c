@@ -66,8 +66,9 @@ int rec_journal_create(struct rec_journal *j, const char *db_path, int32_t npara
 
 static int damaged(struct rec_journal *j, char *err, size_t errlen, const char *why)
 {
-    snprintf(err, errlen, "%s is not a usable recording journal (%s): the database is left as it "
-                          "is",
+    snprintf(err, errlen,
+             "%s is not a usable recording journal (%s): the database is left as it "
+             "is",
              j->path, why);
     rec_journal_close(j);
     return -1;

@@ -15,8 +15,10 @@
 
 #define REC_JMAGIC   "ARTSSJNL"
 #define REC_JVERSION 1u
-#define REC_SAMPLES  (1u << 18) /* 6 MB: about 46 s of every entry of the default pool at its rate */
-#define REC_PACKETS  1024u
+#define REC_SAMPLES                                                                                \
+    (1u << 18) /* 6 MB: about 46 s of every entry of the default pool at its rate                  \
+                */
+#define REC_PACKETS 1024u
 
 struct rec_jsample {
     int64_t t_ns;

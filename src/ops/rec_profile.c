@@ -30,8 +30,7 @@ static const cyaml_schema_field_t rule_fields[] = {
     CYAML_FIELD_STRING_PTR("match", CYAML_FLAG_POINTER, struct yrule, match, 1, POOL_NAME_MAX + 15),
     CYAML_FIELD_ENUM("record", CYAML_FLAG_DEFAULT, struct yrule, record, kinds, 4),
     CYAML_FIELD_FLOAT("period_s", CYAML_FLAG_OPTIONAL, struct yrule, period_s),
-    CYAML_FIELD_FLOAT("deadband", CYAML_FLAG_OPTIONAL, struct yrule, deadband),
-    CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("deadband", CYAML_FLAG_OPTIONAL, struct yrule, deadband), CYAML_FIELD_END};
 static const cyaml_schema_value_t rule_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct yrule, rule_fields)};
 static const cyaml_schema_field_t doc_fields[] = {
@@ -54,8 +53,7 @@ static int check_rule(const char *path, unsigned i, const struct yrule *y, struc
     r->period_ns = (int64_t)llround(y->period_s * 1e9);
     snprintf(key, sizeof(key), "rules[%u].period_s", i);
     if (!isfinite(y->period_s) || y->period_s < 0 || y->period_s > 86400 ||
-        r->period_ns % MODEL_TICK_NS != 0 ||
-        fabs((double)r->period_ns - y->period_s * 1e9) > 1.0)
+        r->period_ns % MODEL_TICK_NS != 0 || fabs((double)r->period_ns - y->period_s * 1e9) > 1.0)
         return yl_fail(err, errlen, path, key,
                        "expected a period from 0.01 to 86400 s in whole 10 ms ticks, got %g",
                        y->period_s);
@@ -73,8 +71,8 @@ static int check_rule(const char *path, unsigned i, const struct yrule *y, struc
     return 0;
 }
 
-int rec_profile_load(const char *spacecraft_dir, const char *name, struct rec_profile *p,
-                     char *err, size_t errlen)
+int rec_profile_load(const char *spacecraft_dir, const char *name, struct rec_profile *p, char *err,
+                     size_t errlen)
 {
     memset(p, 0, sizeof(*p));
     size_t nl = strlen(name);

@@ -34,8 +34,8 @@ struct rec_profile {
 
 /* Loads profile NAME (a path when it contains '/' or ends in .yaml, else
  * <spacecraft_dir>/recording/NAME.yaml). Returns 0, or -1 with "file:line: field: reason". */
-int rec_profile_load(const char *spacecraft_dir, const char *name, struct rec_profile *p,
-                     char *err, size_t errlen);
+int rec_profile_load(const char *spacecraft_dir, const char *name, struct rec_profile *p, char *err,
+                     size_t errlen);
 /* A profile of the PATTERNS (`record start PATTERN...`), each entry at its model's rate. */
 int rec_profile_patterns(const char (*patterns)[256], int n, struct rec_profile *p, char *err,
                          size_t errlen);

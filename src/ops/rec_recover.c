@@ -47,8 +47,8 @@ static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns,
     for (uint64_t i = atomic_load(&h->s_dur); rc == 0 && i != atomic_load(&h->s_head); i++) {
         const struct rec_jsample *s = &j->samples[i % h->s_cap];
         if (s->param < 0 || s->param >= st->nparams) {
-            snprintf(err, errlen, "journal sample %llu names entry %d of %d",
-                     (unsigned long long)i, s->param, st->nparams);
+            snprintf(err, errlen, "journal sample %llu names entry %d of %d", (unsigned long long)i,
+                     s->param, st->nparams);
             rc = -2;
             break;
         }
@@ -85,8 +85,8 @@ static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns,
         snprintf(note, sizeof(note), "%s: %llu samples and %llu TM packets from the journal", when,
                  (unsigned long long)*ns, (unsigned long long)*np);
         sqlite3_stmt *m;
-        if (sqlite3_prepare_v2(st->db, "INSERT OR REPLACE INTO meta VALUES('recovered', ?)", -1,
-                               &m, NULL) == SQLITE_OK) {
+        if (sqlite3_prepare_v2(st->db, "INSERT OR REPLACE INTO meta VALUES('recovered', ?)", -1, &m,
+                               NULL) == SQLITE_OK) {
             sqlite3_bind_text(m, 1, note, -1, SQLITE_TRANSIENT);
             rc = sqlite3_step(m) == SQLITE_DONE ? 0 : -1;
         }
@@ -116,8 +116,9 @@ int rec_recover(const char *path, char *msg, size_t msglen)
         return -1;
     }
     if ((int64_t)j.hdr->nparams != st.nparams) {
-        snprintf(msg, msglen, "recover %s: the journal is of a recording of %u entries, the "
-                              "database has %d: the database is left as it is",
+        snprintf(msg, msglen,
+                 "recover %s: the journal is of a recording of %u entries, the "
+                 "database has %d: the database is left as it is",
                  path, j.hdr->nparams, st.nparams);
         rec_store_close(&st);
         rec_journal_close(&j);

@@ -36,17 +36,18 @@ static void schema(struct strbuf *b)
     sb_printf(b, ");CREATE TABLE block_t(block INTEGER PRIMARY KEY");
     for (int i = 0; i < REC_BLOCK; i++)
         sb_printf(b, ", d%d INTEGER", i);
-    sb_printf(b, ");CREATE INDEX block_param_t1 ON block(param, t1);"
-                 "CREATE TABLE k(k INTEGER PRIMARY KEY);"
-                 "WITH RECURSIVE c(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM c WHERE x < %d)"
-                 " INSERT INTO k SELECT x FROM c;"
-                 "CREATE TABLE tm(seq INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL,"
-                 " data BLOB NOT NULL);"
-                 "CREATE TABLE event(seq INTEGER NOT NULL, sim_ns INTEGER NOT NULL,"
-                 " wall_ns INTEGER NOT NULL, severity TEXT, source TEXT, user TEXT, text TEXT);"
-                 "CREATE VIEW sample AS SELECT param, name, t_ns, eng, eng IS NOT NULL AS valid,"
-                 " block_t0, block_t1 FROM (SELECT b.param AS param, p.name AS name,"
-                 " b.t0 + CASE WHEN b.dt IS NOT NULL THEN k.k * b.dt ELSE ",
+    sb_printf(b,
+              ");CREATE INDEX block_param_t1 ON block(param, t1);"
+              "CREATE TABLE k(k INTEGER PRIMARY KEY);"
+              "WITH RECURSIVE c(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM c WHERE x < %d)"
+              " INSERT INTO k SELECT x FROM c;"
+              "CREATE TABLE tm(seq INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL,"
+              " data BLOB NOT NULL);"
+              "CREATE TABLE event(seq INTEGER NOT NULL, sim_ns INTEGER NOT NULL,"
+              " wall_ns INTEGER NOT NULL, severity TEXT, source TEXT, user TEXT, text TEXT);"
+              "CREATE VIEW sample AS SELECT param, name, t_ns, eng, eng IS NOT NULL AS valid,"
+              " block_t0, block_t1 FROM (SELECT b.param AS param, p.name AS name,"
+              " b.t0 + CASE WHEN b.dt IS NOT NULL THEN k.k * b.dt ELSE ",
               REC_BLOCK - 1);
     case_expr(b, "bt.d");
     sb_printf(b, " END AS t_ns, ");
@@ -109,8 +110,7 @@ static int alloc_blocks(struct rec_store *st, int32_t n, char *err, size_t errle
 }
 
 int rec_store_create(struct rec_store *st, const char *path, const char *const *meta,
-                     const struct rec_param_info *params, int32_t nparams, char *err,
-                     size_t errlen)
+                     const struct rec_param_info *params, int32_t nparams, char *err, size_t errlen)
 {
     memset(st, 0, sizeof(*st));
     if (open_db(st, path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, err, errlen) != 0)
@@ -132,9 +132,8 @@ int rec_store_create(struct rec_store *st, const char *path, const char *const *
     }
     sqlite3_finalize(q);
     q = NULL;
-    if (rc == 0 &&
-        sqlite3_prepare_v2(st->db, "INSERT INTO param VALUES(?,?,?,?)", -1, &q, NULL) ==
-            SQLITE_OK) {
+    if (rc == 0 && sqlite3_prepare_v2(st->db, "INSERT INTO param VALUES(?,?,?,?)", -1, &q, NULL) ==
+                       SQLITE_OK) {
         for (int32_t i = 0; i < nparams && rc == 0; i++) {
             sqlite3_bind_int(q, 1, i);
             sqlite3_bind_text(q, 2, params[i].name, -1, SQLITE_STATIC);

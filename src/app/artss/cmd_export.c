@@ -90,10 +90,14 @@ static int export_xtce(int argc, char **argv)
 static int export_recording(int argc, char **argv)
 {
     static const struct option longs[] = {
-        {"params", required_argument, NULL, 'p'}, {"from", required_argument, NULL, 'f'},
-        {"to", required_argument, NULL, 't'},     {"every", required_argument, NULL, 'e'},
-        {"csv", no_argument, NULL, 'c'},          {"ccsds", no_argument, NULL, 'r'},
-        {"pcapng", no_argument, NULL, 'n'},       {"output", required_argument, NULL, 'o'},
+        {"params", required_argument, NULL, 'p'},
+        {"from", required_argument, NULL, 'f'},
+        {"to", required_argument, NULL, 't'},
+        {"every", required_argument, NULL, 'e'},
+        {"csv", no_argument, NULL, 'c'},
+        {"ccsds", no_argument, NULL, 'r'},
+        {"pcapng", no_argument, NULL, 'n'},
+        {"output", required_argument, NULL, 'o'},
         {NULL, 0, NULL, 0},
     };
     struct rec_csv_opts o = {.db = argv[1], .from_ns = INT64_MIN, .to_ns = INT64_MAX};

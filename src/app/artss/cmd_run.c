@@ -35,12 +35,17 @@ static void usage(FILE *f)
 int cmd_run(int argc, char **argv)
 {
     static const struct option longs[] = {
-        {"scenario", required_argument, NULL, 's'}, {"events", required_argument, NULL, 'e'},
-        {"until", required_argument, NULL, 'u'},    {"speed", required_argument, NULL, 'v'},
-        {"record", required_argument, NULL, 'r'},   {"junit", required_argument, NULL, 'j'},
-        {"log", required_argument, NULL, 'l'},      {"data-dir", required_argument, NULL, 'd'},
+        {"scenario", required_argument, NULL, 's'},
+        {"events", required_argument, NULL, 'e'},
+        {"until", required_argument, NULL, 'u'},
+        {"speed", required_argument, NULL, 'v'},
+        {"record", required_argument, NULL, 'r'},
+        {"junit", required_argument, NULL, 'j'},
+        {"log", required_argument, NULL, 'l'},
+        {"data-dir", required_argument, NULL, 'd'},
         {"profile", required_argument, NULL, 'p'},
-        {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
     };
     struct batch_opts o = {
         .data_dir = cfg_default_data_dir(), .scenario = "default", .until_ns = -1, .speed = 0};
