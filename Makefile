@@ -21,7 +21,9 @@ deps:
 deps-test:
 	@scripts/deps.sh --test
 
-$(BUILD)/CMakeCache.txt:
+# The stamp is the generated Makefile, which exists only after a configure that succeeded, so a
+# failed configure is retried rather than taken as done.
+$(BUILD)/Makefile:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
 # The browser side: npm packages exactly as web/package-lock.json pins them, then one esbuild run.
@@ -32,13 +34,13 @@ $(WEB_STAMP): web/package.json web/package-lock.json
 web: deps $(WEB_STAMP)
 	cd web && node build.mjs
 
-build: deps web $(BUILD)/CMakeCache.txt
+build: deps web $(BUILD)/Makefile
 	cmake --build $(BUILD) -j $(JOBS)
 
-$(BUILD_SAN)/CMakeCache.txt:
+$(BUILD_SAN)/Makefile:
 	CC=clang cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=Debug -DARTSS_SANITIZE=ON -DARTSS_FUZZ=ON
 
-build-san: deps-test $(BUILD_SAN)/CMakeCache.txt
+build-san: deps-test $(BUILD_SAN)/Makefile
 	cmake --build $(BUILD_SAN) -j $(JOBS)
 
 # With no users yet, creates the instructor 'admin' with a random password and says so once.

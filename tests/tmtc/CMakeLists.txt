@@ -11,17 +11,15 @@ add_test(NAME tmdump_stream
 set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 
 find_program(XMLLINT xmllint)
-# The schema comes with the project's shared reference data, beside the checkout.
-set(XTCE_XSD ${CMAKE_SOURCE_DIR}/../shared/reference/data/xtce-1.2.xsd CACHE FILEPATH
-    "XTCE 1.2 schema for the export test")
-if(XMLLINT AND EXISTS ${XTCE_XSD})
+# The XTCE 1.2 schema, the W3C xml.xsd it imports and their catalog are in data/xtce/.
+if(XMLLINT)
   add_test(NAME xtce_validate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xtce_test.sh $<TARGET_FILE:artss-tmdump>
-                   ${CMAKE_SOURCE_DIR}/data ${XTCE_XSD} ${CMAKE_CURRENT_BINARY_DIR}/xtce)
+                   ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/xtce)
   set_tests_properties(xtce_validate PROPERTIES LABELS "tmtc")
 else()
   # A missing validator must fail the run, not hide the test.
-  message(FATAL_ERROR "xmllint (libxml2-utils) or ${XTCE_XSD} missing: cannot validate the XTCE export")
+  message(FATAL_ERROR "xmllint (libxml2-utils) missing: cannot validate the XTCE export")
 endif()
 
 find_program(PYTHON3 python3)

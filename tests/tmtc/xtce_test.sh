@@ -1,17 +1,24 @@
 #!/bin/sh
 # The XTCE export validates against the XTCE 1.2 schema (xmllint, no network: the XML namespace
-# schema it imports comes from a local catalog), for the shipped databases and for a test
-# database with every encoding, calibration and data word kind.
-#   xtce_test.sh TMDUMP DATA_DIR XSD OUT_DIR
+# schema it imports comes from the catalog in DATA_DIR/xtce), for the shipped databases and for a
+# test database with every encoding, calibration and data word kind.
+#   xtce_test.sh TMDUMP DATA_DIR OUT_DIR
 set -eu
-DUMP=$1 DATA=$2 XSD=$3 OUT=$4
+DUMP=$1 DATA=$2 OUT=$3
 HERE=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$OUT"
 fail() { echo "FAIL: $*"; exit 1; }
-validate() { XML_CATALOG_FILES=$HERE/catalog.xml xmllint --nonet --noout --schema "$XSD" "$1"; }
+validate() {
+    XML_CATALOG_FILES=$DATA/xtce/catalog.xml xmllint --nonet --noout --schema "$DATA/xtce/xtce-1.2.xsd" "$1"
+}
 
 ARTSS_DATA_DIR=$DATA "$DUMP" --spacecraft artss-geo --export-xtce "$OUT/artss-geo.xml"
 validate "$OUT/artss-geo.xml"
+# The validator does judge: an element the schema does not know is refused.
+sed 's/xtce:TelemetryMetaData>/xtce:TelemetryMetaDatum>/g' "$OUT/artss-geo.xml" >"$OUT/broken.xml"
+if validate "$OUT/broken.xml" 2>"$OUT/broken.err"; then fail "an invalid document validated"; fi
+grep -q "fails to validate" "$OUT/broken.err" || fail "not refused by the schema"
+grep -q "TelemetryMetaDatum" "$OUT/broken.err" || fail "the refusal does not name the bad element"
 for name in FDM_ROLL FDM_SMA TC_LAST_REJECT MinorFrame MinorFrame24 DwellPacket TC_ARM TC_CNT_RESET; do
     grep -q "name=\"$name\"" "$OUT/artss-geo.xml" || fail "$name missing"
 done
