@@ -1,14 +1,12 @@
 /* The recorder: the profile's schedule applied on the simulation thread, lock-free single-
  * producer/single-consumer rings in a memory-mapped journal, and a writer thread that owns the
  * SQLite connection (rec_store.c). */
-#include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 

@@ -189,6 +189,27 @@ class Recording(unittest.TestCase):
         self.assertTrue(line.startswith("PASS  %s:1: expect SIM.TIME >= 1" % ev), line)
         self.assertTrue(running, "the PASS line came only at the end")
 
+    def test_progress_line_on_a_terminal(self):
+        """With standard error on a terminal (a pty here), a progress line with the simulated
+        time, the share of --until, the speed and the time left."""
+        import pty
+        import re
+        master, slave = pty.openpty()
+        p = subprocess.Popen([ARTSS, "run", "--data-dir", DATA, "--until", "600", "--speed", "20"],
+                             stdout=subprocess.DEVNULL, stderr=slave)
+        os.close(slave)
+        seen, deadline = b"", time.time() + 20
+        while time.time() < deadline and not re.search(rb"left", seen):
+            try:
+                seen += os.read(master, 4096)
+            except OSError:
+                break
+        p.terminate()
+        p.wait(timeout=30)
+        os.close(master)
+        self.assertRegex(seen.decode(errors="replace"),
+                         r"\r\x1b\[Kt=[0-9.]+ s \([0-9.]+ % of 600 s\), [0-9]+x, [0-9]+:[0-9]{2} left")
+
     def test_no_message_is_cut(self):
         names = ["FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z", "FDM.NADIR_B_X",
                  "FDM.NADIR_B_Y", "FDM.NADIR_B_Z", "FDM.MAG_B_X", "FDM.MAG_B_Y", "FDM.MAG_B_Z",
