@@ -16,7 +16,7 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
-from artss_harness import ARTSS, DATA, Artss, run_batch  # noqa: E402
+from artss_harness import ARTSS, DATA, Artss, Client, run_batch  # noqa: E402
 
 
 def samples(db):
@@ -92,6 +92,10 @@ class Recording(unittest.TestCase):
         self.assertGreater(len(rules), 200)
         n = 0
         for name, rule in rules.items():
+            if name in ("SIM.SPEED", "SIM.LOAD"):
+                # The kernel's measurements of the host (speed achieved, CPU load): two runs
+                # differ, so these cannot be compared between them.
+                continue
             want = expected(full[name], rule)
             self.assertEqual(got.get(name, []), want, "%s (%s)" % (name, rule))
             n += len(want)
@@ -236,7 +240,8 @@ class Recording(unittest.TestCase):
     def test_event_file_checked_whole_at_load(self):
         a = Artss("--speed", "max")
         try:
-            c = a.client()
+            # Loading 20,000 lines takes seconds under the sanitizers on a busy machine.
+            c = Client(a.port, timeout=300)
             bad = self.path("bad.evt")
             with open(bad, "w") as f:
                 f.write("anomaly inject mwa.wheel_failure wheel=1\n+30 tc TC_NOPE\n")
