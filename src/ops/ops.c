@@ -11,6 +11,7 @@
 #include "kernel/sim.h"
 #include "ops/ops.h"
 #include "ops/rec.h"
+#include "ops/rec_profile.h"
 #include "ops/snap.h"
 
 /* `init` builds a new core: what belonged to the old one (its event file, anomalies and
@@ -76,6 +77,12 @@ void ops_detach(struct sim *s)
     struct ops *o = s->ops;
     if (o == NULL)
         return;
+    if (o->rec != NULL) {
+        /* The simulation thread has ended: the counts (its waits for the writer) are final. */
+        char d[1400];
+        rec_describe(o->rec, d, sizeof(d));
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", NULL, "recording ends: %s", d);
+    }
     rec_stop(o->rec);
     evf_run_free(&o->evf);
     free(o);
@@ -94,8 +101,7 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
             return -1;
         }
         char why[800];
-        struct evf_prog *p =
-            evf_load(cmd->args[1], &s->core->pool, &s->core->epoch, why, sizeof(why));
+        struct evf_prog *p = evf_load_for(cmd->args[1], s->core, why, sizeof(why));
         if (p == NULL) {
             snprintf(err, errlen, "event load: %s", why);
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
@@ -170,6 +176,27 @@ static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user
     return -1;
 }
 
+/* PATTERNS: each entry matching one at its model's rate; else the profile (NULL: default). */
+static int start_recording(struct sim *s, const char *path, const char *profile,
+                           const char (*patterns)[256], int npatterns, char *err, size_t errlen)
+{
+    struct rec_profile *p = malloc(sizeof(*p));
+    char why[800];
+    int rc = p == NULL ? -1
+             : npatterns > 0
+                 ? rec_profile_patterns(patterns, npatterns, p, why, sizeof(why))
+                 : rec_profile_load(s->core->cfg.spacecraft_dir,
+                                    profile != NULL ? profile : "default", p, why, sizeof(why));
+    if (rc != 0) {
+        snprintf(err, errlen, "record: %s", p == NULL ? "out of memory" : why);
+    } else {
+        s->ops->rec = rec_start(s, path, p, err, errlen);
+        rc = s->ops->rec == NULL ? -1 : 0;
+    }
+    free(p);
+    return rc;
+}
+
 static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
                       struct ctl_out *out, char *err, size_t errlen)
 {
@@ -212,19 +239,22 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
         gmtime_r(&now, &tm);
         strftime(path, sizeof(path), "artss-%Y%m%dT%H%M%SZ.db", &tm);
     }
-    o->rec = rec_start(s, path, cmd->args + 1, cmd->nargs - 1, o->batch, err, errlen);
-    if (o->rec == NULL)
+    const struct cl_opt *prof = cl_get_opt(cmd, "profile");
+    if (prof != NULL && cmd->nargs > 1) {
+        snprintf(err, errlen, "record start: give PATTERNs or --profile, not both");
+        return -1;
+    }
+    if (start_recording(s, path, prof != NULL ? prof->value : NULL, cmd->args + 1, cmd->nargs - 1,
+                        err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording started: %s", path);
     ctl_out_line(out, "recording %s", path);
     return 0;
 }
 
-int ops_record(struct sim *s, const char *path, char *err, size_t errlen)
+int ops_record(struct sim *s, const char *path, const char *profile, char *err, size_t errlen)
 {
-    struct ops *o = s->ops;
-    o->rec = rec_start(s, path, NULL, 0, o->batch, err, errlen);
-    if (o->rec == NULL)
+    if (start_recording(s, path, profile, NULL, 0, err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", "run", "recording started: %s", path);
     return 0;
