@@ -13,14 +13,17 @@
 #include "tmtc/tmdb.h"
 #include "util/strbuf.h"
 
-#define CON_PATH_MAX   1024
-#define CON_COOKIE     "artss_session"
-#define CON_MAX_SUB    256    /* values one client may subscribe to */
-#define CON_QUEUE      64     /* messages waiting to be sent to one client */
-#define CON_LIVE_SKIP  2      /* with this many messages waiting, live updates are dropped */
-#define CON_LIVE_US    200000 /* live update period: 5 Hz */
-#define CON_IN_MAX     (64 * 1024)
-#define CON_LAYOUT_MAX (48 * 1024)
+#define CON_PATH_MAX     1024
+#define CON_COOKIE       "artss_session"
+#define CON_MAX_SUB      256    /* values one client may subscribe to */
+#define CON_QUEUE        64     /* messages waiting to be sent to one client */
+#define CON_LIVE_SKIP    2      /* with this many messages waiting, live updates are dropped */
+#define CON_LIVE_US      200000 /* live update period: 5 Hz */
+#define CON_IN_MAX       (300 * 1024) /* an Open MCT object of up to CON_OBJ_MAX, and its key */
+#define CON_LAYOUT_MAX   (48 * 1024)
+#define CON_OBJ_MAX      (256 * 1024) /* one stored Open MCT object (con_store.c) */
+#define CON_HIST_SAMPLES 6000         /* rows of the history ring: 20 min at 5 Hz (con_hist.c) */
+#define CON_HIST_US      200000
 
 /* One copy of every pool value, shared by all clients: whatever the number of clients, the
  * console takes the simulator lock for it at most once per CON_SNAP_NS. */
@@ -35,6 +38,7 @@ struct con_snap {
     uint64_t gen;
     int count;
     double sim_s, speed;
+    double utc_ms; /* simulation time as UTC, ms since 1970 */
     char utc[48], state[16];
     struct con_snap_entry e[POOL_CAPACITY];
 };
@@ -48,12 +52,13 @@ struct con_server {
     uint16_t port;
     char users_path[CON_PATH_MAX], web_dir[CON_PATH_MAX], state_dir[CON_PATH_MAX];
     struct lws_http_mount mount_api, mount_files;
-    struct lws_protocols protocols[4];
+    struct lws_protocols protocols[5];
     struct con_sessions sessions;
     struct con_ratelimit rl;
     int nclients;
     bool page_missing;
     struct con_snap *snap;
+    struct con_hist *hist;
     int snap_misses; /* refreshes skipped in a row because the lock was busy */
 };
 
@@ -78,12 +83,36 @@ struct con_ws {
     struct tm_limits *sub_lim;  /* its limits, copied at subscription */
     struct tm_param *sub_param; /* the whole TM parameter, for its raw counts */
     uint64_t sub_gen;
+    long sub_seq; /* the client's id of its current subscription, echoed in every live update */
 };
 
 int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
                     size_t len);
 int con_api_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
                      size_t len);
+/* Static files of the web directory, gzip copies when the browser takes them (con_static.c). */
+int con_static_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
+                        size_t len);
+/* 1 when REL (a path below the web directory) has only safe characters and no "." component. */
+int con_static_path_ok(const char *rel);
+
+/* Messages to one client (con_ws.c): a new one with the headroom lws needs, queue it (a live
+ * update is dropped when the client is behind), or queue an error answer to request ID. */
+void con_ws_msg_new(struct strbuf *b);
+void con_ws_push(struct con_ws *w, struct strbuf *b, bool live);
+void con_ws_error(struct con_ws *w, const char *type, long id, const char *msg);
+/* Refreshes the shared snapshot when it is older than CON_SNAP_NS (con_ws.c). */
+void con_snap_refresh(struct con_server *srv);
+
+/* Requests of the Open MCT console (con_dict.c, con_hist.c, con_store.c). */
+bool con_ext_request(struct con_ws *w, const char *verb, char *args);
+void con_dict_send(struct con_ws *w, long id);
+struct con_hist *con_hist_start(struct con_server *srv);
+void con_hist_free(struct con_hist *h);
+void con_hist_request(struct con_ws *w, long id, const char *args);
+void con_hist_recordings(struct con_ws *w, long id);
+bool con_store_request(struct con_ws *w, const char *verb, long id, char *rest);
+double con_utc_ms(const struct simtime_epoch *ep, int64_t t_ns);
 
 /* The session of the request's cookie, or NULL. */
 struct con_session *con_request_session(struct con_server *srv, struct lws *wsi);

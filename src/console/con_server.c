@@ -259,11 +259,11 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
         "artss-api", con_api_callback, sizeof(struct con_http), 0, 0, NULL, 0};
     c->protocols[2] =
         (struct lws_protocols){"artss", con_ws_callback, sizeof(struct con_ws), 16384, 0, NULL, 0};
+    c->protocols[3] = (struct lws_protocols){"artss-files", con_static_callback, 0, 0, 0, NULL, 0};
     c->mount_files.mountpoint = "/";
     c->mount_files.mountpoint_len = 1;
-    c->mount_files.origin = c->web_dir;
-    c->mount_files.def = "index.html";
-    c->mount_files.origin_protocol = LWSMPRO_FILE;
+    c->mount_files.origin = "artss-files";
+    c->mount_files.origin_protocol = LWSMPRO_CALLBACK;
     c->mount_api.mount_next = &c->mount_files;
     c->mount_api.mountpoint = "/api";
     c->mount_api.mountpoint_len = 4;
@@ -291,8 +291,10 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     int port = vh != NULL ? lws_get_vhost_listen_port(vh) : -1;
     if (port > 0)
         c->port = (uint16_t)port;
-    if (pthread_create(&c->th, NULL, con_thread, c) != 0) {
+    c->hist = con_hist_start(c);
+    if (c->hist == NULL || pthread_create(&c->th, NULL, con_thread, c) != 0) {
         lws_context_destroy(c->ctx);
+        con_hist_free(c->hist);
         snprintf(err, errlen, "console: cannot start its thread");
         free(c->snap);
         free(c);
@@ -329,6 +331,7 @@ void con_server_stop(struct con_server *c)
     lws_cancel_service(c->ctx);
     pthread_join(c->th, NULL);
     lws_context_destroy(c->ctx);
+    con_hist_free(c->hist);
     free(c->snap);
     free(c);
 }

@@ -14,14 +14,14 @@
 #include "tmtc/tm_calib.h"
 #include "tmtc/tms.h"
 
-static void msg_new(struct strbuf *b)
+void con_ws_msg_new(struct strbuf *b)
 {
     static const char pad[LWS_PRE] = {0};
     sb_init(b);
     sb_add(b, pad, LWS_PRE);
 }
 
-static void q_push(struct con_ws *w, struct strbuf *b, bool live)
+void con_ws_push(struct con_ws *w, struct strbuf *b, bool live)
 {
     if (b->oom || w->qn >= CON_QUEUE || (live && w->qn >= CON_LIVE_SKIP)) {
         w->dropped++;
@@ -33,21 +33,21 @@ static void q_push(struct con_ws *w, struct strbuf *b, bool live)
     lws_callback_on_writable(w->wsi);
 }
 
-static void send_error(struct con_ws *w, const char *type, long id, const char *msg)
+void con_ws_error(struct con_ws *w, const char *type, long id, const char *msg)
 {
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"%s\",\"id\":%ld,\"ok\":false,\"error\":", type, id);
     con_json_str(&b, msg);
     sb_add(&b, "}", 1);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void send_hello(struct con_ws *w)
 {
     struct sim *s = w->srv->sim;
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_add(&b, "{\"t\":\"hello\",\"user\":", 20);
     con_json_str(&b, w->user);
     sb_printf(&b, ",\"role\":\"%s\",\"version\":\"%s\",\"grammar\":[", con_role_name(w->role),
@@ -88,7 +88,7 @@ static void send_hello(struct con_ws *w)
     sb_add(&b, "],\"spacecraft\":", 15);
     con_json_str(&b, sc);
     sb_add(&b, "}", 1);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 /* Finds the pool ids and TM limits of the subscription (again after an init). Lock held. */
@@ -111,7 +111,7 @@ static void resolve(struct con_ws *w)
 }
 
 /* Refreshes the shared snapshot when it is older than CON_SNAP_NS; one short lock. */
-static void snap_refresh(struct con_server *srv)
+void con_snap_refresh(struct con_server *srv)
 {
     struct con_snap *sn = srv->snap;
     int64_t now = con_now_ns();
@@ -138,6 +138,7 @@ static void snap_refresh(struct con_server *srv)
     sn->speed = s->speed;
     sn->gen = s->generation;
     simtime_format_utc(&s->core->epoch, s->core->t_ns, sn->utc, sizeof(sn->utc));
+    sn->utc_ms = con_utc_ms(&s->core->epoch, s->core->t_ns);
     snprintf(sn->state, sizeof(sn->state), "%s", sim_state_name(s->state));
     sim_unlock(s);
     sn->taken_ns = now;
@@ -163,7 +164,7 @@ static void send_live(struct con_ws *w)
     struct ev_entry *evs = malloc(64 * sizeof(*evs));
     if (evs == NULL)
         return;
-    snap_refresh(srv);
+    con_snap_refresh(srv);
     const struct con_snap *sn = srv->snap;
     if (w->sub_gen != sn->gen) { /* a new core: names may have moved (rare) */
         sim_lock(s);
@@ -177,12 +178,14 @@ static void send_live(struct con_ws *w)
     int nev = evlog_since(&s->log, w->ev_seq, evs, 64);
 
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_add(&b, "{\"t\":\"live\",\"sim_s\":", 20);
     con_json_num(&b, sim_s);
     sb_add(&b, ",\"utc\":", 7);
     con_json_str(&b, utc);
-    sb_printf(&b, ",\"state\":\"%s\",\"speed\":", state);
+    sb_add(&b, ",\"utc_ms\":", 10);
+    con_json_num(&b, sn->utc_ms);
+    sb_printf(&b, ",\"sub\":%ld,\"state\":\"%s\",\"speed\":", w->sub_seq, state);
     con_json_num(&b, speed);
     sb_printf(&b, ",\"gen\":%llu,\"dropped\":%llu,\"v\":[", (unsigned long long)gen,
               (unsigned long long)w->dropped);
@@ -227,13 +230,18 @@ static void send_live(struct con_ws *w)
     if (nev > 0)
         w->ev_seq = evs[nev - 1].seq;
     free(evs);
-    q_push(w, &b, true);
+    con_ws_push(w, &b, true);
 }
 
-/* "sub NAME NAME ...": replaces the client's subscription. */
+/* "sub [ID] NAME NAME ...": replaces the client's subscription. ID (a number: pool names never
+ * start with a digit) is echoed in every live update, so that the browser reads each update
+ * against the names it was made for, not against a list it has changed since. */
 static void do_sub(struct con_ws *w, char *args)
 {
     w->nsub = 0;
+    w->sub_seq = 0;
+    if (args[0] >= '0' && args[0] <= '9')
+        w->sub_seq = strtol(args, &args, 10);
     for (char *save = NULL, *t = strtok_r(args, " ", &save); t != NULL && w->nsub < CON_MAX_SUB;
          t = strtok_r(NULL, " ", &save))
         if (strlen(t) < POOL_NAME_MAX)
@@ -257,8 +265,8 @@ static void do_sub(struct con_ws *w, char *args)
     }
     sim_unlock(s);
     struct strbuf b;
-    msg_new(&b);
-    sb_add(&b, "{\"t\":\"sub\",\"items\":[", 20);
+    con_ws_msg_new(&b);
+    sb_printf(&b, "{\"t\":\"sub\",\"sub\":%ld,\"items\":[", w->sub_seq);
     for (int i = 0; i < w->nsub; i++) {
         sb_add(&b, i ? ",{\"name\":" : "{\"name\":", i ? 9 : 8);
         con_json_str(&b, w->sub[i]);
@@ -294,7 +302,7 @@ static void do_sub(struct con_ws *w, char *args)
     }
     sb_add(&b, "]}", 2);
     free(mnem), free(unit);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void layout_path(const struct con_ws *w, char *out, size_t len)
@@ -312,7 +320,7 @@ static void do_layout_get(struct con_ws *w)
     if (f != NULL)
         fclose(f);
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_add(&b, "{\"t\":\"layout\",\"layout\":", 23);
     if (n > 0) {
         text[n] = '\0';
@@ -321,7 +329,7 @@ static void do_layout_get(struct con_ws *w)
         sb_add(&b, "null", 4);
     sb_add(&b, "}", 1);
     free(text);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void do_layout_set(struct con_ws *w, const char *text)
@@ -331,7 +339,7 @@ static void do_layout_set(struct con_ws *w, const char *text)
     snprintf(tmp, sizeof(tmp), "%s.tmp", path);
     size_t n = strlen(text);
     if (n > CON_LAYOUT_MAX) {
-        send_error(w, "layout", 0, "layout too large");
+        con_ws_error(w, "layout", 0, "layout too large");
         return;
     }
     int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
@@ -342,13 +350,13 @@ static void do_layout_set(struct con_ws *w, const char *text)
     if (!ok) {
         char msg[CON_PATH_MAX + 200];
         snprintf(msg, sizeof(msg), "cannot save the layout to %s: %s", path, strerror(errno));
-        send_error(w, "layout", 0, msg);
+        con_ws_error(w, "layout", 0, msg);
         return;
     }
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"layout-saved\",\"bytes\":%zu}", n);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void do_check(struct con_ws *w, long id, const char *line)
@@ -359,7 +367,7 @@ static void do_check(struct con_ws *w, long id, const char *line)
     if (cmd == NULL)
         snprintf(err, sizeof(err), "out of memory");
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"check\",\"id\":%ld,\"ok\":%s", id, rc >= 0 ? "true" : "false");
     if (rc < 0) {
         sb_add(&b, ",\"error\":", 9);
@@ -372,7 +380,7 @@ static void do_check(struct con_ws *w, long id, const char *line)
     }
     sb_add(&b, "}", 1);
     free(cmd);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void do_cmd(struct con_ws *w, long id, const char *line)
@@ -420,11 +428,11 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
         }
     }
     struct strbuf b;
-    msg_new(&b);
+    con_ws_msg_new(&b);
     if (rc < 0) {
         ctl_out_free(&o);
         free(cmd);
-        send_error(w, "reply", id, err);
+        con_ws_error(w, "reply", id, err);
         sb_free(&b);
         return;
     }
@@ -445,7 +453,7 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
     sb_add(&b, "]}", 2);
     ctl_out_free(&o);
     free(cmd);
-    q_push(w, &b, false);
+    con_ws_push(w, &b, false);
 }
 
 static void handle_msg(struct con_ws *w, char *msg)
@@ -468,8 +476,8 @@ static void handle_msg(struct con_ws *w, char *msg)
         do_layout_get(w);
     } else if (strcmp(msg, "layout-set") == 0) {
         do_layout_set(w, args);
-    } else {
-        send_error(w, "error", 0, "unknown request");
+    } else if (!con_ext_request(w, msg, args)) {
+        con_ws_error(w, "error", 0, "unknown request");
     }
 }
 
@@ -543,7 +551,7 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         if (!lws_is_final_fragment(wsi) || lws_remaining_packet_payload(wsi) > 0)
             return 0;
         if (w->in_overflow)
-            send_error(w, "error", 0, "request too long");
+            con_ws_error(w, "error", 0, "request too long");
         else {
             w->in[w->inlen] = '\0';
             handle_msg(w, w->in);
