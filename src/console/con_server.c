@@ -217,6 +217,24 @@ static void lws_log(int level, const char *line)
     fprintf(stderr, "artss console (libwebsockets): %s", line);
 }
 
+/* The security headers of every response: libwebsockets' best-practice set, relaxed only where
+ * Open MCT needs it. Its Vue components insert style rules at run time (style-src
+ * 'unsafe-inline') and it compiles Vue templates at run time (script-src 'unsafe-eval'). Scripts
+ * still come only from this server, and no inline script runs. */
+static const struct lws_protocol_vhost_options *con_security_headers(void)
+{
+    static const struct lws_protocol_vhost_options h[] = {
+        {&h[1], NULL, "content-security-policy:",
+         "default-src 'none'; script-src 'self' 'unsafe-eval'; style-src 'self' 'unsafe-inline'; "
+         "img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; "
+         "worker-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'self'"},
+        {&h[2], NULL, "x-content-type-options:", "nosniff"},
+        {&h[3], NULL, "x-frame-options:", "deny"},
+        {NULL, NULL, "referrer-policy:", "no-referrer"},
+    };
+    return h;
+}
+
 struct con_server *con_server_start(struct sim *s, const struct con_config *cfg, char *err,
                                     size_t errlen)
 {
@@ -264,7 +282,8 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     c->mount_files.mountpoint_len = 1;
     c->mount_files.origin = "artss-files";
     c->mount_files.origin_protocol = LWSMPRO_CALLBACK;
-    c->mount_api.mount_next = &c->mount_files;
+    /* lws takes the last matching callback mount (not the longest): "/" first, "/api" after. */
+    c->mount_files.mount_next = &c->mount_api;
     c->mount_api.mountpoint = "/api";
     c->mount_api.mountpoint_len = 4;
     c->mount_api.origin = "artss-api";
@@ -276,9 +295,11 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     info.port = c->port;
     info.iface = c->host;
     info.protocols = c->protocols;
-    info.mounts = &c->mount_api;
+    info.mounts = &c->mount_files;
     info.user = c;
-    info.options = LWS_SERVER_OPTION_HTTP_HEADERS_SECURITY_BEST_PRACTICES_ENFORCE;
+    info.headers = con_security_headers();
+    /* Files go out in 64 KiB pieces, not 4 KiB: Open MCT's script arrives in 17 writes. */
+    info.pt_serv_buf_size = 65536;
     c->ctx = lws_create_context(&info);
     if (c->ctx == NULL) {
         snprintf(err, errlen, "console: cannot listen on %s:%u (in use, or a bad address)", c->host,

@@ -1,5 +1,12 @@
-// The WebSocket to artss: requests with ids, replies matched to them, reconnection after a drop
-// (and saying so), and the one subscription of values that every window shares.
+// The WebSocket to artss: requests with ids and their answers, the one subscription of pool
+// values that every display shares, and reconnection with backoff that says why it was needed.
+//
+// Subscriptions carry an id ("sub ID NAME..."); every live update names the id it was made for,
+// and is read against that subscription's names, kept until a newer one has been answered. An
+// update already on its way when the list changes is therefore never read against the new
+// names (the defect of the first console, where one update in fifty showed a wrong value).
+const BACKOFF_MS = [500, 1000, 2000, 4000, 8000, 15000];
+
 export class Conn {
   constructor(onStatus) {
     this.onStatus = onStatus;
@@ -7,67 +14,91 @@ export class Conn {
     this.pending = new Map();
     this.nextId = 1;
     this.ws = null;
-    this.names = [];       // the subscription, in the order the server sends values
-    this.values = new Map(); // name -> {eng, raw, valid, lim, forced} (latest)
-    this.meta = new Map();   // name -> {unit, tm, known, lim}
+    this.names = [];          // the newest subscription
+    this.subSeq = 0;
+    this.subs = new Map();    // id -> names, for updates of subscriptions not yet superseded
+    this.values = new Map();  // name -> {eng, raw, valid, lim, forced} (latest)
     this.closedByUs = false;
-    this.everOpen = false;
+    this.attempt = 0;
+    this.stats = { live: 0, unmatched: 0, dropped: 0, reconnects: 0, lastReason: "" };
   }
   on(type, fn) { (this.handlers[type] ||= []).push(fn); }
+  off(type, fn) { this.handlers[type] = (this.handlers[type] || []).filter((f) => f !== fn); }
   emit(type, msg) { for (const fn of this.handlers[type] || []) fn(msg); }
   open() {
     const url = (location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/ws";
     const ws = new WebSocket(url, "artss");
     this.ws = ws;
     ws.onopen = () => {
-      this.everOpen = true;
+      this.attempt = 0;
       this.onStatus("ok", "connected");
-      if (this.names.length) ws.send("sub " + this.names.join(" "));
+      this.emit("open", {});
+      if (this.names.length) this.sendSub();
     };
     ws.onmessage = (ev) => this.receive(JSON.parse(ev.data));
-    ws.onclose = () => {
+    ws.onclose = (ev) => {
       for (const [, p] of this.pending) p.reject(new Error("connection lost"));
       this.pending.clear();
-      if (this.closedByUs) return;
-      this.onStatus("bad", "connection lost - reconnecting");
-      this.emit("lost", {});
-      setTimeout(() => this.open(), 1000);
+      if (this.closedByUs || this.ws !== ws) return;
+      // The reason: what the server or the browser gave, else what a closed socket usually means.
+      const reason = ev.reason || (ev.code === 1006 ? "the simulator stopped or the network dropped"
+        : `closed (code ${ev.code})`);
+      const wait = BACKOFF_MS[Math.min(this.attempt, BACKOFF_MS.length - 1)];
+      this.attempt++;
+      this.stats.reconnects++;
+      this.stats.lastReason = reason;
+      this.onStatus("bad", `connection lost: ${reason}; retrying in ${(wait / 1000).toFixed(1)} s`);
+      this.emit("lost", { reason });
+      this.timer = setTimeout(() => this.open(), wait);
     };
   }
-  close() { this.closedByUs = true; if (this.ws) this.ws.close(); }
+  close() { this.closedByUs = true; clearTimeout(this.timer); if (this.ws) this.ws.close(); }
   receive(m) {
-    if ((m.t === "reply" || m.t === "check") && this.pending.has(m.id)) {
-      this.pending.get(m.id).resolve(m);
+    if (m.t !== "live" && m.id && this.pending.has(m.id)) {
+      const p = this.pending.get(m.id);
       this.pending.delete(m.id);
+      if (m.ok === false && m.t !== "reply" && m.t !== "check") p.reject(new Error(m.error));
+      else p.resolve(m);
       return;
     }
-    if (m.t === "sub") for (const it of m.items) this.meta.set(it.name, it);
+    if (m.t === "sub") {
+      // The server has the new list: older ones can no longer arrive after this message.
+      for (const k of this.subs.keys()) if (k < m.sub) this.subs.delete(k);
+    }
     if (m.t === "live") {
-      m.v.forEach((v, i) => {
-        const n = this.names[i];
-        if (n === undefined) return;
-        this.values.set(n, v === null ? null
+      this.stats.live++;
+      this.stats.dropped = m.dropped;
+      const names = this.subs.get(m.sub);
+      if (!names) this.stats.unmatched++;
+      else m.v.forEach((v, i) => {
+        this.values.set(names[i], v === null ? null
           : { eng: v[0], raw: v[1], valid: !!v[2], lim: v[3], forced: !!v[4] });
       });
+      m.names = names || [];
     }
     this.emit(m.t, m);
   }
-  request(kind, line) {
+  request(kind, line = "") {
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       if (!this.ws || this.ws.readyState !== WebSocket.OPEN) { reject(new Error("not connected")); return; }
       this.pending.set(id, { resolve, reject });
-      this.ws.send(`${kind} ${id} ${line}`);
+      this.ws.send(`${kind} ${id}${line === "" ? "" : " " + line}`);
     });
   }
   check(line) { return this.request("check", line); }
   cmd(line) { return this.request("cmd", line); }
   send(text) { if (this.ws && this.ws.readyState === WebSocket.OPEN) this.ws.send(text); }
+  sendSub() {
+    this.subSeq++;
+    this.subs.set(this.subSeq, this.names);
+    this.send(`sub ${this.subSeq} ${this.names.join(" ")}`);
+  }
   subscribe(names) {
-    const uniq = [...new Set(names)].filter((n) => /^[A-Z0-9_.]+$/.test(n)).slice(0, 256);
+    const uniq = [...new Set(names)].filter((n) => /^[A-Z][A-Z0-9_.]*$/.test(n)).slice(0, 256);
     if (uniq.join(" ") === this.names.join(" ")) return;
     this.names = uniq;
-    this.send("sub " + uniq.join(" "));
+    this.sendSub();
   }
   value(name) { return this.values.get(name); }
   num(name) { const v = this.values.get(name); return v ? v.eng : NaN; }

@@ -1,12 +1,35 @@
 // Ground track: an equirectangular Earth map (Natural Earth land polygons from the world-atlas
 // package, public domain), graticule, the night side from the Sun's direction, the
-// sub-satellite trajectory and the current position. No map tiles are fetched.
+// sub-satellite trajectory and the current position, and each ground station with its
+// visibility circle: the sub-satellite points from which the station sees the satellite above
+// its minimum elevation, for the satellite's current orbit radius. No map tiles are fetched.
 import { feature } from "topojson-client";
 import land110 from "world-atlas/land-110m.json";
 import { subsolar } from "./astro.js";
+import ground from "./ground.json";
 
 const land = feature(land110, land110.objects.land);
-const NAMES = ["FDM.LON", "FDM.LAT", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
+const NAMES = ["FDM.LON", "FDM.LAT", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
+const D2R = Math.PI / 180, RE = 6378.137;
+
+// Earth central angle from a station to the edge of its visibility for a satellite at radius r:
+// lambda = acos(RE cos(el) / r) - el (spherical Earth).
+export function visibilityAngleDeg(rKm, minElDeg) {
+  const el = minElDeg * D2R;
+  return (Math.acos((RE * Math.cos(el)) / rKm) - el) / D2R;
+}
+
+// Points (lon, lat in degrees) of the small circle of angular radius lam around (lat0, lon0).
+function smallCircle(lat0, lon0, lam) {
+  const out = [], p = lat0 * D2R, l = lam * D2R;
+  for (let a = 0; a <= 360; a += 4) {
+    const az = a * D2R;
+    const lat = Math.asin(Math.sin(p) * Math.cos(l) + Math.cos(p) * Math.sin(l) * Math.cos(az));
+    const lon = lon0 * D2R + Math.atan2(Math.sin(az) * Math.sin(l) * Math.cos(p), Math.cos(l) - Math.sin(p) * Math.sin(lat));
+    out.push([((lon / D2R + 540) % 360) - 180, lat / D2R]);
+  }
+  return out;
+}
 
 export function groundTrack(ctx, el) {
   const cv = document.createElement("canvas");
@@ -15,7 +38,8 @@ export function groundTrack(ctx, el) {
   const track = [];
   let last = null;
   const resize = () => {
-    const w = Math.max(300, el.parentElement.clientWidth - 16);
+    // The whole map in the view: 2:1, as large as the view's width and height allow.
+    const w = Math.max(200, Math.min(el.clientWidth - 4, 2 * (el.clientHeight - 4)));
     cv.width = w; cv.height = Math.round(w / 2);
     draw();
   };
@@ -45,6 +69,14 @@ export function groundTrack(ctx, el) {
       }
       g.fillStyle = "#ffd700"; g.beginPath(); g.arc(X(slon), Y(slat), 6, 0, 7); g.fill();
     }
+    if (last && last.r > RE) for (const st of ground.stations) {
+      const lam = visibilityAngleDeg(last.r, st.min_el_deg), pts = smallCircle(st.lat, st.lon, lam);
+      g.strokeStyle = "#7fc8ff"; g.lineWidth = 1.5; g.setLineDash([5, 4]); g.beginPath();
+      pts.forEach(([lo, la], i) => (i && Math.abs(lo - pts[i - 1][0]) < 180 ? g.lineTo(X(lo), Y(la)) : g.moveTo(X(lo), Y(la))));
+      g.stroke(); g.setLineDash([]);
+      g.fillStyle = "#7fc8ff"; g.fillRect(X(st.lon) - 3, Y(st.lat) - 3, 6, 6);
+      g.font = "11px sans-serif"; g.fillText(st.name, X(st.lon) + 5, Y(st.lat) - 4);
+    }
     g.strokeStyle = "#ff5050"; g.lineWidth = 2; g.beginPath();
     track.forEach(([lo, la], i) => {
       if (i && Math.abs(lo - track[i - 1][0]) > 180) g.moveTo(X(lo), Y(la));
@@ -71,7 +103,7 @@ export function groundTrack(ctx, el) {
       if (track.length > 20000) track.shift();
       const sun = subsolar([n("FDM.SUN_ECI_X"), n("FDM.SUN_ECI_Y"), n("FDM.SUN_ECI_Z")],
         [n("FDM.R_ECI_X"), n("FDM.R_ECI_Y")], lon);
-      last = { sun };
+      last = { sun, r: Math.hypot(n("FDM.R_ECI_X"), n("FDM.R_ECI_Y"), n("FDM.R_ECI_Z")) };
       draw();
     },
     resize,

@@ -1,15 +1,21 @@
-// Log display: the simulator's event log, live, filtered by severity and source.
+// Log display: the simulator's event log, live, filtered by severity and source, and searched
+// (every word of the search must appear in the line, in any case).
 const SEV = ["debug", "info", "warning", "error"];
 export function logview(ctx, body) {
   body.innerHTML = `<div class="tools">severity <select data-testid="log-sev">
     ${SEV.map((s) => `<option ${s === "info" ? "selected" : ""}>${s}</option>`).join("")}</select>
     source <select data-testid="log-src"><option value="">all</option></select>
-    <label><input type="checkbox" checked class="follow"> follow</label></div>
+    search <input data-testid="log-search" class="search" placeholder="words to find" size="16">
+    <label><input type="checkbox" checked class="follow"> follow</label><span class="count" data-testid="log-count"></span></div>
     <div class="log-rows" data-testid="log-rows"></div>`;
   const rows = body.querySelector(".log-rows"), sev = body.querySelector("[data-testid=log-sev]"),
     src = body.querySelector("[data-testid=log-src]"), follow = body.querySelector(".follow");
+  const search = body.querySelector(".search"), count = body.querySelector(".count");
   const sources = new Set();
-  const shown = (e) => SEV.indexOf(e.sev) >= SEV.indexOf(sev.value) && (!src.value || src.value === e.src);
+  const words = () => search.value.toLowerCase().split(/\s+/).filter(Boolean);
+  let want = [];
+  const shown = (e) => SEV.indexOf(e.sev) >= SEV.indexOf(sev.value) && (!src.value || src.value === e.src) &&
+    want.every((w) => `${e.src} ${e.user} ${e.text}`.toLowerCase().includes(w));
   const line = (e) => {
     const d = document.createElement("div");
     d.className = "sev-" + e.sev;
@@ -19,10 +25,13 @@ export function logview(ctx, body) {
   };
   const redraw = () => {
     rows.innerHTML = "";
+    want = words();
     for (const e of ctx.events) if (shown(e)) rows.append(line(e));
-    if (follow.checked) body.scrollTop = body.scrollHeight;
+    count.textContent = ` ${rows.childElementCount} shown`;
+    if (follow.checked) rows.scrollTop = rows.scrollHeight;
   };
   sev.onchange = src.onchange = redraw;
+  search.oninput = redraw;
   redraw();
   return {
     names: () => [],
@@ -37,7 +46,8 @@ export function logview(ctx, body) {
         if (shown(e)) rows.append(line(e));
       }
       while (rows.childElementCount > 2000) rows.firstChild.remove();
-      if (list.length && follow.checked) body.scrollTop = body.scrollHeight;
+      count.textContent = ` ${rows.childElementCount} shown`;
+      if (list.length && follow.checked) rows.scrollTop = rows.scrollHeight;
     },
     update() {},
     destroy() {},

@@ -1,34 +1,27 @@
-// The console page: login, then the desk of windows fed by one WebSocket. The layout (open
-// windows, their places, telemetry tables, trend variables) is the user's and lives on the server.
+// The console page: our own small login (so the first page costs little), then NASA Open MCT as
+// the shell with the ARTSS plugin: the spacecraft's objects, real-time and historical telemetry,
+// limits, alarms, per-user persistence on the simulator, and the ARTSS views.
 import "./style.css";
 import { Conn } from "./conn.js";
-import { makeWindow } from "./wm.js";
-import { commander } from "./commander.js";
-import { telemetry } from "./telemetry.js";
-import { logview } from "./log.js";
-import { trends } from "./trends.js";
-import { sensorView } from "./sensor.js";
-import { attitude3d, orbit3d } from "./view3d.js";
+import { ArtssObjects, NS, VIEW_KINDS } from "./omct/objects.js";
+import { SimClock, Watch, telemetryProvider } from "./omct/telemetry.js";
+import { PUB_NS, loadStores, publishedProvider, userProvider } from "./omct/persist.js";
+import { faultSystem } from "./omct/faults.js";
+import { installViews } from "./omct/views.js";
 
-const KINDS = {
-  commander: { title: "Commander", make: commander, geom: { x: 10, y: 10, w: 560, h: 300 } },
-  telemetry: { title: "Telemetry", make: telemetry, geom: { x: 580, y: 10, w: 560, h: 420 } },
-  log: { title: "Event log", make: logview, geom: { x: 10, y: 320, w: 560, h: 300 } },
-  trends: { title: "Trends", make: trends, geom: { x: 580, y: 440, w: 560, h: 340 } },
-  sensor: { title: "Sensor view", make: sensorView, geom: { x: 1150, y: 10, w: 460, h: 360 } },
-  attitude: { title: "3D attitude", make: attitude3d, geom: { x: 1150, y: 380, w: 460, h: 360 } },
-  orbit: { title: "3D orbit", make: orbit3d, geom: { x: 10, y: 630, w: 560, h: 360 } },
-};
 const $ = (id) => document.getElementById(id);
+const REASON_KEY = "artss.session-ended";
 
 async function api(path, opts) {
   const r = await fetch("api/" + path, { credentials: "same-origin", ...opts });
   return { status: r.status, body: await r.json().catch(() => ({})) };
 }
 
-function showLogin() {
+function showLogin(reason) {
   $("console").hidden = true;
   $("login").hidden = false;
+  $("login-reason").textContent = reason || sessionStorage.getItem(REASON_KEY) || "";
+  sessionStorage.removeItem(REASON_KEY);
   $("login-user").focus();
 }
 
@@ -37,108 +30,136 @@ $("login-form").addEventListener("submit", async (e) => {
   const body = new URLSearchParams({ user: $("login-user").value, password: $("login-password").value });
   const r = await api("login", { method: "POST", body, headers: { "content-type": "application/x-www-form-urlencoded" } });
   $("login-password").value = "";
-  if (r.status === 200) { $("login-error").textContent = ""; start(r.body); }
-  else $("login-error").textContent = r.body.error || "login failed (" + r.status + ")";
+  if (r.status !== 200) { $("login-error").textContent = r.body.error || "login failed (" + r.status + ")"; return; }
+  $("login-error").textContent = "";
+  // Open MCT cannot be started twice in one page: a console that ran before this login (the
+  // session ended under it) is replaced by a fresh page, never left running beneath a new one.
+  if (window.__artssStarted) location.reload();
+  else start(r.body);
 });
 
-function start(who) {
+const loadScript = (src) => new Promise((resolve, reject) => {
+  const s = document.createElement("script");
+  s.src = src;
+  s.onload = resolve;
+  s.onerror = () => reject(new Error("cannot load " + src));
+  document.head.append(s);
+});
+
+async function start(who) {
+  window.__artssStarted = true;
   $("login").hidden = true;
   $("console").hidden = false;
   $("st-user").textContent = `${who.user} (${who.role})`;
-  const ctx = { user: who.user, role: who.role, layout: null, events: [], windows: [] };
   const conn = new Conn((cls, text) => { const c = $("st-conn"); c.className = "conn " + cls; c.textContent = text; });
-  ctx.conn = conn;
-  window.__artssConn = conn; // for the browser tests (reconnection)
-  const desk = $("desk");
-  let saveTimer = null;
-  ctx.saveLayout = () => {
-    ctx.resubscribe();
-    clearTimeout(saveTimer);
-    saveTimer = setTimeout(() => conn.send("layout-set " + JSON.stringify(ctx.layout)), 100);
-  };
-  ctx.resubscribe = () => conn.subscribe(ctx.windows.flatMap((w) => w.impl.names()));
-  const open = (entry) => {
-    const k = KINDS[entry.kind];
-    if (!k) return;
-    const rec = { entry };
-    const win = makeWindow(desk, entry.kind, k.title, entry.geom || k.geom,
-      () => { ctx.windows = ctx.windows.filter((w) => w !== rec); ctx.layout.open = ctx.layout.open.filter((e) => e !== entry); ctx.saveLayout(); },
-      (g) => { entry.geom = g; clearTimeout(saveTimer); saveTimer = setTimeout(() => conn.send("layout-set " + JSON.stringify(ctx.layout)), 500); });
-    entry.state ||= {};
-    rec.impl = k.make(ctx, win.body, entry.state);
-    ctx.windows.push(rec);
-  };
-  const buttons = $("win-buttons");
-  buttons.innerHTML = "";
-  for (const [kind, k] of Object.entries(KINDS)) {
-    const b = document.createElement("button");
-    b.textContent = k.title;
-    b.setAttribute("data-testid", "open-" + kind);
-    b.onclick = () => {
-      // A second window of a kind opens a little below and right of the first.
-      const same = ctx.layout.open.filter((e) => e.kind === kind).length;
-      const entry = { kind, geom: { ...k.geom, x: k.geom.x + 30 * same, y: k.geom.y + 30 * same }, state: {} };
-      ctx.layout.open.push(entry);
-      open(entry);
-      ctx.saveLayout();
-    };
-    buttons.append(b);
-  }
-  $("logout").onclick = async () => { conn.close(); await api("logout", { method: "POST" }); location.reload(); };
-
+  window.__artssConn = conn; // for the browser tests (statistics, reconnection)
+  const ctx = { conn, user: who.user, role: who.role, events: [], views: new Set(), lastLive: null, clock: new SimClock() };
+  ctx.watch = new Watch(conn);
+  const opened = new Promise((r) => conn.on("open", r));
+  const firstLive = new Promise((r) => conn.on("live", r));
   conn.on("hello", (m) => {
     $("st-sc").textContent = "spacecraft " + m.spacecraft;
-    let dl = $("pool-names");
-    if (!dl) { dl = document.createElement("datalist"); dl.id = "pool-names"; document.body.append(dl); }
-    dl.innerHTML = "";
-    for (const [n, u] of m.names) { const o = document.createElement("option"); o.value = n; o.label = u; dl.append(o); }
     let cw = $("cmd-words");
     if (!cw) { cw = document.createElement("datalist"); cw.id = "cmd-words"; document.body.append(cw); }
     cw.innerHTML = "";
     for (const g of m.grammar) { const o = document.createElement("option"); o.value = g.word; o.label = g.summary; cw.append(o); }
-    if (ctx.layout === null) conn.send("layout-get");
-  });
-  conn.on("layout", (m) => {
-    if (ctx.layout !== null) return;
-    let l = null;
-    try { l = m.layout ? JSON.parse(m.layout) : null; } catch { l = null; }
-    ctx.layout = l && Array.isArray(l.open) ? l : { open: [], tables: [] };
-    ctx.layout.tables ||= [];
-    if (!ctx.layout.tables.length) ctx.layout.tables.push({ title: "Main", names: ["SIM.TIME", "TC.ACC_COUNT", "TC.REJ_COUNT", "FDM.ROLL", "FDM.PITCH", "FDM.YAW"] });
-    if (!l) ctx.layout.open.push({ kind: "commander" }, { kind: "telemetry" }, { kind: "log" });
-    // #only=KIND: that one window filling the page (e.g. a 3D monitor on its own screen). It
-    // shares the saved tables and window settings; the saved desk's open windows stay as they are.
-    const only = (location.hash.match(/^#only=(\w+)$/) || [])[1];
-    if (only && KINDS[only]) {
-      const saved = ctx.layout.open.find((e) => e.kind === only);
-      const entry = { kind: only, state: saved ? saved.state : {}, geom: { x: 0, y: 0, w: innerWidth - 2, h: innerHeight - 40 } };
-      buttons.hidden = true;
-      open(entry);
-      ctx.resubscribe();
-      return;
-    }
-    for (const e of ctx.layout.open) open(e);
-    ctx.resubscribe();
   });
   conn.on("live", (m) => {
     $("st-sim").textContent = m.sim_s.toFixed(2);
     $("st-utc").textContent = m.utc;
     $("st-state").textContent = m.state;
     $("st-speed").textContent = m.speed === 0 ? "max" : m.speed + "x";
+    if (m.utc_ms !== ctx.clock.currentValue()) ctx.clock.tick(m.utc_ms);
+    ctx.lastLive = m;
     if (m.ev.length) {
       ctx.events.push(...m.ev);
       if (ctx.events.length > 2000) ctx.events.splice(0, ctx.events.length - 2000);
     }
-    for (const w of ctx.windows) {
-      if (m.ev.length && w.impl.events) w.impl.events(m.ev);
-      try { w.impl.update(m); } catch (err) { console.error(err); }
+    for (const v of ctx.views) {
+      try { if (m.ev.length && v.events) v.events(m.ev); v.update(m); } catch (err) { console.error(err); }
     }
   });
-  conn.on("lost", async () => {
+  conn.on("lost", async ({ reason }) => {
     const r = await api("whoami").catch(() => ({ status: 0 }));
-    if (r.status === 401) { conn.close(); showLogin(); }
+    if (r.status === 401) {
+      conn.close();
+      const why = `Your session ended (${reason}): the simulator restarted or you were logged out. Log in again.`;
+      sessionStorage.setItem(REASON_KEY, why);
+      showLogin(why);
+    }
   });
+  $("logout").onclick = async () => {
+    conn.close();
+    await api("logout", { method: "POST" });
+    sessionStorage.setItem(REASON_KEY, "You logged out.");
+    location.hash = "";
+    location.reload();
+  };
   conn.open();
+  await opened;
+  const [dict, recs, stores] = await Promise.all([conn.request("dict"), conn.request("recs"), loadStores(conn), firstLive,
+    loadScript("openmct/openmct.js")]);
+  const objs = new ArtssObjects(dict, recs.recs);
+  ctx.objs = objs;
+  const openmct = window.openmct;
+  window.__artssOpenmct = openmct;
+  openmct.setAssetPath("openmct/");
+  openmct.install(openmct.plugins.Espresso());
+  openmct.install(openmct.plugins.UTCTimeSystem());
+  openmct.install(openmct.plugins.LADTable());
+  openmct.install(openmct.plugins.DisplayLayout({ showAsView: ["summary-widget"] }));
+  openmct.install(openmct.plugins.FaultManagement());
+  openmct.install(openmct.plugins.MyItems());
+  openmct.time.addClock(ctx.clock);
+  const now = ctx.clock.currentValue();
+  openmct.install(openmct.plugins.Conductor({ menuOptions: [
+    { name: "Real-time", timeSystem: "utc", clock: "artss.sim", clockOffsets: { start: -15 * 60 * 1000, end: 30 * 1000 } },
+    { name: "Fixed", timeSystem: "utc", bounds: { start: now - 30 * 60 * 1000, end: now } },
+  ] }));
+  openmct.user.setProvider({
+    isLoggedIn: () => true,
+    getCurrentUser: () => Promise.resolve({ getId: () => who.user, getName: () => who.user }),
+    hasRole: (role) => Promise.resolve(role === who.role),
+    getPossibleRoles: () => Promise.resolve([who.role]),
+    canProvideStatusForRole: () => false,
+    canSetPollQuestion: () => false,
+    on() {}, off() {},
+  });
+  openmct.types.addType("artss.telemetry", { name: "ARTSS telemetry point", description: "A pool entry of the simulator (a TM parameter when it has a mnemonic)", cssClass: "icon-telemetry", creatable: false });
+  openmct.types.addType("artss.recorded", { name: "ARTSS recorded point", description: "A pool entry in an SQLite recording", cssClass: "icon-telemetry", creatable: false });
+  openmct.objects.addProvider(NS, { get: (identifier) => Promise.resolve(structuredClone(objs.get(identifier))) });
+  openmct.objects.addRoot(objs.root, openmct.priority.HIGH);
+  openmct.objects.addProvider("", userProvider(conn, stores.mine));
+  if (stores.published.has("mine")) {
+    const pub = stores.published.get("mine");
+    pub.name = "Published desk";
+    pub.location = "ROOT";
+    openmct.objects.addProvider(PUB_NS, publishedProvider(stores.published));
+    openmct.objects.addRoot({ namespace: PUB_NS, key: "mine" }, openmct.priority.HIGH);
+  }
+  openmct.telemetry.addProvider(telemetryProvider(ctx));
+  ctx.confirm = (message, label) => new Promise((resolve) => {
+    const d = openmct.overlays.dialog({ iconClass: "alert", message, buttons: [
+      { label, emphasis: true, callback: () => { d.dismiss(); resolve(true); } },
+      { label: "Cancel", callback: () => { d.dismiss(); resolve(false); } }] });
+  });
+  ctx.note = (text) => openmct.notifications.info(text);
+  faultSystem(openmct, ctx);
+  installViews(openmct, ctx);
+  if (who.role === "instructor") {
+    $("publish").hidden = false;
+    $("publish").onclick = async () => {
+      if (!(await ctx.confirm("Publish your My Items as the desk every user sees? It replaces the desk published before.", "Publish"))) return;
+      const r = await conn.request("publish").catch((e) => ({ error: e.message }));
+      openmct.notifications.info(r.error ? "publish: " + r.error : `published ${r.objects} objects`);
+    };
+  }
+  if (!/#\/browse\//.test(location.hash)) {
+    location.hash = "#/browse/" + (stores.published.has("mine") ? `${PUB_NS}:mine` : objs.deskPath("ops"));
+  }
+  openmct.start($("omct"));
+  document.body.dataset.ready = "1";
+  window.__artssViews = Object.keys(VIEW_KINDS);
 }
 
 api("whoami").then((r) => (r.status === 200 ? start(r.body) : showLogin()));

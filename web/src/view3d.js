@@ -5,7 +5,8 @@
 import * as THREE from "three";
 
 const RE = 6378.137;
-const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "FDM.YAW"];
+const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "FDM.YAW",
+  "FDM.NADIR_B_X", "FDM.NADIR_B_Y", "FDM.NADIR_B_Z", "FDM.SUN_B_X", "FDM.SUN_B_Y", "FDM.SUN_B_Z"];
 const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
 
 function axes(len, colors, labels) {
@@ -86,6 +87,11 @@ export function attitude3d(ctx, body) {
     dish.rotation.x = Math.PI; dish.position.set(x, 0, 0.8 + r); sat.add(dish);
   }
   sat.add(axes(3, [0xff4040, 0x40ff40, 0x4080ff], ["X", "Y", "Z"]));
+  // Nadir (cyan) and Sun (yellow) directions in body axes: children of the satellite, so they
+  // turn with it into GCRS; on station the nadir arrow lies along +Z.
+  const nadir = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 4.2, 0x40e0e0, 0.4, 0.2);
+  const sunDir = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 4.2, 0xffd700, 0.4, 0.2);
+  sat.add(nadir, sunDir);
   scene.add(sat);
   const info = document.createElement("div");
   info.style.cssText = "position:absolute;left:8px;top:6px;font:12px ui-monospace,monospace;color:#dde;pointer-events:none";
@@ -97,8 +103,12 @@ export function attitude3d(ctx, body) {
     update() {
       const q = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3"].map((n) => ctx.conn.num(n));
       if (q.every(isFinite)) sat.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
+      const vec = (p) => ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.${p}_B_${a}`));
+      const nb = vec("NADIR"), sb = vec("SUN");
+      if (nb.every(isFinite) && Math.hypot(...nb) > 0) nadir.setDirection(new THREE.Vector3(...nb).normalize());
+      if (sb.every(isFinite) && Math.hypot(...sb) > 0) sunDir.setDirection(new THREE.Vector3(...sb).normalize());
       const f = (n) => ctx.conn.num(n).toFixed(3);
-      info.textContent = `q ${q.map((x) => x.toFixed(4)).join(" ")}\nroll ${f("FDM.ROLL")} pitch ${f("FDM.PITCH")} yaw ${f("FDM.YAW")} deg`;
+      info.textContent = `q ${q.map((x) => x.toFixed(4)).join(" ")}\nroll ${f("FDM.ROLL")} pitch ${f("FDM.PITCH")} yaw ${f("FDM.YAW")} deg\nnadir (cyan) and Sun (yellow) in body axes`;
       info.style.whiteSpace = "pre";
       draw();
     },
@@ -124,7 +134,7 @@ export function orbit3d(ctx, body) {
   scene.add(sat);
   const sunArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), RE * 4, 0xffd700, RE * 0.5, RE * 0.25);
   scene.add(sunArrow);
-  let n = 0, lastR = null;
+  let n = 0, lastR = null, framed = 0;
   const draw = () => renderer.render(scene, cam);
   draw();
   return {
@@ -132,6 +142,10 @@ export function orbit3d(ctx, body) {
     update() {
       const r = ORB.slice(0, 3).map((k) => ctx.conn.num(k)), s = ORB.slice(3).map((k) => ctx.conn.num(k));
       if (r.every(isFinite)) {
+        // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
+        // the radius changes by a tenth (a transfer orbit), not on every update (user's zoom).
+        const rad = Math.hypot(...r);
+        if (!framed || Math.abs(rad - framed) > 0.1 * framed) { cam.position.setLength(2.4 * rad); framed = rad; }
         sat.position.set(...r);
         if (!lastR || Math.hypot(r[0] - lastR[0], r[1] - lastR[1], r[2] - lastR[2]) > 50) {
           if (n === N) { pos.copyWithin(0, 3); n--; }
