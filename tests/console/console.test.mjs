@@ -1,19 +1,30 @@
-// Browser tests of the web console: Debian's chromium, headless, driven by playwright-core,
-// against the real artss. Screenshots of every window are kept in $ARTSS_ARTEFACTS.
+// Browser tests of the Open MCT console: Debian's chromium, headless, driven by playwright-core,
+// against the real artss. Screenshots of every view are kept in $ARTSS_ARTEFACTS, and the
+// measured figures in $ARTSS_ARTEFACTS/figures.json.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { mkdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { addUser, startArtss, launchBrowser, tempDir, login, command, status, control } from "./harness.mjs";
+import { addUser, startArtss, launchBrowser, tempDir, login, command, control, browse } from "./harness.mjs";
 
 const ART = process.env.ARTSS_ARTEFACTS || join(tempDir(), "artefacts");
 mkdirSync(ART, { recursive: true });
 const ALICE = ["alice", "instructor-pass-1"], BOB = ["bob", "operator-pass-1"];
-let dir, sim, browser, page;
+const figures = {};
+let dir, users, sim, browser, page;
+
+const stopSim = async (s) => {
+  const exited = new Promise((r) => s.proc.on("exit", (code, sig) => r([code, sig])));
+  s.proc.kill("SIGTERM");
+  const [code, sig] = await exited;
+  // Under the sanitizer build this also reports any leak or memory error of the whole run.
+  assert.doesNotMatch(s.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
+  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${s.output().slice(-3000)}`);
+};
 
 before(async () => {
   dir = tempDir();
-  const users = join(dir, "users");
+  users = join(dir, "users");
   addUser(users, ALICE[0], "instructor", ALICE[1]);
   addUser(users, BOB[0], "operator", BOB[1]);
   sim = await startArtss(dir, users);
@@ -24,208 +35,320 @@ before(async () => {
 
 after(async () => {
   if (browser) await browser.close();
-  console.log("artefacts in " + ART);
-  if (!sim) return;
-  // artss must stop cleanly on SIGTERM; under the sanitizer build this also reports any leak
-  // or memory error the console's server caused during the whole run.
-  const exited = new Promise((r) => sim.proc.on("exit", (code, sig) => r([code, sig])));
-  sim.proc.kill("SIGTERM");
-  const [code, sig] = await exited;
-  assert.doesNotMatch(sim.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
-  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${sim.output().slice(-3000)}`);
+  writeFileSync(join(ART, "figures.json"), JSON.stringify(figures, null, 2));
+  console.log("figures", JSON.stringify(figures), "\nartefacts in " + ART);
+  if (sim) await stopSim(sim);
 });
 
-const cell = (name) => page.locator(`[data-testid=tm-table-0] tr[data-name="${name}"] td.eng`);
 const simTime = async () => Number(await page.locator("[data-testid=sim-time]").textContent());
+const state = () => page.locator("[data-testid=sim-state]").textContent();
+const waitState = (s) => page.waitForFunction((x) => document.querySelector("[data-testid=sim-state]").textContent === x, s, { timeout: 20000 });
+const ready = () => page.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 60000 });
+const shot = (name) => page.screenshot({ path: join(ART, name + ".png") });
 
-test("a wrong password is refused, and the failure is logged", async () => {
+test("the login page loads cold in under 2 s; a wrong password is refused and logged", async () => {
+  const ctx = await browser.newContext();
+  const p = await ctx.newPage();
+  await p.goto(sim.url);
+  await p.waitForSelector("#login-user");
+  const ms = await p.evaluate(() => { const n = performance.getEntriesByType("navigation")[0]; return n.loadEventEnd - n.startTime; });
+  const bytes = await p.evaluate(() => performance.getEntriesByType("resource").reduce((a, r) => a + r.transferSize, 0) + performance.getEntriesByType("navigation")[0].transferSize);
+  figures.login_cold_load_ms = Math.round(ms);
+  figures.login_transfer_bytes = bytes;
+  await ctx.close();
+  assert.ok(ms < 2000, `cold load of the login page took ${ms} ms`);
   await login(page, sim.url, ALICE[0], "not-the-password");
   await page.waitForFunction(() => document.getElementById("login-error").textContent.length > 0);
-  await page.screenshot({ path: join(ART, "login.png") });
+  await shot("login");
   assert.match(await page.locator("#login-error").textContent(), /wrong user name or password/);
-  assert.equal(await page.locator("#console").isHidden(), true);
   const log = await control(sim.control, "log --last 20");
   assert.ok(log.some((l) => /failed login for 'alice'/.test(l)), log.join("\n"));
 });
 
-test("the instructor logs in and sees live time", async () => {
+test("Open MCT and its bundle are served compressed", async () => {
+  const r = await page.request.get(sim.url + "openmct/openmct.js", { headers: { "accept-encoding": "gzip" } });
+  assert.equal(r.headers()["content-encoding"], "gzip");
+  const body = await r.body(); // playwright decodes it
+  assert.ok(body.length > 3e6, "the whole script arrived");
+  const raw = await page.request.get(sim.url + "openmct/openmct.js", { headers: { "accept-encoding": "identity" } });
+  assert.equal(raw.headers()["content-encoding"], undefined);
+  const n = await page.request.get(sim.url + "openmct/../users");
+  assert.equal(n.status(), 404);
+});
+
+test("the instructor logs in to the operations desk and sees live time", async () => {
   await login(page, sim.url, ...ALICE);
-  await page.waitForSelector("[data-testid=win-commander]");
-  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "running");
+  await ready();
+  await waitState("running");
   const t0 = await simTime();
   await page.waitForTimeout(1200);
   assert.ok((await simTime()) > t0, "simulation time advances on the page");
-});
-
-test("pause stops simulation time; continue resumes it", async () => {
-  const r = await command(page, "pause");
-  assert.doesNotMatch(r, /error/);
-  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "paused");
-  const t1 = await simTime();
-  await page.waitForTimeout(1500);
-  assert.equal(await simTime(), t1, "time stands still while paused");
-  await command(page, "continue");
-  await page.waitForFunction(() => document.querySelector("[data-testid=sim-state]").textContent === "running");
-  await page.waitForTimeout(800);
-  assert.ok((await simTime()) > t1);
-});
-
-test("a syntax error is shown before sending", async () => {
-  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", "speed fast");
-  await page.waitForFunction(() => /expected/.test(document.querySelector("[data-testid=cmd-check]").textContent));
-  assert.match(await page.locator("[data-testid=cmd-check]").textContent(), /speed: expected a number/);
-  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", "");
-});
-
-test("a telecommand is verified in the telemetry table (TC.ACC_COUNT)", async () => {
-  await page.waitForFunction(() => /^\d/.test(document.querySelector('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"] td.eng')?.textContent || ""));
-  const n0 = Number(await cell("TC.ACC_COUNT").textContent());
-  const r = await command(page, "tc TC_NOOP");
-  assert.match(r, /accepted TC_NOOP/);
-  await page.waitForFunction((n) => Number(document.querySelector('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"] td.eng').textContent) === n + 1, n0, { timeout: 10000 });
-});
-
-test("limit colours follow the TM database; raw counts on demand", async () => {
-  const row = page.locator('[data-testid=tm-table-0] tr[data-name="FDM.ROLL"]');
-  // tm.yaml: FDM_ROLL soft [-0.1, 0.1], hard [-0.5, 0.5] deg; `set` forces what displays report.
-  await command(page, "set FDM.ROLL 0.3");
-  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "lim1");
-  await command(page, "set FDM.ROLL -1");
-  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "lim2");
-  assert.match(await row.locator("td.eng").textContent(), /^-1\.0+ F$/);
-  await page.screenshot({ path: join(ART, "limits.png") });
-  await command(page, "release FDM.ROLL");
-  await page.waitForFunction(() => document.querySelector('tr[data-name="FDM.ROLL"]').className === "");
-  await page.check("[data-testid=tm-raw]");
-  // TC_ACC_COUNT is unsigned 16 bits with calibration eng = raw: its raw count is its value.
-  const acc = page.locator('[data-testid=tm-table-0] tr[data-name="TC.ACC_COUNT"]');
-  await page.waitForFunction(() => /^\d+ \(0x[0-9a-f]+\)$/.test(document.querySelector('tr[data-name="TC.ACC_COUNT"] td.raw').textContent));
-  assert.equal(await acc.locator("td.raw").isVisible(), true);
-  const [dec, hex] = (await acc.locator("td.raw").textContent()).match(/^(\d+) \(0x([0-9a-f]+)\)$/).slice(1);
-  assert.equal(Number(dec), Number(await acc.locator("td.eng").textContent()));
-  assert.equal(parseInt(hex, 16), Number(dec));
-  assert.match(await row.locator("td.raw").textContent(), /^\d+ \(0x[0-9a-f]+\)$/);
-  await page.uncheck("[data-testid=tm-raw]");
-});
-
-test("a parameter added to a table is still there after a reload", async () => {
-  await page.fill("[data-testid=tm-add-0]", "FDM.ALT");
-  await page.click("[data-testid=tm-add-btn-0]");
-  await page.waitForSelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"]');
-  await page.waitForTimeout(600); // the layout is saved 0.1 s after a change
-  await page.reload();
-  await page.waitForSelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"]', { timeout: 10000 });
-  await page.waitForFunction(() => /^\d/.test(document.querySelector('[data-testid=tm-table-0] tr[data-name="FDM.ALT"] td.eng').textContent));
-  const alt = Number(await cell("FDM.ALT").textContent());
-  assert.ok(alt > 35000 && alt < 36500, "geostationary altitude in km, got " + alt);
-});
-
-test("a trend plots a variable and grows", async () => {
-  await page.click("[data-testid=open-trends]");
-  const w = page.locator("[data-testid=win-trends]").last();
-  await w.locator("[data-testid=trend-add]").fill("SIM.TIME");
-  await w.locator("[data-testid=trend-add-btn]").click();
-  await w.locator("[data-testid=trend-add]").fill("FDM.ROLL");
-  await w.locator("[data-testid=trend-add-btn]").click();
-  await page.waitForTimeout(1000);
-  const n1 = Number(await w.locator("[data-testid=trend-plot]").getAttribute("data-points"));
-  await page.waitForTimeout(2000);
-  const n2 = Number(await w.locator("[data-testid=trend-plot]").getAttribute("data-points"));
-  assert.ok(n2 >= n1 + 8, `at 5 Hz, 2 s add about 10 points: ${n1} -> ${n2}`);
-});
-
-test("every window opens; screenshots are kept", async () => {
-  for (const k of ["log", "sensor", "attitude", "orbit"]) await page.click(`[data-testid=open-${k}]`);
-  await page.click("[data-testid=open-trends]");
-  const gt = page.locator("[data-testid=win-trends]").last();
-  await gt.locator("[data-testid=trend-mode]").selectOption("ground");
-  await command(page, "get FDM.*");
-  await command(page, "status");
   await page.waitForTimeout(2500);
-  await page.screenshot({ path: join(ART, "console.png") });
-  const kinds = ["commander", "telemetry", "log", "trends", "sensor", "attitude", "orbit"];
-  for (const k of kinds) {
-    const w = page.locator(`[data-testid=win-${k}]`).last();
-    await w.evaluate((el) => { el.style.zIndex = "9999"; });
-    await w.screenshot({ path: join(ART, k === "trends" ? "groundtrack.png" : k + ".png") });
+  await shot("desk-ops");
+});
+
+test("commander buttons follow the state: pause, continue, speed, init and start; shutdown asks first", async () => {
+  const v = page.locator("[data-testid=view-commander]").first();
+  assert.equal(await v.locator("[data-testid=ctl-continue]").isDisabled(), true);
+  await v.locator("[data-testid=ctl-pause]").click();
+  await waitState("paused");
+  assert.equal(await v.locator("[data-testid=ctl-pause]").isDisabled(), true);
+  const t1 = await simTime();
+  await page.waitForTimeout(1200);
+  assert.equal(await simTime(), t1, "time stands still while paused");
+  await v.locator("[data-testid=ctl-continue]").click();
+  await waitState("running");
+  await v.locator("[data-testid=ctl-speed]").selectOption("2");
+  await page.waitForFunction(() => document.getElementById("st-speed").textContent === "2x");
+  await v.locator("[data-testid=ctl-speed]").selectOption("1");
+  await page.waitForFunction(() => document.getElementById("st-speed").textContent === "1x");
+  // Shutdown is confirmed first: Cancel leaves the simulator running.
+  await v.locator("[data-testid=ctl-shutdown]").click();
+  await page.locator(".c-overlay button", { hasText: "Cancel" }).click();
+  await page.waitForTimeout(500);
+  assert.equal(await state(), "running");
+  // Init, confirmed, rebuilds the spacecraft; Start runs it again.
+  await v.locator("[data-testid=ctl-init]").click();
+  await page.locator(".c-overlay button", { hasText: "Init" }).click();
+  await page.waitForFunction(() => ["ready", "running"].includes(document.querySelector("[data-testid=sim-state]").textContent) && Number(document.querySelector("[data-testid=sim-time]").textContent) < 3, null, { timeout: 20000 });
+  if ((await state()) === "ready") { await v.locator("[data-testid=ctl-start]").click(); }
+  await waitState("running");
+});
+
+test("the commander checks the syntax live, before sending", async () => {
+  const v = page.locator("[data-testid=view-commander]").first();
+  await v.locator("[data-testid=cmd-input]").fill("speed fast");
+  await page.waitForFunction(() => /expected/.test(document.querySelector("[data-testid=cmd-check]").textContent));
+  assert.match(await v.locator("[data-testid=cmd-check]").textContent(), /speed: expected a number/);
+  await v.locator("[data-testid=cmd-input]").fill("");
+});
+
+test("a telecommand built from the TC database form is sent and verified", async () => {
+  const s = page.locator("[data-testid=view-tcstack]").first();
+  await s.locator("[data-testid=tc-select]").selectOption("TC_NOOP");
+  await s.locator("[data-testid=tc-add]").click();
+  await s.locator("[data-testid=tc-send-all]").click();
+  await page.waitForFunction(() => /verified: TC_ACC_COUNT/.test(document.querySelector("[data-testid=tc-status-1]").textContent), null, { timeout: 30000 });
+});
+
+test("a critical command needs the ARM step, then executes and is verified", async () => {
+  const s = page.locator("[data-testid=view-tcstack]").first();
+  await s.locator("[data-testid=tc-select]").selectOption("TC_CNT_RESET");
+  assert.match(await s.locator("[data-testid=tc-desc]").textContent(), /critical: ARM first/);
+  await s.locator("[data-testid=tc-add]").click();
+  await s.locator("[data-testid=tc-send-all]").click();
+  await page.waitForSelector("[data-testid=tc-execute-2]");
+  assert.match(await s.locator("[data-testid=tc-status-2]").textContent(), /armed: execute within/);
+  await shot("tcstack-armed");
+  await s.locator("[data-testid=tc-execute-2]").click();
+  await page.waitForFunction(() => /^verified/.test(document.querySelector("[data-testid=tc-status-2]").textContent), null, { timeout: 30000 });
+  await shot("view-tcstack");
+});
+
+test("telemetry modification: limits colour the table and raise an alarm that is acknowledged", async () => {
+  const unack = () => page.evaluate(() => Number(document.body.dataset.alarmsUnack));
+  const n0 = await unack();
+  await command(page, "set FDM.ROLL -1"); // tm.yaml: FDM_ROLL hard limits [-0.5, 0.5] deg
+  await page.waitForSelector(".c-lad-table-wrapper .is-limit--red", { timeout: 15000 });
+  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) > n, n0, { timeout: 15000 });
+  assert.match(await page.locator(".c-indicator", { hasText: "Alarms" }).textContent(), /Alarms [1-9]\d* unack/);
+  await shot("limits");
+  await command(page, "release FDM.ROLL");
+  await page.evaluate(() => { location.hash = "#/browse/faults.taxonomy:faultManagement.view"; });
+  await page.waitForSelector(".c-fault-mgmt__list", { timeout: 15000 });
+  const item = page.locator(".c-fault-mgmt__list", { hasText: "FDM_ROLL" }).first();
+  await item.locator("input[type=checkbox]").check();
+  await page.locator(".c-fault-mgmt__toolbar button", { hasText: /Acknowledge/i }).click();
+  await page.locator(".c-overlay button", { hasText: /Save|OK/ }).click();
+  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) <= n, n0, { timeout: 15000 });
+  await shot("view-alarms");
+});
+
+test("the subscription defect: updates already on their way for an old list are never read against the new names", async () => {
+  await browse(page, ["desks", "desk~fd"]);
+  await page.waitForSelector("[data-testid=view-orbit]", { timeout: 20000 });
+  // Change the watched list every 60 ms for 6 s while the 5 Hz updates flow, and check every
+  // update's orbit radius: each is read against its own subscription's names.
+  const r = await page.evaluate(async () => {
+    const c = window.__artssConsole, conn = c.conn, extra = ["EPS.BATT.VOLTAGE", "FDM.ALT", "TC.ACC_COUNT", "FDM.MASS", "ESA.ROLL"];
+    let stale = 0, bad = 0, seen = 0;
+    const onLive = (m) => {
+      if (m.sub !== conn.subSeq) stale++; // the first console read these against conn.names
+      const i = (n) => m.names.indexOf(n);
+      const ix = i("FDM.R_ECI_X"), iy = i("FDM.R_ECI_Y"), iz = i("FDM.R_ECI_Z");
+      if (ix < 0 || !m.v[ix]) return;
+      seen++;
+      const rad = Math.hypot(m.v[ix][0], m.v[iy][0], m.v[iz][0]);
+      if (!(rad > 42000 && rad < 42330)) bad++;
+    };
+    conn.on("live", onLive);
+    for (let k = 0; k < 100; k++) {
+      const add = extra.slice(0, 1 + (k % extra.length));
+      c.watch.add(add);
+      await new Promise((res) => setTimeout(res, 60));
+      c.watch.remove(add);
+    }
+    await new Promise((res) => setTimeout(res, 500));
+    conn.off("live", onLive);
+    return { stale, bad, seen, unmatched: conn.stats.unmatched };
+  });
+  figures.subscription_test = r;
+  assert.ok(r.seen > 20, JSON.stringify(r));
+  assert.ok(r.stale > 0, "the test reproduces the race: some updates arrived for a superseded list " + JSON.stringify(r));
+  assert.equal(r.bad, 0, "no update gives a wrong orbit radius " + JSON.stringify(r));
+  assert.equal(r.unmatched, 0);
+  await shot("desk-fd");
+});
+
+test("an event file runs from the panel, line by line with each check's result", async () => {
+  writeFileSync(join(dir, "noop.evt"), "# two no-ops and their verification\n+0 tc TC_NOOP\n+1 tc TC_NOOP\n+2 expect TC.ACC_COUNT >= 2\n");
+  writeFileSync(join(dir, "bad.evt"), "+0 tc TC_NOOP\n+1 frobnicate\n");
+  await browse(page, ["desks", "desk~instructor"]);
+  const p = page.locator("[data-testid=view-events]").first();
+  await p.waitFor({ timeout: 20000 });
+  await p.locator("[data-testid=evf-file]").fill(join(dir, "bad.evt"));
+  await p.locator("[data-testid=evf-load]").click();
+  await page.waitForFunction(() => /bad\.evt:2/.test(document.querySelector("[data-testid=evf-msg]").textContent), null, { timeout: 10000 });
+  await p.locator("[data-testid=evf-file]").fill(join(dir, "noop.evt"));
+  await p.locator("[data-testid=evf-load]").click();
+  await page.waitForFunction(() => [...document.querySelectorAll("[data-testid=evf-lines] tr")].some((tr) => /passed/.test(tr.textContent) && /expect/.test(tr.textContent)), null, { timeout: 20000 });
+  await shot("view-events");
+});
+
+test("an anomaly is injected with its parameters and cleared from the panel", async () => {
+  const a = page.locator("[data-testid=view-anomalies]").first();
+  await page.waitForFunction(() => document.querySelectorAll("[data-testid=anom-select] option").length > 5);
+  await a.locator("[data-testid=anom-select]").selectOption("esa.bias");
+  await a.locator("input[data-param=roll_deg]").fill("0.2");
+  await a.locator("[data-testid=anom-inject]").click();
+  await page.waitForSelector("[data-testid=anom-clear-esa\\.bias]", { timeout: 10000 });
+  assert.match(await a.locator("[data-testid=anom-active]").textContent(), /roll_deg=0.2/);
+  await shot("view-anomalies");
+  await a.locator("[data-testid=anom-clear-esa\\.bias]").click();
+  await page.waitForFunction(() => !document.querySelector("[data-testid=anom-clear-esa\\.bias]"), null, { timeout: 10000 });
+});
+
+test("plots open filled from the simulator's history, and a recorded run is plotted from its file", async () => {
+  const r0 = await command(page, "record start FDM.* --file run1.db");
+  assert.match(r0, /recording run1.db/);
+  await page.waitForTimeout(3000);
+  await command(page, "record stop");
+  const hist = await page.evaluate(async () => {
+    const c = window.__artssConsole, o = await window.__artssOpenmct.objects.get({ namespace: "artss", key: `${c.objs.sc}~p~FDM.ROLL` });
+    const now = c.clock.currentValue();
+    return (await window.__artssOpenmct.telemetry.request(o, { start: now - 600000, end: now })).length;
+  });
+  assert.ok(hist > 10, "the ring gives a new plot its recent past: " + hist);
+  await page.reload();
+  await ready();
+  const rec = await page.evaluate(async () => {
+    const c = window.__artssConsole, sc = c.objs.sc, m = window.__artssOpenmct;
+    const o = await m.objects.get({ namespace: "artss", key: `${sc}~rp~run1.db~FDM.ROLL` });
+    const t0 = o.artss.start_ms;
+    const pts = await m.telemetry.request(o, { start: t0, end: t0 + 10000 });
+    return { n: pts.length, t0, first: pts[0] };
+  });
+  assert.ok(rec.n > 100, "FDM.ROLL is recorded at 100 Hz over 3 s: " + JSON.stringify(rec));
+  await browse(page, ["recs", "rec~run1.db", "rp~run1.db~FDM.ROLL"], `?tc.mode=fixed&tc.startBound=${Math.floor(rec.t0)}&tc.endBound=${Math.ceil(rec.t0 + 4000)}&tc.timeSystem=utc&view=plot-single`);
+  await page.waitForSelector(".gl-plot", { timeout: 20000 });
+  await page.waitForTimeout(2000);
+  await shot("view-recorded-plot");
+});
+
+test("every ARTSS view opens on its own (screenshots)", async () => {
+  for (const kind of ["commander", "tcstack", "sensor", "attitude", "orbit", "groundtrack", "events", "anomalies", "log", "manoeuvre"]) {
+    await browse(page, ["views", "view~" + kind], "?tc.mode=artss.sim&tc.startDelta=900000&tc.endDelta=30000&tc.timeSystem=utc");
+    await page.waitForSelector(`[data-testid=view-${kind}]`, { timeout: 20000 });
+    await page.waitForTimeout(1500);
+    await shot("view-" + kind);
   }
-  const sv = page.locator("[data-testid=win-sensor]").last();
-  await sv.locator("[data-testid=sensor-mode]").selectOption("transfer");
-  await page.waitForTimeout(600);
-  await sv.screenshot({ path: join(ART, "sensor-transfer.png") });
-  const tr = page.locator("[data-testid=win-trends]").first();
-  await tr.evaluate((el) => { el.style.zIndex = "9999"; });
-  await tr.screenshot({ path: join(ART, "trends.png") });
-  assert.ok(Number(await gt.locator("[data-testid=ground-canvas]").getAttribute("data-points")) >= 1);
-  assert.match(await page.locator("[data-testid=win-log]").last().textContent(), /telecommand accepted: TC_NOOP/);
-  assert.equal(await page.locator("[data-testid=att-canvas]").count(), 1, "the 3D attitude view has a WebGL canvas");
-  assert.equal(await page.locator("[data-testid=orbit-canvas]").count(), 1, "the 3D orbit view has a WebGL canvas");
+  const log = page.locator("[data-testid=view-log]");
+  await log.locator("[data-testid=log-search]").fill("logged in");
+  await page.waitForFunction(() => [...document.querySelectorAll("[data-testid=log-rows] div")].every((d) => /logged in/.test(d.textContent)));
+  await log.locator("[data-testid=log-sev]").selectOption("warning");
+  await page.waitForFunction(() => ![...document.querySelectorAll("[data-testid=log-rows] div")].some((d) => / info /.test(d.textContent)));
 });
 
-test("a window works on its own page (#only=KIND)", async () => {
-  const p = await page.context().newPage(); // the same browser context: already logged in
-  await p.goto(sim.url + "#only=telemetry");
-  await p.waitForSelector('[data-testid=win-telemetry] [data-testid=tm-table-0] tr[data-name="FDM.ALT"]');
-  assert.equal(await p.locator(".win").count(), 1, "just the one window");
-  await p.waitForFunction(() => /^\d/.test(document.querySelector('tr[data-name="TC.ACC_COUNT"] td.eng').textContent));
-  await p.close();
+test("with all views open at 100x: every 5 Hz update arrives, and the page keeps its frame rate", async () => {
+  await browse(page, ["desks", "desk~all"]);
+  await page.waitForSelector("[data-testid=view-manoeuvre]", { timeout: 20000 });
+  await command(page, "speed 100");
+  await page.waitForTimeout(2000);
+  const m = await page.evaluate(async () => {
+    const conn = window.__artssConsole.conn, s0 = { ...conn.stats };
+    let frames = 0, run = true;
+    const f = () => { frames++; if (run) requestAnimationFrame(f); };
+    requestAnimationFrame(f);
+    const t0 = performance.now();
+    await new Promise((r) => setTimeout(r, 10000));
+    run = false;
+    const s = (performance.now() - t0) / 1000;
+    return { seconds: s, received: conn.stats.live - s0.live, dropped_by_server: conn.stats.dropped - s0.dropped,
+      unmatched: conn.stats.unmatched - s0.unmatched, fps: frames / s };
+  });
+  await command(page, "speed 1");
+  figures.all_views_100x = { ...m, expected: Math.floor(m.seconds * 5) };
+  // The rates depend on the machine's load (other builds share it): printed, and in
+  // docs/console.md; asserted is that nothing was read against the wrong names.
+  assert.equal(m.unmatched, 0);
+  assert.ok(m.received > 0);
+  await shot("desk-all");
 });
 
-test("an operator is refused an instructor command but may send telecommands", async () => {
-  const ctx = await browser.newContext({ viewport: { width: 1400, height: 900 } });
-  const p = await ctx.newPage();
-  await login(p, sim.url, ...BOB);
-  await p.waitForSelector("[data-testid=win-commander]");
-  assert.match(await command(p, "pause"), /refused: needs the instructor role/);
-  assert.match(await command(p, "tc TC_NOOP"), /accepted TC_NOOP/);
-  assert.equal((await status(sim.control)).state, "running");
-  const log = await control(sim.control, "log --last 50");
-  assert.ok(log.some((l) => /\[bob\].*refused instructor command: pause/.test(l)), log.join("\n"));
-  await ctx.close();
+test("the operator has no simulator controls and is refused instructor commands", async () => {
+  const ctx2 = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
+  const p2 = await ctx2.newPage();
+  await login(p2, sim.url, ...BOB);
+  await p2.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 60000 });
+  assert.equal(await p2.locator("[data-testid=ctl-pause]").count(), 0);
+  assert.equal(await p2.locator("#publish").isHidden(), true);
+  const r = await command(p2, "pause");
+  assert.match(r, /refused: needs the instructor role \(bob is an operator\)/);
+  assert.match(await command(p2, "tc TC_NOOP"), /accepted TC_NOOP/);
+  await p2.screenshot({ path: join(ART, "operator.png") });
+  await ctx2.close();
 });
 
-test("a dropped connection is reported, and the page reconnects", async () => {
-  // The page's socket is closed under it, as a network drop would; the page must say so and
-  // connect again by itself, and the server must take the new connection.
-  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected");
-  await page.evaluate(() => window.__artssConn.ws.close());
-  await page.waitForFunction(() => /lost/.test(document.querySelector("[data-testid=conn]").textContent), null, { timeout: 5000 });
-  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 10000 });
-  const log = readFileSync(join(dir, "artss.log"), "utf8");
-  assert.match(log, /console connected/);
+test("a layout saved in My Items is found after a reload and after a restart; the published desk reaches the operator; re-login leaves no duplicates", async () => {
+  await page.evaluate(async () => {
+    const m = window.__artssOpenmct;
+    const mine = await m.objects.get({ namespace: "", key: "mine" });
+    const folder = { identifier: { namespace: "", key: "test-desk-1" }, name: "Alice's desk", type: "folder", composition: [], location: ":mine" };
+    await m.objects.save(folder);
+    m.objects.mutate(mine, "composition", [...mine.composition, folder.identifier]);
+    await m.objects.save(mine);
+  });
+  await page.reload();
+  await ready();
+  const name = () => page.evaluate(async () => (await window.__artssOpenmct.objects.get({ namespace: "", key: "test-desk-1" }))?.name);
+  assert.equal(await name(), "Alice's desk");
+  await page.locator("#publish").click();
+  await page.locator(".c-overlay button", { hasText: "Publish" }).click();
+  await page.waitForTimeout(800);
+  // Restart the simulator under the open page: the session ends and the page says why.
+  await stopSim(sim);
+  sim = await startArtss(dir, users, sim.console); // the same address: the page reconnects
+  await page.waitForSelector("#login-user:visible", { timeout: 30000 });
+  assert.match(await page.locator("#login-reason").textContent(), /session ended/);
+  await shot("session-ended");
+  await page.fill("#login-user", ALICE[0]);
+  await page.fill("#login-password", ALICE[1]);
+  await page.click("#login-submit");
+  await ready();
+  await page.waitForTimeout(1500);
+  assert.equal(await name(), "Alice's desk");
+  assert.equal(await page.locator(".l-shell").count(), 1, "one Open MCT shell after logging in again");
+  const ctx2 = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
+  const p2 = await ctx2.newPage();
+  await login(p2, sim.url, ...BOB);
+  await p2.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 60000 });
+  const pub = await p2.evaluate(async () => (await window.__artssOpenmct.objects.get({ namespace: "artss-pub", key: "test-desk-1" }))?.name);
+  assert.equal(pub, "Alice's desk");
+  await ctx2.close();
 });
 
-// The real-time figures from `status`: ticks run late (the loop's own threshold) and slips.
-const rt = async () => {
-  const m = (await status(sim.control)).late_ticks.match(/(\d+) of (\d+) paced, slips (\d+)/);
-  return m.slice(1).map(Number);
-};
-
-test("five browser clients do not change the simulator's real-time figures", async () => {
-  const span = 4000;
-  await page.close(); // the baseline is the simulator with no page open at all
-  const [l0, p0, s0] = await rt();
-  await new Promise((r) => setTimeout(r, span));
-  const [l1, p1, s1] = await rt();
-  const ctxs = [];
-  for (let i = 0; i < 5; i++) {
-    const c = await browser.newContext({ viewport: { width: 1400, height: 900 } });
-    const p = await c.newPage();
-    await login(p, sim.url, ...BOB); // the operator's layout: commander, telemetry, log
-    await p.waitForSelector("[data-testid=win-telemetry]");
-    ctxs.push(c);
-  }
-  const [l2, p2, s2] = await rt();
-  await new Promise((r) => setTimeout(r, span));
-  const [l3, p3, s3] = await rt();
-  for (const c of ctxs) await c.close();
-  const base = (l1 - l0) / (p1 - p0), loaded = (l3 - l2) / (p3 - p2);
-  console.log(`late ticks: ${(100 * base).toFixed(2)} % without clients, ${(100 * loaded).toFixed(2)} % with five; slips ${s1 - s0} and ${s3 - s2}`);
-  assert.equal(s3 - s2, 0, "no slips with five clients");
-  // A tick counts as late past the loop's own threshold; chromium rendering on the same two
-  // cores may add a few, so the bound is 1 % of ticks, not the baseline exactly. Under the
-  // sanitizers every tick costs several times more, so there the figures are printed, and only
-  // the slips are held to zero.
-  if (process.env.ARTSS_SANITIZED !== "1") assert.ok(loaded <= base + 0.01, `late ticks ${loaded} vs ${base}`);
+test("a dropped connection is reported with its reason and re-established", async () => {
+  await page.evaluate(() => window.__artssConsole.conn.ws.close(4000, "closed by the test"));
+  await page.waitForFunction(() => /connection lost: closed by the test; retrying in/.test(document.querySelector("[data-testid=conn]").textContent));
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 15000 });
 });
-

@@ -15,9 +15,9 @@ export function addUser(file, name, role, password) {
     { input: password + "\n" });
 }
 
-export async function startArtss(dir, users) {
+export async function startArtss(dir, users, consolePort = 0) {
   const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
-    "--console", "127.0.0.1:0", "--users", users, "--log", join(dir, "artss.log")],
+    "--console", "127.0.0.1:" + consolePort, "--users", users, "--log", join(dir, "artss.log")],
   { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   const ports = await new Promise((resolve, reject) => {
@@ -77,12 +77,21 @@ export async function login(page, url, user, password) {
   await page.click("#login-submit");
 }
 
-// Types a command into the commander window and waits for its reply's text.
+// Types a command into the (first) commander view and waits for its reply's text.
 export async function command(page, line) {
-  const out = page.locator("[data-testid=win-commander] [data-testid=cmd-out]");
+  const view = page.locator("[data-testid=view-commander]").first();
+  const out = view.locator("[data-testid=cmd-out]");
   const before = await out.locator("div").count();
-  await page.fill("[data-testid=win-commander] [data-testid=cmd-input]", line);
-  await page.press("[data-testid=win-commander] [data-testid=cmd-input]", "Enter");
-  await page.waitForFunction(([n]) => document.querySelectorAll("[data-testid=win-commander] [data-testid=cmd-out] div").length >= n + 2, [before]);
+  await view.locator("[data-testid=cmd-input]").fill(line);
+  await view.locator("[data-testid=cmd-input]").press("Enter");
+  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]").children.length >= n + 2, [before]);
   return out.locator("div").last().textContent();
+}
+
+// Goes to an object of the ARTSS tree by its path of keys below the spacecraft's root.
+export async function browse(page, keys, query = "") {
+  await page.evaluate(([k, q]) => {
+    const sc = window.__artssConsole.objs.sc;
+    location.hash = "#/browse/" + ["root", ...k].map((x) => `artss:${sc}~${x}`).join("/") + q;
+  }, [keys, query]);
 }

@@ -101,6 +101,7 @@ async function start(who) {
     loadScript("openmct/openmct.js")]);
   const objs = new ArtssObjects(dict, recs.recs);
   ctx.objs = objs;
+  window.__artssConsole = ctx; // for the browser tests
   const openmct = window.openmct;
   window.__artssOpenmct = openmct;
   openmct.setAssetPath("openmct/");
@@ -158,6 +159,9 @@ async function start(who) {
     location.hash = "#/browse/" + (stores.published.has("mine") ? `${PUB_NS}:mine` : objs.deskPath("ops"));
   }
   openmct.start($("omct"));
+  // The desks are laid out for the whole width: the tree and the inspector start collapsed
+  // (their buttons open them again).
+  setTimeout(() => document.querySelectorAll(".l-shell__pane-tree .l-pane__collapse-button, .l-shell__pane-inspector .l-pane__collapse-button").forEach((b) => b.click()), 300);
   document.body.dataset.ready = "1";
   window.__artssViews = Object.keys(VIEW_KINDS);
 }

@@ -22,7 +22,8 @@ export function makeDesks(objs, k) {
   const have = (n) => objs.point(n) !== undefined;
   const pts = (names) => names.filter(have).map((n) => ({ namespace: NS, key: pointKey(sc, n) }));
   const view = (kind) => ({ namespace: NS, key: [sc, "view", kind].join(SEP) });
-  const lad = (key, name, names) => objs.add(k(key), { name, type: "LadTable", location: dl, composition: pts(names) });
+  const lad = (key, name, names) => objs.add(k(key), { name, type: "LadTable", location: dl, composition: pts(names),
+    configuration: { hiddenColumns: { timestamp: true, type: true } } });
   const plot = (key, name, names) => objs.add(k(key), { name, type: "telemetry.plot.stacked", location: dl,
     composition: pts(names), configuration: { series: [], yAxes: [] } });
 
@@ -43,5 +44,8 @@ export function makeDesks(objs, k) {
   const ins = layout(objs, k("desk", "instructor"), "Instructor desk", dl, [
     [view("commander"), 0, 0, 55, 40], [view("events"), 55, 0, 55, 40], [view("anomalies"), 110, 0, 48, 40],
     [view("log"), 0, 40, 78, 40], [FAULTS, 78, 40, 80, 40]]);
-  return [objs.folder(k("desks"), "Desks", [ops, fd, ins], root)];
+  // Every ARTSS view at once: an overview for a wall screen, and the console's load test.
+  const kinds = ["commander", "tcstack", "log", "events", "anomalies", "sensor", "attitude", "orbit", "groundtrack", "manoeuvre"];
+  const all = layout(objs, k("desk", "all"), "All views", dl, kinds.map((kind, i) => [view(kind), (i % 5) * 31.6 | 0, i < 5 ? 0 : 40, 31, 40]));
+  return [objs.folder(k("desks"), "Desks", [ops, fd, ins, all], root)];
 }

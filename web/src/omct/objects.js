@@ -65,7 +65,7 @@ export class ArtssObjects {
     }
     const groupFolders = (tag, groups) => [...groups.keys()].sort().map((s) => this.folder(k(tag, s), s,
       groups.get(s).map((p) => this.add(pointKey(sc, p.name), {
-        name: p.tm ? `${p.name} (${p.tm})` : p.name, type: "artss.telemetry", location: `${NS}:${k(tag, s)}`,
+        name: p.name, type: "artss.telemetry", location: `${NS}:${k(tag, s)}`,
         telemetry: telemetryMetadata(p), artss: { sc, name: p.name },
       })), `${NS}:${k(tag)}`));
     const tm = this.folder(k("tm"), "Telemetry (TM database)", groupFolders("tm", tmGroups), `${NS}:${root}`);
