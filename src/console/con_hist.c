@@ -50,7 +50,9 @@ static void hist_sample(lws_sorted_usec_list_t *sul)
     con_snap_refresh(srv);
     const struct con_snap *sn = srv->snap;
     if (sn->taken_ns != 0) {
-        if (sn->gen != h->gen || sn->count != h->width)
+        /* A new core (init) or time going back (restore): the rows no longer describe this
+         * run, and the ring must stay in time order for the look-ups below. */
+        if (sn->gen != h->gen || sn->count != h->width || sn->sim_s < h->last_sim_s)
             hist_reset(h, sn->count, sn->gen);
         if (h->width > 0 && sn->sim_s != h->last_sim_s) {
             int row = (h->head + h->n) % CON_HIST_SAMPLES;

@@ -149,7 +149,7 @@ test("telemetry modification: limits colour the table and raise an alarm that is
   const unack = () => page.evaluate(() => Number(document.body.dataset.alarmsUnack));
   const n0 = await unack();
   await command(page, "set FDM.ROLL -1"); // tm.yaml: FDM_ROLL hard limits [-0.5, 0.5] deg
-  await page.waitForSelector(".c-lad-table-wrapper .is-limit--red", { timeout: 15000 });
+  await page.waitForSelector("td[aria-label='lad value'].is-limit--red", { timeout: 15000 });
   await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) > n, n0, { timeout: 15000 });
   assert.match(await page.locator(".c-indicator", { hasText: "Alarms" }).textContent(), /Alarms [1-9]\d* unack/);
   await shot("limits");
@@ -262,7 +262,9 @@ test("every ARTSS view opens on its own (screenshots)", async () => {
     await page.waitForTimeout(1500);
     await shot("view-" + kind);
   }
+  await browse(page, ["views", "view~log"]);
   const log = page.locator("[data-testid=view-log]");
+  await log.waitFor();
   await log.locator("[data-testid=log-search]").fill("logged in");
   await page.waitForFunction(() => [...document.querySelectorAll("[data-testid=log-rows] div")].every((d) => /logged in/.test(d.textContent)));
   await log.locator("[data-testid=log-sev]").selectOption("warning");
@@ -333,7 +335,8 @@ test("a layout saved in My Items is found after a reload and after a restart; th
   await shot("session-ended");
   await page.fill("#login-user", ALICE[0]);
   await page.fill("#login-password", ALICE[1]);
-  await page.click("#login-submit");
+  // The old console is not reused: the page starts afresh (a new load) with the new session.
+  await Promise.all([page.waitForEvent("load"), page.click("#login-submit")]);
   await ready();
   await page.waitForTimeout(1500);
   assert.equal(await name(), "Alice's desk");

@@ -16,7 +16,9 @@ export class Conn {
     this.ws = null;
     this.names = [];          // the newest subscription
     this.subSeq = 0;
-    this.subs = new Map();    // id -> names, for updates of subscriptions not yet superseded
+    // id -> names, for updates of subscriptions not yet superseded; 0 is the empty list a new
+    // connection has until its first "sub" arrives.
+    this.subs = new Map([[0, []]]);
     this.values = new Map();  // name -> {eng, raw, valid, lim, forced} (latest)
     this.closedByUs = false;
     this.attempt = 0;
@@ -63,7 +65,7 @@ export class Conn {
     }
     if (m.t === "sub") {
       // The server has the new list: older ones can no longer arrive after this message.
-      for (const k of this.subs.keys()) if (k < m.sub) this.subs.delete(k);
+      for (const k of this.subs.keys()) if (k > 0 && k < m.sub) this.subs.delete(k);
     }
     if (m.t === "live") {
       this.stats.live++;

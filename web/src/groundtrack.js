@@ -44,8 +44,13 @@ export function groundTrack(ctx, el) {
     draw();
   };
   const X = (lon) => ((lon + 180) / 360) * cv.width, Y = (lat) => ((90 - lat) / 180) * cv.height;
-  const draw = () => {
-    const g = cv.getContext("2d");
+  // The land and the graticule change only with the size, the night side only when the Sun
+  // has moved: both are drawn into their own canvases and copied, so an update costs little.
+  const base = document.createElement("canvas"), night = document.createElement("canvas");
+  let nightSun = null;
+  const drawBase = () => {
+    base.width = night.width = cv.width; base.height = night.height = cv.height;
+    const g = base.getContext("2d");
     g.fillStyle = "#123047"; g.fillRect(0, 0, cv.width, cv.height);
     g.fillStyle = "#3f5f3a";
     for (const f of land.features) {
@@ -59,14 +64,27 @@ export function groundTrack(ctx, el) {
     g.strokeStyle = "#ffffff22"; g.lineWidth = 1;
     for (let lo = -180; lo <= 180; lo += 30) { g.beginPath(); g.moveTo(X(lo), 0); g.lineTo(X(lo), cv.height); g.stroke(); }
     for (let la = -60; la <= 60; la += 30) { g.beginPath(); g.moveTo(0, Y(la)); g.lineTo(cv.width, Y(la)); g.stroke(); }
+    nightSun = null;
+  };
+  const drawNight = ([slon, slat]) => {
+    // Night where the Sun is below the horizon of the ground point: cos(angle) < 0.
+    const g = night.getContext("2d"), d2r = Math.PI / 180, step = 2;
+    g.clearRect(0, 0, night.width, night.height);
+    g.fillStyle = "#00000077";
+    for (let lo = -180; lo < 180; lo += step) for (let la = -90; la < 90; la += step) {
+      const c = Math.sin(la * d2r) * Math.sin(slat * d2r) + Math.cos(la * d2r) * Math.cos(slat * d2r) * Math.cos((lo - slon) * d2r);
+      if (c < 0) g.fillRect(X(lo), Y(la + step), night.width * step / 360 + 0.5, night.height * step / 180 + 0.5);
+    }
+    nightSun = [slon, slat];
+  };
+  const draw = () => {
+    const g = cv.getContext("2d");
+    if (base.width !== cv.width || base.height !== cv.height) drawBase();
+    g.drawImage(base, 0, 0);
     if (last && last.sun) {
-      // Night where the Sun is below the horizon of the ground point: cos(angle) < 0.
-      const [slon, slat] = last.sun, d2r = Math.PI / 180, step = 2;
-      g.fillStyle = "#00000077";
-      for (let lo = -180; lo < 180; lo += step) for (let la = -90; la < 90; la += step) {
-        const c = Math.sin(la * d2r) * Math.sin(slat * d2r) + Math.cos(la * d2r) * Math.cos(slat * d2r) * Math.cos((lo - slon) * d2r);
-        if (c < 0) g.fillRect(X(lo), Y(la + step), cv.width * step / 360 + 0.5, cv.height * step / 180 + 0.5);
-      }
+      const [slon, slat] = last.sun;
+      if (!nightSun || Math.abs(slon - nightSun[0]) > 0.5 || Math.abs(slat - nightSun[1]) > 0.5) drawNight(last.sun);
+      g.drawImage(night, 0, 0);
       g.fillStyle = "#ffd700"; g.beginPath(); g.arc(X(slon), Y(slat), 6, 0, 7); g.fill();
     }
     if (last && last.r > RE) for (const st of ground.stations) {

@@ -69,7 +69,11 @@ async function start(who) {
     $("st-utc").textContent = m.utc;
     $("st-state").textContent = m.state;
     $("st-speed").textContent = m.speed === 0 ? "max" : m.speed + "x";
+    // Init or restore takes simulation time back: Open MCT's displays would wait for their
+    // newest point to be passed again, so their real-time window is set anew (a reset).
+    const back = ctx.lastLive && (m.gen !== ctx.lastLive.gen || m.utc_ms < ctx.lastLive.utc_ms);
     if (m.utc_ms !== ctx.clock.currentValue()) ctx.clock.tick(m.utc_ms);
+    if (back && ctx.openmct && ctx.openmct.time.isRealTime()) ctx.openmct.time.setClockOffsets(ctx.openmct.time.getClockOffsets());
     ctx.lastLive = m;
     if (m.ev.length) {
       ctx.events.push(...m.ev);
@@ -104,6 +108,7 @@ async function start(who) {
   window.__artssConsole = ctx; // for the browser tests
   const openmct = window.openmct;
   window.__artssOpenmct = openmct;
+  ctx.openmct = openmct;
   openmct.setAssetPath("openmct/");
   openmct.install(openmct.plugins.Espresso());
   openmct.install(openmct.plugins.UTCTimeSystem());
