@@ -1,7 +1,8 @@
 /* The console's WebSocket side: one connection per browser window set. The browser sends text
- * requests of the form "VERB ARGS" (check, cmd, sub, layout-get, layout-set) and receives JSON
- * messages (hello, check, reply, sub, live, layout). Live updates go out every CON_LIVE_US; a
- * client that has not taken the previous ones loses the new ones (counted), never our time. */
+ * requests of the form "VERB ARGS" (check, cmd, sub, and those of con_ext_request) and receives
+ * JSON messages (hello, check, reply, sub, live, and the answers). Live updates go out every
+ * CON_LIVE_US; a client that has not taken the previous ones loses the new ones (counted), never
+ * our time. */
 #include <errno.h>
 #include <fcntl.h>
 #include <stdio.h>
@@ -305,60 +306,6 @@ static void do_sub(struct con_ws *w, char *args)
     con_ws_push(w, &b, false);
 }
 
-static void layout_path(const struct con_ws *w, char *out, size_t len)
-{
-    snprintf(out, len, "%s/%s.layout.json", w->srv->state_dir, w->user);
-}
-
-static void do_layout_get(struct con_ws *w)
-{
-    char path[CON_PATH_MAX + 64];
-    layout_path(w, path, sizeof(path));
-    char *text = calloc(1, CON_LAYOUT_MAX + 1);
-    FILE *f = text != NULL ? fopen(path, "r") : NULL;
-    size_t n = f != NULL ? fread(text, 1, CON_LAYOUT_MAX, f) : 0;
-    if (f != NULL)
-        fclose(f);
-    struct strbuf b;
-    con_ws_msg_new(&b);
-    sb_add(&b, "{\"t\":\"layout\",\"layout\":", 23);
-    if (n > 0) {
-        text[n] = '\0';
-        con_json_str(&b, text);
-    } else
-        sb_add(&b, "null", 4);
-    sb_add(&b, "}", 1);
-    free(text);
-    con_ws_push(w, &b, false);
-}
-
-static void do_layout_set(struct con_ws *w, const char *text)
-{
-    char path[CON_PATH_MAX + 64], tmp[CON_PATH_MAX + 80];
-    layout_path(w, path, sizeof(path));
-    snprintf(tmp, sizeof(tmp), "%s.tmp", path);
-    size_t n = strlen(text);
-    if (n > CON_LAYOUT_MAX) {
-        con_ws_error(w, "layout", 0, "layout too large");
-        return;
-    }
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    bool ok = fd >= 0 && write(fd, text, n) == (ssize_t)n;
-    if (fd >= 0)
-        ok = close(fd) == 0 && ok;
-    ok = ok && rename(tmp, path) == 0;
-    if (!ok) {
-        char msg[CON_PATH_MAX + 200];
-        snprintf(msg, sizeof(msg), "cannot save the layout to %s: %s", path, strerror(errno));
-        con_ws_error(w, "layout", 0, msg);
-        return;
-    }
-    struct strbuf b;
-    con_ws_msg_new(&b);
-    sb_printf(&b, "{\"t\":\"layout-saved\",\"bytes\":%zu}", n);
-    con_ws_push(w, &b, false);
-}
-
 static void do_check(struct con_ws *w, long id, const char *line)
 {
     struct cl_cmd *cmd = malloc(sizeof(*cmd));
@@ -472,10 +419,6 @@ static void handle_msg(struct con_ws *w, char *msg)
             do_cmd(w, id, line);
     } else if (strcmp(msg, "sub") == 0) {
         do_sub(w, args);
-    } else if (strcmp(msg, "layout-get") == 0) {
-        do_layout_get(w);
-    } else if (strcmp(msg, "layout-set") == 0) {
-        do_layout_set(w, args);
     } else if (!con_ext_request(w, msg, args)) {
         con_ws_error(w, "error", 0, "unknown request");
     }

@@ -271,30 +271,36 @@ test("every ARTSS view opens on its own (screenshots)", async () => {
   await page.waitForFunction(() => ![...document.querySelectorAll("[data-testid=log-rows] div")].some((d) => / info /.test(d.textContent)));
 });
 
+// Five seconds of the page at its current desk: live updates received (and the server's count
+// of updates it had to drop for this page), updates not matched to a subscription, frames drawn.
+const measure = (seconds) => page.evaluate(async (sec) => {
+  const conn = window.__artssConsole.conn, s0 = { ...conn.stats };
+  let frames = 0, run = true;
+  const f = () => { frames++; if (run) requestAnimationFrame(f); };
+  requestAnimationFrame(f);
+  const t0 = performance.now();
+  await new Promise((r) => setTimeout(r, sec * 1000));
+  run = false;
+  const s = (performance.now() - t0) / 1000;
+  return { seconds: +s.toFixed(2), received: conn.stats.live - s0.live, expected: Math.floor(s * 5),
+    dropped_by_server: conn.stats.dropped - s0.dropped, unmatched: conn.stats.unmatched - s0.unmatched, fps: +(frames / s).toFixed(1) };
+}, seconds);
+
 test("with all views open at 100x: every 5 Hz update arrives, and the page keeps its frame rate", async () => {
-  await browse(page, ["desks", "desk~all"]);
-  await page.waitForSelector("[data-testid=view-manoeuvre]", { timeout: 20000 });
   await command(page, "speed 100");
-  await page.waitForTimeout(2000);
-  const m = await page.evaluate(async () => {
-    const conn = window.__artssConsole.conn, s0 = { ...conn.stats };
-    let frames = 0, run = true;
-    const f = () => { frames++; if (run) requestAnimationFrame(f); };
-    requestAnimationFrame(f);
-    const t0 = performance.now();
-    await new Promise((r) => setTimeout(r, 10000));
-    run = false;
-    const s = (performance.now() - t0) / 1000;
-    return { seconds: s, received: conn.stats.live - s0.live, dropped_by_server: conn.stats.dropped - s0.dropped,
-      unmatched: conn.stats.unmatched - s0.unmatched, fps: frames / s };
-  });
+  for (const desk of ["all", "ops", "fd"]) {
+    await browse(page, ["desks", "desk~" + desk]);
+    await page.waitForSelector("[data-testid=view-sensor]", { timeout: 20000 });
+    await page.waitForTimeout(2000);
+    const m = await measure(8);
+    figures["desk_" + desk + "_100x"] = m;
+    // The rates depend on the machine's load (other builds share it): they are printed and
+    // reported in docs/console.md; asserted is that nothing was read against the wrong names.
+    assert.equal(m.unmatched, 0);
+    assert.ok(m.received > 0);
+    await shot("desk-" + desk + "-100x");
+  }
   await command(page, "speed 1");
-  figures.all_views_100x = { ...m, expected: Math.floor(m.seconds * 5) };
-  // The rates depend on the machine's load (other builds share it): printed, and in
-  // docs/console.md; asserted is that nothing was read against the wrong names.
-  assert.equal(m.unmatched, 0);
-  assert.ok(m.received > 0);
-  await shot("desk-all");
 });
 
 test("the operator has no simulator controls and is refused instructor commands", async () => {

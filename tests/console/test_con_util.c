@@ -4,6 +4,7 @@
 
 #include <string.h>
 
+#include "console/con_internal.h"
 #include "console/con_util.h"
 
 static void json_is(const char *in, const char *want)
@@ -159,12 +160,30 @@ static void test_roles(void **st)
     assert_string_equal(con_role_name(CON_ROLE_INSTRUCTOR), "instructor");
 }
 
+/* The static files: only names below the web directory, of safe characters, are served. */
+static void test_static_paths(void **st)
+{
+    (void)st;
+    assert_int_equal(con_static_path_ok("index.html"), 1);
+    assert_int_equal(con_static_path_ok("openmct/fonts/Open-MCT-Symbols-16px.woff"), 1);
+    assert_int_equal(con_static_path_ok(""), 0);
+    assert_int_equal(con_static_path_ok("../users"), 0);
+    assert_int_equal(con_static_path_ok("openmct/../../etc/passwd"), 0);
+    assert_int_equal(con_static_path_ok("openmct//x.js"), 0);
+    assert_int_equal(con_static_path_ok(".hidden"), 0);
+    assert_int_equal(con_static_path_ok("a/./b.js"), 0);
+    assert_int_equal(con_static_path_ok("a b.js"), 0);
+    assert_int_equal(con_static_path_ok("a%2e%2e/b.js"), 0);
+    assert_int_equal(con_static_path_ok("dir/"), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_json),     cmocka_unit_test(test_cookie),
-        cmocka_unit_test(test_form),     cmocka_unit_test(test_ratelimit),
-        cmocka_unit_test(test_sessions), cmocka_unit_test(test_roles),
+        cmocka_unit_test(test_json),         cmocka_unit_test(test_cookie),
+        cmocka_unit_test(test_form),         cmocka_unit_test(test_ratelimit),
+        cmocka_unit_test(test_sessions),     cmocka_unit_test(test_roles),
+        cmocka_unit_test(test_static_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

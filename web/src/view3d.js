@@ -30,7 +30,7 @@ function setup(body, testid, camPos) {
   body.append(host);
   let renderer;
   try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer = new THREE.WebGLRenderer({ antialias: false });
   } catch (e) {
     host.textContent = "3D view unavailable: this browser has no WebGL (" + e.message + ")";
     return null;
