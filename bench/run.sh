@@ -10,3 +10,5 @@ for b in "$BUILD"/bench/bench_*; do
 done
 echo "== bench_link"
 python3 "$(dirname "$0")/bench_link.py" "$BUILD" 10 10
+echo "== bench_console"
+ARTSS_BIN="$BUILD/artss" node "$(dirname "$0")/bench_console.mjs"

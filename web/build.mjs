@@ -16,8 +16,11 @@ await esbuild.build({
   minify: true,
   sourcemap: true,
   format: "esm",
+  splitting: true, // the login page loads app.js only; the console (console.js) after the login
+  entryNames: "app",
+  chunkNames: "[name]-[hash]",
   target: ["chrome110"],
-  outfile: dist + "app.js",
+  outdir: dist,
   loader: { ".json": "json" },
   logLevel: "warning",
 });
