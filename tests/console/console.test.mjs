@@ -161,7 +161,7 @@ test("telemetry modification: limits colour the table and raise an alarm that is
   const item = page.locator(".c-fault-mgmt__list", { hasText: "FDM_ROLL" }).first();
   await item.locator("input[type=checkbox]").check();
   await page.locator(".c-fault-mgmt__toolbar button", { hasText: /Acknowledge/i }).click();
-  await page.locator(".c-overlay button", { hasText: /Save|OK/ }).click();
+  await page.locator('button[aria-label="Save"]').click();
   await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) <= n, n0, { timeout: 15000 });
   await shot("view-alarms");
 });
