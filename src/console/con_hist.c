@@ -141,7 +141,7 @@ static int rec_read(const char *file, const char *name, int64_t lo_ns, int64_t h
     sqlite3_reset(st);
     int k = total > max ? (total + max - 1) / max : 1;
     for (int i = 0; sqlite3_step(st) == SQLITE_ROW; i++)
-        if (i % k == 0 && sqlite3_column_int(st, 2) != 0)
+        if ((max == 1 ? i == total - 1 : i % k == 0) && sqlite3_column_int(st, 2) != 0)
             pt_add(out, epoch_ms + (double)sqlite3_column_int64(st, 0) * 1e-6,
                    sqlite3_column_double(st, 1));
     sqlite3_finalize(st);
@@ -174,7 +174,8 @@ static int rec_epoch_ms(const char *file, double *ms, char *err, size_t errlen)
 }
 
 /* "hist ID NAME START_MS END_MS MAX [FILE]": the points of pool entry NAME in [START, END]
- * (UTC ms), from the ring and the running recording, or from recording FILE alone. */
+ * (UTC ms), from the ring and the running recording, or from recording FILE alone; at most MAX,
+ * thinned evenly, and for MAX 1 the newest one. */
 void con_hist_request(struct con_ws *w, long id, const char *args)
 {
     char name[POOL_NAME_MAX], file[256] = "";
@@ -227,6 +228,10 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
             }
         }
         int k = cnt > max ? (cnt + max - 1) / max : 1;
+        if (max == 1 && cnt > 0) { /* a table's latest value: the newest row of the interval */
+            first += cnt - 1;
+            cnt = 1;
+        }
         for (int i = 0; first >= 0 && i < cnt; i += k) {
             int row = (h->head + first + i) % CON_HIST_SAMPLES;
             float v = h->v[(size_t)row * (size_t)h->width + (size_t)pid];

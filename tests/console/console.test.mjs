@@ -159,7 +159,8 @@ test("telemetry modification: limits colour the table and raise an alarm that is
   await page.evaluate(() => { location.hash = "#/browse/faults.taxonomy:faultManagement.view"; });
   await page.waitForSelector(".c-fault-mgmt__list", { timeout: 15000 });
   const item = page.locator(".c-fault-mgmt__list", { hasText: "FDM_ROLL" }).first();
-  await item.locator("input[type=checkbox]").check();
+  await item.waitFor({ timeout: 15000 });
+  await item.locator("input[type=checkbox]").check({ force: true });
   await page.locator(".c-fault-mgmt__toolbar button", { hasText: /Acknowledge/i }).click();
   await page.locator('button[aria-label="Save"]').click();
   await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) <= n, n0, { timeout: 15000 });
@@ -169,35 +170,39 @@ test("telemetry modification: limits colour the table and raise an alarm that is
 test("the subscription defect: updates already on their way for an old list are never read against the new names", async () => {
   await browse(page, ["desks", "desk~fd"]);
   await page.waitForSelector("[data-testid=view-orbit]", { timeout: 20000 });
-  // Change the watched list every 60 ms for 6 s while the 5 Hz updates flow, and check every
-  // update's orbit radius: each is read against its own subscription's names.
+  // Every 60 ms for 6 s, subscribe to the orbit position with other names before or after it,
+  // so that its place in the list changes, while the 5 Hz updates flow. Each update is read as
+  // the console reads it (against its own subscription) and as the first console did (against
+  // the newest list at arrival); the orbit radius tells which reading is right.
   const r = await page.evaluate(async () => {
-    const c = window.__artssConsole, conn = c.conn, extra = ["EPS.BATT.VOLTAGE", "FDM.ALT", "TC.ACC_COUNT", "FDM.MASS", "ESA.ROLL"];
-    let stale = 0, bad = 0, seen = 0;
+    const c = window.__artssConsole, conn = c.conn;
+    const R = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z"], extra = ["EPS.BATT.VOLTAGE", "FDM.ALT", "TC.ACC_COUNT", "FDM.MASS"];
+    const radius = (names, v) => {
+      const ix = R.map((n) => names.indexOf(n));
+      return ix.some((i) => i < 0 || !v[i]) ? null : Math.hypot(...ix.map((i) => v[i][0]));
+    };
+    const ok = (x) => x > 42000 && x < 42330; // GEO radius, with the default orbit's eccentricity
+    let stale = 0, bad = 0, oldBad = 0, seen = 0;
     const onLive = (m) => {
-      if (m.sub !== conn.subSeq) stale++; // the first console read these against conn.names
-      const i = (n) => m.names.indexOf(n);
-      const ix = i("FDM.R_ECI_X"), iy = i("FDM.R_ECI_Y"), iz = i("FDM.R_ECI_Z");
-      if (ix < 0 || !m.v[ix]) return;
-      seen++;
-      const rad = Math.hypot(m.v[ix][0], m.v[iy][0], m.v[iz][0]);
-      if (!(rad > 42000 && rad < 42330)) bad++;
+      const now = radius(m.names, m.v), old = radius(conn.names, m.v);
+      if (m.sub !== conn.subSeq) stale++;
+      if (now !== null) { seen++; if (!ok(now)) bad++; }
+      if (m.sub !== conn.subSeq && (old === null || !ok(old))) oldBad++;
     };
     conn.on("live", onLive);
     for (let k = 0; k < 100; k++) {
-      const add = extra.slice(0, 1 + (k % extra.length));
-      c.watch.add(add);
+      conn.subscribe(k % 2 ? [...extra.slice(0, 1 + (k % 4)), ...R] : [...R, ...extra]);
       await new Promise((res) => setTimeout(res, 60));
-      c.watch.remove(add);
     }
-    await new Promise((res) => setTimeout(res, 500));
+    c.watch.changed(); // back to what the displays need
+    await new Promise((res) => setTimeout(res, 800));
     conn.off("live", onLive);
-    return { stale, bad, seen, unmatched: conn.stats.unmatched };
+    return { stale, oldBad, bad, seen, unmatched: conn.stats.unmatched };
   });
   figures.subscription_test = r;
   assert.ok(r.seen > 20, JSON.stringify(r));
-  assert.ok(r.stale > 0, "the test reproduces the race: some updates arrived for a superseded list " + JSON.stringify(r));
-  assert.equal(r.bad, 0, "no update gives a wrong orbit radius " + JSON.stringify(r));
+  assert.ok(r.oldBad > 0, "reproduced: read against the newest list, some updates give a wrong orbit " + JSON.stringify(r));
+  assert.equal(r.bad, 0, "fixed: read against their own subscription, none does " + JSON.stringify(r));
   assert.equal(r.unmatched, 0);
   await shot("desk-fd");
 });
@@ -289,7 +294,7 @@ const measure = (seconds) => page.evaluate(async (sec) => {
 }, seconds);
 
 test("with all views open at 100x: every 5 Hz update arrives, and the page keeps its frame rate", async () => {
-  await command(page, "speed 100");
+  await control(sim.control, "speed 100");
   for (const desk of ["all", "ops", "fd"]) {
     await browse(page, ["desks", "desk~" + desk]);
     await page.waitForSelector("[data-testid=view-sensor]", { timeout: 20000 });
@@ -302,7 +307,7 @@ test("with all views open at 100x: every 5 Hz update arrives, and the page keeps
     assert.ok(m.received > 0);
     await shot("desk-" + desk + "-100x");
   }
-  await command(page, "speed 1");
+  await control(sim.control, "speed 1");
 });
 
 test("the operator has no simulator controls and is refused instructor commands", async () => {
@@ -345,10 +350,14 @@ test("a layout saved in My Items is found after a reload and after a restart; th
   await page.fill("#login-password", ALICE[1]);
   // The old console is not reused: the page starts afresh (a new load) with the new session.
   await Promise.all([page.waitForEvent("load"), page.click("#login-submit")]);
-  await ready();
+  await page.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 60000 });
   await page.waitForTimeout(1500);
   assert.equal(await name(), "Alice's desk");
   assert.equal(await page.locator(".l-shell").count(), 1, "one Open MCT shell after logging in again");
+  await browse(page, ["desks", "desk~ops"]);
+  await page.waitForSelector("[data-testid=view-commander]", { timeout: 20000 });
+  await page.waitForTimeout(1000);
+  assert.equal(await page.locator("[data-testid=view-commander]").count(), 1, "the desk's one commander, no frozen copy");
   const ctx2 = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
   const p2 = await ctx2.newPage();
   await login(p2, sim.url, ...BOB);

@@ -82,6 +82,9 @@ export function tcStack(ctx, body) {
       await tc(`tc ${c.name}${e.value !== null ? " " + e.value : ""}`);
     } catch (err) { set(e, "failed", "rejected: " + err.message); return; }
     e.sentAt = performance.now();
+    // The command executes on the next subsystem tick (250 ms): the telemetry is judged from
+    // half a second of simulation time after acceptance, not by a value it already had.
+    e.judgeFrom = (ctx.lastLive ? ctx.lastLive.sim_s : 0) + 0.5;
     set(e, src ? "accepted" : "verified", src ? `accepted; waiting for ${c.verify.param}` : "accepted (no verification defined)");
   };
   const expected = (e) => {
@@ -123,9 +126,9 @@ export function tcStack(ctx, body) {
   const verifySources = [...new Set(tcs.map((c) => c.verify.kind !== "none" && source(c.verify.param)).filter(Boolean))];
   return {
     names: () => verifySources,
-    update() {
+    update(live) {
       for (const e of stack) {
-        if (e.state !== "accepted") continue;
+        if (e.state !== "accepted" || live.sim_s < e.judgeFrom) continue;
         const now = ctx.conn.num(e.src), want = expected(e);
         if (Math.abs(now - want) <= 1e-6 * Math.max(1, Math.abs(want))) {
           set(e, "verified", `verified: ${e.cmd.verify.param} = ${now} after ${((performance.now() - e.sentAt) / 1000).toFixed(1)} s`);

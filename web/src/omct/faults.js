@@ -4,7 +4,10 @@
 // alarm clears itself when the value is back inside (kept in the list until acknowledged, as
 // a latched alarm). The count of unacknowledged alarms is always in the status bar.
 const SEV = { 1: "WARNING", 2: "CRITICAL" };
-const CONSOLE_SOURCES = new Set(["console", "ctl", "kernel", "rec", "event"]);
+// Log sources that are not the spacecraft's: the console, the control language, the kernel,
+// recordings and event files; and the simulator's own limit checker, whose violations are
+// already alarms of their parameters.
+const NOT_SPACECRAFT = new Set(["console", "ctl", "kernel", "rec", "event", "limits"]);
 
 export function faultSystem(openmct, ctx) {
   const { conn, objs, watch } = ctx;
@@ -68,7 +71,7 @@ export function faultSystem(openmct, ctx) {
       }
     }
     for (const e of m.ev) {
-      if ((e.sev !== "warning" && e.sev !== "error") || CONSOLE_SOURCES.has(e.src)) continue;
+      if ((e.sev !== "warning" && e.sev !== "error") || NOT_SPACECRAFT.has(e.src)) continue;
       raise(`ev:${e.seq}`, { name: `${e.src}: ${e.text.slice(0, 60)}`, severity: e.sev === "error" ? "CRITICAL" : "WARNING",
         shortDescription: e.text, range: "event" }, e.sim_s);
       faults.get(`ev:${e.seq}`).active = false; // an event is a moment: it only waits to be acknowledged

@@ -74,9 +74,8 @@ export function telemetryProvider(ctx) {
       const start = Math.floor(options.start ?? 0), end = Math.ceil(options.end ?? Date.now());
       // "latest" (tables) asks for one point: the newest of the interval.
       const max = options.strategy === "latest" || options.size === 1 ? 1 : 4000;
-      const r = await conn.request("hist", `${name} ${start} ${end} ${max === 1 ? 20000 : max}${file ? " " + file : ""}`);
-      const pts = max === 1 ? r.pts.slice(-1) : r.pts;
-      return pts.map(([utc, value]) => ({ id: name, utc, value }));
+      const r = await conn.request("hist", `${name} ${start} ${end} ${max}${file ? " " + file : ""}`);
+      return r.pts.map(([utc, value]) => ({ id: name, utc, value }));
     },
     supportsLimits: (o) => o.identifier.namespace === NS && o.type === "artss.telemetry" && !!objs.point(o.artss.name)?.tm,
     getLimitEvaluator(o) {
