@@ -5,9 +5,11 @@ artss_unit_test(test_con_users test_con_users.c)
 
 find_program(NODE_EXE node)
 if(NODE_EXE)
+  add_test(NAME console_geom COMMAND ${NODE_EXE} --test ${CMAKE_CURRENT_SOURCE_DIR}/geom.test.mjs)
+  set_tests_properties(console_geom PROPERTIES LABELS "unit")
   add_test(NAME console_browser
            COMMAND ${NODE_EXE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/console.test.mjs)
-  set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 1500
+  set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 2400
                        RUN_SERIAL TRUE
                        ENVIRONMENT "ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>;ARTSS_BIN=$<TARGET_FILE:artss>;ARTSS_WEB_DIR=${ARTSS_WEB_DIR};ARTSS_ARTEFACTS=${CMAKE_BINARY_DIR}/artefacts/console;ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 endif()

@@ -31,6 +31,8 @@ before(async () => {
   browser = await launchBrowser();
   page = await (await browser.newContext({ viewport: { width: 1600, height: 1000 } })).newPage();
   page.on("pageerror", (e) => console.log("page error:", e.message));
+  // Generous: the test must pass on a machine that other builds load (load average 20 seen).
+  page.setDefaultTimeout(90000);
 });
 
 after(async () => {
@@ -42,8 +44,8 @@ after(async () => {
 
 const simTime = async () => Number(await page.locator("[data-testid=sim-time]").textContent());
 const state = () => page.locator("[data-testid=sim-state]").textContent();
-const waitState = (s) => page.waitForFunction((x) => document.querySelector("[data-testid=sim-state]").textContent === x, s, { timeout: 20000 });
-const ready = () => page.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 60000 });
+const waitState = (s) => page.waitForFunction((x) => document.querySelector("[data-testid=sim-state]").textContent === x, s, { timeout: 90000 });
+const ready = () => page.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 180000 });
 const shot = (name) => page.screenshot({ path: join(ART, name + ".png") });
 
 test("the login page loads without Open MCT; a wrong password is refused and logged", async () => {
@@ -112,7 +114,7 @@ test("commander buttons follow the state: pause, continue, speed, init and start
   // Init, confirmed, rebuilds the spacecraft; Start runs it again.
   await v.locator("[data-testid=ctl-init]").click();
   await page.locator(".c-overlay button", { hasText: "Init" }).click();
-  await page.waitForFunction(() => ["ready", "running"].includes(document.querySelector("[data-testid=sim-state]").textContent) && Number(document.querySelector("[data-testid=sim-time]").textContent) < 3, null, { timeout: 20000 });
+  await page.waitForFunction(() => ["ready", "running"].includes(document.querySelector("[data-testid=sim-state]").textContent) && Number(document.querySelector("[data-testid=sim-time]").textContent) < 3, null, { timeout: 90000 });
   if ((await state()) === "ready") { await v.locator("[data-testid=ctl-start]").click(); }
   await waitState("running");
 });
@@ -130,7 +132,7 @@ test("a telecommand built from the TC database form is sent and verified", async
   await s.locator("[data-testid=tc-select]").selectOption("TC_NOOP");
   await s.locator("[data-testid=tc-add]").click();
   await s.locator("[data-testid=tc-send-all]").click();
-  await page.waitForFunction(() => /verified: TC_ACC_COUNT/.test(document.querySelector("[data-testid=tc-status-1]").textContent), null, { timeout: 30000 });
+  await page.waitForFunction(() => /verified: TC_ACC_COUNT/.test(document.querySelector("[data-testid=tc-status-1]").textContent), null, { timeout: 90000 });
 });
 
 test("a critical command needs the ARM step, then executes and is verified", async () => {
@@ -143,7 +145,7 @@ test("a critical command needs the ARM step, then executes and is verified", asy
   assert.match(await s.locator("[data-testid=tc-status-2]").textContent(), /armed: execute within/);
   await shot("tcstack-armed");
   await s.locator("[data-testid=tc-execute-2]").click();
-  await page.waitForFunction(() => /^verified/.test(document.querySelector("[data-testid=tc-status-2]").textContent), null, { timeout: 30000 });
+  await page.waitForFunction(() => /^verified/.test(document.querySelector("[data-testid=tc-status-2]").textContent), null, { timeout: 90000 });
   await shot("view-tcstack");
 });
 
@@ -151,25 +153,25 @@ test("telemetry modification: limits colour the table and raise an alarm that is
   const unack = () => page.evaluate(() => Number(document.body.dataset.alarmsUnack));
   const n0 = await unack();
   await command(page, "set FDM.ROLL -1"); // tm.yaml: FDM_ROLL hard limits [-0.5, 0.5] deg
-  await page.waitForSelector("td[aria-label='lad value'].is-limit--red", { timeout: 15000 });
-  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) > n, n0, { timeout: 15000 });
+  await page.waitForSelector("td[aria-label='lad value'].is-limit--red", { timeout: 90000 });
+  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) > n, n0, { timeout: 90000 });
   assert.match(await page.locator(".c-indicator", { hasText: "Alarms" }).textContent(), /Alarms [1-9]\d* unack/);
   await shot("limits");
   await command(page, "release FDM.ROLL");
   await page.evaluate(() => { location.hash = "#/browse/faults.taxonomy:faultManagement.view"; });
-  await page.waitForSelector(".c-fault-mgmt__list", { timeout: 15000 });
+  await page.waitForSelector(".c-fault-mgmt__list", { timeout: 90000 });
   const item = page.locator(".c-fault-mgmt__list", { hasText: "FDM_ROLL" }).first();
-  await item.waitFor({ timeout: 15000 });
+  await item.waitFor({ timeout: 90000 });
   await item.locator("input[type=checkbox]").check({ force: true });
   await page.locator(".c-fault-mgmt__toolbar button", { hasText: /Acknowledge/i }).click();
   await page.locator('button[aria-label="Save"]').click();
-  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) <= n, n0, { timeout: 15000 });
+  await page.waitForFunction((n) => Number(document.body.dataset.alarmsUnack) <= n, n0, { timeout: 90000 });
   await shot("view-alarms");
 });
 
 test("the subscription defect: updates already on their way for an old list are never read against the new names", async () => {
   await browse(page, ["desks", "desk~fd"]);
-  await page.waitForSelector("[data-testid=view-orbit]", { timeout: 20000 });
+  await page.waitForSelector("[data-testid=view-orbit]", { timeout: 90000 });
   // Every 60 ms for 6 s, subscribe to the orbit position with other names before or after it,
   // so that its place in the list changes, while the 5 Hz updates flow. Each update is read as
   // the console reads it (against its own subscription) and as the first console did (against
@@ -212,13 +214,13 @@ test("an event file runs from the panel, line by line with each check's result",
   writeFileSync(join(dir, "bad.evt"), "+0 tc TC_NOOP\n+1 frobnicate\n");
   await browse(page, ["desks", "desk~instructor"]);
   const p = page.locator("[data-testid=view-events]").first();
-  await p.waitFor({ timeout: 20000 });
+  await p.waitFor({ timeout: 90000 });
   await p.locator("[data-testid=evf-file]").fill(join(dir, "bad.evt"));
   await p.locator("[data-testid=evf-load]").click();
-  await page.waitForFunction(() => /bad\.evt:2/.test(document.querySelector("[data-testid=evf-msg]").textContent), null, { timeout: 10000 });
+  await page.waitForFunction(() => /bad\.evt:2/.test(document.querySelector("[data-testid=evf-msg]").textContent), null, { timeout: 90000 });
   await p.locator("[data-testid=evf-file]").fill(join(dir, "noop.evt"));
   await p.locator("[data-testid=evf-load]").click();
-  await page.waitForFunction(() => [...document.querySelectorAll("[data-testid=evf-lines] tr")].some((tr) => /passed/.test(tr.textContent) && /expect/.test(tr.textContent)), null, { timeout: 20000 });
+  await page.waitForFunction(() => [...document.querySelectorAll("[data-testid=evf-lines] tr")].some((tr) => /passed/.test(tr.textContent) && /expect/.test(tr.textContent)), null, { timeout: 90000 });
   await shot("view-events");
 });
 
@@ -228,11 +230,11 @@ test("an anomaly is injected with its parameters and cleared from the panel", as
   await a.locator("[data-testid=anom-select]").selectOption("esa.bias");
   await a.locator("input[data-param=roll_deg]").fill("0.2");
   await a.locator("[data-testid=anom-inject]").click();
-  await page.waitForSelector("[data-testid=anom-clear-esa\\.bias]", { timeout: 10000 });
+  await page.waitForSelector("[data-testid=anom-clear-esa\\.bias]", { timeout: 90000 });
   assert.match(await a.locator("[data-testid=anom-active]").textContent(), /roll_deg=0.2/);
   await shot("view-anomalies");
   await a.locator("[data-testid=anom-clear-esa\\.bias]").click();
-  await page.waitForFunction(() => !document.querySelector("[data-testid=anom-clear-esa\\.bias]"), null, { timeout: 10000 });
+  await page.waitForFunction(() => !document.querySelector("[data-testid=anom-clear-esa\\.bias]"), null, { timeout: 90000 });
 });
 
 test("plots open filled from the simulator's history, and a recorded run is plotted from its file", async () => {
@@ -256,16 +258,19 @@ test("plots open filled from the simulator's history, and a recorded run is plot
     return { n: pts.length, t0, first: pts[0] };
   });
   assert.ok(rec.n > 100, "FDM.ROLL is recorded at 100 Hz over 3 s: " + JSON.stringify(rec));
-  await browse(page, ["recs", "rec~run1.db", "rp~run1.db~FDM.ROLL"], `?tc.mode=fixed&tc.startBound=${Math.floor(rec.t0)}&tc.endBound=${Math.ceil(rec.t0 + 4000)}&tc.timeSystem=utc&view=plot-single`);
-  await page.waitForSelector(".gl-plot", { timeout: 20000 });
+  await browse(page, ["recs", "rec~run1.db", "rp~run1.db~FDM.ROLL"]);
+  // The recording's interval in the time conductor's fixed mode, as an operator sets it.
+  await page.evaluate(([a, b]) => window.__artssOpenmct.time.setMode("fixed", { start: a, end: b }), [Math.floor(rec.t0) - 500, Math.ceil(rec.t0 + 3500)]);
+  await page.waitForSelector(".gl-plot", { timeout: 90000 });
   await page.waitForTimeout(2000);
   await shot("view-recorded-plot");
+  await page.evaluate(() => window.__artssOpenmct.time.setMode("realtime", { start: -15 * 60 * 1000, end: 30 * 1000 }));
 });
 
 test("every ARTSS view opens on its own (screenshots)", async () => {
   for (const kind of ["commander", "tcstack", "sensor", "attitude", "orbit", "groundtrack", "events", "anomalies", "log", "manoeuvre"]) {
     await browse(page, ["views", "view~" + kind], "?tc.mode=artss.sim&tc.startDelta=900000&tc.endDelta=30000&tc.timeSystem=utc");
-    await page.waitForSelector(`[data-testid=view-${kind}]`, { timeout: 20000 });
+    await page.waitForSelector(`[data-testid=view-${kind}]`, { timeout: 90000 });
     await page.waitForTimeout(1500);
     await shot("view-" + kind);
   }
@@ -297,7 +302,7 @@ test("with all views open at 100x: every 5 Hz update arrives, and the page keeps
   await control(sim.control, "speed 100");
   for (const desk of ["all", "ops", "fd"]) {
     await browse(page, ["desks", "desk~" + desk]);
-    await page.waitForSelector("[data-testid=view-sensor]", { timeout: 20000 });
+    await page.waitForSelector("[data-testid=view-sensor]", { timeout: 90000 });
     await page.waitForTimeout(2000);
     const m = await measure(8);
     figures["desk_" + desk + "_100x"] = m;
@@ -313,8 +318,9 @@ test("with all views open at 100x: every 5 Hz update arrives, and the page keeps
 test("the operator has no simulator controls and is refused instructor commands", async () => {
   const ctx2 = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
   const p2 = await ctx2.newPage();
+  p2.setDefaultTimeout(90000);
   await login(p2, sim.url, ...BOB);
-  await p2.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 60000 });
+  await p2.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 180000 });
   assert.equal(await p2.locator("[data-testid=ctl-pause]").count(), 0);
   assert.equal(await p2.locator("#publish").isHidden(), true);
   const r = await command(p2, "pause");
@@ -343,25 +349,26 @@ test("a layout saved in My Items is found after a reload and after a restart; th
   // Restart the simulator under the open page: the session ends and the page says why.
   await stopSim(sim);
   sim = await startArtss(dir, users, sim.console); // the same address: the page reconnects
-  await page.waitForSelector("#login-user:visible", { timeout: 30000 });
+  await page.waitForSelector("#login-user:visible", { timeout: 90000 });
   assert.match(await page.locator("#login-reason").textContent(), /session ended/);
   await shot("session-ended");
   await page.fill("#login-user", ALICE[0]);
   await page.fill("#login-password", ALICE[1]);
   // The old console is not reused: the page starts afresh (a new load) with the new session.
   await Promise.all([page.waitForEvent("load"), page.click("#login-submit")]);
-  await page.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 60000 });
+  await page.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 180000 });
   await page.waitForTimeout(1500);
   assert.equal(await name(), "Alice's desk");
   assert.equal(await page.locator(".l-shell").count(), 1, "one Open MCT shell after logging in again");
   await browse(page, ["desks", "desk~ops"]);
-  await page.waitForSelector("[data-testid=view-commander]", { timeout: 20000 });
+  await page.waitForSelector("[data-testid=view-commander]", { timeout: 90000 });
   await page.waitForTimeout(1000);
   assert.equal(await page.locator("[data-testid=view-commander]").count(), 1, "the desk's one commander, no frozen copy");
   const ctx2 = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
   const p2 = await ctx2.newPage();
+  p2.setDefaultTimeout(90000);
   await login(p2, sim.url, ...BOB);
-  await p2.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 60000 });
+  await p2.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 180000 });
   const pub = await p2.evaluate(async () => (await window.__artssOpenmct.objects.get({ namespace: "artss-pub", key: "test-desk-1" }))?.name);
   assert.equal(pub, "Alice's desk");
   await ctx2.close();
@@ -370,5 +377,5 @@ test("a layout saved in My Items is found after a reload and after a restart; th
 test("a dropped connection is reported with its reason and re-established", async () => {
   await page.evaluate(() => window.__artssConsole.conn.ws.close(4000, "closed by the test"));
   await page.waitForFunction(() => /connection lost: closed by the test; retrying in/.test(document.querySelector("[data-testid=conn]").textContent));
-  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 15000 });
+  await page.waitForFunction(() => document.querySelector("[data-testid=conn]").textContent === "connected", null, { timeout: 90000 });
 });

@@ -84,7 +84,7 @@ export async function command(page, line) {
   const before = await out.locator("div").count();
   await view.locator("[data-testid=cmd-input]").fill(line);
   await view.locator("[data-testid=cmd-input]").press("Enter");
-  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]").children.length >= n + 2, [before]);
+  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]").children.length >= n + 2, [before], { timeout: 90000 });
   return out.locator("div").last().textContent();
 }
 

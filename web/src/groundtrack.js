@@ -7,17 +7,13 @@ import { feature } from "topojson-client";
 import land110 from "world-atlas/land-110m.json";
 import { subsolar } from "./astro.js";
 import ground from "./ground.json";
+import { centralAngleDeg, visibilityAngleDeg } from "./geom.js";
 
 const land = feature(land110, land110.objects.land);
 const NAMES = ["FDM.LON", "FDM.LAT", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
-const D2R = Math.PI / 180, RE = 6378.137;
+const D2R = Math.PI / 180, RE = 6378.137; // km
 
-// Earth central angle from a station to the edge of its visibility for a satellite at radius r:
-// lambda = acos(RE cos(el) / r) - el (spherical Earth).
-export function visibilityAngleDeg(rKm, minElDeg) {
-  const el = minElDeg * D2R;
-  return (Math.acos((RE * Math.cos(el)) / rKm) - el) / D2R;
-}
+const STATION_COLOURS = ["#7fc8ff", "#ffb86b", "#c39bff", "#8fe3a0"];
 
 // Points (lon, lat in degrees) of the small circle of angular radius lam around (lat0, lon0).
 function smallCircle(lat0, lon0, lam) {
@@ -87,14 +83,20 @@ export function groundTrack(ctx, el) {
       g.drawImage(night, 0, 0);
       g.fillStyle = "#ffd700"; g.beginPath(); g.arc(X(slon), Y(slat), 6, 0, 7); g.fill();
     }
-    if (last && last.r > RE) for (const st of ground.stations) {
+    const sub = track[track.length - 1];
+    if (last && last.r > RE) ground.stations.forEach((st, k) => {
+      // The circle: where the sub-satellite point must be for this station to see the
+      // satellite at or above its minimum elevation. Inside it: in view.
       const lam = visibilityAngleDeg(last.r, st.min_el_deg), pts = smallCircle(st.lat, st.lon, lam);
-      g.strokeStyle = "#7fc8ff"; g.lineWidth = 1.5; g.setLineDash([5, 4]); g.beginPath();
+      const inView = sub && centralAngleDeg(st.lat, st.lon, sub[1], sub[0]) <= lam;
+      const col = STATION_COLOURS[k % STATION_COLOURS.length];
+      g.strokeStyle = col; g.lineWidth = 1.5; g.setLineDash([5, 4]); g.beginPath();
       pts.forEach(([lo, la], i) => (i && Math.abs(lo - pts[i - 1][0]) < 180 ? g.lineTo(X(lo), Y(la)) : g.moveTo(X(lo), Y(la))));
       g.stroke(); g.setLineDash([]);
-      g.fillStyle = "#7fc8ff"; g.fillRect(X(st.lon) - 3, Y(st.lat) - 3, 6, 6);
+      g.fillStyle = col; g.fillRect(X(st.lon) - 3, Y(st.lat) - 3, 6, 6);
       g.font = "11px sans-serif"; g.fillText(st.name, X(st.lon) + 5, Y(st.lat) - 4);
-    }
+      g.fillText(`${st.name}: ${inView ? "in view" : "not in view"} (el >= ${st.min_el_deg}°)`, 8, 14 + 13 * k);
+    });
     g.strokeStyle = "#ff5050"; g.lineWidth = 2; g.beginPath();
     track.forEach(([lo, la], i) => {
       if (i && Math.abs(lo - track[i - 1][0]) > 180) g.moveTo(X(lo), Y(la));

@@ -3,21 +3,20 @@
 // from the semi-major axis, and the burns: executed ones from the thrusters' telemetry and the
 // event log, planned ones from the running event file's future thruster commands.
 import ground from "./ground.json";
+import { A_GEO, driftDegPerDay } from "./geom.js";
 
 const NAMES = ["FDM.LON", "FDM.LAT", "FDM.INC", "FDM.ECC", "FDM.SMA", "CPS.FIRINGS", "CPS.IMPULSE", "FDM.PROPELLANT"];
-const MU = 398600.4418, WE = 7.2921150e-5; // km^3/s^2 (EGM96), rad/s (IERS sidereal rate)
-const A_GEO = Math.cbrt(MU / (WE * WE)); // 42164.17 km
 const BURN = /\b(REA|EHT|AKM|FIRE|BURN|THR)/i;
 
-// Longitude drift in degrees per day: the difference of the mean motion from the Earth's rate.
-export function driftDegPerDay(smaKm) { return (Math.sqrt(MU / smaKm ** 3) - WE) * 86400 * 180 / Math.PI; }
 
 export function stationKeeping(ctx, body) {
   body.innerHTML = `<div class="sk"><canvas data-testid="sk-box"></canvas><table class="tm sk-tab" data-testid="sk-table"><tbody></tbody></table></div>
     <h4>Burns</h4><table class="tm" data-testid="sk-burns"><thead><tr><th>when</th><th></th><th>what</th></tr></thead><tbody class="burns"></tbody></table>`;
   const cv = body.querySelector("canvas"), tab = body.querySelector(".sk-tab tbody"), burns = body.querySelector(".burns");
   const rows = {};
-  for (const [k, label] of [["lon", "longitude"], ["dlon", "from station"], ["lat", "latitude"], ["inc", "inclination"], ["ecc", "eccentricity"],
+  const half = ground.box_half_width_deg;
+  for (const [k, label] of [["lon", "longitude"], ["dlon", `from ${ground.station_lon_deg}° E (box ±${half}°)`], ["lat", `latitude (box ±${half}°)`],
+    ["inc", `inclination (max ${ground.inc_max_deg}°)`], ["ecc", `eccentricity (max ${ground.ecc_max})`],
     ["drift", "drift"], ["sma", "a - a(GEO)"], ["fir", "firings"], ["imp", "impulse"], ["prop", "propellant"]]) {
     const tr = document.createElement("tr");
     tr.innerHTML = `<td>${label}</td><td class="num" data-testid="sk-${k}"></td>`;
@@ -75,12 +74,12 @@ export function stationKeeping(ctx, body) {
       trail.push([dlon, lat]);
       if (trail.length > 3000) trail.shift();
       set("lon", `${lon.toFixed(4)}°`);
-      set("dlon", `${dlon >= 0 ? "+" : ""}${dlon.toFixed(4)}° (box ±${ground.box_half_width_deg}°)`, Math.abs(dlon) > ground.box_half_width_deg);
+      set("dlon", `${dlon >= 0 ? "+" : ""}${dlon.toFixed(4)}°`, Math.abs(dlon) > ground.box_half_width_deg);
       set("lat", `${lat.toFixed(4)}°`, Math.abs(lat) > ground.box_half_width_deg);
-      set("inc", `${inc.toFixed(4)}° (max ${ground.inc_max_deg}°)`, inc > ground.inc_max_deg);
-      set("ecc", `${ecc.toExponential(2)} (max ${ground.ecc_max})`, ecc > ground.ecc_max);
+      set("inc", `${inc.toFixed(4)}°`, inc > ground.inc_max_deg);
+      set("ecc", ecc.toExponential(2), ecc > ground.ecc_max);
       const d = driftDegPerDay(sma);
-      set("drift", `${d >= 0 ? "+" : ""}${d.toFixed(4)}°/day ${d > 0 ? "east" : "west"}`);
+      set("drift", `${d >= 0 ? "+" : ""}${d.toFixed(4)}°/d ${d > 0 ? "E" : "W"}`);
       set("sma", `${(sma - A_GEO).toFixed(2)} km`);
       const f = n("CPS.FIRINGS");
       set("fir", isFinite(f) ? String(Math.round(f)) : "-");

@@ -7,7 +7,28 @@ import * as THREE from "three";
 const RE = 6378.137;
 const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "FDM.YAW",
   "FDM.NADIR_B_X", "FDM.NADIR_B_Y", "FDM.NADIR_B_Z", "FDM.SUN_B_X", "FDM.SUN_B_Y", "FDM.SUN_B_Z"];
-const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
+const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z",
+  "FDM.V_ECI_X", "FDM.V_ECI_Y", "FDM.V_ECI_Z"];
+const MU = 398600.4418; // km^3/s^2, EGM96
+
+// The osculating orbit through position r (km) and velocity v (km/s): N points of the
+// Keplerian ellipse in the same frame (the eccentricity vector gives perigee, h = r x v the plane).
+export function osculatingOrbit(r, v, N = 180) {
+  const R = new THREE.Vector3(...r), V = new THREE.Vector3(...v), h = R.clone().cross(V);
+  const rn = R.length(), en = V.lengthSq() / 2 - MU / rn;
+  if (!(en < 0) || h.lengthSq() === 0) return null; // not a closed orbit
+  const a = -MU / (2 * en);
+  const e = V.clone().cross(h).multiplyScalar(1 / MU).sub(R.clone().multiplyScalar(1 / rn));
+  const ecc = e.length();
+  const p = e.lengthSq() > 1e-12 ? e.clone().normalize() : R.clone().normalize();
+  const q = h.clone().normalize().cross(p);
+  const out = [];
+  for (let k = 0; k <= N; k++) {
+    const nu = (2 * Math.PI * k) / N, rad = (a * (1 - ecc * ecc)) / (1 + ecc * Math.cos(nu));
+    out.push(p.clone().multiplyScalar(rad * Math.cos(nu)).add(q.clone().multiplyScalar(rad * Math.sin(nu))));
+  }
+  return out;
+}
 
 function axes(len, colors, labels) {
   const g = new THREE.Group();
@@ -134,13 +155,17 @@ export function orbit3d(ctx, body) {
   scene.add(sat);
   const sunArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), RE * 4, 0xffd700, RE * 0.5, RE * 0.25);
   scene.add(sunArrow);
+  // The whole orbit at once (dim): the osculating ellipse, redrawn every 20 updates.
+  const ellGeo = new THREE.BufferGeometry();
+  scene.add(new THREE.Line(ellGeo, new THREE.LineBasicMaterial({ color: 0x7fc8ff, transparent: true, opacity: 0.45 })));
+  let sinceEllipse = 1e9;
   let n = 0, lastR = null, framed = 0;
   const draw = () => renderer.render(scene, cam);
   draw();
   return {
     names: () => ORB,
     update() {
-      const r = ORB.slice(0, 3).map((k) => ctx.conn.num(k)), s = ORB.slice(3).map((k) => ctx.conn.num(k));
+      const r = ORB.slice(0, 3).map((k) => ctx.conn.num(k)), s = ORB.slice(3, 6).map((k) => ctx.conn.num(k));
       if (r.every(isFinite)) {
         // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
         // the radius changes by a tenth (a transfer orbit), not on every update (user's zoom).
@@ -152,6 +177,11 @@ export function orbit3d(ctx, body) {
           pos.set(r, n * 3); n++;
           trailGeo.setDrawRange(0, n); trailGeo.attributes.position.needsUpdate = true; lastR = r;
         }
+      }
+      const vel = ORB.slice(6).map((k) => ctx.conn.num(k));
+      if (r.every(isFinite) && vel.every(isFinite) && ++sinceEllipse > 20) {
+        const pts = osculatingOrbit(r, vel);
+        if (pts) { ellGeo.setFromPoints(pts); sinceEllipse = 0; }
       }
       if (s.every(isFinite)) { const d = new THREE.Vector3(...s).normalize(); sunArrow.setDirection(d); sunl.position.copy(d.multiplyScalar(1e5)); }
       draw();

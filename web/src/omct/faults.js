@@ -82,7 +82,13 @@ export function faultSystem(openmct, ctx) {
     supportsRequest: () => true,
     supportsSubscribe: () => true,
     request: () => Promise.resolve([...faults.values()].map((fault) => ({ fault, type: "alarms" }))),
-    subscribe: (o, cb) => { listeners.add(cb); return () => listeners.delete(cb); },
+    // The Fault Management view fills its list when told of a change, so a new view is told
+    // at once: it shows the alarms raised before it opened.
+    subscribe: (o, cb) => {
+      listeners.add(cb);
+      setTimeout(() => cb({ fault: null, type: "global-alarm-status" }), 0);
+      return () => listeners.delete(cb);
+    },
     acknowledgeFault(fault, { comment = "" } = {}) {
       const f = faults.get(fault.id);
       if (!f) return Promise.resolve();

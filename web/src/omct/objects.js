@@ -32,7 +32,7 @@ export function telemetryMetadata(point) {
     value.format = "enum";
     value.enumerations = point.states.map(([v, s]) => ({ value: v, string: s }));
   } else if (point.int) value.formatString = "%d";
-  else value.formatString = "%.6g";
+  else value.formatString = "%.7g";
   const values = [{ key: "utc", source: "utc", name: "Time", format: "utc", hints: { domain: 1 } }, value];
   if (point.tm) values.push({ key: "raw", source: "raw", name: "Raw", formatString: "%d", hints: { range: 2 } });
   return { values };
