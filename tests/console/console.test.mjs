@@ -45,7 +45,8 @@ after(async () => {
 const simTime = async () => Number(await page.locator("[data-testid=sim-time]").textContent());
 const state = () => page.locator("[data-testid=sim-state]").textContent();
 const waitState = (s) => page.waitForFunction((x) => document.querySelector("[data-testid=sim-state]").textContent === x, s, { timeout: 90000 });
-const ready = () => page.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector("[data-testid=view-commander]"), null, { timeout: 180000 });
+// The console is up (Open MCT started, the ARTSS plugin installed); views load after this.
+const ready = () => page.waitForFunction(() => document.body.dataset.ready === "1" && document.querySelector(".l-shell"), null, { timeout: 180000 });
 const shot = (name) => page.screenshot({ path: join(ART, name + ".png") });
 
 test("the login page loads without Open MCT; a wrong password is refused and logged", async () => {
@@ -83,6 +84,7 @@ test("Open MCT and its bundle are served compressed", async () => {
 test("the instructor logs in to the operations desk and sees live time", async () => {
   await login(page, sim.url, ...ALICE);
   await ready();
+  await page.waitForSelector("[data-testid=view-commander]"); // the default desk: Operations
   await waitState("running");
   const t0 = await simTime();
   await page.waitForTimeout(1200);
@@ -264,7 +266,9 @@ test("plots open filled from the simulator's history, and a recorded run is plot
   await page.waitForSelector(".gl-plot", { timeout: 90000 });
   await page.waitForTimeout(2000);
   await shot("view-recorded-plot");
-  await page.evaluate(() => window.__artssOpenmct.time.setMode("realtime", { start: -15 * 60 * 1000, end: 30 * 1000 }));
+  await page.goto(sim.url); // back to the default desk in real time (the URL carries the time settings)
+  await ready();
+  await page.waitForSelector("[data-testid=view-commander]");
 });
 
 test("every ARTSS view opens on its own (screenshots)", async () => {
@@ -300,7 +304,9 @@ const measure = (seconds) => page.evaluate(async (sec) => {
 
 test("with all views open at 100x: every 5 Hz update arrives, and the page keeps its frame rate", async () => {
   await control(sim.control, "speed 100");
-  for (const desk of ["all", "ops", "fd"]) {
+  // The desk with every ARTSS view; bench/bench_console.mjs measures the other desks too.
+  try {
+  for (const desk of ["all"]) {
     await browse(page, ["desks", "desk~" + desk]);
     await page.waitForSelector("[data-testid=view-sensor]", { timeout: 90000 });
     await page.waitForTimeout(2000);
@@ -312,7 +318,9 @@ test("with all views open at 100x: every 5 Hz update arrives, and the page keeps
     assert.ok(m.received > 0);
     await shot("desk-" + desk + "-100x");
   }
-  await control(sim.control, "speed 1");
+  } finally {
+    await control(sim.control, "speed 1");
+  }
 });
 
 test("the operator has no simulator controls and is refused instructor commands", async () => {
