@@ -1,7 +1,8 @@
 /* Recent history for the console's plots: a bounded ring of pool snapshots that the console
  * thread fills every CON_HIST_US from the shared snapshot (never the simulation thread, never
- * more memory than CON_HIST_SAMPLES rows), and answers to "hist" requests from it. Intervals
- * that reach before the ring are read from SQLite recordings: the one being written, or a
+ * more memory than CON_HIST_SAMPLES rows, and only when the lock is free: a busy simulation
+ * thread is never asked to hand it over for history), and answers to "hist" requests from it.
+ * Intervals that reach before the ring are read from SQLite recordings: the one being written, or a
  * recording file of the working directory named by the client. Recordings are read only
  * through their one-row-per-sample relation (sample joined with param: docs/operations.md);
  * that query is rec_sql below, the one place to change if the recording schema changes. */
@@ -47,7 +48,7 @@ static void hist_sample(lws_sorted_usec_list_t *sul)
 {
     struct con_hist *h = lws_container_of(sul, struct con_hist, sul);
     struct con_server *srv = h->srv;
-    con_snap_refresh(srv);
+    con_snap_refresh(srv, false);
     const struct con_snap *sn = srv->snap;
     if (sn->taken_ns != 0) {
         /* A new core (init) or time going back (restore): the rows no longer describe this

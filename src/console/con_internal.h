@@ -101,8 +101,10 @@ int con_static_path_ok(const char *rel);
 void con_ws_msg_new(struct strbuf *b);
 void con_ws_push(struct con_ws *w, struct strbuf *b, bool live);
 void con_ws_error(struct con_ws *w, const char *type, long id, const char *msg);
-/* Refreshes the shared snapshot when it is older than CON_SNAP_NS (con_ws.c). */
-void con_snap_refresh(struct con_server *srv);
+/* Refreshes the shared snapshot when it is older than CON_SNAP_NS (con_ws.c). MAY_WAIT: after a
+ * few busy tries, queue for the lock (live updates must progress); otherwise only ever try, so
+ * that the history ring never makes the simulation thread hand the lock over. */
+void con_snap_refresh(struct con_server *srv, bool may_wait);
 
 /* Requests of the Open MCT console (con_dict.c, con_hist.c, con_store.c). */
 bool con_ext_request(struct con_ws *w, const char *verb, char *args);

@@ -112,7 +112,7 @@ static void resolve(struct con_ws *w)
 }
 
 /* Refreshes the shared snapshot when it is older than CON_SNAP_NS; one short lock. */
-void con_snap_refresh(struct con_server *srv)
+void con_snap_refresh(struct con_server *srv, bool may_wait)
 {
     struct con_snap *sn = srv->snap;
     int64_t now = con_now_ns();
@@ -123,7 +123,7 @@ void con_snap_refresh(struct con_server *srv)
      * a try does not ask that thread to hand over (sim_lock would make it wait for us while
      * this thread may itself be waiting for a CPU). Only after a few misses do we queue. */
     if (pthread_mutex_trylock(&s->mu) != 0) {
-        if (++srv->snap_misses < 4)
+        if (!may_wait || ++srv->snap_misses < 4)
             return;
         sim_lock(s);
     }
@@ -165,7 +165,7 @@ static void send_live(struct con_ws *w)
     struct ev_entry *evs = malloc(64 * sizeof(*evs));
     if (evs == NULL)
         return;
-    con_snap_refresh(srv);
+    con_snap_refresh(srv, true);
     const struct con_snap *sn = srv->snap;
     if (w->sub_gen != sn->gen) { /* a new core: names may have moved (rare) */
         sim_lock(s);
