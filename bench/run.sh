@@ -12,3 +12,5 @@ echo "== bench_rec"
 python3 "$(dirname "$0")/bench_rec.py" "$BUILD"
 echo "== bench_link"
 python3 "$(dirname "$0")/bench_link.py" "$BUILD" 10 10
+echo "== bench_console"
+ARTSS_BIN="$BUILD/artss" node "$(dirname "$0")/bench_console.mjs"
