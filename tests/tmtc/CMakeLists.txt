@@ -11,8 +11,9 @@ add_test(NAME tmdump_stream
 set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 
 find_program(XMLLINT xmllint)
-# The schema comes with the project's shared reference data, beside the checkout.
-set(XTCE_XSD ${CMAKE_SOURCE_DIR}/../shared/reference/data/xtce-1.2.xsd CACHE FILEPATH
+# The XTCE 1.2 schema (OMG, as published with the XTCE 1.2 specification) is kept in the
+# repository: a clone has nothing beside it.
+set(XTCE_XSD ${CMAKE_CURRENT_SOURCE_DIR}/schema/xtce-1.2.xsd CACHE FILEPATH
     "XTCE 1.2 schema for the export test")
 if(XMLLINT AND EXISTS ${XTCE_XSD})
   add_test(NAME xtce_validate
