@@ -31,6 +31,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(Threads REQUIRED)
 find_library(READLINE_LIB readline REQUIRED)
 find_library(MATH_LIB m REQUIRED)
+include(${CMAKE_SOURCE_DIR}/cmake/fuzz.cmake)
 
 # Where the programs find data/ by default: the source tree, so `make run` works from a clone.
 set(ARTSS_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding spacecraft/ and scenarios/")
@@ -56,3 +57,5 @@ endforeach()
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+# The instrumented copy of artss_core that the fuzz targets link (cmake/fuzz.cmake).
+artss_fuzz_core()

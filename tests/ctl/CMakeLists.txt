@@ -12,13 +12,5 @@ add_dependencies(test_cli_run artss-cli)
 add_test(NAME cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh $<TARGET_FILE:artss-cli>)
 set_tests_properties(cli_smoke PROPERTIES LABELS "ctl")
 
-if(ARTSS_FUZZ)
-  # The parser's own sources are compiled into the target so that libFuzzer sees their coverage;
-  # the rest (pool names, severities) comes from artss_core.
-  set(_cl ${CMAKE_SOURCE_DIR}/src/ctl)
-  add_executable(fuzz_cl_parse fuzz_cl_parse.c ${_cl}/cl.c ${_cl}/cl_value.c ${_cl}/cl_grammar.c
-                 ${_cl}/cl_help.c ${_cl}/cl_complete.c)
-  target_compile_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_cl_parse PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_cl_parse PRIVATE artss_core)
-endif()
+# The control line as a client sends it (cmake/fuzz.cmake).
+artss_fuzz_target(fuzz_cl_parse fuzz_cl_parse.c CORPUS ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/fuzz_cl_parse)

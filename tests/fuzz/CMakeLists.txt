@@ -1,32 +1,5 @@
-# libFuzzer targets of the TM/TC code (configure with CC=clang -DARTSS_FUZZ=ON). Each target
-# compiles the sources it exercises itself with -fsanitize=fuzzer, so coverage guidance sees
-# them; CTest runs each for a bounded time.
-if(ARTSS_FUZZ)
-  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "ARTSS_FUZZ needs clang: configure with CC=clang")
-  endif()
-  set(ARTSS_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzz target")
-  set(_t ${CMAKE_SOURCE_DIR}/src/tmtc)
-  set(_fuzz_src ${_t}/ccsds.c ${_t}/tc.c ${_t}/tc_exec.c ${_t}/tcdb_load.c ${CMAKE_SOURCE_DIR}/src/config/yamlload.c
-      ${_t}/tm.c ${_t}/tm_calib.c ${_t}/tmdb_load.c ${_t}/tmdb_check.c ${_t}/xtce.c
-      ${CMAKE_SOURCE_DIR}/src/config/yamlpos.c ${CMAKE_SOURCE_DIR}/src/kernel/pool.c)
-  set(_seed_fuzz_tc_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/tc)
-  set(_seed_fuzz_db_load ${CMAKE_CURRENT_SOURCE_DIR}/seeds/db)
-  foreach(_f fuzz_tc_decode fuzz_db_load)
-    add_executable(${_f} ${_f}.c ${_fuzz_src})
-    target_include_directories(${_f} PRIVATE ${CMAKE_SOURCE_DIR}/src)
-    target_compile_definitions(${_f} PRIVATE ARTSS_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
-                               ARTSS_VERSION="${PROJECT_VERSION}")
-    target_compile_options(${_f} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(${_f} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${_f} PRIVATE PkgConfig::CYAML PkgConfig::YAML ${MATH_LIB})
-    # New inputs go to the build tree's corpus (the first directory); the seeds stay untouched.
-    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_${_f})
-    add_test(NAME ${_f}
-             COMMAND ${_f} -max_total_time=${ARTSS_FUZZ_SECONDS} -rss_limit_mb=2048
-                     -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
-                     ${CMAKE_CURRENT_BINARY_DIR}/corpus_${_f} ${_seed_${_f}})
-    set_tests_properties(${_f} PROPERTIES LABELS "fuzz"
-                         ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
-  endforeach()
-endif()
+# libFuzzer targets of the parsers that take outside input (cmake/fuzz.cmake registers each one
+# in CTest for a bounded run and under `make fuzz` for a long one). Each corpus is in corpus/NAME.
+set(_c ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+artss_fuzz_target(fuzz_tc_decode fuzz_tc_decode.c CORPUS ${_c}/fuzz_tc_decode)
+artss_fuzz_target(fuzz_db_load fuzz_db_load.c CORPUS ${_c}/fuzz_db_load)
