@@ -7,7 +7,7 @@ JOBS        ?= $(shell nproc 2>/dev/null || echo 2)
 SCENARIO    ?= data/scenarios/default.yaml
 ARTSS_FLAGS ?=
 
-.PHONY: all deps deps-test web build build-san run test test-fast bench format clean first-user
+.PHONY: all deps deps-test web build build-san run test test-fast bench fuzz format clean first-user
 
 # The web console's users file (make run creates a first instructor when it has none).
 USERS       ?= artss.users
@@ -69,6 +69,13 @@ test-fast: build
 
 bench: build
 	bench/run.sh $(BUILD)
+
+# Long libFuzzer runs of every parser that takes outside input (FUZZ_SECONDS each, one after the
+# other); inputs that add coverage are merged into tests/fuzz/corpus/NAME, for you to commit.
+FUZZ_SECONDS ?= 600
+fuzz: build-san
+	cmake -S . -B $(BUILD_SAN) -DARTSS_FUZZ_LONG_SECONDS=$(FUZZ_SECONDS) >/dev/null
+	cmake --build $(BUILD_SAN) --target fuzz
 
 format:
 	clang-format -i $$(git ls-files '*.c' '*.h')
