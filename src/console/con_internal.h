@@ -19,7 +19,10 @@
 #define CON_QUEUE      64     /* messages waiting to be sent to one client */
 #define CON_LIVE_SKIP  2      /* with this many messages waiting, live updates are dropped */
 #define CON_LIVE_US    200000 /* live update period: 5 Hz */
+#define CON_RX_PAUSE   48     /* with this many messages waiting, stop reading requests */
+#define CON_MAX_WS     128    /* open WebSockets the server tracks (for logout) */
 #define CON_IN_MAX     (64 * 1024)
+#define CON_HEADER_MAX (256u * 1024u) /* HTTP header block libwebsockets accepts */
 #define CON_LAYOUT_MAX (48 * 1024)
 
 /* One copy of every pool value, shared by all clients: whatever the number of clients, the
@@ -52,6 +55,7 @@ struct con_server {
     struct con_sessions sessions;
     struct con_ratelimit rl;
     int nclients;
+    struct con_ws *ws[CON_MAX_WS]; /* the open WebSockets, so a logout can close its session's */
     bool page_missing;
     struct con_snap *snap;
     int snap_misses; /* refreshes skipped in a row because the lock was busy */
@@ -63,6 +67,9 @@ struct con_ws {
     struct lws *wsi;
     char user[CON_USER_MAX];
     enum con_role role;
+    char sid[CON_SESSION_ID_HEX + 1]; /* the session it was opened with */
+    bool ended;                       /* the session ended: close at the next writeable */
+    bool rx_paused;                   /* not reading requests until the queue drains */
     char peer[48];
     char *in; /* a message arriving in fragments */
     size_t inlen;
@@ -84,6 +91,9 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
                     size_t len);
 int con_api_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
                      size_t len);
+
+/* Closes every WebSocket opened with session SID (logout, or the session is gone). */
+void con_ws_end_session(struct con_server *srv, const char *sid);
 
 /* The session of the request's cookie, or NULL. */
 struct con_session *con_request_session(struct con_server *srv, struct lws *wsi);

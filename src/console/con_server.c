@@ -91,36 +91,41 @@ static int do_login(struct con_server *srv, struct lws *wsi, struct con_http *h)
     lws_get_peer_simple(wsi, peer, sizeof(peer));
     int64_t now = con_now_ns();
     int wait_s = 0;
-    char user[CON_USER_MAX * 2], pass[CON_PASS_MAX + 2], msg[200];
-    if (!con_rl_allowed(&srv->rl, peer, now, &wait_s)) {
-        snprintf(msg, sizeof(msg),
-                 "{\"error\":\"too many failed logins from %s; try again in %d s\"}", peer, wait_s);
-        return respond(wsi, h, 429, NULL, msg);
-    }
+    char user[CON_USER_MAX * 2], pass[CON_PASS_MAX + 2], msg[200], err[300];
     if (h->too_big || con_form_get(h->body, h->blen, "user", user, sizeof(user)) != 0 ||
         con_form_get(h->body, h->blen, "password", pass, sizeof(pass)) != 0)
         return respond(wsi, h, 400, NULL, "{\"error\":\"expected the fields user and password\"}");
+    bool name_ok = con_users_name_ok(user, err, sizeof(err)) == 0;
+    /* Limited per user name, so that no local process can lock another user out for long. */
+    if (name_ok && !con_rl_allowed(&srv->rl, user, now, &wait_s)) {
+        sodium_memzero(pass, sizeof(pass));
+        snprintf(msg, sizeof(msg),
+                 "{\"error\":\"too many failed logins for this user; try again in %d s\"}", wait_s);
+        return respond(wsi, h, 429, NULL, msg);
+    }
     enum con_role role = CON_ROLE_OPERATOR;
-    char err[300];
-    int rc = con_users_name_ok(user, err, sizeof(err)) == 0
-                 ? con_users_verify(srv->users_path, user, pass, &role, err, sizeof(err))
-                 : 1;
+    int rc = name_ok ? con_users_verify(srv->users_path, user, pass, &role, err, sizeof(err)) : 1;
     sodium_memzero(pass, sizeof(pass));
     if (rc < 0) {
         con_log(srv, EV_ERROR, NULL, "login impossible: %s", err);
         return respond(wsi, h, 500, NULL, "{\"error\":\"the users file cannot be read\"}");
     }
     if (rc != 0) {
-        bool blocked = con_rl_fail(&srv->rl, peer, now);
+        bool blocked = name_ok && con_rl_fail(&srv->rl, user, now);
+        int block_s = 0;
+        if (blocked)
+            con_rl_allowed(&srv->rl, user, now, &block_s);
         /* The name is logged only when it is a valid one, so no garbage reaches the log. */
         char safe[CON_USER_MAX] = "?";
-        if (con_users_name_ok(user, err, sizeof(err)) == 0)
+        if (name_ok)
             snprintf(safe, sizeof(safe), "%.31s", user);
-        con_log(srv, EV_WARNING, NULL, "failed login for '%s' from %s%s", safe, peer,
-                blocked ? "; address blocked for 60 s" : "");
+        char note[64] = "";
+        if (blocked)
+            snprintf(note, sizeof(note), "; next try for this name in %d s", block_s);
+        con_log(srv, EV_WARNING, NULL, "failed login for '%s' from %s%s", safe, peer, note);
         return respond(wsi, h, 401, NULL, "{\"error\":\"wrong user name or password\"}");
     }
-    con_rl_success(&srv->rl, peer);
+    con_rl_success(&srv->rl, user);
     unsigned char rnd[32];
     char id[CON_SESSION_ID_HEX + 1];
     randombytes_buf(rnd, sizeof(rnd));
@@ -142,6 +147,7 @@ static int api_request(struct con_server *srv, struct lws *wsi, struct con_http 
     if (strcmp(h->path, "/logout") == 0 && post) {
         if (ses != NULL) {
             con_log(srv, EV_INFO, ses->user, "logged out");
+            con_ws_end_session(srv, ses->id);
             con_session_drop(&srv->sessions, ses->id);
         }
         char cookie[100];
@@ -279,6 +285,14 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     info.mounts = &c->mount_api;
     info.user = c;
     info.options = LWS_SERVER_OPTION_HTTP_HEADERS_SECURITY_BEST_PRACTICES_ENFORCE;
+    /* libwebsockets drops a request whose headers overflow this space without any status; its
+     * default (4 KB) is below what browsers send with a few cookies. Requests up to this size
+     * get a proper answer; a larger header block is cut off (docs/security.md). */
+    info.max_http_header_data2 = CON_HEADER_MAX;
+    /* With IPv6 enabled, libwebsockets binds an IPv4 interface address as the IPv6 wildcard:
+     * every interface. An IPv4 address is bound as IPv4 only, so that it means what it says. */
+    if (strchr(c->host, ':') == NULL)
+        info.options |= LWS_SERVER_OPTION_DISABLE_IPV6;
     c->ctx = lws_create_context(&info);
     if (c->ctx == NULL) {
         snprintf(err, errlen, "console: cannot listen on %s:%u (in use, or a bad address)", c->host,

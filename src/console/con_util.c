@@ -131,18 +131,19 @@ bool con_rl_fail(struct con_ratelimit *rl, const char *addr, int64_t now_ns)
         memset(s, 0, sizeof(*s));
         snprintf(s->addr, sizeof(s->addr), "%s", addr);
     }
-    if (s->fails == 0 || now_ns - s->first_ns > CON_RL_WINDOW_NS) {
+    if (s->fails == 0 || now_ns - s->last_ns > CON_RL_WINDOW_NS) {
         s->fails = 0;
         s->first_ns = now_ns;
     }
     s->last_ns = now_ns;
     s->fails++;
-    if (s->fails >= CON_RL_FAILS) {
-        s->blocked_until_ns = now_ns + CON_RL_BLOCK_NS;
-        s->fails = 0;
-        return true;
-    }
-    return false;
+    if (s->fails <= CON_RL_FREE)
+        return false;
+    int64_t block = 1000000000LL;
+    for (int i = CON_RL_FREE + 1; i < s->fails && block < CON_RL_MAX_BLOCK_NS; i++)
+        block *= 2;
+    s->blocked_until_ns = now_ns + (block < CON_RL_MAX_BLOCK_NS ? block : CON_RL_MAX_BLOCK_NS);
+    return true;
 }
 
 void con_rl_success(struct con_ratelimit *rl, const char *addr)

@@ -23,15 +23,18 @@ int con_cookie_get(const char *header, const char *name, char *out, size_t outle
  * (%XX and '+') into out. Returns 0, or -1 when absent, malformed or too long. */
 int con_form_get(const char *body, size_t len, const char *name, char *out, size_t outlen);
 
-/* Failed logins: after CON_RL_FAILS failures from one address within CON_RL_WINDOW_NS, that
- * address is refused for CON_RL_BLOCK_NS. A bounded table: the oldest entry is reused. */
-#define CON_RL_SLOTS     64
-#define CON_RL_FAILS     5
-#define CON_RL_WINDOW_NS (60LL * 1000000000LL)
-#define CON_RL_BLOCK_NS  (60LL * 1000000000LL)
+/* Failed logins, counted per user name (every local process shares one address, so a limit per
+ * address would let any of them lock the instructor out): the first CON_RL_FREE failures in a row
+ * cost nothing, each further one blocks that name for twice as long as the one before, from 1 s
+ * up to CON_RL_MAX_BLOCK_NS. A name that fails nothing for CON_RL_WINDOW_NS starts afresh, as does
+ * one that logs in. A bounded table: the entry that failed longest ago is reused. */
+#define CON_RL_SLOTS        64
+#define CON_RL_FREE         3
+#define CON_RL_WINDOW_NS    (600LL * 1000000000LL)
+#define CON_RL_MAX_BLOCK_NS (30LL * 1000000000LL)
 
 struct con_rl_slot {
-    char addr[48];
+    char addr[48]; /* the user name */
     int fails;
     int64_t first_ns, blocked_until_ns, last_ns;
 };
@@ -39,7 +42,7 @@ struct con_ratelimit {
     struct con_rl_slot s[CON_RL_SLOTS];
 };
 
-/* Whether ADDR may try to log in at now_ns; when not, *wait_s says for how long. */
+/* Whether the name ADDR may try to log in at now_ns; when not, *wait_s says for how long. */
 bool con_rl_allowed(const struct con_ratelimit *rl, const char *addr, int64_t now_ns, int *wait_s);
 /* Records a failure; returns true when this failure started a block. */
 bool con_rl_fail(struct con_ratelimit *rl, const char *addr, int64_t now_ns);

@@ -30,7 +30,41 @@ static void q_push(struct con_ws *w, struct strbuf *b, bool live)
     }
     w->q[(w->qhead + w->qn) % CON_QUEUE] = *b;
     w->qn++;
+    /* Requests are answered in order and never dropped: before the queue can fill, we stop
+     * reading the client's requests (TCP holds them back) until it has taken its replies. */
+    if (w->qn >= CON_RX_PAUSE && !w->rx_paused) {
+        w->rx_paused = true;
+        lws_rx_flow_control(w->wsi, 0);
+    }
     lws_callback_on_writable(w->wsi);
+}
+
+void con_ws_end_session(struct con_server *srv, const char *sid)
+{
+    for (int i = 0; i < CON_MAX_WS; i++) {
+        struct con_ws *w = srv->ws[i];
+        if (w != NULL && strcmp(w->sid, sid) == 0) {
+            w->ended = true;
+            lws_callback_on_writable(w->wsi);
+        }
+    }
+}
+
+/* A WebSocket from a page of another origin is refused: a browser sends the page's origin, and
+ * only pages this server served may command the simulator. Clients that are not browsers send
+ * no Origin and are judged by their session cookie alone. */
+static bool origin_ok(struct lws *wsi, char *origin, size_t len)
+{
+    char host[256];
+    origin[0] = '\0';
+    if (lws_hdr_copy(wsi, origin, (int)len, WSI_TOKEN_ORIGIN) <= 0)
+        return true;
+    if (lws_hdr_copy(wsi, host, (int)sizeof(host), WSI_TOKEN_HOST) <= 0)
+        return false;
+    const char *o = strncmp(origin, "http://", 7) == 0    ? origin + 7
+                    : strncmp(origin, "https://", 8) == 0 ? origin + 8
+                                                          : NULL;
+    return o != NULL && strcmp(o, host) == 0;
 }
 
 static void send_error(struct con_ws *w, const char *type, long id, const char *msg)
@@ -414,9 +448,7 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
             rc = -1;
             break;
         default:
-            sim_lock(s);
-            rc = ctl_exec(s, cmd, w->user, &o, err, sizeof(err));
-            sim_unlock(s);
+            rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
         }
     }
     struct strbuf b;
@@ -482,7 +514,16 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     struct con_session *ses = con_request_session(srv, wsi);
     if (ses == NULL)
         return -1; /* the page asks /api/whoami and shows the login */
+    int slot = -1;
+    for (int i = 0; i < CON_MAX_WS && slot < 0; i++)
+        if (srv->ws[i] == NULL)
+            slot = i;
+    if (slot < 0) {
+        con_log(srv, EV_WARNING, ses->user, "console refused: %d WebSockets open", CON_MAX_WS);
+        return -1;
+    }
     snprintf(w->user, sizeof(w->user), "%s", ses->user);
+    snprintf(w->sid, sizeof(w->sid), "%s", ses->id);
     w->role = ses->role;
     lws_get_peer_simple(wsi, w->peer, sizeof(w->peer));
     w->in = malloc(CON_IN_MAX + 1);
@@ -497,6 +538,7 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     /* The new window starts with the recent history of the log. */
     uint64_t last = evlog_last_seq(&srv->sim->log);
     w->ev_seq = last > 200 ? last - 200 : 0;
+    srv->ws[slot] = w;
     srv->nclients++;
     con_log(srv, EV_INFO, w->user, "console connected from %s (%d open)", w->peer, srv->nclients);
     send_hello(w);
@@ -508,6 +550,9 @@ static void ws_close(struct con_ws *w)
 {
     if (w->srv == NULL)
         return;
+    for (int i = 0; i < CON_MAX_WS; i++)
+        if (w->srv->ws[i] == w)
+            w->srv->ws[i] = NULL;
     if (w->in != NULL) { /* was fully opened */
         w->srv->nclients--;
         con_log(w->srv, EV_INFO, w->user, "console disconnected (%llu live updates dropped)",
@@ -526,6 +571,19 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
 {
     struct con_ws *w = user;
     switch (reason) {
+    case LWS_CALLBACK_FILTER_PROTOCOL_CONNECTION: {
+        char origin[256];
+        if (origin_ok(wsi, origin, sizeof(origin)))
+            return 0;
+        struct con_server *srv = lws_context_user(lws_get_context(wsi));
+        char peer[48] = "?";
+        lws_get_peer_simple(wsi, peer, sizeof(peer));
+        con_log(srv, EV_WARNING, NULL,
+                "console WebSocket from %s refused: origin '%.100s' is not "
+                "this server's",
+                peer, origin);
+        return -1;
+    }
     case LWS_CALLBACK_ESTABLISHED:
         return ws_open(w, wsi);
     case LWS_CALLBACK_CLOSED:
@@ -534,6 +592,13 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
     case LWS_CALLBACK_RECEIVE:
         if (w->in == NULL)
             return -1;
+        /* A request counts only while its session lives (logout, expiry, user removed). */
+        if (w->ended || con_session_find(&w->srv->sessions, w->sid, con_now_ns()) == NULL) {
+            w->ended = true;
+            lws_close_reason(wsi, LWS_CLOSE_STATUS_POLICY_VIOLATION,
+                             (unsigned char *)"session ended", 13);
+            return -1;
+        }
         if (w->inlen + len > CON_IN_MAX)
             w->in_overflow = true;
         else {
@@ -558,6 +623,11 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         lws_set_timer_usecs(wsi, CON_LIVE_US);
         return 0;
     case LWS_CALLBACK_SERVER_WRITEABLE: {
+        if (w->ended) {
+            lws_close_reason(wsi, LWS_CLOSE_STATUS_POLICY_VIOLATION,
+                             (unsigned char *)"session ended", 13);
+            return -1;
+        }
         if (w->qn == 0)
             return 0;
         struct strbuf *b = &w->q[w->qhead];
@@ -568,6 +638,10 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         w->qn--;
         if (rc < (int)n)
             return -1;
+        if (w->rx_paused && w->qn <= CON_QUEUE / 4) {
+            w->rx_paused = false;
+            lws_rx_flow_control(wsi, 1);
+        }
         if (w->qn > 0)
             lws_callback_on_writable(wsi);
         return 0;

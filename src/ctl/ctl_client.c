@@ -2,6 +2,7 @@
  * longer than the caller's timeout, and a fixed input buffer, so a misbehaving server cannot make
  * the client allocate without bound. */
 #include "ctl/ctl_client.h"
+#include "ctl/ctl_key.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -92,8 +93,8 @@ static int try_connect(const struct addrinfo *ai, int timeout_ms, int *fd_out)
     return 0;
 }
 
-int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, char *err,
-                 size_t errlen)
+static int tcp_connect(struct ctlc *c, const char *host, int port, int timeout_ms, char *err,
+                       size_t errlen)
 {
     ctlc_init(c);
     char service[16];
@@ -122,13 +123,65 @@ int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, cha
     return 0;
 }
 
+/* The greeting names the key file when the server wants one ("... auth FILE"): the key is read
+ * from $ARTSS_CONTROL_KEY_FILE when set (a client on another machine keeps its copy there), else
+ * from that file, and sent as "auth KEY". The greeting stays in the buffer, so that callers see
+ * it as the first asynchronous line, as before. */
+static int authenticate(struct ctlc *c, int timeout_ms, char *err, size_t errlen)
+{
+    char hello[CTLC_LINE_MAX + 2];
+    int r = ctlc_read_line(c, hello, sizeof(hello), timeout_ms, err, errlen);
+    if (r <= 0)
+        return r == 0 ? 0 : -1; /* no greeting: a server without authentication */
+    const char *auth = strstr(hello, " auth ");
+    int rc = 0;
+    if (strncmp(hello, "* hello ", 8) == 0 && auth != NULL) {
+        const char *env = getenv("ARTSS_CONTROL_KEY_FILE");
+        const char *path = env != NULL && env[0] != '\0' ? env : auth + 6;
+        char key[CTL_KEY_HEX + 1], line[CTL_KEY_HEX + 8], why[1200];
+        struct ctlc_handler none = {NULL, NULL, NULL};
+        if (ctl_key_read(path, key, why, sizeof(why)) != 0) {
+            snprintf(err, errlen, "the control port asks for its key: %s", why);
+            rc = -1;
+        } else {
+            snprintf(line, sizeof(line), "auth %s", key);
+            r = ctlc_command(c, line, &none, timeout_ms, why, sizeof(why));
+            if (r != 0) {
+                snprintf(err, errlen, "the control port refused the key from %s: %s", path, why);
+                rc = -1;
+            }
+        }
+    }
+    /* Put the greeting back in front of whatever else arrived. */
+    size_t n = strlen(hello);
+    if (rc == 0 && c->len + n + 1 <= sizeof(c->buf)) {
+        memmove(c->buf + n + 1, c->buf, c->len);
+        memcpy(c->buf, hello, n);
+        c->buf[n] = '\n';
+        c->len += n + 1;
+    }
+    return rc;
+}
+
+int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, char *err,
+                 size_t errlen)
+{
+    if (tcp_connect(c, host, port, timeout_ms, err, errlen) != 0)
+        return -1;
+    if (authenticate(c, timeout_ms, err, errlen) != 0) {
+        ctlc_close(c);
+        return -1;
+    }
+    return 0;
+}
+
 int ctlc_dial(const char *hostport, int timeout_ms, char *err, size_t errlen)
 {
     char host[256];
     int port;
     struct ctlc c;
     if (ctlc_parse_endpoint(hostport, host, sizeof(host), &port, err, errlen) != 0 ||
-        ctlc_connect(&c, host, port, timeout_ms, err, errlen) != 0)
+        tcp_connect(&c, host, port, timeout_ms, err, errlen) != 0)
         return -1;
     int fl = fcntl(c.fd, F_GETFL, 0);
     fcntl(c.fd, F_SETFL, fl & ~O_NONBLOCK);

@@ -343,3 +343,14 @@ int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return -1;
     }
 }
+
+int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+            char *err, size_t errlen)
+{
+    if (cmd->verb == CL_SAVE || cmd->verb == CL_RESTORE || cmd->verb == CL_EVENT)
+        return ops_exec_unlocked(s, cmd, user, out, err, errlen);
+    sim_lock(s);
+    int rc = ctl_exec(s, cmd, user, out, err, errlen);
+    sim_unlock(s);
+    return rc;
+}

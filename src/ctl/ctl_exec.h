@@ -26,6 +26,11 @@ void ctl_out_line(struct ctl_out *o, const char *fmt, ...) __attribute__((format
 int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
              char *err, size_t errlen);
 
+/* ctl_exec for a client (control port, console), called WITHOUT the lock: takes it itself, and
+ * does the file work of save, restore and event load outside it. */
+int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
+            char *err, size_t errlen);
+
 /* `init [SCENARIO]`, called WITHOUT the lock: builds the new instance while the old one runs
  * (loading files takes milliseconds the simulation should not lose), then swaps it in between two
  * ticks. A scenario that fails to load changes nothing. */

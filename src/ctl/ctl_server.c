@@ -2,6 +2,7 @@
 #include "ctl/ctl_server.h"
 
 #include <errno.h>
+#include <sodium.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,7 +18,7 @@ static void client_event(void *ctx, uint32_t events);
 static void client_close(struct ctl_client *c, const char *why)
 {
     struct ctl_server *srv = c->srv;
-    for (int i = 0; i < CTL_MAX_CLIENTS; i++)
+    for (int i = 0; i < CTL_SLOTS; i++)
         if (srv->clients[i] == c)
             srv->clients[i] = NULL;
     if (why != NULL)
@@ -119,8 +120,57 @@ static void unwatch(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_o
     ctl_out_line(o, "%d watches left", c->nwatch);
 }
 
+static int count_authed(const struct ctl_server *srv)
+{
+    int n = 0;
+    for (int i = 0; i < CTL_SLOTS; i++)
+        n += srv->clients[i] != NULL && srv->clients[i]->authed;
+    return n;
+}
+
+/* The first line: "auth KEY". Anything else, or a wrong key, ends the connection. */
+static void handle_auth(struct ctl_client *c, const char *line)
+{
+    struct ctl_server *srv = c->srv;
+    struct sim *s = srv->sim;
+    const char *key = strncmp(line, "auth ", 5) == 0 ? line + 5 : NULL;
+    char msg[1200];
+    if (key == NULL || strlen(key) != CTL_KEY_HEX ||
+        sodium_memcmp(key, srv->key, CTL_KEY_HEX) != 0) {
+        snprintf(msg, sizeof(msg),
+                 key == NULL ? "not authenticated: the first line must be 'auth KEY', with the "
+                               "key from %s; connection closed"
+                             : "auth: wrong key (the key is in %s); connection closed",
+                 srv->key_path);
+        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "ctl", c->conn.peer,
+                  "control client refused: %s", key == NULL ? "no key" : "wrong key");
+        if (reply_error(c, msg) == 0)
+            client_close(c, NULL);
+        return;
+    }
+    if (count_authed(srv) >= CTL_MAX_CLIENTS) {
+        snprintf(msg, sizeof(msg), "too many control clients (%d); connection closed",
+                 CTL_MAX_CLIENTS);
+        srv->rejected_clients++;
+        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "ctl", c->conn.peer,
+                  "control client refused: %s", msg);
+        if (reply_error(c, msg) == 0)
+            client_close(c, NULL);
+        return;
+    }
+    c->authed = true;
+    struct ctl_out o;
+    ctl_out_init(&o);
+    reply_ok(c, &o);
+    ctl_out_free(&o);
+}
+
 static void handle_line(struct ctl_client *c, const char *line)
 {
+    if (!c->authed) {
+        handle_auth(c, line);
+        return;
+    }
     struct cl_cmd *cmd = malloc(sizeof(*cmd));
     if (cmd == NULL) {
         reply_error(c, "out of memory");
@@ -164,9 +214,7 @@ static void handle_line(struct ctl_client *c, const char *line)
             break;
         }
         default:
-            sim_lock(s);
-            rc = ctl_exec(s, cmd, c->conn.peer, &o, err, sizeof(err));
-            sim_unlock(s);
+            rc = ctl_run(s, cmd, c->conn.peer, &o, err, sizeof(err));
         }
     }
     if (rc == 0)
@@ -197,6 +245,12 @@ static void client_read(struct ctl_client *c)
         if (ch == '\n') {
             if (c->discarding) {
                 c->discarding = false;
+            } else if (c->nul) {
+                /* A NUL would cut the line short: the whole line is refused, not half run. */
+                c->nul = false;
+                c->inlen = 0;
+                if (reply_error(c, "the line holds a NUL byte; ignored") != 0)
+                    return;
             } else {
                 if (c->inlen > 0 && c->in[c->inlen - 1] == '\r')
                     c->inlen--;
@@ -204,16 +258,23 @@ static void client_read(struct ctl_client *c)
                 c->inlen = 0;
                 handle_line(c, c->in);
             }
+            c->line_ns = 0;
             /* The reply may have closed this client. */
             bool alive = false;
-            for (int k = 0; k < CTL_MAX_CLIENTS; k++)
+            for (int k = 0; k < CTL_SLOTS; k++)
                 alive |= srv->clients[k] == c;
             if (!alive)
                 return;
             continue;
         }
+        if (c->line_ns == 0)
+            c->line_ns = rth_now_ns();
         if (c->discarding)
             continue;
+        if (ch == '\0') {
+            c->nul = true;
+            continue;
+        }
         if (c->inlen >= CL_LINE_MAX) {
             c->discarding = true;
             c->inlen = 0;
@@ -246,17 +307,31 @@ static void accept_event(void *ctx, uint32_t events)
 {
     (void)events;
     struct ctl_server *srv = ctx;
-    int slot = -1;
-    for (int i = 0; i < CTL_MAX_CLIENTS && slot < 0; i++)
-        if (srv->clients[i] == NULL)
-            slot = i;
     struct ctl_client *c = calloc(1, sizeof(*c));
     if (c == NULL || conn_accept(&c->conn, srv->lfd, srv->loop, client_event, c) != 0) {
         free(c);
         return;
     }
+    /* Not yet authenticated: a place among the pending. When they are too many, the oldest is
+     * told to go at the next poll (closing it here could free a client whose event is still in
+     * the loop's current batch). */
+    int slot = -1, pending = 0, oldest = -1;
+    for (int i = 0; i < CTL_SLOTS; i++) {
+        struct ctl_client *o = srv->clients[i];
+        if (o == NULL && slot < 0)
+            slot = i;
+        if (o != NULL && !o->authed && !o->evicted) {
+            pending++;
+            if (oldest < 0 || o->accepted_ns < srv->clients[oldest]->accepted_ns)
+                oldest = i;
+        }
+    }
+    if (pending >= CTL_MAX_PENDING) {
+        srv->clients[oldest]->evicted = true;
+        srv->rejected_clients++;
+    }
     if (slot < 0) {
-        static const char full[] = "* bye too many control clients\n";
+        static const char full[] = "* bye too many connections waiting to authenticate\n";
         send(c->conn.fd, full, sizeof(full) - 1, MSG_NOSIGNAL | MSG_DONTWAIT);
         conn_close(&c->conn);
         free(c);
@@ -264,19 +339,20 @@ static void accept_event(void *ctx, uint32_t events)
         return;
     }
     c->srv = srv;
+    c->accepted_ns = rth_now_ns();
     c->ev_seq = evlog_last_seq(&srv->sim->log);
     srv->clients[slot] = c;
-    char hello[200];
     sim_lock(srv->sim);
-    snprintf(hello, sizeof(hello), "hello artss %s spacecraft %s scenario %s state %s",
+    char hello[1400];
+    snprintf(hello, sizeof(hello), "hello artss %s spacecraft %s scenario %s state %s auth %s",
              ARTSS_VERSION, srv->sim->core->cfg.sc->name, srv->sim->core->cfg.scen->name,
-             sim_state_name(srv->sim->state));
+             sim_state_name(srv->sim->state), srv->key_path);
     sim_unlock(srv->sim);
     client_async(c, hello);
 }
 
 int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop, const char *host,
-                    uint16_t port, char *err, unsigned errlen)
+                    uint16_t port, const char *key_path, char *err, unsigned errlen)
 {
     memset(srv, 0, sizeof(*srv));
     srv->sim = sim;
@@ -288,6 +364,19 @@ int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop
         snprintf(err, errlen, "control port: %s", why);
         return -1;
     }
+    if (key_path != NULL)
+        snprintf(srv->key_path, sizeof(srv->key_path), "%s", key_path);
+    else if (ctl_key_default_path(srv->port, srv->key_path, sizeof(srv->key_path), why,
+                                  sizeof(why)) != 0) {
+        snprintf(err, errlen, "control port: %s", why);
+        close(srv->lfd);
+        return -1;
+    }
+    if (ctl_key_create(srv->key_path, srv->key, why, sizeof(why)) != 0) {
+        snprintf(err, errlen, "control port: %s", why);
+        close(srv->lfd);
+        return -1;
+    }
     srv->lh.fn = accept_event;
     srv->lh.ctx = srv;
     io_add(loop, srv->lfd, EPOLLIN, &srv->lh);
@@ -297,9 +386,9 @@ int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop
 static void forward_events(struct ctl_server *srv)
 {
     struct ev_entry evs[64];
-    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+    for (int i = 0; i < CTL_SLOTS; i++) {
         struct ctl_client *c = srv->clients[i];
-        if (c == NULL)
+        if (c == NULL || !c->authed)
             continue;
         int n;
         while (c != NULL && (n = evlog_since(&srv->sim->log, c->ev_seq, evs, 64)) > 0) {
@@ -320,7 +409,7 @@ static void forward_events(struct ctl_server *srv)
 static void send_watches(struct ctl_server *srv)
 {
     int64_t now = rth_now_ns();
-    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+    for (int i = 0; i < CTL_SLOTS; i++) {
         struct ctl_client *c = srv->clients[i];
         if (c == NULL || c->nwatch == 0 || now < c->watch_next_ns)
             continue;
@@ -347,8 +436,36 @@ static void send_watches(struct ctl_server *srv)
     }
 }
 
+/* A connection that has not authenticated in time, or left a line unfinished, is closed: nobody
+ * can hold a place with a half-sent line. */
+static void enforce_deadlines(struct ctl_server *srv)
+{
+    int64_t now = rth_now_ns();
+    for (int i = 0; i < CTL_SLOTS; i++) {
+        struct ctl_client *c = srv->clients[i];
+        if (c == NULL)
+            continue;
+        const char *why = NULL;
+        if (c->evicted)
+            why = "did not authenticate before newer connections arrived";
+        else if (!c->authed && now - c->accepted_ns > CTL_AUTH_NS)
+            why = "did not authenticate within 5 s";
+        else if (c->line_ns != 0 && now - c->line_ns > CTL_LINE_NS)
+            why = "left a line unfinished for 10 s";
+        if (why == NULL)
+            continue;
+        char bye[80];
+        snprintf(bye, sizeof(bye), "bye %s", why);
+        evlog_add(&srv->sim->log, srv->sim->core->t_ns, EV_WARNING, "ctl", c->conn.peer,
+                  "control client dropped: %s", why);
+        if (client_async(c, bye) == 0 && srv->clients[i] == c)
+            client_close(c, NULL);
+    }
+}
+
 void ctl_server_poll(struct ctl_server *srv)
 {
+    enforce_deadlines(srv);
     forward_events(srv);
     send_watches(srv);
 }
@@ -357,13 +474,15 @@ void ctl_server_close(struct ctl_server *srv, const char *reason)
 {
     char bye[200];
     snprintf(bye, sizeof(bye), "bye %s", reason);
-    for (int i = 0; i < CTL_MAX_CLIENTS; i++) {
+    for (int i = 0; i < CTL_SLOTS; i++) {
         struct ctl_client *c = srv->clients[i];
         if (c == NULL)
             continue;
         if (client_async(c, bye) == 0 && srv->clients[i] == c)
             client_close(c, NULL);
     }
+    if (srv->key_path[0] != '\0')
+        unlink(srv->key_path); /* the key dies with the instance */
     if (srv->lfd >= 0) {
         io_del(srv->loop, srv->lfd);
         close(srv->lfd);

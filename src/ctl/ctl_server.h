@@ -1,6 +1,8 @@
 /* The control port: a TCP line protocol (default 127.0.0.1:5100) speaking the control language.
  * Each command line gets one reply: "ok N" and N data lines, or "error: message". Lines starting
  * "* " are asynchronous (greeting, events, watch values, bye) and never fall inside a reply.
+ * The first line of a connection must be "auth KEY" (ctl_key.h): until then nothing else is
+ * answered, and no events or watch values are sent.
  * Runs on the I/O thread; commands run under the simulator lock between two ticks. */
 #ifndef ARTSS_CTL_SERVER_H
 #define ARTSS_CTL_SERVER_H
@@ -8,11 +10,19 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "ctl/ctl_key.h"
 #include "kernel/sim.h"
 #include "util/conn.h"
 #include "util/ioloop.h"
 
-#define CTL_MAX_CLIENTS 32
+#define CTL_MAX_CLIENTS 32 /* authenticated clients */
+/* Connections that have not sent the key yet: a separate, smaller table with a deadline, so that
+ * stalled or hostile connections can never take the operator's places. When it is full, the
+ * oldest of them makes room for the newcomer. */
+#define CTL_MAX_PENDING 16
+#define CTL_SLOTS       (CTL_MAX_CLIENTS + CTL_MAX_PENDING)
+#define CTL_AUTH_NS     (5LL * 1000000000LL)  /* to send "auth KEY" after connecting */
+#define CTL_LINE_NS     (10LL * 1000000000LL) /* to finish a line once it has started */
 /* A client that leaves more than this unread is disconnected: it cannot make us buffer forever. */
 #define CTL_OUT_LIMIT (8u << 20)
 /* Above this, asynchronous lines (events, watch values) to a client are dropped and counted. */
@@ -29,6 +39,10 @@ struct ctl_client {
     bool discarding; /* inside an over-long line: skip to its end */
     uint64_t ev_seq;
     uint64_t dropped;
+    bool nul;     /* the line being read holds a NUL byte */
+    bool authed;  /* sent the right key */
+    bool evicted; /* pending, and made room for a newer connection: closed at the next poll */
+    int64_t accepted_ns, line_ns; /* CLOCK_MONOTONIC: connected, first byte of the open line */
     char watch[CTL_MAX_WATCH][POOL_NAME_MAX];
     int nwatch;
     int64_t watch_period_ns, watch_next_ns;
@@ -41,13 +55,17 @@ struct ctl_server {
     struct io_handler lh;
     char host[64];
     uint16_t port;
-    struct ctl_client *clients[CTL_MAX_CLIENTS];
+    struct ctl_client *clients[CTL_SLOTS];
     bool shutdown; /* a client asked for it */
     uint64_t rejected_clients;
+    char key[CTL_KEY_HEX + 1];
+    char key_path[1024];
 };
 
+/* Listens on HOST:PORT and writes the instance's key to key_path (NULL: the default path for the
+ * port, ctl_key.h). */
 int ctl_server_open(struct ctl_server *srv, struct sim *sim, struct ioloop *loop, const char *host,
-                    uint16_t port, char *err, unsigned errlen);
+                    uint16_t port, const char *key_path, char *err, unsigned errlen);
 /* Forwards new log events and due watch values; call every loop iteration. */
 void ctl_server_poll(struct ctl_server *srv);
 /* Says "* bye REASON" to every client, flushes what it can, closes everything. */

@@ -78,7 +78,10 @@ struct model_def {
     const cyaml_schema_field_t *init_fields;
 
     size_t state_size; /* plain data, no pointers: saved and restored as bytes */
-    size_t io_size;    /* the model's bound pool ids; filled by setup(), constant afterwards */
+    /* Optional: whether STATE (from a snapshot file, not yet in use) is one the model can run from:
+     * numbers finite, modes and indices in range. 0, or -1 with the reason in why. */
+    int (*state_ok)(const void *state, const void *params, char *why, size_t whylen);
+    size_t io_size; /* the model's bound pool ids; filled by setup(), constant afterwards */
 
     int (*setup)(void *io, const void *params, struct model_setup *s);
     /* init may be NULL when the scenario gives none (then it points to zeroed memory). */

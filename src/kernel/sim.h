@@ -67,6 +67,9 @@ struct sim {
     struct sim_core *core;
     uint64_t generation; /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
+    /* The file directory: what save, restore, event load and record may name (util/fconf.h).
+     * The working directory at start unless --files says otherwise. */
+    char files_dir[CFG_PATH_MAX];
     enum sim_state state;
     double speed; /* asked: 0 = as fast as possible */
 

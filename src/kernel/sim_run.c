@@ -1,6 +1,7 @@
 /* Run control and the real-time loop: pacing with absolute deadlines on CLOCK_MONOTONIC, pause and
  * continue, speed changes, handing the lock to command threads between ticks, and health. */
 #include "kernel/sim.h"
+#include "util/fconf.h"
 
 #include <errno.h>
 #include <sched.h>
@@ -30,6 +31,8 @@ int sim_init(struct sim *s, const char *data_dir, const char *scenario, const ch
 {
     memset(s, 0, sizeof(*s));
     snprintf(s->data_dir, sizeof(s->data_dir), "%s", data_dir);
+    if (fconf_root(".", s->files_dir, sizeof(s->files_dir), err, errlen) != 0)
+        return -1;
     if (evlog_init(&s->log, log_path, err, errlen) != 0)
         return -1;
     s->core = sim_core_build(data_dir, scenario, &s->log, err, errlen);

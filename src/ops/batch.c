@@ -141,6 +141,8 @@ int batch_run(const struct batch_opts *o)
     }
     s->speed = o->speed;
     s->rt_priority = 0;
+    /* A batch run has no clients: the files its event file names are the user's own, wherever. */
+    snprintf(s->files_dir, sizeof(s->files_dir), "/");
     int rc = 2;
     struct evf_prog *prog = NULL;
     if (ops_attach(s, true, err, sizeof(err)) != 0) {
@@ -148,8 +150,8 @@ int batch_run(const struct batch_opts *o)
         goto out;
     }
     s->ops->until_ns = o->until_ns;
-    if (o->events != NULL &&
-        (prog = evf_load(o->events, &s->core->pool, &s->core->epoch, err, sizeof(err))) == NULL) {
+    if (o->events != NULL && (prog = evf_load("/", o->events, &s->core->pool, &s->core->epoch, err,
+                                              sizeof(err))) == NULL) {
         fprintf(stderr, "artss run: %s\n", err);
         goto out;
     }

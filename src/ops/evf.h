@@ -21,6 +21,7 @@ struct simtime_epoch;
 #define EVF_MAX_LINES  20000
 #define EVF_PENDING    64 /* expectations with 'within' checked at the same time */
 #define EVF_MSG_MAX    200
+#define EVF_MAX_BYTES  (4u << 20) /* one event file: 20,000 lines of 200 bytes */
 
 enum evf_cmp { EVF_LT, EVF_LE, EVF_GT, EVF_GE, EVF_EQ, EVF_NE };
 enum evf_node_kind { EVF_N_CMP, EVF_N_AND, EVF_N_OR, EVF_N_NOT };
@@ -76,10 +77,11 @@ struct evf_prog {
     int n, cap;
 };
 
-/* Reads PATH and its includes and checks every line: syntax, time tags, that every command
- * parses and may run from an event file, that every condition names existing pool entries.
- * Returns a program to free with evf_free, or NULL with "file:line: reason" in err. */
-struct evf_prog *evf_load(const char *path, const struct pool *pool,
+/* Reads PATH and its includes (inside the file directory ROOT, util/fconf.h) and checks every line:
+ * syntax, time tags, that every command parses and may run from an event file, that every condition
+ * names existing pool entries. Returns a program to free with evf_free, or NULL with "file:line:
+ * reason" in err. */
+struct evf_prog *evf_load(const char *root, const char *path, const struct pool *pool,
                           const struct simtime_epoch *epoch, char *err, size_t errlen);
 void evf_free(struct evf_prog *p);
 

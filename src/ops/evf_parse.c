@@ -13,6 +13,7 @@
 #include "kernel/model.h"
 #include "kernel/simtime.h"
 #include "ops/evf.h"
+#include "util/fconf.h"
 
 int evf_parse_duration(const char *text, int64_t *ns)
 {
@@ -49,6 +50,7 @@ int evf_parse_duration(const char *text, int64_t *ns)
 
 struct loader {
     struct evf_prog *p;
+    const char *root; /* the file directory (util/fconf.h) */
     const struct pool *pool;
     const struct simtime_epoch *epoch;
     char *err;
@@ -239,8 +241,8 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
                  from_line, EVF_MAX_FILES, EVF_MAX_DEPTH);
         return -1;
     }
-    char real[PATH_MAX];
-    if (realpath(path, real) == NULL)
+    char real[PATH_MAX], why_real[300];
+    if (fconf_path(ld->root, path, false, real, sizeof(real), why_real, sizeof(why_real)) != 0)
         snprintf(real, sizeof(real), "%s", path);
     for (int i = 0; i < ld->depth; i++)
         if (strcmp(ld->stack[i], real) == 0) {
@@ -248,13 +250,20 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
                      path);
             return -1;
         }
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
+    /* Read whole through the confinement rules (a FIFO is refused, never waited on), then
+     * parsed from memory. The reason names the file, never what it holds. */
+    char *text, why_open[600];
+    size_t tlen;
+    FILE *f = NULL;
+    if (fconf_read(ld->root, path, EVF_MAX_BYTES, &text, &tlen, NULL, 0, why_open,
+                   sizeof(why_open)) != 0 ||
+        (f = fmemopen(text, tlen > 0 ? tlen : 1, "r")) == NULL) {
+        if (f == NULL && text != NULL)
+            free(text);
         if (from != NULL)
-            snprintf(ld->err, ld->errlen, "%s:%d: include: cannot open '%s'", from, from_line,
-                     path);
+            snprintf(ld->err, ld->errlen, "%s:%d: include: %s", from, from_line, why_open);
         else
-            snprintf(ld->err, ld->errlen, "%s: cannot open the event file", path);
+            snprintf(ld->err, ld->errlen, "event file %s", why_open);
         return -1;
     }
     int file = p->nfiles++;
@@ -287,12 +296,13 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
         rc = lr;
     }
     fclose(f);
+    free(text);
     free(key);
     ld->depth--;
     return rc == 0 ? 0 : -1;
 }
 
-struct evf_prog *evf_load(const char *path, const struct pool *pool,
+struct evf_prog *evf_load(const char *root, const char *path, const struct pool *pool,
                           const struct simtime_epoch *epoch, char *err, size_t errlen)
 {
     struct evf_prog *p = calloc(1, sizeof(*p));
@@ -300,7 +310,8 @@ struct evf_prog *evf_load(const char *path, const struct pool *pool,
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    struct loader ld = {.p = p, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
+    struct loader ld = {
+        .p = p, .root = root, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
     if (load_file(&ld, path, NULL, 0) != 0) {
         evf_free(p);
         return NULL;

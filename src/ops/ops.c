@@ -12,6 +12,7 @@
 #include "ops/ops.h"
 #include "ops/rec.h"
 #include "ops/snap.h"
+#include "util/fconf.h"
 
 /* `init` builds a new core: what belonged to the old one (its event file, anomalies and
  * recording, whose pool ids no longer mean anything) ends here. */
@@ -95,7 +96,7 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
         }
         char why[800];
         struct evf_prog *p =
-            evf_load(cmd->args[1], &s->core->pool, &s->core->epoch, why, sizeof(why));
+            evf_load(s->files_dir, cmd->args[1], &s->core->pool, &s->core->epoch, why, sizeof(why));
         if (p == NULL) {
             snprintf(err, errlen, "event load: %s", why);
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
@@ -203,14 +204,18 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
                  rec_path(o->rec));
         return -1;
     }
-    char path[CL_TOKEN_MAX + 40];
+    char name[CL_TOKEN_MAX + 40], path[FCONF_PATH_MAX], why[600];
     if (file != NULL) {
-        snprintf(path, sizeof(path), "%s", file->value);
+        snprintf(name, sizeof(name), "%s", file->value);
     } else {
         time_t now = time(NULL);
         struct tm tm;
         gmtime_r(&now, &tm);
-        strftime(path, sizeof(path), "artss-%Y%m%dT%H%M%SZ.db", &tm);
+        strftime(name, sizeof(name), "artss-%Y%m%dT%H%M%SZ.db", &tm);
+    }
+    if (fconf_path(s->files_dir, name, true, path, sizeof(path), why, sizeof(why)) != 0) {
+        snprintf(err, errlen, "record start: %s", why);
+        return -1;
     }
     o->rec = rec_start(s, path, cmd->args + 1, cmd->nargs - 1, o->batch, err, errlen);
     if (o->rec == NULL)
@@ -228,6 +233,133 @@ int ops_record(struct sim *s, const char *path, char *err, size_t errlen)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", "run", "recording started: %s", path);
     return 0;
+}
+
+static void saved(struct sim *s, const char *name, int64_t t_ns, const char *user,
+                  struct ctl_out *out)
+{
+    evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user, "state saved to %s at t=%.3f s",
+              name, NS_TO_S(t_ns));
+    ctl_out_line(out, "saved %s t=%.3f layout %016llx", name, NS_TO_S(t_ns),
+                 (unsigned long long)snap_layout(s));
+}
+
+static void restored(struct sim *s, const char *name, const char *user, struct ctl_out *out)
+{
+    /* Simulation time jumped: pacing starts again from here. */
+    s->anchor_wall_ns = rth_now_ns();
+    s->anchor_sim_ns = s->core->t_ns;
+    evlog_add(&s->log, s->core->t_ns, EV_WARNING, "kernel", user,
+              "state restored from %s: t=%.3f s, %d anomalies active", name, NS_TO_S(s->core->t_ns),
+              s->ops->anom.n);
+    ctl_out_line(out, "restored %s t=%.3f", name, NS_TO_S(s->core->t_ns));
+}
+
+/* `save`: the state is copied under the lock, the file written after it. */
+static int save_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                         struct ctl_out *out, char *err, size_t errlen)
+{
+    unsigned char *buf;
+    size_t len;
+    char why[600];
+    sim_lock(s);
+    uint64_t gen = s->generation;
+    int rc = snap_encode(s, &s->ops->anom, &buf, &len, err, errlen);
+    int64_t t_ns = s->core->t_ns;
+    sim_unlock(s);
+    if (rc != 0)
+        return -1;
+    rc = fconf_write(s->files_dir, cmd->args[0], buf, len, NULL, 0, why, sizeof(why));
+    free(buf);
+    sim_lock(s);
+    if (rc != 0) {
+        snprintf(err, errlen, "save: %s", why);
+        evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
+    } else if (gen == s->generation) {
+        saved(s, cmd->args[0], t_ns, user, out);
+    }
+    sim_unlock(s);
+    return rc == 0 ? 0 : -1;
+}
+
+/* `restore`: the file is read before the lock, checked and applied under it. */
+static int restore_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                            struct ctl_out *out, char *err, size_t errlen)
+{
+    char *buf, why[600];
+    size_t len;
+    int rc = fconf_read(s->files_dir, cmd->args[0], SNAP_MAX_BYTES, &buf, &len, NULL, 0, why,
+                        sizeof(why));
+    if (rc != 0)
+        snprintf(err, errlen, "restore: %s", why);
+    sim_lock(s);
+    sync_generation(s);
+    if (rc == 0)
+        rc = snap_apply(s, &s->ops->anom, (const unsigned char *)buf, len, cmd->args[0], err,
+                        errlen);
+    if (rc != 0)
+        evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
+    else
+        restored(s, cmd->args[0], user, out);
+    sim_unlock(s);
+    free(buf);
+    return rc;
+}
+
+/* `event load`: the files are read and parsed against a copy of the pool taken under the lock;
+ * the program starts under the lock if no init replaced the core in between. */
+static int event_load_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                               struct ctl_out *out, char *err, size_t errlen)
+{
+    struct pool *pool = malloc(sizeof(*pool));
+    if (pool == NULL) {
+        snprintf(err, errlen, "event load: out of memory");
+        return -1;
+    }
+    sim_lock(s);
+    uint64_t gen = s->generation;
+    memcpy(pool, &s->core->pool, sizeof(*pool));
+    struct simtime_epoch epoch = s->core->epoch;
+    sim_unlock(s);
+    char why[800];
+    struct evf_prog *p = cmd->nargs < 2
+                             ? NULL
+                             : evf_load(s->files_dir, cmd->args[1], pool, &epoch, why, sizeof(why));
+    free(pool);
+    sim_lock(s);
+    int rc = 0;
+    if (cmd->nargs < 2) {
+        snprintf(err, errlen, "event load: expected the event FILE");
+        rc = -1;
+    } else if (p == NULL || gen != s->generation) {
+        if (p != NULL)
+            snprintf(why, sizeof(why), "the simulation was initialised while it loaded");
+        snprintf(err, errlen, "event load: %s", why);
+        evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s", why);
+        evf_free(p);
+        rc = -1;
+    } else {
+        sync_generation(s);
+        ctl_out_line(out, "loaded %s: %d lines from %d files", cmd->args[1], p->n, p->nfiles);
+        evf_start(&s->ops->evf, p, s);
+    }
+    sim_unlock(s);
+    return rc;
+}
+
+int ops_exec_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user,
+                      struct ctl_out *out, char *err, size_t errlen)
+{
+    if (s->ops != NULL && cmd->verb == CL_SAVE)
+        return save_unlocked(s, cmd, user, out, err, errlen);
+    if (s->ops != NULL && cmd->verb == CL_RESTORE)
+        return restore_unlocked(s, cmd, user, out, err, errlen);
+    if (s->ops != NULL && cmd->verb == CL_EVENT && strcmp(cmd->args[0], "load") == 0)
+        return event_load_unlocked(s, cmd, user, out, err, errlen);
+    sim_lock(s);
+    int rc = ops_exec(s, cmd, user, out, err, errlen);
+    sim_unlock(s);
+    return rc;
 }
 
 int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
@@ -248,25 +380,16 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     case CL_RECORD:
         return record_cmd(s, cmd, user, out, err, errlen);
     case CL_SAVE:
-        if (snap_save(s, &o->anom, cmd->args[0], err, errlen) != 0)
+        if (snap_save(s, &o->anom, s->files_dir, cmd->args[0], err, errlen) != 0)
             return -1;
-        evlog_add(&s->log, s->core->t_ns, EV_INFO, "kernel", user, "state saved to %s at t=%.3f s",
-                  cmd->args[0], NS_TO_S(s->core->t_ns));
-        ctl_out_line(out, "saved %s t=%.3f layout %016llx", cmd->args[0], NS_TO_S(s->core->t_ns),
-                     (unsigned long long)snap_layout(s));
+        saved(s, cmd->args[0], s->core->t_ns, user, out);
         return 0;
     case CL_RESTORE:
-        if (snap_restore(s, &o->anom, cmd->args[0], err, errlen) != 0) {
+        if (snap_restore(s, &o->anom, s->files_dir, cmd->args[0], err, errlen) != 0) {
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
             return -1;
         }
-        /* Simulation time jumped: pacing starts again from here. */
-        s->anchor_wall_ns = rth_now_ns();
-        s->anchor_sim_ns = s->core->t_ns;
-        evlog_add(&s->log, s->core->t_ns, EV_WARNING, "kernel", user,
-                  "state restored from %s: t=%.3f s, %d anomalies active", cmd->args[0],
-                  NS_TO_S(s->core->t_ns), o->anom.n);
-        ctl_out_line(out, "restored %s t=%.3f", cmd->args[0], NS_TO_S(s->core->t_ns));
+        restored(s, cmd->args[0], user, out);
         return 0;
     default:
         snprintf(err, errlen, "%s: not an operations command", word);

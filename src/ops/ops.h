@@ -41,6 +41,10 @@ void ops_tick(struct sim *s);
 /* event, anomaly, save, restore, record. Returns 0 or -1 with err, like ctl_exec. */
 int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
              char *err, size_t errlen);
+/* The same for a client's command, called WITHOUT the lock: file work (save, restore, event load)
+ * happens outside it, so no file operation delays or blocks the simulation thread. */
+int ops_exec_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *o,
+                      char *err, size_t errlen);
 /* Lines for `status`: event file, anomalies, recording. */
 void ops_status(struct sim *s, struct ctl_out *o);
 

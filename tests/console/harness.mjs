@@ -2,7 +2,7 @@
 // in a temporary directory), speaks its control port, and launches Debian's chromium headless
 // through playwright-core. Nothing here is downloaded: the browser is /usr/bin/chromium.
 import { spawn, execFileSync } from "node:child_process";
-import { mkdtempSync } from "node:fs";
+import { mkdtempSync, readFileSync } from "node:fs";
 import { createConnection } from "node:net";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -17,7 +17,8 @@ export function addUser(file, name, role, password) {
 
 export async function startArtss(dir, users) {
   const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
-    "--console", "127.0.0.1:0", "--users", users, "--log", join(dir, "artss.log")],
+    "--console", "127.0.0.1:0", "--users", users, "--log", join(dir, "artss.log"),
+    "--control-key", join(dir, "control.key")],
   { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   const ports = await new Promise((resolve, reject) => {
@@ -33,21 +34,36 @@ export async function startArtss(dir, users) {
   return { proc: p, ...ports, url: `http://127.0.0.1:${ports.console}/`, output: () => out };
 }
 
-// One command on the control port; resolves with the reply's data lines.
+// One command on the control port; resolves with the reply's data lines. The greeting names the
+// instance's key file ("* hello ... auth FILE"): the key is sent first, as docs/security.md says,
+// and the reply to it ("ok 0") is skipped.
 export function control(port, line) {
   return new Promise((resolve, reject) => {
     const s = createConnection(port, "127.0.0.1");
-    let buf = "";
+    let buf = "", sent = false;
     s.on("data", (d) => {
       buf += d;
+      if (!sent) {
+        const hello = buf.split("\n").find((l) => l.startsWith("* hello "));
+        if (hello === undefined) return;
+        const m = hello.match(/ auth (\S+)$/);
+        s.write((m ? "auth " + readFileSync(m[1], "utf8").trim() + "\n" : "") + line + "\n");
+        buf = buf.slice(buf.indexOf(hello) + hello.length + 1);
+        sent = { skip: m ? 1 : 0 }; // the auth's reply comes first
+
+      }
       const lines = buf.split("\n").filter((l) => !l.startsWith("* "));
-      const i = lines.findIndex((l) => /^ok \d+$/.test(l) || l.startsWith("error:"));
+      let i = -1, skip = sent.skip;
+      for (let k = 0; k < lines.length; k++) {
+        if (!/^ok \d+$/.test(lines[k]) && !lines[k].startsWith("error:")) continue;
+        if (skip > 0) { skip--; if (lines[k].startsWith("error:")) { s.end(); reject(new Error(lines[k])); return; } k += Number(lines[k].slice(3)); continue; }
+        i = k; break;
+      }
       if (i < 0) return;
       if (lines[i].startsWith("error:")) { s.end(); reject(new Error(lines[i])); return; }
       const n = Number(lines[i].slice(3));
       if (lines.length - i - 1 >= n) { s.end(); resolve(lines.slice(i + 1, i + 1 + n)); }
     });
-    s.on("connect", () => s.write(line + "\n"));
     s.on("error", reject);
   });
 }

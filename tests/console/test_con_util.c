@@ -82,32 +82,39 @@ static void test_ratelimit(void **st)
     (void)st;
     struct con_ratelimit *rl = calloc(1, sizeof(*rl));
     int wait = 0;
-    for (int i = 0; i < CON_RL_FAILS - 1; i++) {
-        assert_true(con_rl_allowed(rl, "10.0.0.1", i * S, &wait));
-        assert_false(con_rl_fail(rl, "10.0.0.1", i * S));
+    /* The first failures in a row cost nothing. */
+    for (int i = 0; i < CON_RL_FREE; i++) {
+        assert_true(con_rl_allowed(rl, "admin", i * S, &wait));
+        assert_false(con_rl_fail(rl, "admin", i * S));
     }
-    assert_true(con_rl_fail(rl, "10.0.0.1", 10 * S)); /* the fifth within a minute blocks */
-    assert_false(con_rl_allowed(rl, "10.0.0.1", 11 * S, &wait));
-    assert_int_equal(wait, 59);
-    assert_true(con_rl_allowed(rl, "10.0.0.2", 11 * S, &wait)); /* others are not affected */
-    assert_true(con_rl_allowed(rl, "10.0.0.1", 10 * S + CON_RL_BLOCK_NS, &wait));
-    /* Failures spread wider than the window never block. */
-    for (int i = 0; i < 3 * CON_RL_FAILS; i++)
-        assert_false(con_rl_fail(rl, "10.0.0.3", (int64_t)i * 61 * S));
+    /* Then each failure blocks the name, 1 s, 2 s, 4 s ... up to the cap. */
+    int64_t t = 10 * S, expect = S;
+    for (int k = 0; k < 8; k++) {
+        assert_true(con_rl_allowed(rl, "admin", t, &wait));
+        assert_true(con_rl_fail(rl, "admin", t));
+        assert_false(con_rl_allowed(rl, "admin", t + expect - S / 10, &wait));
+        assert_int_equal(wait, 1);
+        assert_true(con_rl_allowed(rl, "operator", t + 1, &wait)); /* other names unaffected */
+        t += expect;
+        assert_true(con_rl_allowed(rl, "admin", t, &wait));
+        expect = expect * 2 < CON_RL_MAX_BLOCK_NS ? expect * 2 : CON_RL_MAX_BLOCK_NS;
+    }
+    assert_int_equal(expect, CON_RL_MAX_BLOCK_NS); /* the backoff reached its cap */
     /* A success clears the count. */
-    for (int i = 0; i < CON_RL_FAILS - 1; i++)
-        con_rl_fail(rl, "10.0.0.4", i * S);
-    con_rl_success(rl, "10.0.0.4");
-    assert_false(con_rl_fail(rl, "10.0.0.4", 5 * S));
-    /* More addresses than slots: the table stays bounded and keeps working. */
+    con_rl_success(rl, "admin");
+    for (int i = 0; i < CON_RL_FREE; i++)
+        assert_false(con_rl_fail(rl, "admin", t + i * S));
+    /* A name quiet for longer than the window starts afresh. */
+    assert_false(con_rl_fail(rl, "admin", t + CON_RL_WINDOW_NS + 10 * S));
+    /* More names than slots: the table stays bounded and keeps working. */
     char a[32];
     for (int i = 0; i < 3 * CON_RL_SLOTS; i++) {
         snprintf(a, sizeof(a), "192.168.0.%d", i);
         con_rl_fail(rl, a, 100 * S + i);
     }
-    for (int i = 0; i < CON_RL_FAILS - 1; i++)
-        con_rl_fail(rl, "172.16.0.1", 200 * S);
-    assert_true(con_rl_fail(rl, "172.16.0.1", 200 * S));
+    for (int i = 0; i < CON_RL_FREE; i++)
+        con_rl_fail(rl, "instructor", 200 * S);
+    assert_true(con_rl_fail(rl, "instructor", 200 * S));
     free(rl);
 }
 

@@ -127,6 +127,8 @@ struct sim *probe_sim(bool both)
     pthread_mutex_init(&s->mu, NULL);
     pthread_cond_init(&s->wake, NULL);
     s->state = SIM_RUNNING;
+    /* The unit tests' files live in directories of their own under /tmp. */
+    snprintf(s->files_dir, sizeof(s->files_dir), "/tmp");
     if (ops_attach(s, false, err, sizeof(err)) != 0)
         return NULL;
     return s;

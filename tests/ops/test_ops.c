@@ -169,7 +169,7 @@ static void test_snapshot_refused(void **st)
     /* Truncated. */
     assert_int_equal(truncate(path, 200), 0);
     assert_int_equal(probe_cmd(s, line, reply, sizeof(reply)), -1);
-    assert_non_null(strstr(reply, "is truncated or has extra bytes"));
+    assert_non_null(strstr(reply, "is truncated"));
     /* Not a snapshot at all. */
     f = fopen(path, "wb");
     fputs("hello", f);

@@ -28,12 +28,19 @@ class Reply:
 class Client:
     """A control-port connection speaking the documented line protocol."""
 
-    def __init__(self, port, timeout=10.0):
+    def __init__(self, port, timeout=10.0, auth=True):
         self.sock = socket.create_connection(("127.0.0.1", port), timeout=timeout)
         self.buf = b""
         self.asyncs = []
-        hello = self.readline()
-        assert hello.startswith("* hello artss"), hello
+        self.hello = self.readline()
+        assert self.hello.startswith("* hello artss"), self.hello
+        if auth:
+            self.authenticate()
+
+    def authenticate(self, key=None):
+        """Sends 'auth KEY' with the key from the file the greeting names (docs/security.md)."""
+        r = self.cmd("auth " + (key if key is not None else read_key(self.hello)))
+        assert r.ok, "auth refused: %s" % r.error
 
     def readline(self):
         while b"\n" not in self.buf:
@@ -79,6 +86,26 @@ class Client:
         self.sock.close()
 
 
+def key_path(hello):
+    """The control key's file, as the greeting names it ('... auth FILE')."""
+    m = re.search(r" auth (\S+)$", hello)
+    assert m, "the greeting names no key file: %r" % hello
+    return m.group(1)
+
+
+def read_key(hello):
+    with open(key_path(hello)) as f:
+        return f.read().strip()
+
+
+def control_socket(port, timeout=10.0):
+    """A raw, authenticated control-port socket (greeting and auth reply consumed), for tests
+    that send bytes the Client would not."""
+    c = Client(port, timeout=timeout)
+    assert not c.buf, c.buf
+    return c.sock
+
+
 class Artss:
     """One artss process with its own log file, on a free control port."""
 
@@ -87,7 +114,12 @@ class Artss:
         self.log = os.path.join(self.dir, "artss.log")
         cmd = [ARTSS, "--scenario", scenario, "--data-dir", DATA, "--control", "127.0.0.1:0",
                "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0", "--console", "127.0.0.1:0",
-               "--users", os.path.join(self.dir, "users"), "--log", self.log] + list(args)
+               "--users", os.path.join(self.dir, "users"), "--log", self.log,
+               "--control-key", os.path.join(self.dir, "control.key")] + list(args)
+        # Client-named files (save, restore, event load, record) may live in any temporary
+        # directory a test makes; a test of the confinement itself passes its own --files.
+        if "--files" not in args:
+            cmd += ["--files", tempfile.gettempdir()]
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                      text=True)
         self.banner = []

@@ -9,7 +9,7 @@ import tempfile
 import time
 import unittest
 
-from artss_harness import Artss, CLI, DATA, late_ticks, status
+from artss_harness import Artss, CLI, DATA, control_socket, late_ticks, status
 
 
 def elapsed(client):
@@ -202,7 +202,7 @@ class Robustness(unittest.TestCase):
 
     def test_huge_line_and_garbage(self):
         before = late_ticks(self.c)
-        bad = socket.create_connection(("127.0.0.1", self.sim.port))
+        bad = control_socket(self.sim.port)
         bad.sendall(b"x" * (10 << 20) + b"\n")
         rnd = random.Random(1)
         for _ in range(200):
@@ -223,7 +223,7 @@ class Robustness(unittest.TestCase):
     def test_client_that_never_reads(self):
         before = late_ticks(self.c)
         t0, w0 = timed_elapsed(self.c)
-        mute = socket.create_connection(("127.0.0.1", self.sim.port))
+        mute = control_socket(self.sim.port)
         mute.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
         mute.settimeout(2.0)
         # `help` answers with about 1 kB: the server's 8 MB limit for unread replies is reached

@@ -19,6 +19,7 @@
 #include "models/registry.h"
 #include "ops/ops.h"
 #include "subcmd.h"
+#include "util/fconf.h"
 #include "util/ioloop.h"
 
 struct opts {
@@ -30,6 +31,8 @@ struct opts {
     const char *users_path;
     const char *web_dir;
     const char *xpd_device;
+    const char *files_dir; /* NULL: the working directory */
+    const char *key_path;  /* NULL: ctl_key_default_path */
     int paused;
     int check;
     int rt_priority;
@@ -63,6 +66,12 @@ static void usage(FILE *f)
             "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
             "                        %s; manage with `artss user`)\n"
             "  --web-dir DIR         the built console page (default: %s)\n"
+            "  --files DIR           the only directory whose files clients may name in save,\n"
+            "                        restore, event load and record (default: the working\n"
+            "                        directory)\n"
+            "  --control-key FILE    where to write the control port's key (default:\n"
+            "                        $ARTSS_RUN_DIR, $XDG_RUNTIME_DIR/artss or /tmp/artss-UID,\n"
+            "                        then control-PORT.key)\n"
             "  --xpd-device PATH     enable the transponder serial link on PATH (a tty, or the\n"
             "                        pty artss-xpdsim prints); line settings from the scenario\n"
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
@@ -95,7 +104,9 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_RT,
         O_USERS,
         O_WEB,
-        O_XPD
+        O_XPD,
+        O_FILES,
+        O_KEY
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -110,6 +121,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"users", required_argument, NULL, O_USERS},
         {"web-dir", required_argument, NULL, O_WEB},
         {"xpd-device", required_argument, NULL, O_XPD},
+        {"files", required_argument, NULL, O_FILES},
+        {"control-key", required_argument, NULL, O_KEY},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -159,6 +172,12 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             break;
         case O_XPD:
             o->xpd_device = optarg;
+            break;
+        case O_FILES:
+            o->files_dir = optarg;
+            break;
+        case O_KEY:
+            o->key_path = optarg;
             break;
         case 'p':
             o->paused = 1;
@@ -216,6 +235,9 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
            c->cfg.scen->name, c->cfg.scenario_path);
     printf("  epoch %s, %d models, %d pool entries\n", utc, c->nmodels, c->pool.count);
     printf("  control port   %s:%u   (artss-cli --port %u)\n", srv->host, srv->port, srv->port);
+    printf("  control key    %s   (clients send 'auth KEY' first; artss-cli reads it)\n",
+           srv->key_path);
+    printf("  file directory %s   (save, restore, event load, record)\n", s->files_dir);
     if (ttc != NULL) {
         printf("  telemetry      %s:%u   (CCSDS TM packets: artss-tmdump --connect %s:%u)\n",
                ttc->tm.host, ttc->tm.port, ttc->tm.host, ttc->tm.port);
@@ -273,6 +295,13 @@ int main(int argc, char **argv)
         return 2;
     }
     s->rt_priority = o.rt_priority;
+    if (o.files_dir != NULL &&
+        fconf_root(o.files_dir, s->files_dir, sizeof(s->files_dir), err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: --files: %s\n", err);
+        sim_destroy(s);
+        free(s);
+        return 2;
+    }
     if (o.check) {
         int rc = check_only(s);
         sim_destroy(s);
@@ -299,7 +328,7 @@ int main(int argc, char **argv)
     struct ioloop loop;
     struct ctl_server *srv = calloc(1, sizeof(*srv));
     if (srv == NULL || io_open(&loop) != 0 ||
-        ctl_server_open(srv, s, &loop, host, port, err, sizeof(err)) != 0) {
+        ctl_server_open(srv, s, &loop, host, port, o.key_path, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", srv != NULL ? err : "out of memory");
         return 1;
     }
