@@ -2,6 +2,8 @@
 #include "config/cfg.h"
 
 #include <errno.h>
+#include <netdb.h>
+#include <sys/socket.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -48,6 +50,28 @@ int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port)
     memcpy(host, s, (size_t)(colon - s));
     host[colon - s] = '\0';
     *port = (uint16_t)p;
+    return 0;
+}
+
+int cfg_check_host(const char *host, char *why, size_t whylen)
+{
+    /* A bracketed IPv6 literal ("[::1]") is looked up without its brackets. */
+    char h[64];
+    size_t n = strlen(host);
+    if (n >= 2 && host[0] == '[' && host[n - 1] == ']' && n - 2 < sizeof(h))
+        snprintf(h, sizeof(h), "%.*s", (int)(n - 2), host + 1);
+    else
+        snprintf(h, sizeof(h), "%s", host);
+    struct addrinfo hints = {0}, *res = NULL;
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_PASSIVE;
+    int g = getaddrinfo(h, NULL, &hints, &res);
+    if (g != 0) {
+        snprintf(why, whylen, "'%s' is not an address or a known host name: %s", host,
+                 gai_strerror(g));
+        return -1;
+    }
+    freeaddrinfo(res);
     return 0;
 }
 
@@ -195,10 +219,13 @@ static int check_scenario(struct cfg *c, char *err, size_t errlen)
         for (int i = 0; i < 4; i++) {
             char host[64], kp[32];
             uint16_t port;
-            if (vals[i] != NULL && cfg_parse_addr(vals[i], host, sizeof(host), &port) != 0) {
-                snprintf(kp, sizeof(kp), "network.%s", keys[i]);
+            if (vals[i] == NULL)
+                continue;
+            snprintf(kp, sizeof(kp), "network.%s", keys[i]);
+            if (cfg_parse_addr(vals[i], host, sizeof(host), &port) != 0)
                 return yl_fail(err, errlen, p, kp, "expected HOST:PORT, got '%s'", vals[i]);
-            }
+            if (cfg_check_host(host, why, sizeof(why)) != 0)
+                return yl_fail(err, errlen, p, kp, "%s", why);
         }
     }
     return 0;
@@ -254,8 +281,20 @@ static int check_initial(struct cfg *c, char *err, size_t errlen)
 {
     int n;
     const struct model_def *const *reg = registry_models(&n);
-    if (c->scen->initial == NULL)
+    if (c->scen->initial == NULL) {
+        /* Without initial conditions a model would start from zeros (an orbit at the centre of
+         * the Earth): a scenario must give them when its spacecraft runs such a model. */
+        char need[300] = "";
+        for (int r = 0; r < n; r++)
+            if (c->enabled[r] && reg[r]->init_fields != NULL)
+                snprintf(need + strlen(need), sizeof(need) - strlen(need), "%s%s",
+                         need[0] ? ", " : "", reg[r]->name);
+        if (need[0] != '\0')
+            return yl_fail(err, errlen, c->scenario_path, "initial",
+                           "no `initial:` section, but the models %s take initial conditions",
+                           need);
         return 0;
+    }
     for (int r = 0; r < n; r++) {
         if (c->scen->initial[r] != NULL && !c->enabled[r]) {
             char kp[64];

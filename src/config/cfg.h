@@ -64,6 +64,8 @@ struct cfg {
 int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen);
 void cfg_free(struct cfg *c);
 
+/* Whether HOST is an address or a host name this machine resolves. 0, or -1 with the reason. */
+int cfg_check_host(const char *host, char *why, size_t whylen);
 /* Parses "host:port" (IPv4 dotted or "localhost"; port 0 means any free port). */
 int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port);
 

@@ -35,6 +35,14 @@ static void client_close(struct ttc_client *c, const char *why)
                  (unsigned long long)c->rejected);
         log_client(c, EV_INFO, msg);
     }
+    if (!c->tm && c->inlen > 0) {
+        /* The start of a packet whose rest never came: not executed, and said so. */
+        char msg[160];
+        snprintf(msg, sizeof(msg),
+                 "an incomplete telecommand packet (%zu bytes) was discarded at disconnect",
+                 c->inlen);
+        log_client(c, EV_WARNING, msg);
+    }
     conn_close(&c->conn);
     free(c);
 }

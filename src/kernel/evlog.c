@@ -30,7 +30,9 @@ int evlog_init(struct evlog *l, const char *path, char *err, size_t errlen)
     memset(l, 0, sizeof(*l));
     pthread_mutex_init(&l->mu, NULL);
     l->next_seq = 1;
+    l->file_max = EVLOG_FILE_MAX;
     if (path != NULL && path[0] != '\0') {
+        snprintf(l->path, sizeof(l->path), "%s", path);
         l->file = fopen(path, "a");
         if (l->file == NULL) {
             snprintf(err, errlen, "log file '%s': cannot open for appending", path);
@@ -103,6 +105,20 @@ void ev_format(const struct ev_entry *e, const struct simtime_epoch *ep, char *b
                  e->source, e->text);
 }
 
+/* The full file becomes PATH.1 (replacing the one before) and a new one starts. */
+static void rotate(struct evlog *l)
+{
+    char old[sizeof(l->path) + 4];
+    snprintf(old, sizeof(old), "%s.1", l->path);
+    fclose(l->file);
+    rename(l->path, old);
+    l->file = fopen(l->path, "a");
+    l->rotations++;
+    if (l->file != NULL)
+        fprintf(l->file, "# log continued (%llu rotations); the previous part is %s\n",
+                (unsigned long long)l->rotations, old);
+}
+
 void evlog_flush_file(struct evlog *l)
 {
     if (l->file == NULL)
@@ -127,4 +143,6 @@ void evlog_flush_file(struct evlog *l)
         l->file_seq = batch[n - 1].seq;
     }
     fflush(l->file);
+    if (ftell(l->file) > l->file_max)
+        rotate(l);
 }

@@ -32,11 +32,18 @@ struct evlog {
     pthread_mutex_t mu;
     uint64_t next_seq;
     struct ev_entry ring[EVLOG_RING];
-    FILE *file;                        /* may be NULL */
+    FILE *file; /* may be NULL */
+    char path[1024];
+    long file_max; /* past this many bytes the file is renamed to PATH.1 and started anew */
+    uint64_t rotations;
     uint64_t file_seq;                 /* entries up to this seq are in the file */
     uint64_t file_lost;                /* entries overwritten before they reached the file */
     const struct simtime_epoch *epoch; /* for UTC in the file; may be NULL */
 };
+
+/* The default cap of the log file: with the one older file kept, the log takes at most twice
+ * this on disk however long the simulator runs (at maximum speed it writes some 5 MB a minute). */
+#define EVLOG_FILE_MAX (16L << 20)
 
 int evlog_init(struct evlog *l, const char *path, char *err, size_t errlen);
 void evlog_close(struct evlog *l);

@@ -405,6 +405,12 @@ int tcdb_encode_value(const struct tc_def *c, const char *text, uint32_t *raw, c
                  c->unit);
         return -1;
     }
+    /* An argument counted in whole steps takes whole numbers: 1.5 is refused, not rounded. */
+    if (c->c1 == floor(c->c1) && c->c0 == floor(c->c0) && v != floor(v)) {
+        snprintf(err, errlen, "%s takes a whole number from %g to %g %s, got '%s'", c->mnemonic,
+                 c->min, c->max, c->unit, text);
+        return -1;
+    }
     double r = round((v - c->c0) / c->c1);
     double check = 0.0;
     if (r < 0.0 || r > 4294967295.0 || tcdb_decode_value(c, (uint32_t)r, &check) != 0) {

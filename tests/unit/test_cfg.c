@@ -91,6 +91,8 @@ static void test_bad_scenarios(void **st)
          {"bad.yaml:2:", "spacecraft name", NULL}},
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nnetwork:\n  tm: 5101\n",
          {"bad.yaml:5:", "network.tm", "HOST:PORT"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nnetwork:\n  tc: not_a_host:5102\n",
+         {"bad.yaml:5:", "network.tc", "'not_a_host' is not an address"}},
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nut1_utc: 2.5\n",
          {"bad.yaml:4:", "ut1_utc", "0.9"}},
         {"name: s\nspacecraft: sc2\nepoch: 2027-03-15T00:00:00Z\n",

@@ -33,6 +33,7 @@ struct opts {
     const char *xpd_device;
     const char *files_dir; /* NULL: the working directory */
     const char *key_path;  /* NULL: ctl_key_default_path */
+    long log_max_mb;
     int paused;
     int check;
     int rt_priority;
@@ -63,6 +64,8 @@ static void usage(FILE *f)
             "  --paused              load but do not start; wait for `start` (default: the\n"
             "                        scenario's autostart)\n"
             "  --log FILE            append the event log to FILE (default: artss.log)\n"
+            "  --log-max-mb N        past N MB the log becomes FILE.1 and starts anew, so it\n"
+            "                        takes at most 2N MB (default: 16)\n"
             "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
             "                        %s; manage with `artss user`)\n"
             "  --web-dir DIR         the built console page (default: %s)\n"
@@ -106,7 +109,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_WEB,
         O_XPD,
         O_FILES,
-        O_KEY
+        O_KEY,
+        O_LOGMAX
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -123,6 +127,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"xpd-device", required_argument, NULL, O_XPD},
         {"files", required_argument, NULL, O_FILES},
         {"control-key", required_argument, NULL, O_KEY},
+        {"log-max-mb", required_argument, NULL, O_LOGMAX},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -179,6 +184,15 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         case O_KEY:
             o->key_path = optarg;
             break;
+        case O_LOGMAX: {
+            char *end;
+            o->log_max_mb = strtol(optarg, &end, 10);
+            if (*end != '\0' || o->log_max_mb < 1 || o->log_max_mb > 100000) {
+                fprintf(stderr, "artss: --log-max-mb: expected 1 to 100000, got '%s'\n", optarg);
+                return -1;
+            }
+            break;
+        }
         case 'p':
             o->paused = 1;
             break;
@@ -295,6 +309,8 @@ int main(int argc, char **argv)
         return 2;
     }
     s->rt_priority = o.rt_priority;
+    if (o.log_max_mb > 0)
+        s->log.file_max = o.log_max_mb << 20;
     if (o.files_dir != NULL &&
         fconf_root(o.files_dir, s->files_dir, sizeof(s->files_dir), err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: --files: %s\n", err);
