@@ -2,8 +2,10 @@
  * logins, the session table. */
 #include "console/con_util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void con_json_str(struct strbuf *b, const char *s)
@@ -99,6 +101,39 @@ int con_form_get(const char *body, size_t len, const char *name, char *out, size
         i = j + 1;
     }
     return -1;
+}
+
+int con_req_parse(char *msg, size_t len, struct con_req *r, char *err, size_t errlen)
+{
+    static const char *const verbs[] = {"check", "cmd", "sub", "layout-get", "layout-set"};
+    memset(r, 0, sizeof(*r));
+    if (memchr(msg, '\0', len) != NULL) {
+        snprintf(err, errlen, "the request holds a NUL byte; ignored");
+        return -1;
+    }
+    char *sp = strchr(msg, ' ');
+    r->arg = sp != NULL ? sp + 1 : msg + len;
+    if (sp != NULL)
+        *sp = '\0';
+    size_t k = 0;
+    while (k < sizeof(verbs) / sizeof(verbs[0]) && strcmp(msg, verbs[k]) != 0)
+        k++;
+    if (k == sizeof(verbs) / sizeof(verbs[0])) {
+        snprintf(err, errlen, "unknown request");
+        return -1;
+    }
+    r->verb = (enum con_req_verb)k;
+    if (r->verb != CON_REQ_CHECK && r->verb != CON_REQ_CMD)
+        return 0;
+    char *end = NULL;
+    errno = 0;
+    r->id = strtol(r->arg, &end, 10);
+    if (end == r->arg || errno != 0 || r->id < 0 || (*end != ' ' && *end != '\0')) {
+        snprintf(err, errlen, "%s: expected a request id (a number) before the command", msg);
+        return -1;
+    }
+    r->arg = *end == ' ' ? end + 1 : end;
+    return 0;
 }
 
 static const struct con_rl_slot *rl_find(const struct con_ratelimit *rl, const char *addr)

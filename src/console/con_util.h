@@ -23,6 +23,25 @@ int con_cookie_get(const char *header, const char *name, char *out, size_t outle
  * (%XX and '+') into out. Returns 0, or -1 when absent, malformed or too long. */
 int con_form_get(const char *body, size_t len, const char *name, char *out, size_t outlen);
 
+/* A WebSocket request: "check ID LINE", "cmd ID LINE", "sub NAME...", "layout-get",
+ * "layout-set TEXT" (docs/console.md). */
+enum con_req_verb {
+    CON_REQ_CHECK,
+    CON_REQ_CMD,
+    CON_REQ_SUB,
+    CON_REQ_LAYOUT_GET,
+    CON_REQ_LAYOUT_SET
+};
+struct con_req {
+    enum con_req_verb verb;
+    long id;         /* check and cmd */
+    const char *arg; /* the line, the names or the layout; points into the message */
+};
+
+/* Parses MSG (LEN bytes, with a NUL after them; the verb's end is overwritten). Returns 0, or -1
+ * with the reason in err: a NUL byte inside, an unknown verb, check/cmd without an id. */
+int con_req_parse(char *msg, size_t len, struct con_req *r, char *err, size_t errlen);
+
 /* Failed logins, counted per user name (every local process shares one address, so a limit per
  * address would let any of them lock the instructor out): the first CON_RL_FREE failures in a row
  * cost nothing, each further one blocks that name for twice as long as the one before, from 1 s

@@ -480,28 +480,30 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
     q_push(w, &b, false);
 }
 
-static void handle_msg(struct con_ws *w, char *msg)
+static void handle_msg(struct con_ws *w, char *msg, size_t len)
 {
-    char *sp = strchr(msg, ' ');
-    char *args = sp != NULL ? sp + 1 : msg + strlen(msg);
-    if (sp != NULL)
-        *sp = '\0';
-    if (strcmp(msg, "check") == 0 || strcmp(msg, "cmd") == 0) {
-        char *end = NULL;
-        long id = strtol(args, &end, 10);
-        const char *line = end != NULL && *end == ' ' ? end + 1 : "";
-        if (msg[1] == 'h')
-            do_check(w, id, line);
-        else
-            do_cmd(w, id, line);
-    } else if (strcmp(msg, "sub") == 0) {
-        do_sub(w, args);
-    } else if (strcmp(msg, "layout-get") == 0) {
+    struct con_req r;
+    char err[200];
+    if (con_req_parse(msg, len, &r, err, sizeof(err)) != 0) {
+        send_error(w, "error", 0, err);
+        return;
+    }
+    switch (r.verb) {
+    case CON_REQ_CHECK:
+        do_check(w, r.id, r.arg);
+        break;
+    case CON_REQ_CMD:
+        do_cmd(w, r.id, r.arg);
+        break;
+    case CON_REQ_SUB:
+        do_sub(w, (char *)r.arg);
+        break;
+    case CON_REQ_LAYOUT_GET:
         do_layout_get(w);
-    } else if (strcmp(msg, "layout-set") == 0) {
-        do_layout_set(w, args);
-    } else {
-        send_error(w, "error", 0, "unknown request");
+        break;
+    case CON_REQ_LAYOUT_SET:
+        do_layout_set(w, r.arg);
+        break;
     }
 }
 
@@ -611,7 +613,7 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
             send_error(w, "error", 0, "request too long");
         else {
             w->in[w->inlen] = '\0';
-            handle_msg(w, w->in);
+            handle_msg(w, w->in, w->inlen);
         }
         w->inlen = 0;
         w->in_overflow = false;

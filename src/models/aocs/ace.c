@@ -8,6 +8,7 @@
  * RMA estimates (bias calibrated and ESA-updated as the paper gives), pitch still from the ESA
  * through the wheel; an N/S burn fires the enabled EHT pair through the CPS.
  * Outputs are actuator commands; the actuators act on them on their next step. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -402,6 +403,29 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct ace_state *st = state;
+    MC_REQUIRE(MC_IN(st->on, 0, 1) && st->mode >= ACE_MODE_NORMAL && st->mode <= ACE_MODE_SK_EW &&
+                   st->cal >= CAL_IDLE && st->cal <= CAL_DONE && st->eht_pair >= 0 &&
+                   st->eht_pair <= 2,
+               "mode, calibration or EHT pair out of range");
+    MC_REQUIRE(st->esa_n >= 0 && st->esa_n <= ESA_AVG_N && st->esa_i >= 0 && st->esa_i < ESA_AVG_N,
+               "earth sensor average indices out of range");
+    MC_REQUIRE(MC_FINITE(st->pitch_f) && MC_FINITE(st->pitch_int) &&
+                   MC_FINITE(st->wheel_ref_rads) && MC_FINITE(st->demand_rads) &&
+                   MC_FINITE(st->roll_f) && MC_FINITE(st->pwm_phase_s) && MC_FINITE(st->pwm_duty) &&
+                   MC_FINITE(st->esa_ring) && MC_FINITE(st->esa_sum) && MC_FINITE(st->cal_t_s) &&
+                   MC_FINITE(st->cal_sum) && MC_FINITE(st->bias_dps) && MC_FINITE(st->est_deg) &&
+                   MC_FINITE(st->since_update_s) && MC_FINITE(st->imp_acc) &&
+                   MC_FINITE(st->sk_int) && MC_FINITE(st->burn_left_s),
+               "control state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def ace_model = {
     .name = "ace",
     .title = "Attitude control electronics: normal and stationkeeping modes",
@@ -410,6 +434,7 @@ const struct model_def ace_model = {
     .params_fields = ace_fields,
     .check_params = check,
     .state_size = sizeof(struct ace_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct ace_io),
     .setup = setup,
     .reset = reset,

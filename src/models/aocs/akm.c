@@ -3,6 +3,7 @@
  * misalignment_deg from its nominal direction and offset from the centre of mass by lever_m, so
  * the burn also gives the misalignment torque the ACE must live with. Every 10 ms (the burn's
  * start and end fall on ticks, as the FDM honours thrust on/off). */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -146,6 +147,19 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct akm_state *st = state;
+    MC_REQUIRE(st->state >= AKM_SAFE && st->state <= AKM_SPENT, "motor state %d", st->state);
+    MC_REQUIRE(MC_FINITE(st->burn_t_s) && MC_FINITE(st->left_kg) && st->left_kg >= 0.0 &&
+                   MC_FINITE(st->f_b) && MC_FINITE(st->t_b),
+               "burn state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def akm_model = {
     .name = "akm",
     .title = "Apogee kick motor: thrust, burn, mass flow, misalignment torque",
@@ -154,6 +168,7 @@ const struct model_def akm_model = {
     .params_fields = akm_fields,
     .check_params = check,
     .state_size = sizeof(struct akm_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct akm_io),
     .setup = setup,
     .reset = reset,

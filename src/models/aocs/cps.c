@@ -5,6 +5,7 @@
  * position and direction. Ground-commanded REA firings run under the eleven-second timer (set by
  * a manual firing or TIMER_START; ACE firings are not limited by it). Runs every 10 ms tick so
  * pulses are resolved to the FDM's tick. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -310,6 +311,26 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct cps_state *st = state;
+    const unsigned all = (1u << CPS_NUM_REA) - 1u;
+    MC_REQUIRE((st->manual & ~all) == 0 && (st->stuck_open & ~all) == 0 &&
+                   (st->failed_closed & ~all) == 0 && (st->prev_mask & ~all) == 0,
+               "thruster masks name thrusters beyond %d", CPS_NUM_REA);
+    MC_REQUIRE(MC_IN(st->timer_failed, 0, 1) && MC_IN(st->eca, 0, 1) && MC_IN(st->eca_fail, 0, 1) &&
+                   MC_IN(st->eht_gnd, 0, 2) && MC_IN(st->ace_eht_prev, 0, 2) &&
+                   MC_IN(st->ace_any, 0, 1),
+               "flags or EHT pair out of range");
+    MC_REQUIRE(MC_FINITE(st->ace_left) && MC_FINITE(st->timer_left_s) && MC_FINITE(st->rejects) &&
+                   MC_FINITE(st->impulse_ns) && MC_FINITE(st->firings),
+               "thruster state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def cps_model = {
     .name = "cps",
     .title = "Combined propulsion: REAs, EHTs, ECA and the eleven-second timer",
@@ -320,6 +341,7 @@ const struct model_def cps_model = {
     .prepare = prepare,
     .release = release,
     .state_size = sizeof(struct cps_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct cps_io),
     .setup = setup,
     .reset = reset,

@@ -2,6 +2,7 @@
  * pencil-beam bolometers scanning east-west across the Earth measure them, with Gaussian noise,
  * a bias, a quantised output, a linear field of view and validity (Earth in view, no Sun or Moon
  * in the scanned field). Runs at the 250 ms subsystem rate. */
+#include "kernel/model_check.h"
 #include <erfa.h>
 #include <erfam.h>
 #include <string.h>
@@ -236,6 +237,19 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct esa_state *st = state;
+    MC_REQUIRE(MC_IN(st->on, 0, 1) && MC_IN(st->loss_of_earth, 0, 1), "flags out of range");
+    MC_REQUIRE(MC_FINITE(st->noise_factor) && MC_FINITE(st->bias_add_deg) &&
+                   MC_FINITE(st->moon_gcrs_m),
+               "sensor state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def esa_model = {
     .name = "esa",
     .title = "Earth sensor assembly: roll and pitch to the Earth centre",
@@ -244,6 +258,7 @@ const struct model_def esa_model = {
     .params_fields = esa_fields,
     .check_params = check,
     .state_size = sizeof(struct esa_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct esa_io),
     .setup = setup,
     .reset = reset,

@@ -4,6 +4,7 @@
  * the Earth-in and Earth-out times after the sun pulse of the SSA slit, found in closed form from
  * the geometry of this step (the Earth and Sun directions change little within one spin).
  * Runs at 250 ms. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -146,6 +147,16 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct hsa_state *st = state;
+    MC_REQUIRE(MC_IN(st->failed, 0, 1), "head failure flags out of range");
+    (void)params;
+    return 0;
+}
+
 const struct model_def hsa_model = {
     .name = "hsa",
     .title = "Horizon sensor assembly: Earth chord times after the sun pulse",
@@ -154,6 +165,7 @@ const struct model_def hsa_model = {
     .params_fields = hsa_fields,
     .check_params = check,
     .state_size = sizeof(struct hsa_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct hsa_io),
     .setup = setup,
     .reset = reset,

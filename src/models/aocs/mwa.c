@@ -6,6 +6,7 @@
  * the wheel about roll at pivot_rate_dps to its commanded angle, electrically limited to
  * +-pivot_limit_deg; static trim. Runs at 250 ms: the closed speed loop's time constant is
  * ~2.3 s (docs/models/aocs.md), so holding the torque for 250 ms changes it by < 11 %. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -255,6 +256,21 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct mwa_state *st = state;
+    MC_REQUIRE(MC_IN(st->on, 0, 1) && MC_IN(st->ground, 0, 1) && MC_IN(st->failed, 0, 1) &&
+                   MC_IN(st->pivot_stuck, 0, 1),
+               "wheel flags out of range");
+    MC_REQUIRE(MC_FINITE(st->gnd_demand_rpm) && MC_FINITE(st->pivot_deg) &&
+                   MC_FINITE(st->pivot_target_deg) && MC_FINITE(st->friction_factor),
+               "wheel state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def mwa_model = {
     .name = "mwa",
     .title = "Momentum wheel assemblies with pivots: drive electronics and motor",
@@ -263,6 +279,7 @@ const struct model_def mwa_model = {
     .params_fields = mwa_fields,
     .check_params = check,
     .state_size = sizeof(struct mwa_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct mwa_io),
     .setup = setup,
     .reset = reset,

@@ -4,6 +4,7 @@
  * differences. Powered by command; after switch-on the output is invalid for warmup_s and the
  * drift carries a transient that decays with warm_tau_s (why the paper wants the RMA on an hour
  * before a manoeuvre). Runs at the 250 ms subsystem rate. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -164,6 +165,19 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct rma_state *st = state;
+    MC_REQUIRE(MC_IN(st->on, 0, 1), "power flags out of range");
+    MC_REQUIRE(MC_FINITE(st->t_on_s) && MC_FINITE(st->angle_deg) && MC_FINITE(st->count) &&
+                   MC_FINITE(st->step_dph),
+               "gyro state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def rma_model = {
     .name = "rma",
     .title = "Rate measuring assemblies: roll and yaw rate-integrating gyros",
@@ -172,6 +186,7 @@ const struct model_def rma_model = {
     .params_fields = rma_fields,
     .check_params = check,
     .state_size = sizeof(struct rma_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct rma_io),
     .setup = setup,
     .reset = reset,

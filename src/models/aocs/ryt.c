@@ -2,6 +2,7 @@
  * applied voltage and a constant magnitude (constant torque capacity). The FDM forms
  * T = M x B with B from IGRF (its dipole_inputs). Commanded by the ACE (polarity -1/0/+1 every
  * 250 ms) or from the ground. Runs at the 250 ms subsystem rate. */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -128,6 +129,18 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct ryt_state *st = state;
+    MC_REQUIRE(MC_IN(st->on, 0, 1) && MC_IN(st->ground, 0, 1) && MC_IN(st->gnd_polarity, -1, 1) &&
+                   MC_IN(st->stuck, -1, 1),
+               "torquer flags or polarity out of range");
+    (void)params;
+    return 0;
+}
+
 const struct model_def ryt_model = {
     .name = "ryt",
     .title = "Roll/yaw torquer: commanded-polarity magnetic dipole",
@@ -136,6 +149,7 @@ const struct model_def ryt_model = {
     .params_fields = ryt_fields,
     .check_params = check,
     .state_size = sizeof(struct ryt_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct ryt_io),
     .setup = setup,
     .reset = reset,

@@ -3,6 +3,7 @@
  * slit plane (which contains the spin axis) as the body spins; the pulse time is interpolated
  * inside the 10 ms tick from the Sun's azimuth change, the spin period is the time between
  * pulses. Runs every 10 ms (at 60 rpm the Sun moves 3.6 deg per tick). */
+#include "kernel/model_check.h"
 #include <string.h>
 
 #include "kernel/evlog.h"
@@ -152,6 +153,20 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct ssa_state *st = state;
+    MC_REQUIRE(MC_IN(st->head, 0, 1) && MC_IN(st->failed, 0, 1) && MC_IN(st->have_prev, 0, 1),
+               "head or flags out of range");
+    MC_REQUIRE(MC_FINITE(st->prev_rel_deg) && MC_FINITE(st->last_pulse_s) &&
+                   MC_FINITE(st->period_s),
+               "sensor state not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def ssa_model = {
     .name = "ssa",
     .title = "Sun sensor assembly: sun angle and sun pulse (transfer orbit)",
@@ -160,6 +175,7 @@ const struct model_def ssa_model = {
     .params_fields = ssa_fields,
     .check_params = check,
     .state_size = sizeof(struct ssa_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct ssa_io),
     .setup = setup,
     .reset = reset,

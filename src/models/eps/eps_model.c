@@ -1,6 +1,7 @@
 /* The EPS as a kernel model: every 2 s it computes the solar array output from the Sun geometry
  * the FDM publishes, sums the loads the other models declare, chooses the operating mode of the
  * charge regulator and power supply electronics, and integrates the battery charge. */
+#include "kernel/model_check.h"
 #include "models/eps/eps_model.h"
 
 #include <math.h>
@@ -401,6 +402,25 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct eps_state *st = state;
+    const struct eps_params *p = params;
+    MC_REQUIRE(st->mode >= EPS_DISCHARGE && st->mode <= EPS_PULLUP, "mode %d", st->mode);
+    MC_REQUIRE(MC_FLAGS(st->deployed) && MC_FLAGS(st->sada_track) && MC_FLAGS(st->eht_cmd) &&
+                   MC_FLAGS(st->recond),
+               "a flag is neither 0 nor 1");
+    MC_REQUIRE(st->strings_lost <= p->array.strings && st->cells_shorted < p->battery.cells,
+               "more strings lost or cells shorted than the spacecraft has");
+    MC_REQUIRE(MC_FINITE(st->sada_rad) && MC_FINITE(st->soc) && st->soc >= 0.0 && st->soc <= 1.0 &&
+                   MC_FINITE(st->dod_max) && MC_FINITE(st->dod_last) && MC_FINITE(st->batt_v) &&
+                   MC_FINITE(st->batt_i) && MC_FINITE(st->sun_au) && MC_FINITE(st->sun_t_s),
+               "power state not finite or charge outside 0..1");
+    return 0;
+}
+
 const struct model_def eps_model = {
     .name = "eps",
     .title = "Electrical power: solar array and drive, battery, regulator, bus loads",
@@ -411,6 +431,7 @@ const struct model_def eps_model = {
     .init_size = sizeof(struct eps_init),
     .init_fields = eps_init_fields,
     .state_size = sizeof(struct eps_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct eps_io),
     .setup = setup,
     .reset = reset,

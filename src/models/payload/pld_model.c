@@ -1,6 +1,7 @@
 /* The payload model as a kernel model: receivers and TWTA channels switched by telecommand,
  * RF output from the gain step, DC power and dissipation, tube temperatures; or, while the
  * transponder link is up, the same points taken from the hardware's replies. */
+#include "kernel/model_check.h"
 #include "models/payload/pld_model.h"
 
 #include <math.h>
@@ -306,6 +307,24 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct pld_state *st = state;
+    const struct pld_params *p = params;
+    MC_REQUIRE(MC_FLAGS(st->rx_on) && MC_FLAGS(st->tripped) && MC_FLAGS(st->link_cut),
+               "a flag is neither 0 nor 1");
+    MC_REQUIRE(MC_IN(st->twta, PLD_TWTA_OFF, PLD_TWTA_TRIPPED) &&
+                   st->last_link >= PLD_LINK_DISABLED && st->last_link <= PLD_LINK_LOST,
+               "TWTA or link state out of range");
+    for (int c = 0; c < PLD_MAX_CH; c++)
+        MC_REQUIRE(st->gain[c] < (p->gain_steps > 0 ? p->gain_steps : 1),
+                   "gain step %u of channel %d beyond %u", st->gain[c], c + 1, p->gain_steps);
+    MC_REQUIRE(MC_FINITE(st->temp_c) && MC_FINITE(st->q_head), "payload state not finite");
+    return 0;
+}
+
 const struct model_def payload_model = {
     .name = "payload",
     .title = "Ku-band transponder: receivers, TWTA channels, gain steps; hardware in the loop",
@@ -316,6 +335,7 @@ const struct model_def payload_model = {
     .init_size = sizeof(struct pld_init),
     .init_fields = init_fields,
     .state_size = sizeof(struct pld_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct pld_io),
     .setup = setup,
     .reset = reset,

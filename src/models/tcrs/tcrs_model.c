@@ -1,5 +1,6 @@
 /* The TC&R switching model: units switched on and off by telecommand (data word = unit number
  * from 1), their status and the subsystem's power draw in the pool. */
+#include "kernel/model_check.h"
 #include "models/tcrs/tcrs_model.h"
 
 #include <stdio.h>
@@ -134,6 +135,16 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct tcrs_state *st = state;
+    MC_REQUIRE(MC_FLAGS(st->on) && MC_FLAGS(st->failed), "a flag is neither 0 nor 1");
+    (void)params;
+    return 0;
+}
+
 const struct model_def tcrs_model = {
     .name = "tcrs",
     .title = "TC&R switching: receivers, command decoders, transmitters, beacons",
@@ -142,6 +153,7 @@ const struct model_def tcrs_model = {
     .params_fields = params_fields,
     .check_params = check,
     .state_size = sizeof(struct tcrs_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct tcrs_io),
     .setup = setup,
     .reset = reset,

@@ -2,6 +2,7 @@
  * (when enabled and their heater control unit is on), then the node temperatures advance by one
  * explicit step of the heat balance C dT/dt = solar + internal + heaters - radiation +
  * conduction. */
+#include "kernel/model_check.h"
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -243,6 +244,21 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): modes, indices and flags in range, numbers
+ * finite. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    const struct thm_state *st = state;
+    MC_REQUIRE(MC_FLAGS(st->htr_on) && MC_FLAGS(st->htr_en) && MC_FLAGS(st->hcu_en) &&
+                   MC_FLAGS(st->sensor_failed),
+               "a flag is neither 0 nor 1");
+    MC_REQUIRE(MC_IN(st->stuck, THM_OK, THM_STUCK_OFF), "heater failure state out of range");
+    MC_REQUIRE(MC_FINITE(st->t_k) && MC_FINITE(st->sun_au) && MC_FINITE(st->sun_t_s),
+               "temperatures not finite");
+    (void)params;
+    return 0;
+}
+
 const struct model_def thermal_model = {
     .name = "thermal",
     .title = "Thermal control: node network, heaters, thermostats, heater control units",
@@ -252,6 +268,7 @@ const struct model_def thermal_model = {
     .check_params = thm_params_check,
     .prepare = thm_params_prepare,
     .state_size = sizeof(struct thm_state),
+    .state_ok = state_ok,
     .io_size = sizeof(struct thm_io),
     .setup = setup,
     .reset = reset,

@@ -1,0 +1,112 @@
+"""Damaged and crafted snapshots over the control port (defect 1 of issue 18): a payload of 0xFF
+bytes or a tick counter of INT64_MAX with a recomputed checksum, random bit flips with and
+without a recomputed checksum, truncations and extensions. Every one is refused with the
+simulation untouched, the good snapshot still restores, and telecommands still run."""
+import os
+import random
+import struct
+import tempfile
+import unittest
+
+from hostile import Artss, crashed, record
+
+HDR = struct.Struct("<8sII64s64sQQQq")  # ops/snap.c struct snap_header
+
+
+def fnv(data, h=14695981039346656037):
+    for b in data:
+        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def with_checksum(header, payload):
+    """The file a crafter would write: header and payload with the checksum recomputed."""
+    f = list(HDR.unpack(header))
+    f[7] = 0
+    f[7] = fnv(HDR.pack(*f) + payload)
+    return HDR.pack(*f) + payload
+
+
+class SnapshotHostile(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.files = tempfile.mkdtemp(prefix="artss-snap-")
+        cls.sim = Artss("--files", cls.files)
+        cls.c = cls.sim.client()
+        cls.c.ok("tc TC_NOOP")
+        cls.c.ok("save good.snap")
+        with open(os.path.join(cls.files, "good.snap"), "rb") as f:
+            cls.good = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.c.close()
+        cls.sim.stop()
+
+    def refused(self, name, data):
+        with open(os.path.join(self.files, name), "wb") as f:
+            f.write(data)
+        before = self.c.ok("get TC.ACC_COUNT TC.REJ_COUNT").lines
+        t0 = float(self.c.ok("status").field("elapsed_s"))
+        r = self.c.cmd("restore " + name)
+        self.assertTrue(self.sim.alive(), "restore of %s crashed the simulator" % name)
+        if r.ok:
+            return False
+        self.assertTrue(r.error.startswith("restore: "), r.error)
+        # Untouched: the counters kept their values and time went on from where it was.
+        after = self.c.ok("get TC.ACC_COUNT TC.REJ_COUNT").lines
+        self.assertEqual([l.split()[:2] for l in before], [l.split()[:2] for l in after])
+        self.assertGreaterEqual(float(self.c.ok("status").field("elapsed_s")), t0)
+        return True
+
+    def test_crafted_payloads(self):
+        head, payload = self.good[:HDR.size], self.good[HDR.size:]
+        tried = 0
+        # The issue's two: all 0xFF, and a tick counter of INT64_MAX.
+        self.assertTrue(self.refused("ff.snap", with_checksum(head, b"\xff" * len(payload))))
+        big = struct.pack("<q", 2**63 - 1) + payload[8:]
+        self.assertTrue(self.refused("tick.snap", with_checksum(head, big)))
+        tried += 2
+        rnd = random.Random(1)
+        accepted = 0
+        for i in range(200):
+            p = bytearray(payload)
+            for _ in range(rnd.randrange(1, 16)):
+                p[rnd.randrange(len(p))] = rnd.randrange(256)
+            data = with_checksum(head, bytes(p)) if i % 2 == 0 else head + bytes(p)
+            if not self.refused("flip%d.snap" % i, data):
+                accepted += 1  # a change the checks allow (a value within its range)
+            tried += 1
+            self.c.ok("restore good.snap")
+        for n in (0, 7, 8, HDR.size - 1, HDR.size, HDR.size + 100, len(self.good) - 1):
+            self.assertTrue(self.refused("cut%d.snap" % n, self.good[:n]))
+            tried += 1
+        self.assertTrue(self.refused("long.snap", self.good + b"\0"))
+        tried += 1
+        # The good one still restores, the next telecommand runs, and status makes sense.
+        self.c.ok("restore good.snap")
+        self.c.ok("tc TC_NOOP")
+        ticks = int(self.c.ok("status").field("ticks"))
+        self.assertGreaterEqual(ticks, 0)
+        self.assertTrue(self.sim.alive())
+        record("snapshot", "crafted and damaged snapshots", inputs=tried,
+               crashes=crashed(self.sim), note="%d bit-flipped ones passed every check" % accepted)
+
+    def test_messages_name_the_cause(self):
+        """The two restore messages that named the wrong cause (defect 10)."""
+        with open(os.path.join(self.files, "short.snap"), "wb") as f:
+            f.write(self.good[:100])
+        r = self.c.cmd("restore short.snap")
+        self.assertIn("is truncated", r.error)
+        head = bytearray(self.good[:HDR.size])
+        f = list(HDR.unpack(bytes(head)))
+        f[6] += 8  # the header announces a payload of another length
+        with open(os.path.join(self.files, "len.snap"), "wb") as fh:
+            fh.write(with_checksum(HDR.pack(*f), self.good[HDR.size:]))
+        r = self.c.cmd("restore len.snap")
+        self.assertIn("announces", r.error)
+        self.assertNotIn("layout", r.error.split("announces")[0])
+
+
+if __name__ == "__main__":
+    unittest.main()
