@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 find_library(READLINE_LIB readline REQUIRED)
 find_library(MATH_LIB m REQUIRED)
 include(${CMAKE_SOURCE_DIR}/cmake/fuzz.cmake)
+include(${CMAKE_SOURCE_DIR}/cmake/timeouts.cmake)
 
 # Where the programs find data/ by default: the source tree, so `make run` works from a clone.
 set(ARTSS_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding spacecraft/ and scenarios/")
@@ -59,3 +60,4 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 # The instrumented copy of artss_core that the fuzz targets link (cmake/fuzz.cmake).
 artss_fuzz_core()
+

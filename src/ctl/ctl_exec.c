@@ -349,6 +349,8 @@ int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ct
 {
     if (cmd->verb == CL_SAVE || cmd->verb == CL_RESTORE || cmd->verb == CL_EVENT)
         return ops_exec_unlocked(s, cmd, user, out, err, errlen);
+    if (cmd->verb == CL_HELP) /* reads the grammar only: no reason to make the simulation wait */
+        return ctl_exec(s, cmd, user, out, err, errlen);
     sim_lock(s);
     int rc = ctl_exec(s, cmd, user, out, err, errlen);
     sim_unlock(s);

@@ -141,8 +141,12 @@ void evlog_flush_file(struct evlog *l)
             fprintf(l->file, "wall=%s sim=%s\n", wall, line);
         }
         l->file_seq = batch[n - 1].seq;
+        /* Checked per batch of 64 lines, so a file ends at most some 20 KB past its cap. */
+        if (ftell(l->file) > l->file_max) {
+            rotate(l);
+            if (l->file == NULL)
+                return;
+        }
     }
     fflush(l->file);
-    if (ftell(l->file) > l->file_max)
-        rotate(l);
 }

@@ -20,6 +20,13 @@ def values(c, *names):
     return out
 
 
+# 24 simulated hours in the optimised build. Under the sanitizers, where every instruction costs
+# several times more, 6 hours: the same checks (they hold at every sample after the 30-minute
+# capture), a quarter of the work, so the test fits its timeout on a loaded machine. No wall-time
+# bound here: ctest's TIMEOUT guards against a hang, bench/ measures the speed.
+SPAN_S = 6 * 3600.0 if os.environ.get("ARTSS_SANITIZED") == "1" else 86400.0
+
+
 class NormalMode24h(unittest.TestCase):
     def test_24h_on_station(self):
         sim = Artss()
@@ -32,7 +39,7 @@ class NormalMode24h(unittest.TestCase):
             t0 = time.time()
             while True:
                 v = values(c, *names)
-                if v["SIM.TIME"] >= 86400.0:
+                if v["SIM.TIME"] >= SPAN_S:
                     break
                 # Convergence: the first 30 minutes are the capture from the initial attitude.
                 if v["SIM.TIME"] >= 1800.0:
@@ -40,14 +47,12 @@ class NormalMode24h(unittest.TestCase):
                     for k in ext:
                         ext[k][0] = min(ext[k][0], v[k])
                         ext[k][1] = max(ext[k][1], v[k])
-                # A hang guard only (ctest's TIMEOUT is 300 s; a sanitizer build is ~10x slower).
-                self.assertLess(time.time() - t0, 280, "24 h took over 280 s of wall time")
                 time.sleep(0.001)  # leave the simulator its lock most of the time
             c.ok("pause")
             wall = time.time() - t0
-            print("\n24 h in %.1f s wall (%.0fx), %d samples: roll %.4f..%.4f pitch %.4f..%.4f "
+            print("\n%.0f h in %.1f s wall (%.0fx), %d samples: roll %.4f..%.4f pitch %.4f..%.4f "
                   "yaw %.4f..%.4f deg, wheel %.1f..%.1f rpm"
-                  % (wall, 86400 / wall, n, *ext["FDM.ROLL"], *ext["FDM.PITCH"], *ext["FDM.YAW"],
+                  % (SPAN_S / 3600, wall, SPAN_S / wall, n, *ext["FDM.ROLL"], *ext["FDM.PITCH"], *ext["FDM.YAW"],
                      *ext["FDM.MWA1_SPEED"]))
             # Samples are wherever the control port's `get` lands (thousands over the day), not
             # every tick; the C test of the same loop (test_aocs_units setup) is continuous.

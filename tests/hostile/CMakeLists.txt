@@ -14,7 +14,7 @@ foreach(_m ${_modules})
   add_test(NAME hostile_${_m} COMMAND ${PYTHON3} -m unittest -v test_${_m}_hostile
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(hostile_${_m} PROPERTIES LABELS "hostile;system" ENVIRONMENT "${_env}"
-                       TIMEOUT 900 FIXTURES_REQUIRED hostile)
+                       TIMEOUT 300 FIXTURES_REQUIRED hostile)
   list(APPEND _deps hostile_${_m})
 endforeach()
 add_test(NAME hostile_report COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report.py ${_fig})

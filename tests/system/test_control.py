@@ -181,9 +181,19 @@ class ControlPort(unittest.TestCase):
 class Robustness(unittest.TestCase):
     """Clients that misbehave must neither crash the simulator nor delay its ticks."""
 
+    def quiet(self, seconds=2.0):
+        """A quiet baseline: what this machine, as loaded as it is now, costs the same instance
+        in late ticks and in pace per second without the misbehaving client."""
+        w0, (late0, _, _), t0 = time.monotonic(), late_ticks(self.c), elapsed(self.c)
+        time.sleep(seconds)
+        w1, (late1, _, _), t1 = time.monotonic(), late_ticks(self.c), elapsed(self.c)
+        return (late1 - late0) / (w1 - w0), abs((t1 - t0) - (w1 - w0)) / (w1 - w0)
+
     def setUp(self):
         self.sim = Artss()
         self.c = self.sim.client()
+        self.quiet_late_rate, self.quiet_drift_rate = self.quiet()
+        self.w_start = time.monotonic()
 
     def tearDown(self):
         self.c.close()
@@ -194,11 +204,17 @@ class Robustness(unittest.TestCase):
         self.assertEqual(slips, before[2], "the pacer had to give up catching up")
         self.assertGreater(paced, before[1])
         # A late tick started more than one 10 ms period after its deadline. On an idle machine
-        # there are none; a few are tolerated for a CI machine running other tests at once.
-        # Under the sanitizers every instruction costs several times more and the figure says
-        # more about the instrumentation than about the clients: the optimised build judges it.
+        # there are none. The misbehaving client may cost ALLOWED_LATE more than the quiet
+        # baseline measured on this instance before and after (three times its rate over the test's
+        # duration: a busy machine's own lateness comes in bursts), never a fixed count that a
+        # loaded machine exceeds by itself. Under the sanitizers every instruction costs several
+        # times more and the figure says more about the instrumentation than about the clients:
+        # the optimised build judges it.
         if os.environ.get("ARTSS_SANITIZED") != "1":
-            self.assertLessEqual(late - before[0], allowed_late)
+            spent = time.monotonic() - self.w_start
+            # The baseline again after the test: the machine's load may have changed meanwhile.
+            rate = max(self.quiet_late_rate, self.quiet()[0])
+            self.assertLessEqual(late - before[0], allowed_late + 3 * rate * spent)
 
     def test_huge_line_and_garbage(self):
         before = late_ticks(self.c)
@@ -239,9 +255,10 @@ class Robustness(unittest.TestCase):
                 dropped = True
         self.assertTrue(dropped, "the server kept a client that never reads")
         time.sleep(0.5)
-        # Simulation time kept pace with wall time throughout (within a few ticks).
+        # Simulation time kept pace with wall time throughout: within a few ticks, plus what the
+        # quiet baseline drifted at this machine's load over the same time.
         t1, w1 = timed_elapsed(self.c)
-        self.assertAlmostEqual(t1 - t0, w1 - w0, delta=0.2)
+        self.assertAlmostEqual(t1 - t0, w1 - w0, delta=0.2 + 3 * self.quiet_drift_rate * (w1 - w0))
         log = self.c.ok("log --last 50 --severity warning").lines
         self.assertTrue(any("not reading" in line for line in log), log)
         mute.close()
