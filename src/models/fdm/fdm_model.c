@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "kernel/model_check.h"
 #include "models/fdm/fdm_elements.h"
 #include "models/fdm/fdm_vec.h"
 
@@ -539,14 +540,6 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                   (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0);
 }
 
-static bool all_finite(const double *v, int n)
-{
-    for (int i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return false;
-    return true;
-}
-
 /* A snapshot's FDM state: every number the integrators and the field evaluation read must be
  * finite, the attitude a unit quaternion (within 1e-6: the integrator renormalises each step, so a
  * saved one is within 1e-12), the orbit outside the Earth, the field's degree within its table. */
@@ -555,13 +548,13 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
     (void)params;
     const struct fdm_state *st = state;
     const struct fdm_att_state *a = &st->att;
-    if (!all_finite(st->x, 6) || !all_finite(st->xa, 6) || !all_finite(st->xb, 6) ||
-        !all_finite(st->aa, 3) || !all_finite(st->ab, 3) || !isfinite(st->t_s) ||
+    if (!mc_finite(st->x, 6) || !mc_finite(st->xa, 6) || !mc_finite(st->xb, 6) ||
+        !mc_finite(st->aa, 3) || !mc_finite(st->ab, 3) || !isfinite(st->t_s) ||
         !isfinite(st->ta_s) || !isfinite(st->tb_s) || !isfinite(st->env_t_s)) {
         snprintf(why, whylen, "orbit state not finite");
         return -1;
     }
-    if (!all_finite(a->q, 4) || !all_finite(a->w_b, 3) || !all_finite(a->ws, FDM_MAX_WHEELS) ||
+    if (!mc_finite(a->q, 4) || !mc_finite(a->w_b, 3) || !mc_finite(a->ws, FDM_MAX_WHEELS) ||
         fabs(a->q[0] * a->q[0] + a->q[1] * a->q[1] + a->q[2] * a->q[2] + a->q[3] * a->q[3] - 1.0) >
             1e-6) {
         snprintf(why, whylen, "attitude not finite or not a unit quaternion");
@@ -573,8 +566,8 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
         return -1;
     }
     if (st->igrf.nmax < 1 || st->igrf.nmax > FDM_IGRF_NMAX || !isfinite(st->igrf.year) ||
-        !isfinite(st->igrf_day) || !isfinite(st->illum) || !all_finite(st->sun_gcrs_m, 3) ||
-        !all_finite(st->b_gcrs_nt, 3)) {
+        !isfinite(st->igrf_day) || !isfinite(st->illum) || !mc_finite(st->sun_gcrs_m, 3) ||
+        !mc_finite(st->b_gcrs_nt, 3)) {
         snprintf(why, whylen, "environment state out of range");
         return -1;
     }
