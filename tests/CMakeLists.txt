@@ -9,7 +9,9 @@ function(artss_unit_test name)
   target_link_libraries(${name} PRIVATE artss_core PkgConfig::CMOCKA)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "unit;${T_LABELS}"
+  # A hang guard, scaled for loaded and sanitized runs like every TIMEOUT (cmake/timeouts.cmake):
+  # the slowest unit tests take some 800 s under the sanitizers at load average 20 on 2 cores.
+  set_tests_properties(${name} PROPERTIES LABELS "unit;${T_LABELS}" TIMEOUT 300
                        ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 endfunction()
 
