@@ -243,6 +243,7 @@ static void client_read(struct ctl_client *c)
     for (ssize_t i = 0; i < n; i++) {
         char ch = buf[i];
         if (ch == '\n') {
+            c->line_ns = 0; /* before handling: the reply may close (and free) this client */
             if (c->discarding) {
                 c->discarding = false;
             } else if (c->nul) {
@@ -258,7 +259,6 @@ static void client_read(struct ctl_client *c)
                 c->inlen = 0;
                 handle_line(c, c->in);
             }
-            c->line_ns = 0;
             /* The reply may have closed this client. */
             bool alive = false;
             for (int k = 0; k < CTL_SLOTS; k++)

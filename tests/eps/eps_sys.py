@@ -46,7 +46,10 @@ def run_until(client, t_s, sample=None, names=(), timeout=120, speed="max"):
     st = status(client).field("state")
     if st != "running":
         client.ok("continue" if st == "paused" else "start")
-    deadline = time.time() + timeout
+    # A hang guard, not a speed bound: how fast simulated time goes depends on the build and on
+    # what else the machine runs (bench/ measures it), so the test fails only when simulated
+    # time stands still for TIMEOUT seconds of wall time.
+    last_t, last_progress = -1.0, time.time()
     while True:
         v = values(client, "SIM.TIME", *names)
         if sample is not None:
@@ -54,5 +57,8 @@ def run_until(client, t_s, sample=None, names=(), timeout=120, speed="max"):
         if v["SIM.TIME"] >= t_s:
             client.ok("pause")
             return values(client, "SIM.TIME", *names)
-        assert time.time() < deadline, "simulation too slow to reach t=%g s" % t_s
+        if v["SIM.TIME"] > last_t:
+            last_t, last_progress = v["SIM.TIME"], time.time()
+        assert time.time() - last_progress < timeout, \
+            "simulated time stood still at %g s for %g s (wanted %g s)" % (last_t, timeout, t_s)
         time.sleep(0.002)

@@ -80,12 +80,16 @@ class ControlPort(unittest.TestCase):
         self.assertAlmostEqual(achieved, 10.0, delta=0.5)
         self.c.ok("speed 1")
 
-    def test_speed_max_is_faster_than_100x(self):
+    def test_speed_max_is_not_paced(self):
         self.c.ok("speed max")
-        t0 = elapsed(self.c)
+        t0, w0 = timed_elapsed(self.c)
         time.sleep(0.5)
-        # With no models a tick costs microseconds: far more than 100 ticks per wall 10 ms.
-        self.assertGreater(elapsed(self.c) - t0, 50.0)
+        t1, w1 = timed_elapsed(self.c)
+        # Not paced: far ahead of the wall clock. The optimised build on a quiet machine runs
+        # this scenario at thousands of times real time (bench/ measures it); the test asks only
+        # what holds under the sanitizers on a machine at load average 20 (some 30x): that the
+        # clock is not held to real time, 5x at least.
+        self.assertGreater((t1 - t0) / (w1 - w0), 5.0)
         self.c.ok("speed 1")
 
     def test_bad_commands_are_refused_and_change_nothing(self):
