@@ -150,13 +150,10 @@ void con_dict_send(struct con_ws *w, long id)
     con_ws_push(w, &b, false);
 }
 
-/* The requests added for the Open MCT console, each "VERB ID ARGS"; false when VERB is not
- * one of them. */
-bool con_ext_request(struct con_ws *w, const char *verb, char *args)
+/* The requests added for the Open MCT console, each "VERB ID ARGS" (parsed by con_req_parse);
+ * false when VERB is not one of them. */
+bool con_ext_request(struct con_ws *w, const char *verb, long id, char *rest)
 {
-    char *end = NULL;
-    long id = strtol(args, &end, 10);
-    char *rest = end != NULL && *end == ' ' ? end + 1 : (char *)"";
     if (strcmp(verb, "dict") == 0)
         con_dict_send(w, id);
     else if (strcmp(verb, "hist") == 0)

@@ -19,10 +19,12 @@
 #define CON_QUEUE        64     /* messages waiting to be sent to one client */
 #define CON_LIVE_SKIP    2      /* with this many messages waiting, live updates are dropped */
 #define CON_LIVE_US      200000 /* live update period: 5 Hz */
-#define CON_IN_MAX       (300 * 1024) /* an Open MCT object of up to CON_OBJ_MAX, and its key */
-#define CON_LAYOUT_MAX   (48 * 1024)
-#define CON_OBJ_MAX      (256 * 1024) /* one stored Open MCT object (con_store.c) */
-#define CON_HIST_SAMPLES 6000         /* rows of the history ring: 20 min at 5 Hz (con_hist.c) */
+#define CON_RX_PAUSE     48     /* with this many messages waiting, stop reading requests */
+#define CON_MAX_WS       128    /* open WebSockets the server tracks (for logout) */
+#define CON_IN_MAX       (300 * 1024)   /* an Open MCT object of up to CON_OBJ_MAX, and its key */
+#define CON_HEADER_MAX   (256u * 1024u) /* HTTP header block libwebsockets accepts */
+#define CON_OBJ_MAX      (256 * 1024)   /* one stored Open MCT object (con_store.c) */
+#define CON_HIST_SAMPLES 6000           /* rows of the history ring: 20 min at 5 Hz (con_hist.c) */
 #define CON_HIST_US      200000
 
 /* One copy of every pool value, shared by all clients: whatever the number of clients, the
@@ -56,6 +58,7 @@ struct con_server {
     struct con_sessions sessions;
     struct con_ratelimit rl;
     int nclients;
+    struct con_ws *ws[CON_MAX_WS]; /* the open WebSockets, so a logout can close its session's */
     bool page_missing;
     struct con_snap *snap;
     struct con_hist *hist;
@@ -68,6 +71,9 @@ struct con_ws {
     struct lws *wsi;
     char user[CON_USER_MAX];
     enum con_role role;
+    char sid[CON_SESSION_ID_HEX + 1]; /* the session it was opened with */
+    bool ended;                       /* the session ended: close at the next writeable */
+    bool rx_paused;                   /* not reading requests until the queue drains */
     char peer[48];
     char *in; /* a message arriving in fragments */
     size_t inlen;
@@ -107,7 +113,7 @@ void con_ws_error(struct con_ws *w, const char *type, long id, const char *msg);
 void con_snap_refresh(struct con_server *srv, bool may_wait);
 
 /* Requests of the Open MCT console (con_dict.c, con_hist.c, con_store.c). */
-bool con_ext_request(struct con_ws *w, const char *verb, char *args);
+bool con_ext_request(struct con_ws *w, const char *verb, long id, char *rest);
 void con_dict_send(struct con_ws *w, long id);
 struct con_hist *con_hist_start(struct con_server *srv);
 void con_hist_free(struct con_hist *h);
@@ -115,6 +121,9 @@ void con_hist_request(struct con_ws *w, long id, const char *args);
 void con_hist_recordings(struct con_ws *w, long id);
 bool con_store_request(struct con_ws *w, const char *verb, long id, char *rest);
 double con_utc_ms(const struct simtime_epoch *ep, int64_t t_ns);
+
+/* Closes every WebSocket opened with session SID (logout, or the session is gone). */
+void con_ws_end_session(struct con_server *srv, const char *sid);
 
 /* The session of the request's cookie, or NULL. */
 struct con_session *con_request_session(struct con_server *srv, struct lws *wsi);

@@ -2,8 +2,10 @@
  * logins, the session table. */
 #include "console/con_util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void con_json_str(struct strbuf *b, const char *s)
@@ -101,6 +103,41 @@ int con_form_get(const char *body, size_t len, const char *name, char *out, size
     return -1;
 }
 
+int con_req_parse(char *msg, size_t len, struct con_req *r, char *err, size_t errlen)
+{
+    static const char *const verbs[] = {"check", "cmd",  "sub",     "dict",   "hist",
+                                        "recs",  "objs", "obj-put", "publish"};
+    memset(r, 0, sizeof(*r));
+    if (memchr(msg, '\0', len) != NULL) {
+        snprintf(err, errlen, "the request holds a NUL byte; ignored");
+        return -1;
+    }
+    char *sp = strchr(msg, ' ');
+    r->arg = sp != NULL ? sp + 1 : msg + len;
+    if (sp != NULL)
+        *sp = '\0';
+    size_t k = 0;
+    while (k < sizeof(verbs) / sizeof(verbs[0]) && strcmp(msg, verbs[k]) != 0)
+        k++;
+    if (k == sizeof(verbs) / sizeof(verbs[0])) {
+        snprintf(err, errlen, "unknown request");
+        return -1;
+    }
+    r->word = msg;
+    r->verb = k < CON_REQ_EXT ? (enum con_req_verb)k : CON_REQ_EXT;
+    if (r->verb == CON_REQ_SUB)
+        return 0;
+    char *end = NULL;
+    errno = 0;
+    r->id = strtol(r->arg, &end, 10);
+    if (end == r->arg || errno != 0 || r->id < 0 || (*end != ' ' && *end != '\0')) {
+        snprintf(err, errlen, "%s: expected a request id (a number) first", msg);
+        return -1;
+    }
+    r->arg = *end == ' ' ? end + 1 : end;
+    return 0;
+}
+
 static const struct con_rl_slot *rl_find(const struct con_ratelimit *rl, const char *addr)
 {
     for (int i = 0; i < CON_RL_SLOTS; i++)
@@ -131,18 +168,19 @@ bool con_rl_fail(struct con_ratelimit *rl, const char *addr, int64_t now_ns)
         memset(s, 0, sizeof(*s));
         snprintf(s->addr, sizeof(s->addr), "%s", addr);
     }
-    if (s->fails == 0 || now_ns - s->first_ns > CON_RL_WINDOW_NS) {
+    if (s->fails == 0 || now_ns - s->last_ns > CON_RL_WINDOW_NS) {
         s->fails = 0;
         s->first_ns = now_ns;
     }
     s->last_ns = now_ns;
     s->fails++;
-    if (s->fails >= CON_RL_FAILS) {
-        s->blocked_until_ns = now_ns + CON_RL_BLOCK_NS;
-        s->fails = 0;
-        return true;
-    }
-    return false;
+    if (s->fails <= CON_RL_FREE)
+        return false;
+    int64_t block = 1000000000LL;
+    for (int i = CON_RL_FREE + 1; i < s->fails && block < CON_RL_MAX_BLOCK_NS; i++)
+        block *= 2;
+    s->blocked_until_ns = now_ns + (block < CON_RL_MAX_BLOCK_NS ? block : CON_RL_MAX_BLOCK_NS);
+    return true;
 }
 
 void con_rl_success(struct con_ratelimit *rl, const char *addr)

@@ -31,7 +31,9 @@ int evlog_init(struct evlog *l, const char *path, char *err, size_t errlen)
     memset(l, 0, sizeof(*l));
     pthread_mutex_init(&l->mu, NULL);
     l->next_seq = 1;
+    l->file_max = EVLOG_FILE_MAX;
     if (path != NULL && path[0] != '\0') {
+        snprintf(l->path, sizeof(l->path), "%s", path);
         l->file = fopen(path, "a");
         if (l->file == NULL) {
             snprintf(err, errlen, "log file '%s': cannot open for appending", path);
@@ -140,6 +142,20 @@ void ev_format(const struct ev_entry *e, const struct simtime_epoch *ep, char *b
                  e->source, e->text);
 }
 
+/* The full file becomes PATH.1 (replacing the one before) and a new one starts. */
+static void rotate(struct evlog *l)
+{
+    char old[sizeof(l->path) + 4];
+    snprintf(old, sizeof(old), "%s.1", l->path);
+    fclose(l->file);
+    rename(l->path, old);
+    l->file = fopen(l->path, "a");
+    l->rotations++;
+    if (l->file != NULL)
+        fprintf(l->file, "# log continued (%llu rotations); the previous part is %s\n",
+                (unsigned long long)l->rotations, old);
+}
+
 void evlog_flush_file(struct evlog *l)
 {
     if (l->file == NULL)
@@ -162,6 +178,12 @@ void evlog_flush_file(struct evlog *l)
             fprintf(l->file, "wall=%s sim=%s\n", wall, line);
         }
         l->file_seq = batch[n - 1].seq;
+        /* Checked per batch of 64 lines, so a file ends at most some 20 KB past its cap. */
+        if (ftell(l->file) > l->file_max) {
+            rotate(l);
+            if (l->file == NULL)
+                return;
+        }
     }
     fflush(l->file);
 }

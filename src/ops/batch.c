@@ -237,6 +237,8 @@ int batch_run(const struct batch_opts *o)
     }
     s->speed = o->speed;
     s->rt_priority = 0;
+    /* A batch run has no clients: the files its event file names are the user's own, wherever. */
+    snprintf(s->files_dir, sizeof(s->files_dir), "/");
     int rc = 2;
     struct evf_prog *prog = NULL;
     struct live lv = {.tty = isatty(2) != 0};
@@ -245,7 +247,8 @@ int batch_run(const struct batch_opts *o)
         goto out;
     }
     s->ops->until_ns = o->until_ns;
-    if (o->events != NULL && (prog = evf_load_for(o->events, s->core, err, sizeof(err))) == NULL) {
+    if (o->events != NULL &&
+        (prog = evf_load_for("/", o->events, s->core, err, sizeof(err))) == NULL) {
         fprintf(stderr, "artss run: %s\n", err);
         goto out;
     }

@@ -21,7 +21,8 @@ struct cl_cmd;
 #define EVF_MAX_FILES  32
 #define EVF_MAX_DEPTH  8
 #define EVF_MAX_LINES  20000
-#define EVF_PENDING    64 /* expectations with 'within' checked at the same time */
+#define EVF_PENDING    64         /* expectations with 'within' checked at the same time */
+#define EVF_MAX_BYTES  (4u << 20) /* one event file: 20,000 lines of 200 bytes */
 
 enum evf_cmp { EVF_LT, EVF_LE, EVF_GT, EVF_GE, EVF_EQ, EVF_NE };
 enum evf_node_kind { EVF_N_CMP, EVF_N_AND, EVF_N_OR, EVF_N_NOT };
@@ -84,16 +85,20 @@ struct evf_prog {
     int n, cap;
 };
 
-/* Reads PATH and its includes and checks every line: syntax, time tags, that every command
- * parses and may run from an event file, that every condition names existing pool entries.
- * Returns a program to free with evf_free, or NULL with "file:line: reason" in err. */
-struct evf_prog *evf_load(const char *path, const struct pool *pool,
+/* Reads PATH and its includes (inside the file directory ROOT, util/fconf.h) and checks every line:
+ * syntax, time tags, that every command parses and may run from an event file, that every condition
+ * names existing pool entries. Returns a program to free with evf_free, or NULL with "file:line:
+ * reason" in err. */
+struct evf_prog *evf_load(const char *root, const char *path, const struct pool *pool,
                           const struct simtime_epoch *epoch, char *err, size_t errlen);
-/* The same, and every command is also checked against CORE: the pool entries, telecommands
- * (with their values), anomalies (with their parameters), dwell parameters and recording
- * profiles it names must exist (evf_check_command). */
-struct evf_prog *evf_load_for(const char *path, const struct sim_core *core, char *err,
-                              size_t errlen);
+/* Checks every command of P against CORE: the pool entries, telecommands (with their values),
+ * anomalies (with their parameters), dwell parameters and recording profiles it names must
+ * exist (evf_check_command). 0, or -1 with "file:line: reason" in err. Only name look-ups: cheap
+ * enough to run under the simulator lock after evf_load has read the files outside it. */
+int evf_check_prog(const struct evf_prog *p, const struct sim_core *core, char *err, size_t errlen);
+/* evf_load against CORE's pool and epoch, then evf_check_prog. */
+struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim_core *core,
+                              char *err, size_t errlen);
 int evf_check_command(const struct sim_core *c, const struct cl_cmd *cmd, char *why, size_t len);
 void evf_free(struct evf_prog *p);
 

@@ -14,6 +14,7 @@
 #include "kernel/sim.h"
 #include "kernel/simtime.h"
 #include "ops/evf.h"
+#include "util/fconf.h"
 
 int evf_parse_duration(const char *text, int64_t *ns)
 {
@@ -50,7 +51,7 @@ int evf_parse_duration(const char *text, int64_t *ns)
 
 struct loader {
     struct evf_prog *p;
-    const struct sim_core *core; /* NULL: commands are checked for syntax only */
+    const char *root; /* the file directory (util/fconf.h) */
     const struct pool *pool;
     const struct simtime_epoch *epoch;
     char *err;
@@ -214,12 +215,6 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
         int rc = cl_parse(s, cmd, cerr, sizeof(cerr));
         if (rc < 0)
             snprintf(why, whylen, "%s", cerr);
-        /* What it names must exist now, not when the line comes to run. */
-        if (rc == 0 && ld->core != NULL &&
-            evf_check_command(ld->core, cmd, cerr, sizeof(cerr)) != 0) {
-            snprintf(why, whylen, "%s", cerr);
-            rc = -1;
-        }
         for (size_t k = 0; rc == 0 && k < sizeof(refused) / sizeof(refused[0]); k++)
             if (strcmp(cl_verb_word(cmd->verb), refused[k]) == 0) {
                 snprintf(why, whylen, "'%s' cannot run from an event file%s", refused[k],
@@ -259,8 +254,8 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
                  from_line, EVF_MAX_FILES, EVF_MAX_DEPTH);
         return -1;
     }
-    char real[PATH_MAX];
-    if (realpath(path, real) == NULL)
+    char real[PATH_MAX], why_real[300];
+    if (fconf_path(ld->root, path, false, real, sizeof(real), why_real, sizeof(why_real)) != 0)
         snprintf(real, sizeof(real), "%s", path);
     for (int i = 0; i < ld->depth; i++)
         if (strcmp(ld->stack[i], real) == 0) {
@@ -268,13 +263,20 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
                      path);
             return -1;
         }
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
+    /* Read whole through the confinement rules (a FIFO is refused, never waited on), then
+     * parsed from memory. The reason names the file, never what it holds. */
+    char *text, why_open[600];
+    size_t tlen;
+    FILE *f = NULL;
+    if (fconf_read(ld->root, path, EVF_MAX_BYTES, &text, &tlen, NULL, 0, why_open,
+                   sizeof(why_open)) != 0 ||
+        (f = fmemopen(text, tlen > 0 ? tlen : 1, "r")) == NULL) {
+        if (f == NULL && text != NULL)
+            free(text);
         if (from != NULL)
-            snprintf(ld->err, ld->errlen, "%s:%d: include: cannot open '%s'", from, from_line,
-                     path);
+            snprintf(ld->err, ld->errlen, "%s:%d: include: %s", from, from_line, why_open);
         else
-            snprintf(ld->err, ld->errlen, "%s: cannot open the event file", path);
+            snprintf(ld->err, ld->errlen, "event file %s", why_open);
         return -1;
     }
     int file = p->nfiles++;
@@ -307,13 +309,14 @@ static int load_file(struct loader *ld, const char *path, const char *from, int 
         rc = lr;
     }
     fclose(f);
+    free(text);
     free(key);
     ld->depth--;
     return rc == 0 ? 0 : -1;
 }
 
-static struct evf_prog *load(const char *path, const struct sim_core *core, const struct pool *pool,
-                             const struct simtime_epoch *epoch, char *err, size_t errlen)
+struct evf_prog *evf_load(const char *root, const char *path, const struct pool *pool,
+                          const struct simtime_epoch *epoch, char *err, size_t errlen)
 {
     struct evf_prog *p = calloc(1, sizeof(*p));
     if (p == NULL) {
@@ -321,7 +324,7 @@ static struct evf_prog *load(const char *path, const struct sim_core *core, cons
         return NULL;
     }
     struct loader ld = {
-        .p = p, .core = core, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
+        .p = p, .root = root, .pool = pool, .epoch = epoch, .err = err, .errlen = errlen};
     if (load_file(&ld, path, NULL, 0) != 0) {
         evf_free(p);
         return NULL;
@@ -329,16 +332,37 @@ static struct evf_prog *load(const char *path, const struct sim_core *core, cons
     return p;
 }
 
-struct evf_prog *evf_load(const char *path, const struct pool *pool,
-                          const struct simtime_epoch *epoch, char *err, size_t errlen)
+int evf_check_prog(const struct evf_prog *p, const struct sim_core *core, char *err, size_t errlen)
 {
-    return load(path, NULL, pool, epoch, err, errlen);
+    for (int i = 0; i < p->n; i++) {
+        const struct evf_line *l = &p->line[i];
+        if (l->kind != EVF_CMD)
+            continue;
+        struct cl_cmd *cmd = malloc(sizeof(*cmd));
+        char why[600];
+        int rc = cmd == NULL ? -1 : cl_parse(l->text, cmd, why, sizeof(why));
+        if (cmd == NULL)
+            snprintf(why, sizeof(why), "out of memory");
+        else if (rc == 0)
+            rc = evf_check_command(core, cmd, why, sizeof(why));
+        free(cmd);
+        if (rc != 0) {
+            snprintf(err, errlen, "%s:%d: %s", p->files[l->file], l->lineno, why);
+            return -1;
+        }
+    }
+    return 0;
 }
 
-struct evf_prog *evf_load_for(const char *path, const struct sim_core *core, char *err,
-                              size_t errlen)
+struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim_core *core,
+                              char *err, size_t errlen)
 {
-    return load(path, core, &core->pool, &core->epoch, err, errlen);
+    struct evf_prog *p = evf_load(root, path, &core->pool, &core->epoch, err, errlen);
+    if (p != NULL && evf_check_prog(p, core, err, errlen) != 0) {
+        evf_free(p);
+        return NULL;
+    }
+    return p;
 }
 
 void evf_free(struct evf_prog *p)
