@@ -3,8 +3,8 @@
  * more memory than CON_HIST_SAMPLES rows, and only when the lock is free: a busy simulation
  * thread is never asked to hand it over for history), and answers to "hist" requests from it.
  * Intervals that reach before the ring are read from SQLite recordings: the one being written, or a
- * recording file of the working directory named by the client. Recordings are read only
- * through their documented schema (docs/operations.md): samples through the one-row-per-sample
+ * recording file of the file directory (artss --files) named by the client. Recordings are read
+ * only through their documented schema (docs/operations.md): samples through the one-row-per-sample
  * view (rec_sql below), the listing from the block bounds. */
 #include <dirent.h>
 #include <math.h>
@@ -16,6 +16,7 @@
 #include "console/con_internal.h"
 #include "ops/ops.h"
 #include "ops/rec.h"
+#include "util/fconf.h"
 
 struct con_hist {
     int width;    /* pool entries per row; 0 = empty ring */
@@ -210,9 +211,12 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
         snprintf(recfile, sizeof(recfile), "%s", rec_path(s->ops->rec));
     sim_unlock(s);
     double epoch_ms = con_utc_ms(&ep, 0);
+    char path[FCONF_PATH_MAX];
     if (file[0] != '\0') {
-        if (rec_epoch_ms(file, &epoch_ms, err, sizeof(err)) == 0)
-            rec_read(file, name, (int64_t)((t0 - epoch_ms) * 1e6), (int64_t)((t1 - epoch_ms) * 1e6),
+        /* Only regular files of the file directory, like every file a client names. */
+        if (fconf_path(s->files_dir, file, false, path, sizeof(path), err, sizeof(err)) == 0 &&
+            rec_epoch_ms(path, &epoch_ms, err, sizeof(err)) == 0)
+            rec_read(path, name, (int64_t)((t0 - epoch_ms) * 1e6), (int64_t)((t1 - epoch_ms) * 1e6),
                      epoch_ms, max, &out, err, sizeof(err));
     } else {
         /* The part before the ring's oldest row comes from the running recording. */
@@ -251,13 +255,14 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
     con_ws_push(w, &b, false);
 }
 
-/* "recs ID": the recordings in the working directory with their epochs and parameters. */
+/* "recs ID": the recordings in the file directory with their epochs and parameters. */
 void con_hist_recordings(struct con_ws *w, long id)
 {
     struct strbuf b;
     con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"recs\",\"id\":%ld,\"ok\":true,\"recs\":[", id);
-    DIR *d = opendir(".");
+    const char *root = w->srv->sim->files_dir;
+    DIR *d = opendir(root);
     int n = 0;
     for (struct dirent *e; d != NULL && (e = readdir(d)) != NULL && n < 200;) {
         size_t len = strlen(e->d_name);
@@ -267,8 +272,10 @@ void con_hist_recordings(struct con_ws *w, long id)
         char err[300];
         sqlite3 *db = NULL;
         sqlite3_stmt *st = NULL;
-        if (rec_epoch_ms(e->d_name, &epoch_ms, err, sizeof(err)) != 0 ||
-            sqlite3_open_v2(e->d_name, &db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK ||
+        char path[FCONF_PATH_MAX];
+        if (fconf_path(root, e->d_name, false, path, sizeof(path), err, sizeof(err)) != 0 ||
+            rec_epoch_ms(path, &epoch_ms, err, sizeof(err)) != 0 ||
+            sqlite3_open_v2(path, &db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK ||
             sqlite3_prepare_v2(db,
                                "SELECT p.name, p.unit, MIN(b.t0), MAX(b.t1) FROM param p "
                                "JOIN block b ON b.param = p.id GROUP BY p.id ORDER BY p.name",

@@ -241,7 +241,7 @@ test("an anomaly is injected with its parameters and cleared from the panel", as
 
 test("plots open filled from the simulator's history, and a recorded run is plotted from its file", async () => {
   const r0 = await command(page, "record start FDM.* --file run1.db");
-  assert.match(r0, /recording run1.db/);
+  assert.match(r0, /recording \S*\/run1\.db/); // the path in the file directory
   await page.waitForTimeout(3000);
   await command(page, "record stop");
   const hist = await page.evaluate(async () => {
