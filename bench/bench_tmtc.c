@@ -65,7 +65,7 @@ int main(int argc, char **argv)
     tc_state_init(&ts);
     uint8_t pkt[64];
     size_t len = tc_build_packet(tc, "TM_DWELL_ON", "3", 0, pkt, sizeof(pkt), err, sizeof(err));
-    struct tc_env env = {0, true};
+    struct tc_env env = {.t_ns = 0, .running = true};
     struct tc_cmd cmd;
     for (int i = 0; i < n; i++)
         tc_process(&ts, tc, pkt, len, &env, &cmd);

@@ -35,6 +35,14 @@ int cfg_parse_speed(const char *s, double *speed)
     return 0;
 }
 
+int cfg_parse_link_addr(const char *s, bool *udp, char *host, size_t hostlen, uint16_t *port)
+{
+    *udp = strncmp(s, "udp:", 4) == 0;
+    if (*udp || strncmp(s, "tcp:", 4) == 0)
+        s += 4;
+    return cfg_parse_addr(s, host, hostlen, port);
+}
+
 int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port)
 {
     const char *colon = strrchr(s, ':');
@@ -112,6 +120,8 @@ static int build_scenario_schema(struct cfg *c)
         CYAML_FIELD_BOOL("autostart", CYAML_FLAG_OPTIONAL, struct cfg_scenario_doc, autostart),
         CYAML_FIELD_MAPPING_PTR("network", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                                 struct cfg_scenario_doc, network, network_fields),
+        CYAML_FIELD_STRING_PTR("link", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_scenario_doc, link, 1, 32),
     };
     size_t nfixed = sizeof(fixed) / sizeof(fixed[0]);
     c->scen_fields = calloc(nfixed + 2, sizeof(cyaml_schema_field_t));
@@ -195,9 +205,14 @@ static int check_scenario(struct cfg *c, char *err, size_t errlen)
         for (int i = 0; i < 4; i++) {
             char host[64], kp[32];
             uint16_t port;
-            if (vals[i] != NULL && cfg_parse_addr(vals[i], host, sizeof(host), &port) != 0) {
+            bool udp;
+            bool link = i == 1 || i == 2; /* the TTC ports also take tcp: or udp: */
+            if (vals[i] != NULL &&
+                (link ? cfg_parse_link_addr(vals[i], &udp, host, sizeof(host), &port)
+                      : cfg_parse_addr(vals[i], host, sizeof(host), &port)) != 0) {
                 snprintf(kp, sizeof(kp), "network.%s", keys[i]);
-                return yl_fail(err, errlen, p, kp, "expected HOST:PORT, got '%s'", vals[i]);
+                return yl_fail(err, errlen, p, kp, "expected %sHOST:PORT, got '%s'",
+                               link ? "[tcp:|udp:]" : "", vals[i]);
             }
         }
     }

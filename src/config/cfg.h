@@ -31,6 +31,7 @@ struct cfg_scenario_doc {
     char *speed;
     bool autostart;
     struct cfg_network *network;
+    char *link;     /* link profile variant: <spacecraft>/link-<link>.yaml; NULL for link.yaml */
     void **initial; /* one pointer per registry model: its initial conditions, or NULL */
 };
 
@@ -66,6 +67,9 @@ void cfg_free(struct cfg *c);
 
 /* Parses "host:port" (IPv4 dotted or "localhost"; port 0 means any free port). */
 int cfg_parse_addr(const char *s, char *host, size_t hostlen, uint16_t *port);
+/* The same with an optional transport, "tcp:HOST:PORT" (the default) or "udp:HOST:PORT", for the
+ * TTC link's ports. */
+int cfg_parse_link_addr(const char *s, bool *udp, char *host, size_t hostlen, uint16_t *port);
 
 /* Parses a speed: a factor from 0.1 to 100, or "max" (0). */
 int cfg_parse_speed(const char *s, double *speed);

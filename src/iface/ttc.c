@@ -1,7 +1,10 @@
-/* TTC link connections: telemetry fan-out with per-client loss, telecommand framing and intake. */
+/* TTC link transports: telemetry fan-out with per-client loss, telecommand intake over TCP and
+ * UDP with packet synchronisation or CLTU reception, and flow control instead of loss. */
 #include "iface/ttc.h"
 
+#include <arpa/inet.h>
 #include <errno.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,20 +23,39 @@ static void log_client(struct ttc_client *c, enum ev_severity sev, const char *w
               c->tm ? "telemetry" : "telecommand", what);
 }
 
+static struct ttc_client **table(struct ttc_server *t, bool tm, int *n)
+{
+    *n = tm ? TTC_MAX_TM_CLIENTS : TTC_MAX_TC_CLIENTS;
+    return tm ? t->tm_clients : t->tc_clients;
+}
+
+/* Input that arrived but never made a whole packet or CLTU. */
+static size_t partial_octets(const struct ttc_client *c)
+{
+    return c->inlen + (c->rx.in_cltu ? c->rx.ninfo + c->rx.nblk + 2u : 0u);
+}
+
 static void client_close(struct ttc_client *c, const char *why)
 {
     struct ttc_server *t = c->srv;
-    for (int i = 0; i < TTC_MAX_CLIENTS; i++)
-        if (t->clients[i] == c)
-            t->clients[i] = NULL;
+    int n;
+    struct ttc_client **tab = table(t, c->tm, &n);
+    for (int i = 0; i < n; i++)
+        if (tab[i] == c)
+            tab[i] = NULL;
     if (why != NULL) {
-        char msg[200];
-        snprintf(msg, sizeof(msg),
-                 "disconnected: %s (%llu packets dropped, %llu TC accepted, "
-                 "%llu rejected)",
-                 why, (unsigned long long)c->dropped, (unsigned long long)c->accepted,
-                 (unsigned long long)c->rejected);
-        log_client(c, EV_INFO, msg);
+        char msg[240], part[80] = "";
+        if (!c->tm && partial_octets(c) > 0)
+            snprintf(part, sizeof(part), ", %zu octets of an incomplete %s discarded",
+                     partial_octets(c), t->framed ? "CLTU" : "packet");
+        if (c->tm)
+            snprintf(msg, sizeof(msg), "disconnected: %s (%llu units dropped)", why,
+                     (unsigned long long)c->dropped);
+        else
+            snprintf(msg, sizeof(msg), "disconnected: %s (%llu %s received%s)", why,
+                     (unsigned long long)(t->framed ? c->cltus : c->packets),
+                     t->framed ? "CLTUs" : "packets", part);
+        log_client(c, part[0] ? EV_WARNING : EV_INFO, msg);
     }
     conn_close(&c->conn);
     free(c);
@@ -47,49 +69,107 @@ static int client_flush(struct ttc_client *c)
     return -1;
 }
 
-/* Frames telecommand packets by their primary header's length field and hands each to the
- * TM/TC service; a header that cannot start a packet of ours costs one byte of resynchronisation.
- */
-static void tc_take(struct ttc_client *c)
+/* Stops (or resumes) reading a telecommand client: the kernel's buffers and then TCP's window
+ * hold the rest, so nothing is refused for want of queue room. */
+static void hold(struct ttc_client *c, bool on)
+{
+    c->held = on;
+    io_mod(c->conn.loop, c->conn.fd, (on ? 0u : EPOLLIN) | (c->conn.writing ? EPOLLOUT : 0u),
+           &c->conn.h);
+}
+
+/* Packet profile: synchronise on packets and submit them. Lock held. */
+static size_t take_packets(struct ttc_client *c, struct tms *tms, struct sim_core *core,
+                           bool running)
+{
+    struct sim *s = c->srv->sim;
+    size_t off = 0, len = 0;
+    uint64_t skipped0 = c->ps.skipped;
+    while (!c->held) {
+        if (tms_queue_room(tms) == 0) {
+            hold(c, true);
+            break;
+        }
+        bool hunting = c->ps.hunting;
+        uint64_t hunted = c->ps.hunt_skipped;
+        enum lk_ps_ev ev = lk_pktsync_next(&c->ps, c->in + off, c->inlen - off, &len);
+        if (ev == LK_PS_NEED)
+            break;
+        if (ev == LK_PS_SKIP) {
+            off += len;
+            continue;
+        }
+        if (hunting)
+            evlog_add(&s->log, core->t_ns, EV_INFO, "ttc", c->conn.peer,
+                      "telecommand stream back in step after %llu skipped octets",
+                      (unsigned long long)hunted);
+        struct tc_cmd cmd;
+        c->packets++;
+        enum tc_reject r =
+            tms_submit(tms, core, running, c->in + off, len, c->conn.peer, &s->log, &cmd);
+        if (r == TC_REJ_SHORT || r == TC_REJ_LENGTH || r == TC_REJ_LONG || r == TC_REJ_CRC) {
+            /* The framing was wrong: the next packet may start anywhere inside this one. */
+            lk_pktsync_lost(&c->ps);
+            evlog_add(&s->log, core->t_ns, EV_WARNING, "ttc", c->conn.peer,
+                      "telecommand stream out of step (%s): looking for the next valid packet",
+                      tc_reject_name(r));
+            off += 1;
+        } else {
+            off += len;
+        }
+    }
+    if (c->ps.skipped > skipped0)
+        tms_link_skipped(tms, core, c->ps.skipped - skipped0);
+    return off;
+}
+
+/* ccsds profile: receive CLTUs and submit their frames. Lock held. */
+static size_t take_cltus(struct ttc_client *c, struct tms *tms, struct sim_core *core, bool running)
 {
     struct sim *s = c->srv->sim;
     size_t off = 0;
-    while (c->inlen - off >= CCSDS_PRIMARY_LEN) {
-        const uint8_t *p = c->in + off;
-        size_t total = (size_t)((p[4] << 8) | p[5]) + CCSDS_PRIMARY_LEN + 1;
-        size_t take = total;
-        if (total > TTC_TC_MAX)
-            take = 1; /* cannot be one of ours: out of sync, slide by one byte */
-        else if (c->inlen - off < total)
-            break; /* wait for the rest */
-        sim_lock(s);
-        enum tc_reject r = TC_REJ_LONG;
-        struct tc_cmd cmd;
-        if (s->core->tms != NULL)
-            r = tms_submit(s->core->tms, s->core, s->state == SIM_RUNNING, p,
-                           total > TTC_TC_MAX ? c->inlen - off : total, c->conn.peer, &s->log,
-                           &cmd);
-        sim_unlock(s);
-        off += take;
-        if (r == TC_ACCEPTED) {
-            c->accepted++;
-            c->bad_in_row = 0;
-        } else {
-            c->rejected++;
-            if (++c->bad_in_row >= TTC_MAX_BAD) {
-                client_close(c, "too many rejected packets in a row");
-                return;
-            }
+    uint64_t skipped0 = c->rx.skipped;
+    while (off < c->inlen && !c->held) {
+        if (tms_queue_room(tms) == 0) {
+            hold(c, true);
+            break;
+        }
+        enum lk_cltu_ev ev;
+        off += lk_cltu_rx_feed(&c->rx, &c->srv->prof, c->in + off, c->inlen - off, &ev);
+        if (ev == LK_CLTU_DONE) {
+            c->cltus++;
+            tms_submit_cltu(tms, core, running, c->rx.info, c->rx.ninfo, c->conn.peer, &s->log);
+        } else if (ev != LK_CLTU_MORE) {
+            c->cltus++;
+            tms_link_cltu_lost(tms, core, ev, c->conn.peer, &s->log);
         }
     }
+    if (c->rx.skipped > skipped0)
+        tms_link_skipped(tms, core, c->rx.skipped - skipped0);
+    return off;
+}
+
+static void tc_take(struct ttc_client *c)
+{
+    struct sim *s = c->srv->sim;
+    sim_lock(s);
+    struct tms *tms = s->core->tms;
+    size_t off = c->inlen;
+    if (tms != NULL)
+        off = c->srv->framed ? take_cltus(c, tms, s->core, s->state == SIM_RUNNING)
+                             : take_packets(c, tms, s->core, s->state == SIM_RUNNING);
+    sim_unlock(s);
     memmove(c->in, c->in + off, c->inlen - off);
     c->inlen -= off;
 }
 
 static void client_read(struct ttc_client *c)
 {
-    uint8_t buf[4096];
-    ssize_t n = recv(c->conn.fd, buf, sizeof(buf), MSG_DONTWAIT);
+    uint8_t buf[TTC_IN_MAX];
+    size_t want = c->tm ? sizeof(buf) : sizeof(c->in) - c->inlen;
+    if (want == 0)
+        return;
+    ssize_t n = recv(c->conn.fd, c->tm ? buf : c->in + c->inlen, want, MSG_DONTWAIT);
     if (n == 0) {
         client_close(c, "closed by peer");
         return;
@@ -101,21 +181,8 @@ static void client_read(struct ttc_client *c)
     }
     if (c->tm)
         return; /* a telemetry client has nothing to say: ignore */
-    for (ssize_t i = 0; i < n;) {
-        size_t room = sizeof(c->in) - c->inlen;
-        size_t k = (size_t)(n - i) < room ? (size_t)(n - i) : room;
-        memcpy(c->in + c->inlen, buf + i, k);
-        c->inlen += k;
-        i += (ssize_t)k;
-        struct ttc_server *t = c->srv;
-        int slot = -1;
-        for (int j = 0; j < TTC_MAX_CLIENTS; j++)
-            if (t->clients[j] == c)
-                slot = j;
-        tc_take(c);
-        if (t->clients[slot] != c)
-            return; /* disconnected */
-    }
+    c->inlen += (size_t)n;
+    tc_take(c);
 }
 
 static void client_event(void *ctx, uint32_t events)
@@ -123,9 +190,9 @@ static void client_event(void *ctx, uint32_t events)
     struct ttc_client *c = ctx;
     if ((events & EPOLLOUT) && client_flush(c) != 0)
         return;
-    /* Read before looking at hang-ups: a peer that sent its last line and closed is "closed by
+    /* Read before looking at hang-ups: a peer that sent its last packet and closed is "closed by
      * peer", and the level-triggered loop brings us back for whatever is left. */
-    if (events & EPOLLIN) {
+    if ((events & EPOLLIN) && !c->held) {
         client_read(c);
         return;
     }
@@ -138,50 +205,150 @@ static void accept_event(void *ctx, uint32_t events)
     (void)events;
     struct ttc_listener *l = ctx;
     struct ttc_server *t = l->srv;
-    int slot = -1;
-    for (int i = 0; i < TTC_MAX_CLIENTS && slot < 0; i++)
-        if (t->clients[i] == NULL)
+    int n, slot = -1;
+    struct ttc_client **tab = table(t, l->tm, &n);
+    for (int i = 0; i < l->max_clients && slot < 0; i++)
+        if (tab[i] == NULL)
             slot = i;
     struct ttc_client *c = calloc(1, sizeof(*c));
     if (c == NULL || conn_accept(&c->conn, l->fd, t->loop, client_event, c) != 0) {
         free(c);
         return;
     }
-    if (slot < 0) { /* full: nothing to say on a binary link, so just close */
+    c->srv = t;
+    c->tm = l->tm;
+    if (slot < 0) {
+        /* A binary link has no error reply, so the refusal is one line of text the client can
+         * show, and the log names who was turned away. */
+        char msg[160];
+        snprintf(msg, sizeof(msg),
+                 "ARTSS: %s port full (%d clients connected): connection refused\n",
+                 l->tm ? "telemetry" : "telecommand", l->max_clients);
+        ssize_t w = send(c->conn.fd, msg, strlen(msg), MSG_NOSIGNAL | MSG_DONTWAIT);
+        (void)w;
+        snprintf(msg, sizeof(msg), "refused: the port has its %d clients", l->max_clients);
+        log_client(c, EV_WARNING, msg);
         conn_close(&c->conn);
         free(c);
         return;
     }
     if (l->tm) {
         /* Bound what the kernel buffers for a telemetry client, so that a stalled one reaches
-         * our own (counted) limit instead of hiding packets in socket memory. */
+         * our own (counted) limit instead of hiding units in socket memory. */
         int sndbuf = TTC_SNDBUF;
         setsockopt(c->conn.fd, SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof(sndbuf));
+    } else {
+        struct sim *s = t->sim;
+        sim_lock(s);
+        lk_pktsync_init(&c->ps, s->core->tms != NULL ? s->core->tms->tcdb->apid : 0);
+        sim_unlock(s);
+        lk_cltu_rx_init(&c->rx);
     }
-    c->srv = t;
-    c->tm = l->tm;
-    t->clients[slot] = c;
+    tab[slot] = c;
     log_client(c, EV_INFO, "connected");
+}
+
+/* A telecommand datagram: one packet, or one CLTU. */
+static void udp_tc_event(void *ctx, uint32_t events)
+{
+    (void)events;
+    struct ttc_listener *l = ctx;
+    struct ttc_server *t = l->srv;
+    struct sim *s = t->sim;
+    uint8_t buf[LK_CLTU_MAX + 64];
+    struct sockaddr_in sa;
+    socklen_t salen = sizeof(sa);
+    ssize_t n = recvfrom(l->fd, buf, sizeof(buf), MSG_DONTWAIT, (struct sockaddr *)&sa, &salen);
+    if (n <= 0)
+        return;
+    char peer[48], ip[INET_ADDRSTRLEN] = "?";
+    inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
+    snprintf(peer, sizeof(peer), "udp %s:%u", ip, ntohs(sa.sin_port));
+    sim_lock(s);
+    struct tms *tms = s->core->tms;
+    bool running = s->state == SIM_RUNNING;
+    if (tms != NULL && !t->framed) {
+        struct tc_cmd cmd;
+        tms_submit(tms, s->core, running, buf, (size_t)n, peer, &s->log, &cmd);
+    } else if (tms != NULL) {
+        struct lk_cltu_rx *rx = malloc(sizeof(*rx));
+        if (rx != NULL) {
+            lk_cltu_rx_init(rx);
+            enum lk_cltu_ev ev;
+            size_t k = lk_cltu_rx_feed(rx, &t->prof, buf, (size_t)n, &ev);
+            if (ev == LK_CLTU_DONE)
+                tms_submit_cltu(tms, s->core, running, rx->info, rx->ninfo, peer, &s->log);
+            else
+                tms_link_cltu_lost(tms, s->core, ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
+                                   &s->log);
+            if (rx->skipped + ((size_t)n - k) > 0)
+                tms_link_skipped(tms, s->core, rx->skipped + ((size_t)n - k));
+            free(rx);
+        }
+    }
+    sim_unlock(s);
+}
+
+static int open_udp(struct ttc_listener *l, char *why, size_t whylen)
+{
+    struct sockaddr_in sa;
+    memset(&sa, 0, sizeof(sa));
+    sa.sin_family = AF_INET;
+    sa.sin_port = htons(l->port);
+    const char *h = strcmp(l->host, "localhost") == 0 ? "127.0.0.1" : l->host;
+    if (inet_pton(AF_INET, h, &sa.sin_addr) != 1) {
+        snprintf(why, whylen, "'%s' is not an IPv4 address", l->host);
+        return -1;
+    }
+    l->fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    /* Telemetry is sent to the address; telecommands are received on it. */
+    if (l->fd < 0 || (l->tm ? connect(l->fd, (struct sockaddr *)&sa, sizeof(sa))
+                            : bind(l->fd, (struct sockaddr *)&sa, sizeof(sa))) != 0) {
+        snprintf(why, whylen, "udp %s:%u: %s", l->host, l->port, strerror(errno));
+        if (l->fd >= 0)
+            close(l->fd);
+        l->fd = -1;
+        return -1;
+    }
+    socklen_t len = sizeof(sa);
+    if (!l->tm && getsockname(l->fd, (struct sockaddr *)&sa, &len) == 0)
+        l->port = ntohs(sa.sin_port);
+    return 0;
 }
 
 static int listen_on(struct ttc_listener *l, struct ttc_server *t, const char *addr, bool tm,
                      char *err, unsigned errlen)
 {
-    uint16_t port;
     char why[200];
+    const char *what = tm ? "telemetry" : "telecommand";
     l->srv = t;
     l->tm = tm;
-    if (cfg_parse_addr(addr, l->host, sizeof(l->host), &port) != 0) {
-        snprintf(err, errlen, "%s address '%s': expected HOST:PORT",
-                 tm ? "telemetry" : "telecommand", addr);
+    l->max_clients = tm ? TTC_MAX_TM_CLIENTS : TTC_MAX_TC_CLIENTS;
+    if (cfg_parse_link_addr(addr, &l->udp, l->host, sizeof(l->host), &l->port) != 0) {
+        snprintf(err, errlen, "%s address '%s': expected [tcp:|udp:]HOST:PORT", what, addr);
         return -1;
     }
-    l->fd = io_listen_tcp(l->host, port, &l->port, why, sizeof(why));
-    if (l->fd < 0) {
-        snprintf(err, errlen, "%s port: %s", tm ? "telemetry" : "telecommand", why);
-        return -1;
+    if (l->udp) {
+        if (tm && l->port == 0) {
+            snprintf(err, errlen, "%s address '%s': UDP telemetry needs the ground's port", what,
+                     addr);
+            return -1;
+        }
+        if (open_udp(l, why, sizeof(why)) != 0) {
+            snprintf(err, errlen, "%s port: %s", what, why);
+            return -1;
+        }
+        if (tm)
+            return 0; /* nothing to wait for */
+        l->h.fn = udp_tc_event;
+    } else {
+        l->fd = io_listen_tcp(l->host, l->port, &l->port, why, sizeof(why));
+        if (l->fd < 0) {
+            snprintf(err, errlen, "%s port: %s", what, why);
+            return -1;
+        }
+        l->h.fn = accept_event;
     }
-    l->h.fn = accept_event;
     l->h.ctx = l;
     io_add(t->loop, l->fd, EPOLLIN, &l->h);
     return 0;
@@ -195,6 +362,12 @@ int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const c
     t->loop = loop;
     t->tm.fd = t->tc.fd = -1;
     sb_init(&t->batch);
+    sim_lock(sim);
+    lk_profile_default(&t->prof);
+    if (sim->core->tms != NULL)
+        t->prof = sim->core->tms->link.prof;
+    sim_unlock(sim);
+    t->framed = t->prof.kind == LK_PROFILE_CCSDS;
     return listen_on(&t->tm, t, tm_addr, true, err, errlen) != 0 ||
                    listen_on(&t->tc, t, tc_addr, false, err, errlen) != 0
                ? -1
@@ -203,30 +376,48 @@ int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const c
 
 static void collect(void *ctx, const uint8_t *p, size_t n)
 {
+    uint8_t len[2];
+    ccsds_put16(len, (uint16_t)n);
+    sb_add(ctx, (const char *)len, 2);
     sb_add(ctx, (const char *)p, n);
 }
 
-/* Appends a whole packet or nothing: a client that cannot keep up loses packets, never halves. */
-static void deliver(struct ttc_server *t, const char *data, size_t len)
+/* Appends a whole unit or nothing: a client that cannot keep up loses units, never halves. */
+static void deliver_tcp(struct ttc_server *t, struct ttc_client *c, const uint8_t *u, size_t n)
 {
-    for (int i = 0; i < TTC_MAX_CLIENTS; i++) {
-        struct ttc_client *c = t->clients[i];
-        if (c == NULL || !c->tm)
+    uint8_t wrapped[LK_ASM_LEN + LK_TMF_MAX];
+    if (t->framed) {
+        n = lk_link_wrap(&t->prof, u, n, wrapped);
+        u = wrapped;
+    }
+    if (c->conn.out.len + n > TTC_OUT_LIMIT)
+        c->dropped++;
+    else
+        sb_add(&c->conn.out, (const char *)u, n);
+}
+
+static void deliver(struct ttc_server *t, const uint8_t *data, size_t len)
+{
+    for (size_t off = 0; off + 2 <= len && t->tm.udp;) {
+        size_t n = ccsds_get16(data + off);
+        /* One unit per datagram, without the sync marker: the datagram delimits it. */
+        if (send(t->tm.fd, data + off + 2, n, MSG_DONTWAIT) < 0)
+            t->udp_errors++;
+        off += 2 + n;
+    }
+    for (int i = 0; i < TTC_MAX_TM_CLIENTS; i++) {
+        struct ttc_client *c = t->tm_clients[i];
+        if (c == NULL)
             continue;
-        size_t off = 0;
-        while (off + CCSDS_PRIMARY_LEN <= len) {
-            const uint8_t *p = (const uint8_t *)data + off;
-            size_t n = (size_t)((p[4] << 8) | p[5]) + CCSDS_PRIMARY_LEN + 1;
-            if (c->conn.out.len + n > TTC_OUT_LIMIT)
-                c->dropped++;
-            else
-                sb_add(&c->conn.out, data + off, n);
-            off += n;
+        for (size_t off = 0; off + 2 <= len;) {
+            size_t n = ccsds_get16(data + off);
+            deliver_tcp(t, c, data + off + 2, n);
+            off += 2 + n;
         }
         if (c->dropped > c->dropped_logged) {
             char msg[120];
-            snprintf(msg, sizeof(msg), "not reading: %llu telemetry packets dropped so far",
-                     (unsigned long long)c->dropped);
+            snprintf(msg, sizeof(msg), "not reading: %llu telemetry %s dropped so far",
+                     (unsigned long long)c->dropped, t->framed ? "frames" : "packets");
             log_client(c, EV_WARNING, msg);
             c->dropped_logged = c->dropped + 1000; /* log again after another thousand */
         }
@@ -234,33 +425,58 @@ static void deliver(struct ttc_server *t, const char *data, size_t len)
     }
 }
 
+/* Held telecommand clients whose queue has room again take their input. */
+static void resume_held(struct ttc_server *t)
+{
+    for (int i = 0; i < TTC_MAX_TC_CLIENTS; i++) {
+        struct ttc_client *c = t->tc_clients[i];
+        if (c == NULL || !c->held)
+            continue;
+        struct sim *s = t->sim;
+        sim_lock(s);
+        bool room = s->core->tms == NULL || tms_queue_room(s->core->tms) > 0;
+        sim_unlock(s);
+        if (room) {
+            hold(c, false);
+            tc_take(c);
+        }
+    }
+}
+
 void ttc_poll(struct ttc_server *t)
 {
     struct sim *s = t->sim;
     /* Every lock taken makes the simulation thread stop between two ticks; busy sockets wake
-     * this loop far more often than packets are made, so collect at most every TTC_POLL_NS. */
+     * this loop far more often than units are made, so collect at most every TTC_POLL_NS. */
     int64_t now = rth_now_ns();
     if (now - t->last_poll_ns < TTC_POLL_NS)
         return;
     t->last_poll_ns = now;
+    resume_held(t);
     sb_clear(&t->batch);
     sim_lock(s);
-    if (s->generation != t->generation) { /* init built a new instance: its packets start at 1 */
+    if (s->generation != t->generation) { /* init built a new instance: its units start at 1 */
         t->generation = s->generation;
         t->last_seq = 0;
     }
-    if (s->core->tms != NULL)
-        t->last_seq = tms_read(s->core->tms, t->last_seq, &t->ring_lost, collect, &t->batch);
+    struct tms *tms = s->core->tms;
+    if (tms != NULL)
+        t->last_seq = t->framed
+                          ? tms_read_frames(tms, t->last_seq, &t->ring_lost, collect, &t->batch)
+                          : tms_read(tms, t->last_seq, &t->ring_lost, collect, &t->batch);
     sim_unlock(s);
     if (t->batch.len > 0)
-        deliver(t, t->batch.p, t->batch.len);
+        deliver(t, (const uint8_t *)t->batch.p, t->batch.len);
 }
 
 void ttc_close(struct ttc_server *t)
 {
-    for (int i = 0; i < TTC_MAX_CLIENTS; i++)
-        if (t->clients[i] != NULL)
-            client_close(t->clients[i], "simulator stopping");
+    for (int i = 0; i < TTC_MAX_TM_CLIENTS; i++)
+        if (t->tm_clients[i] != NULL)
+            client_close(t->tm_clients[i], "simulator stopping");
+    for (int i = 0; i < TTC_MAX_TC_CLIENTS; i++)
+        if (t->tc_clients[i] != NULL)
+            client_close(t->tc_clients[i], "simulator stopping");
     struct ttc_listener *ls[2] = {&t->tm, &t->tc};
     for (int i = 0; i < 2; i++) {
         if (ls[i]->fd >= 0) {

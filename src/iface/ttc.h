@@ -1,9 +1,12 @@
-/* The TTC link (the paper's TTCIU): telemetry out and telecommands in over TCP, the way a ground
- * station connects to a spacecraft's baseband. Telemetry clients (default 127.0.0.1:5101) each get
- * the stream of CCSDS TM packets the simulator produces; telecommand clients (default
- * 127.0.0.1:5102) send CCSDS TC packets back to back. A client that does not read loses its own
- * packets (counted, logged); one that sends garbage has its bad packets rejected and counted and
- * is disconnected after TTC_MAX_BAD rejections in a row. Runs on the I/O thread. */
+/* The TTC link's transports (the paper's TTCIU): telemetry out and telecommands in, over TCP (a
+ * stream, as a ground station's baseband delivers it) or UDP (one unit per datagram), per port.
+ * What travels is the spacecraft's link profile (src/link/): space packets (profile `packet`), or
+ * TM transfer frames behind the attached sync marker and CLTUs (profile `ccsds`). Telemetry
+ * clients each get the same stream; a client that does not read loses its own units (counted,
+ * logged). Telecommand input is never dropped: while the command queue of the next subsystem tick
+ * is full, a TCP client's input is held back (TCP flow control) until there is room. Each port has
+ * its own client limit; a client beyond it gets a one-line refusal and is closed, and the log says
+ * so. Runs on the I/O thread. docs/tmtc.md section 9, docs/link.md. */
 #ifndef ARTSS_TTC_H
 #define ARTSS_TTC_H
 
@@ -11,16 +14,18 @@
 #include <stdint.h>
 
 #include "kernel/sim.h"
+#include "link/lk_cltu.h"
+#include "link/lk_pktsync.h"
 #include "util/conn.h"
 #include "util/ioloop.h"
 #include "util/strbuf.h"
 
-#define TTC_MAX_CLIENTS 16
-#define TTC_OUT_LIMIT   (1u << 20) /* unread telemetry kept per client: about an hour of frames */
-#define TTC_MAX_BAD     32         /* rejected telecommand packets in a row before disconnecting */
-#define TTC_TC_MAX      256        /* largest telecommand packet accepted on the link, bytes */
-#define TTC_SNDBUF      (64 << 10) /* kernel send buffer of a telemetry client */
-#define TTC_POLL_NS     5000000LL  /* collect new packets at most this often (5 ms) */
+#define TTC_MAX_TM_CLIENTS 16
+#define TTC_MAX_TC_CLIENTS 16
+#define TTC_OUT_LIMIT      (1u << 20) /* unread telemetry kept per client: about an hour of frames */
+#define TTC_IN_MAX         4096       /* telecommand octets read at a time */
+#define TTC_SNDBUF         (64 << 10) /* kernel send buffer of a telemetry client */
+#define TTC_POLL_NS        5000000LL  /* collect new telemetry at most this often (5 ms) */
 
 struct ttc_server;
 
@@ -29,37 +34,46 @@ struct ttc_client {
     struct conn conn;
     bool tm; /* a telemetry client (else telecommand) */
     uint64_t dropped, dropped_logged;
-    uint8_t in[TTC_TC_MAX * 2];
+    /* Telecommand input: what arrived and is not yet taken. */
+    uint8_t in[TTC_IN_MAX];
     size_t inlen;
-    int bad_in_row;
-    uint64_t accepted, rejected;
+    bool held; /* input held back until the command queue has room */
+    struct lk_pktsync ps;
+    struct lk_cltu_rx rx;
+    uint64_t packets, cltus;
 };
 
 struct ttc_listener {
     struct ttc_server *srv;
     struct io_handler h;
     int fd;
-    bool tm;
+    bool tm, udp;
+    int max_clients;
     char host[64];
-    uint16_t port;
+    uint16_t port; /* TCP and UDP telecommands: bound here; UDP telemetry: sent there */
 };
 
 struct ttc_server {
     struct sim *sim;
     struct ioloop *loop;
     struct ttc_listener tm, tc;
-    struct ttc_client *clients[TTC_MAX_CLIENTS];
-    uint64_t generation; /* of the core whose packets last_seq counts */
+    bool framed; /* profile ccsds: frames out, CLTUs in */
+    struct lk_profile prof;
+    struct ttc_client *tm_clients[TTC_MAX_TM_CLIENTS];
+    struct ttc_client *tc_clients[TTC_MAX_TC_CLIENTS];
+    uint64_t generation; /* of the core whose units last_seq counts */
     uint64_t last_seq;
-    uint64_t ring_lost;
+    uint64_t ring_lost, udp_errors;
     int64_t last_poll_ns;
-    struct strbuf batch;
+    struct strbuf batch; /* units collected under the lock: 2-octet length, then the unit */
 };
 
-/* Opens both listeners. Returns 0, or -1 with a reason (address in use ...). */
+/* Opens both ports ("HOST:PORT", "tcp:HOST:PORT" or "udp:HOST:PORT"). Returns 0, or -1 with a
+ * reason (address in use ...). */
 int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const char *tm_addr,
              const char *tc_addr, char *err, unsigned errlen);
-/* Sends new telemetry packets to every telemetry client; call every loop iteration. */
+/* Sends new telemetry to every client and resumes held telecommand input; call every loop
+ * iteration. */
 void ttc_poll(struct ttc_server *t);
 void ttc_close(struct ttc_server *t);
 

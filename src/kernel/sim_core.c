@@ -193,7 +193,7 @@ struct sim_core *sim_core_build(const char *data_dir, const char *scenario, stru
     }
     pool_clear(&c->pool);
     if (instantiate_from_cfg(c, err, errlen) != 0 || prepare_models(c, err, errlen) != 0 ||
-        tms_load(c->cfg.spacecraft_dir, &c->tms, err, errlen) != 0 ||
+        tms_load(c->cfg.spacecraft_dir, c->cfg.scen->link, &c->tms, err, errlen) != 0 ||
         setup_models(c, err, errlen) != 0 ||
         (c->tms != NULL && tms_bind(c->tms, c, err, errlen) != 0) ||
         reset_models(c, log, err, errlen) != 0)
@@ -248,6 +248,12 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
 {
     c->tick++;
     c->t_ns = c->tick * MODEL_TICK_NS;
+    /* The kernel's clock entries first, so that what this tick telemeters carries this tick's
+     * time (SIM.SPEED and SIM.LOAD describe the last interval and follow it: sim_run.c). */
+    if (c->tick % 25 == 0) {
+        pool_put(&c->pool, c->kio.time_s, NS_TO_S(c->t_ns), c->t_ns);
+        pool_put(&c->pool, c->kio.ticks, (double)c->tick, c->t_ns);
+    }
     for (int i = 0; i < c->nmodels; i++) {
         struct sim_model *m = &c->models[i];
         if (c->tick % m->period_ticks != 0)

@@ -167,10 +167,8 @@ static void write_kernel_entries(struct sim *s)
     struct sim_core *c = s->core;
     if (c->tick % 25 != 0)
         return;
-    pool_put(&c->pool, c->kio.time_s, NS_TO_S(c->t_ns), c->t_ns);
     pool_put(&c->pool, c->kio.speed, s->health.speed, c->t_ns);
     pool_put(&c->pool, c->kio.load, s->health.load_pct, c->t_ns);
-    pool_put(&c->pool, c->kio.ticks, (double)c->tick, c->t_ns);
 }
 
 /* One tick's work, with health bookkeeping. Lock held. */

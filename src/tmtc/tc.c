@@ -22,6 +22,7 @@ const char *tc_reject_name(enum tc_reject r)
         "critical: not armed",
         "critical: arm expired",
         "simulator not running",
+        "command queue full",
     };
     return (unsigned)r < TC_REJ_COUNT ? names[r] : "?";
 }
@@ -96,6 +97,9 @@ enum tc_reject tc_process(struct tc_state *st, const struct tcdb *db, const uint
     }
     if (!env->running)
         return reject(st, TC_REJ_SIM_STATE);
+    /* Before the ARM is looked at: a command that cannot be queued must not use one up. */
+    if (env->queue_full)
+        return reject(st, TC_REJ_QUEUE_FULL);
     if (c->critical) {
         if (st->armed != opcode)
             return reject(st, TC_REJ_NOT_ARMED);

@@ -37,6 +37,7 @@ enum tc_reject {
     TC_REJ_NOT_ARMED = 10,   /* critical command without an ARM for it */
     TC_REJ_ARM_EXPIRED = 11, /* the ARM for it is older than its window */
     TC_REJ_SIM_STATE = 12,   /* the simulator cannot execute commands now */
+    TC_REJ_QUEUE_FULL = 13,  /* the commands of this subsystem tick fill the queue */
     TC_REJ_COUNT
 };
 const char *tc_reject_name(enum tc_reject r);
@@ -54,7 +55,8 @@ struct tc_state {
 /* What the caller knows about the simulator when a packet arrives. */
 struct tc_env {
     int64_t t_ns;
-    bool running; /* false: every valid command is rejected with TC_REJ_SIM_STATE */
+    bool running;    /* false: every valid command is rejected with TC_REJ_SIM_STATE */
+    bool queue_full; /* true: every valid command is rejected with TC_REJ_QUEUE_FULL */
 };
 
 /* An accepted command, for routing: target "tmtc" goes to tc_execute_local(), any other target to

@@ -25,7 +25,7 @@
 #define TMDB_PATH_MAX     512
 #define TM_CAL_MAX_POLY   6
 #define TM_CAL_MAX_POINTS 32
-#define TM_CAL_MAX_STATES 16
+#define TM_CAL_MAX_STATES 32
 #define TM_STATE_NAME_MAX 24
 
 enum tm_raw_type { TM_RAW_UNSIGNED, TM_RAW_SIGNED, TM_RAW_FLOAT32 };

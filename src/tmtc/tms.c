@@ -2,6 +2,8 @@
  * telecommand acceptance and routing. */
 #include "tmtc/tms.h"
 
+#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +12,7 @@
 #include "kernel/evlog.h"
 #include "kernel/sim.h"
 #include "kernel/sim_bind.h"
+#include "link/lk_cltu.h"
 
 #define TICKS_PER_FRAME     (TM_PERIOD_NS / MODEL_TICK_NS)
 #define TICKS_PER_DWELL     (TM_DWELL_NS / MODEL_TICK_NS)
@@ -21,7 +24,7 @@ static bool exists(const char *path)
     return stat(path, &st) == 0;
 }
 
-int tms_load(const char *dir, struct tms **out, char *err, size_t errlen)
+int tms_load(const char *dir, const char *variant, struct tms **out, char *err, size_t errlen)
 {
     char tm_path[700], tc_path[700];
     snprintf(tm_path, sizeof(tm_path), "%s/tm.yaml", dir);
@@ -42,9 +45,18 @@ int tms_load(const char *dir, struct tms **out, char *err, size_t errlen)
         tms_free(t);
         return -1;
     }
+    struct lk_profile prof;
     if (tmdb_load(tm_path, t->tmdb, err, errlen) != 0 ||
         tcdb_load(tc_path, t->tcdb, err, errlen) != 0 ||
-        tcdb_check_tm(t->tcdb, t->tmdb, err, errlen) != 0) {
+        tcdb_check_tm(t->tcdb, t->tmdb, err, errlen) != 0 ||
+        lk_profile_load(dir, variant, &prof, err, errlen) != 0) {
+        tms_free(t);
+        return -1;
+    }
+    lk_link_init(&t->link, &prof);
+    if (prof.kind == LK_PROFILE_CCSDS &&
+        (t->fring = calloc(TMS_FRING, sizeof(*t->fring))) == NULL) {
+        snprintf(err, errlen, "out of memory for the TM frame ring");
         tms_free(t);
         return -1;
     }
@@ -60,13 +72,23 @@ void tms_free(struct tms *t)
         return;
     free(t->tmdb);
     free(t->tcdb);
+    free(t->fring);
     free(t);
 }
 
 int tms_define(struct tms *t, struct model_setup *s)
 {
     char why[300];
-    if (tm_pool_define(s->pool, &t->tmi, why, sizeof(why)) != 0 ||
+    struct tms_link_ids *l = &t->lki;
+    const char *names[] = {"LINK.CLTU_OK",   "LINK.CLTU_REJ",    "LINK.FRAME_OK",
+                           "LINK.FRAME_REJ", "LINK.LAST_REJECT", "LINK.FARM_STATE",
+                           "LINK.FARM_VR",   "LINK.TC_SKIPPED"};
+    pool_id *ids[] = {&l->cltu_ok,     &l->cltu_rej,   &l->frame_ok, &l->frame_rej,
+                      &l->last_reject, &l->farm_state, &l->farm_vr,  &l->skipped};
+    int bad = 0;
+    for (int i = 0; i < 8 && bad == 0; i++)
+        bad = (*ids[i] = pool_define(s->pool, names[i], "", "tmtc", why, sizeof(why))) < 0;
+    if (bad || tm_pool_define(s->pool, &t->tmi, why, sizeof(why)) != 0 ||
         tc_pool_define(s->pool, &t->tci, why, sizeof(why)) != 0) {
         snprintf(s->err, sizeof(s->err), "TM/TC: %s", why);
         s->failed = 1;
@@ -97,13 +119,40 @@ static bool have_handler(void *ctx, const char *target, const char *handler)
     return m != NULL && m->def->command != NULL && handler_index(m->def, handler) >= 0;
 }
 
+/* Julian date of 1958-01-01T00:00:00 TAI, the CUC level-1 epoch. */
+#define JD_1958 2436204.5
+
 int tms_bind(struct tms *t, const struct sim_core *c, char *err, size_t errlen)
 {
+    /* The epoch once, to the nanosecond; from there on the time code is integer arithmetic on
+     * the simulation clock, so no frame is stamped a rounding error early. */
+    double whole = c->epoch.tai1 - JD_1958, frac = c->epoch.tai2;
+    double fw = floor(frac);
+    t->tai_1958_ns =
+        ((int64_t)whole + (int64_t)fw) * 86400000000000LL + (int64_t)llround((frac - fw) * 86400e9);
     if (tmdb_check_pool(t->tmdb, &c->pool, err, errlen) != 0 ||
         tcdb_check_handlers(t->tcdb, have_handler, (void *)c, err, errlen) != 0 ||
         tm_fmt_init(&t->fmt, t->tmdb, &c->pool, err, errlen) != 0)
         return -1;
     return 0;
+}
+
+/* A finished TM frame into the frame ring, unless an anomaly loses or damages it. */
+static void frame_out(void *ctx, const uint8_t *f, size_t n)
+{
+    struct tms *t = ctx;
+    if (t->link.drop_tm > 0) {
+        t->link.drop_tm--;
+        return;
+    }
+    struct tms_frame *slot = &t->fring[t->next_fseq % TMS_FRING];
+    slot->seq = ++t->next_fseq;
+    slot->len = (uint16_t)n;
+    memcpy(slot->data, f, n);
+    if (t->link.corrupt_tm > 0) {
+        t->link.corrupt_tm--;
+        slot->data[LK_TMF_HDR + 3] ^= 0x10; /* one bit of the data field: the FECF shows it */
+    }
 }
 
 static void emit(struct tms *t, const uint8_t *p, size_t n)
@@ -112,13 +161,63 @@ static void emit(struct tms *t, const uint8_t *p, size_t n)
     slot->seq = ++t->next_seq;
     slot->len = (uint16_t)n;
     memcpy(slot->data, p, n);
+    if (t->fring != NULL && n > 0) {
+        enum lk_tm_vc vc = ccsds_get16(p) % 2048u == TM_APID_DWELL ? LK_VC_DWELL : LK_VC_HK;
+        lk_tm_put(&t->link.tm, &t->link.prof, vc, p, n, lk_link_clcw(&t->link), frame_out, t);
+        t->put_this_tick[vc] = true;
+    }
 }
 
-static struct ccsds_cuc now_cuc(const struct sim_core *c)
+struct ccsds_cuc tms_cuc(const struct tms *t, int64_t t_ns)
 {
-    double a, b;
-    simtime_tai(&c->epoch, c->t_ns, &a, &b);
-    return ccsds_cuc_from_tai(a, b);
+    int64_t tai = t->tai_1958_ns + t_ns;
+    struct ccsds_cuc c = {0, 0};
+    if (tai <= 0)
+        return c;
+    c.coarse = (uint32_t)(tai / 1000000000LL);
+    c.fine = (uint16_t)(((tai % 1000000000LL) << 16) / 1000000000LL); /* rounded down */
+    return c;
+}
+
+static struct ccsds_cuc now_cuc(const struct tms *t, const struct sim_core *c)
+{
+    return tms_cuc(t, c->t_ns);
+}
+
+static void link_publish(struct tms *t, struct pool *pool, int64_t t_ns)
+{
+    const struct lk_counters *n = &t->link.n;
+    const struct tms_link_ids *l = &t->lki;
+    /* 16-bit counters in telemetry: the pool holds them as the frame shows them. */
+    pool_put(pool, l->cltu_ok, n->cltu_ok % 65536u, t_ns);
+    pool_put(pool, l->cltu_rej, n->cltu_rej % 65536u, t_ns);
+    pool_put(pool, l->frame_ok, n->frame_ok % 65536u, t_ns);
+    pool_put(pool, l->frame_rej, n->frame_rej % 65536u, t_ns);
+    pool_put(pool, l->last_reject, n->last_reject, t_ns);
+    pool_put(pool, l->farm_state, t->link.farm.state, t_ns);
+    pool_put(pool, l->farm_vr, t->link.farm.vr, t_ns);
+    pool_put(pool, l->skipped, (double)(n->skipped % 65536u), t_ns);
+}
+
+/* ccsds profile, end of a tick: no packet waits in a half-filled frame, and at least one frame
+ * goes out every subsystem tick, so that the ground always has a fresh CLCW. */
+static void link_tick(struct tms *t, const struct sim_core *c)
+{
+    if (t->fring == NULL)
+        return;
+    if (t->tmdb != NULL && t->nqueue < TMS_QUEUE)
+        lk_farm_buffer_free(&t->link.farm);
+    for (int vc = 0; vc < LK_VC_N; vc++)
+        if (t->put_this_tick[vc]) {
+            lk_tm_flush(&t->link.tm, &t->link.prof, (enum lk_tm_vc)vc, lk_link_clcw(&t->link),
+                        frame_out, t);
+            t->put_this_tick[vc] = false;
+        }
+    if (c->tick % TICKS_PER_SUBSYSTEM == 0) {
+        if (t->link.tm.frames + t->link.tm.idle_frames == t->fseq_at_subtick)
+            lk_tm_idle(&t->link.tm, &t->link.prof, lk_link_clcw(&t->link), frame_out, t);
+        t->fseq_at_subtick = t->link.tm.frames + t->link.tm.idle_frames;
+    }
 }
 
 /* Runs one accepted command: the TM/TC handling's own, or the target model's handler. */
@@ -182,24 +281,24 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
     if (c->tick % TICKS_PER_FRAME == 0) {
         tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
         tm_publish(&t->tm, &c->pool, &t->tmi, c->t_ns);
-        emit(t, pkt, tm_build_frame_packet(&t->fmt, &t->tm, &c->pool, now_cuc(c), pkt));
+        link_publish(t, &c->pool, c->t_ns);
+        emit(t, pkt, tm_build_frame_packet(&t->fmt, &t->tm, &c->pool, now_cuc(t, c), pkt));
         check_limits(t, c, log);
     }
     if (c->tick % TICKS_PER_DWELL == 0) {
-        size_t n = tm_build_dwell(&t->fmt, &t->tm, &c->pool, now_cuc(c), pkt);
+        size_t n = tm_build_dwell(&t->fmt, &t->tm, &c->pool, now_cuc(t, c), pkt);
         if (n > 0)
             emit(t, pkt, n);
     }
+    link_tick(t, c);
 }
 
 enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const uint8_t *pkt,
                           size_t len, const char *user, struct evlog *log, struct tc_cmd *cmd)
 {
-    struct tc_env env = {.t_ns = c->t_ns, .running = running};
+    struct tc_env env = {.t_ns = c->t_ns, .running = running, .queue_full = t->nqueue >= TMS_QUEUE};
     memset(cmd, 0, sizeof(*cmd));
     enum tc_reject r = tc_process(&t->tc, t->tcdb, pkt, len, &env, cmd);
-    if (r == TC_ACCEPTED && t->nqueue >= TMS_QUEUE)
-        r = TC_REJ_SIM_STATE; /* more than a subsystem tick can take: refuse, never drop */
     if (r != TC_ACCEPTED) {
         evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "telecommand rejected: %s%s%s",
                   tc_reject_name(r), cmd->mnemonic[0] ? " " : "", cmd->mnemonic);
@@ -216,21 +315,156 @@ enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const
     return TC_ACCEPTED;
 }
 
-uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
-                  void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
+/* Hands units with seq > after to fn, oldest first; both rings keep seq, len and data alike. */
+static uint64_t ring_read(const unsigned char *ring, size_t stride, size_t cap, size_t len_off,
+                          size_t data_off, uint64_t last, uint64_t after, uint64_t *lost,
+                          void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
 {
-    uint64_t last = t->next_seq;
-    uint64_t oldest = last > TMS_RING ? last - TMS_RING + 1 : 1;
+    uint64_t oldest = last > cap ? last - cap + 1 : 1;
     uint64_t from = after + 1;
     if (from < oldest) {
         *lost += oldest - from;
         from = oldest;
     }
     for (uint64_t s = from; s <= last; s++) {
-        const struct tms_packet *p = &t->ring[(s - 1) % TMS_RING];
-        fn(ctx, p->data, p->len);
+        const unsigned char *u = ring + ((s - 1) % cap) * stride;
+        uint16_t n;
+        memcpy(&n, u + len_off, sizeof(n));
+        fn(ctx, u + data_off, n);
     }
     return last > after ? last : after;
+}
+
+uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
+                  void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
+{
+    return ring_read((const unsigned char *)t->ring, sizeof(t->ring[0]), TMS_RING,
+                     offsetof(struct tms_packet, len), offsetof(struct tms_packet, data),
+                     t->next_seq, after, lost, fn, ctx);
+}
+
+uint64_t tms_read_frames(const struct tms *t, uint64_t after, uint64_t *lost,
+                         void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
+{
+    if (t->fring == NULL)
+        return after;
+    return ring_read((const unsigned char *)t->fring, sizeof(t->fring[0]), TMS_FRING,
+                     offsetof(struct tms_frame, len), offsetof(struct tms_frame, data),
+                     t->next_fseq, after, lost, fn, ctx);
+}
+
+int tms_queue_room(const struct tms *t)
+{
+    return TMS_QUEUE - t->nqueue;
+}
+
+static void link_refuse(struct tms *t, struct sim_core *c, uint32_t code, bool cltu,
+                        const char *user, struct evlog *log, const char *detail)
+{
+    if (cltu)
+        t->link.n.cltu_rej++;
+    else
+        t->link.n.frame_rej++;
+    t->link.n.last_reject = code;
+    evlog_add(log, c->t_ns, EV_WARNING, "link", user, "%s refused: %s%s",
+              cltu ? "CLTU" : "TC frame", lk_reject_name(code), detail);
+    link_publish(t, &c->pool, c->t_ns);
+}
+
+/* How many whole TC packets the data field holds, or -1 when it is not whole packets. */
+static int count_packets(const uint8_t *d, size_t n)
+{
+    int k = 0;
+    for (size_t off = 0; off < n; k++) {
+        if (n - off < CCSDS_PRIMARY_LEN)
+            return -1;
+        size_t len = (size_t)ccsds_get16(d + off + 4) + 7u;
+        if (len > n - off)
+            return -1;
+        off += len;
+    }
+    return k;
+}
+
+static bool only_fill(const uint8_t *b, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (b[i] != LK_CLTU_FILL)
+            return false;
+    return true;
+}
+
+/* One frame at the head of b: checks, FARM, packets. Returns the octets it took (0: give up on
+ * the rest of the CLTU, its framing is lost). */
+static size_t take_frame(struct tms *t, struct sim_core *c, bool running, const uint8_t *b,
+                         size_t n, const char *user, struct evlog *log)
+{
+    struct lk_tcf_hdr h;
+    const uint8_t *d = NULL;
+    size_t dl = 0;
+    char detail[96];
+    enum lk_tcf_err e = lk_tcf_parse(&t->link.prof, b, n, &h, &d, &dl);
+    snprintf(detail, sizeof(detail), " (spacecraft %u, VC %u, N(S) %u, %u octets)", h.scid, h.vcid,
+             h.seq, h.len);
+    if (e != LK_TCF_OK) {
+        link_refuse(t, c, e, false, user, log, detail);
+        return e == LK_TCF_SHORT || e == LK_TCF_LENGTH ? 0 : h.len;
+    }
+    if (t->link.drop_tc > 0) {
+        t->link.drop_tc--;
+        evlog_add(log, c->t_ns, EV_WARNING, "link", user,
+                  "anomaly: TC frame N(S) %u lost on the uplink", h.seq);
+        return h.len;
+    }
+    int npk = h.ctrl ? 0 : count_packets(d, dl);
+    enum lk_farm_result r = lk_farm_frame(&t->link.farm, &h, d, dl, tms_queue_room(t) >= npk);
+    if (!lk_farm_passes(r) && r != LK_FARM_UNLOCK && r != LK_FARM_SET_VR) {
+        link_refuse(t, c, lk_farm_reject(r), false, user, log, detail);
+        return h.len;
+    }
+    t->link.n.frame_ok++;
+    if (r == LK_FARM_UNLOCK || r == LK_FARM_SET_VR)
+        evlog_add(log, c->t_ns, EV_INFO, "link", user, "COP-1 %s: V(R) %u", lk_farm_result_name(r),
+                  t->link.farm.vr);
+    if (npk < 0) {
+        link_refuse(t, c, LK_REJ_NOT_PACKETS, false, user, log, detail);
+        return h.len;
+    }
+    for (size_t off = 0; off < dl && !h.ctrl;) {
+        size_t len = (size_t)ccsds_get16(d + off + 4) + 7u;
+        struct tc_cmd cmd;
+        tms_submit(t, c, running, d + off, len, user, log, &cmd);
+        off += len;
+    }
+    link_publish(t, &c->pool, c->t_ns);
+    return h.len;
+}
+
+void tms_submit_cltu(struct tms *t, struct sim_core *c, bool running, const uint8_t *info, size_t n,
+                     const char *user, struct evlog *log)
+{
+    t->link.n.cltu_ok++;
+    size_t off = 0;
+    while (off < n && !only_fill(info + off, n - off)) {
+        size_t k = take_frame(t, c, running, info + off, n - off, user, log);
+        if (k == 0)
+            break;
+        off += k;
+    }
+    link_publish(t, &c->pool, c->t_ns);
+}
+
+void tms_link_cltu_lost(struct tms *t, struct sim_core *c, int ev, const char *user,
+                        struct evlog *log)
+{
+    link_refuse(t, c, ev == LK_CLTU_TOO_LONG ? LK_REJ_CLTU_LONG : LK_REJ_CLTU_BCH, true, user, log,
+                "");
+}
+
+void tms_link_skipped(struct tms *t, struct sim_core *c, uint64_t n)
+{
+    t->link.n.skipped += n;
+    link_publish(t, &c->pool, c->t_ns);
 }
 
 int tms_tc_by_name(struct tms *t, struct sim_core *c, bool running, const char *mnemonic,

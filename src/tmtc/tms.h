@@ -10,6 +10,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "link/lk_link.h"
 #include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tm.h"
@@ -22,11 +23,23 @@ struct model_setup;
 #define TMS_RING    1024 /* packets kept for the link: 34 minutes of frames in real time */
 #define TMS_QUEUE   64   /* accepted commands waiting for the next subsystem tick */
 #define TMS_PKT_MAX TM_PKT_FRAME_LEN
+#define TMS_FRING   512 /* TM transfer frames kept for the link (ccsds profile) */
 
 struct tms_packet {
     uint64_t seq; /* 1, 2, 3 ... over the life of the instance */
     uint16_t len;
     uint8_t data[TMS_PKT_MAX];
+};
+
+struct tms_frame {
+    uint64_t seq;
+    uint16_t len;
+    uint8_t data[LK_TMF_MAX];
+};
+
+/* Pool entries of the link counters (LINK.*). */
+struct tms_link_ids {
+    pool_id cltu_ok, cltu_rej, frame_ok, frame_rej, last_reject, farm_state, farm_vr, skipped;
 };
 
 struct tms {
@@ -35,7 +48,10 @@ struct tms {
     struct tm_fmt fmt;
     struct tm_pool_ids tmi;
     struct tc_pool_ids tci;
+    struct tms_link_ids lki;
+    int64_t tai_1958_ns; /* TAI nanoseconds from 1958-01-01 to the scenario epoch (CUC time) */
     /* State (plain data). */
+    struct lk_link link; /* the profile, and in the ccsds profile the spacecraft's link end */
     struct tm_state tm;
     struct tc_state tc;
     int nqueue;
@@ -43,11 +59,18 @@ struct tms {
     char queue_user[TMS_QUEUE][16];
     uint64_t next_seq;
     struct tms_packet ring[TMS_RING];
+    /* ccsds profile: frames for the link, and whether any went out this subsystem tick. */
+    struct tms_frame *fring;
+    uint64_t next_fseq;
+    uint64_t fseq_at_subtick;
+    bool put_this_tick[LK_VC_N];
 };
 
-/* Loads <spacecraft_dir>/tm.yaml and tc.yaml. Returns 0 with *out NULL when the spacecraft has
- * neither (no telemetry link), 0 with *out set, or -1 with "file:line: field: reason". */
-int tms_load(const char *spacecraft_dir, struct tms **out, char *err, size_t errlen);
+/* Loads <spacecraft_dir>/tm.yaml, tc.yaml and the link profile (link.yaml, or link-VARIANT.yaml;
+ * lk_profile_load). Returns 0 with *out NULL when the spacecraft has neither database (no
+ * telemetry link), 0 with *out set, or -1 with "file:line: field: reason". */
+int tms_load(const char *spacecraft_dir, const char *link_variant, struct tms **out, char *err,
+             size_t errlen);
 void tms_free(struct tms *t);
 /* Declares the TM.* and TC.* pool entries (during model setup, before inputs are bound). */
 int tms_define(struct tms *t, struct model_setup *s);
@@ -62,6 +85,25 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log);
 enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const uint8_t *pkt,
                           size_t len, const char *user, struct evlog *log, struct tc_cmd *cmd);
 
+/* The CUC time code of simulation time t_ns: integer arithmetic from the epoch, fine part
+ * rounded down. */
+struct ccsds_cuc tms_cuc(const struct tms *t, int64_t t_ns);
+
+/* Free places in the queue of the next subsystem tick: a link that can hold its input back (TCP)
+ * waits while this is 0 rather than have commands refused. */
+int tms_queue_room(const struct tms *t);
+
+/* ccsds profile: the information octets of one CLTU (lk_cltu_rx) from the link. Every TC frame
+ * in it is checked, goes through the FARM, and each packet of an accepted frame through
+ * tms_submit. Refusals are counted in LINK.* and logged with their reason. */
+void tms_submit_cltu(struct tms *t, struct sim_core *c, bool running, const uint8_t *info, size_t n,
+                     const char *user, struct evlog *log);
+/* A CLTU the link receiver abandoned (ev: lk_cltu_ev), and octets a TC stream skipped while
+ * hunting: counted and logged. */
+void tms_link_cltu_lost(struct tms *t, struct sim_core *c, int ev, const char *user,
+                        struct evlog *log);
+void tms_link_skipped(struct tms *t, struct sim_core *c, uint64_t n);
+
 /* `tc MNEMONIC [VALUE]`: builds the packet from the database and submits it like one from the
  * link. Returns the reject reason; err explains a packet that could not even be built (-1). */
 int tms_tc_by_name(struct tms *t, struct sim_core *c, bool running, const char *mnemonic,
@@ -74,5 +116,8 @@ int tms_dwell_select(struct tms *t, const char *const *names, int n, char *err, 
  * returns the last seq given (or after). *lost counts packets already overwritten. */
 uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
                   void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx);
+/* The same for the TM transfer frames of the ccsds profile (none in the packet profile). */
+uint64_t tms_read_frames(const struct tms *t, uint64_t after, uint64_t *lost,
+                         void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx);
 
 #endif

@@ -188,19 +188,26 @@ class Link(unittest.TestCase):
         self.wait_value("TC.REJ_COUNT", lambda v: v == 0)
         self.assertEqual(self.c.value("TC.ACC_COUNT"), 0)
 
-    def test_random_bytes_are_rejected_and_the_client_dropped(self):
+    def test_random_bytes_are_skipped_and_the_next_packet_accepted(self):
+        """3200 random octets are at most a few rejected packets and then octets skipped while
+        hunting; the valid packet that follows them on the same connection is accepted."""
         rej0 = self.c.value("TC.REJ_COUNT")
+        acc0 = self.c.value("TC.ACC_COUNT")
+        skip0 = self.c.value("LINK.TC_SKIPPED")
         s = socket.create_connection(("127.0.0.1", self.sim.tc_port), timeout=10)
         rnd = random.Random(4)
-        try:
-            for _ in range(50):
-                s.sendall(bytes(rnd.randrange(256) for _ in range(64)))
-        except OSError:
-            pass
-        time.sleep(0.3)
+        garbage = bytes(rnd.randrange(256) for _ in range(3200))
+        s.sendall(garbage + tc_packet(1, 0, self.apid, seq=9))
+        deadline = time.time() + 10
+        while self.c.value("TC.ACC_COUNT") < acc0 + 1 and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertEqual(self.c.value("TC.ACC_COUNT"), acc0 + 1)
         self.assertGreater(self.c.value("TC.REJ_COUNT"), rej0)
-        log = self.c.ok("log --last 40").lines
-        self.assertTrue(any("too many rejected packets" in l for l in log), log)
+        # Every garbage octet is either in a rejected packet or skipped (LINK.TC_SKIPPED is a
+        # 16-bit counter: no wrap within this test).
+        self.assertGreater(self.c.value("LINK.TC_SKIPPED") - skip0, 3200 - 19 * 40)
+        log = self.c.ok("log --last 60").lines
+        self.assertTrue(any("back in step after" in l for l in log), log)
         s.close()
         self.assertEqual(self.c.ok("status").field("state"), "running")
 

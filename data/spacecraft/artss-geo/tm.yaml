@@ -68,6 +68,7 @@ parameters:
         - {raw: 10, state: NOT_ARMED}
         - {raw: 11, state: ARM_EXPIRED}
         - {raw: 12, state: SIM_STATE}
+        - {raw: 13, state: QUEUE_FULL}
   - name: TC_ARMED
     description: Opcode of the critical command currently armed (0 none)
     source: TC.ARMED
@@ -1211,3 +1212,84 @@ parameters:
     type: unsigned
     unit: W
     calibration: {poly: [0, 0.1]}
+  # The space link (docs/link.md): what the spacecraft's receiver made of the uplink. Counters
+  # wrap at 65536; in the packet profile only LINK_TC_SKIPPED moves.
+  - name: LINK_CLTU_OK
+    description: CLTUs received whole (tail sequence or last good codeblock)
+    source: LINK.CLTU_OK
+    word: 222
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: LINK_CLTU_REJ
+    description: CLTUs abandoned (no decodable codeblock, too long)
+    source: LINK.CLTU_REJ
+    word: 224
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: LINK_FRAME_OK
+    description: TC frames accepted by the FARM (AD, BD and BC)
+    source: LINK.FRAME_OK
+    word: 226
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: LINK_FRAME_REJ
+    description: TC frames refused (frame checks or FARM discards)
+    source: LINK.FRAME_REJ
+    word: 228
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: LINK_LAST_REJECT
+    description: Reason of the last CLTU or TC frame refusal
+    source: LINK.LAST_REJECT
+    word: 230
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NONE}
+        - {raw: 1, state: SHORT}
+        - {raw: 2, state: LENGTH}
+        - {raw: 3, state: LONG}
+        - {raw: 4, state: CRC}
+        - {raw: 5, state: VERSION}
+        - {raw: 6, state: SCID}
+        - {raw: 7, state: VCID}
+        - {raw: 8, state: SEGMENT}
+        - {raw: 20, state: CLTU_BCH}
+        - {raw: 21, state: CLTU_LONG}
+        - {raw: 30, state: FARM_WAIT}
+        - {raw: 31, state: FARM_AHEAD}
+        - {raw: 32, state: FARM_BEHIND}
+        - {raw: 33, state: FARM_LOCKOUT}
+        - {raw: 34, state: FARM_DISCARD}
+        - {raw: 35, state: FARM_BC}
+        - {raw: 40, state: NOT_PACKETS}
+  - name: LINK_FARM_STATE
+    description: FARM-1 state of the TC virtual channel
+    source: LINK.FARM_STATE
+    word: 231
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 1, state: OPEN}
+        - {raw: 2, state: WAIT}
+        - {raw: 3, state: LOCKOUT}
+  - name: LINK_FARM_VR
+    description: FARM-1 receiver frame sequence number V(R)
+    source: LINK.FARM_VR
+    word: 232
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: LINK_TC_SKIPPED
+    description: Octets of the TC streams skipped while looking for a packet or a CLTU
+    source: LINK.TC_SKIPPED
+    word: 233
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}

@@ -14,6 +14,7 @@
 #include "console/con_users.h"
 #include "ctl/ctl_server.h"
 #include "iface/ttc.h"
+#include "tmtc/tms.h"
 #include "iface/xpd.h"
 #include "kernel/sim.h"
 #include "models/registry.h"
@@ -217,10 +218,17 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
     printf("  epoch %s, %d models, %d pool entries\n", utc, c->nmodels, c->pool.count);
     printf("  control port   %s:%u   (artss-cli --port %u)\n", srv->host, srv->port, srv->port);
     if (ttc != NULL) {
-        printf("  telemetry      %s:%u   (CCSDS TM packets: artss-tmdump --connect %s:%u)\n",
-               ttc->tm.host, ttc->tm.port, ttc->tm.host, ttc->tm.port);
-        printf("  telecommands   %s:%u   (CCSDS TC packets: artss-tcsend --to %s:%u)\n",
-               ttc->tc.host, ttc->tc.port, ttc->tc.host, ttc->tc.port);
+        const char *prof = lk_kind_name(c->tms->link.prof.kind);
+        if (ttc->tm.udp)
+            printf("  telemetry      udp -> %s:%u   (profile %s: one %s per datagram)\n",
+                   ttc->tm.host, ttc->tm.port, prof,
+                   ttc->framed ? "TM transfer frame" : "TM packet");
+        else
+            printf("  telemetry      %s:%u   (profile %s: artss-tmdump --connect %s:%u)\n",
+                   ttc->tm.host, ttc->tm.port, prof, ttc->tm.host, ttc->tm.port);
+        printf("  telecommands   %s%s:%u   (profile %s: artss-tcsend --to %s%s:%u)\n",
+               ttc->tc.udp ? "udp " : "", ttc->tc.host, ttc->tc.port, prof,
+               ttc->tc.udp ? "udp:" : "", ttc->tc.host, ttc->tc.port);
     } else {
         printf("  telemetry      none (spacecraft %s has no tm.yaml and tc.yaml)\n",
                c->cfg.sc->name);
@@ -290,9 +298,12 @@ int main(int argc, char **argv)
     for (int i = 1; i < 4; i++) {
         char h2[64];
         uint16_t p2;
-        if (cfg_parse_addr(endpoint(&o, s->core, i), h2, sizeof(h2), &p2) != 0) {
-            fprintf(stderr, "artss: --%s '%s': expected HOST:PORT\n", addr_names[i],
-                    endpoint(&o, s->core, i));
+        bool udp;
+        if ((i == 3
+                 ? cfg_parse_addr(endpoint(&o, s->core, i), h2, sizeof(h2), &p2)
+                 : cfg_parse_link_addr(endpoint(&o, s->core, i), &udp, h2, sizeof(h2), &p2)) != 0) {
+            fprintf(stderr, "artss: --%s '%s': expected %sHOST:PORT\n", addr_names[i],
+                    endpoint(&o, s->core, i), i == 3 ? "" : "[tcp:|udp:]");
             return 2;
         }
     }

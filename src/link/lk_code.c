@@ -1,0 +1,75 @@
+/* Attached sync marker, randomisers and BCH(63,56) (see lk_code.h). */
+#include "link/lk_code.h"
+
+/* Fibonacci LFSR shifting right: the output is bit 0, the feedback taps are the polynomial's
+ * terms below x^8 seen from the output side (tm: 0 3 5 7, tc: 0 1 2 3 4 6). */
+static void randomise(uint8_t *buf, size_t n, unsigned taps)
+{
+    /* 255 bits is the period, so the octets repeat every 255: no state beyond the frame. */
+    unsigned lfsr = 0xFF;
+    for (size_t i = 0; i < n; i++) {
+        unsigned byte = 0;
+        for (int b = 0; b < 8; b++) {
+            byte = (byte << 1) | (lfsr & 1u);
+            unsigned t = lfsr & taps, fb = 0;
+            for (; t != 0; t &= t - 1)
+                fb ^= 1u;
+            lfsr = (lfsr >> 1) | (fb << 7);
+        }
+        buf[i] ^= (uint8_t)byte;
+    }
+}
+
+void lk_tm_randomise(uint8_t *buf, size_t n)
+{
+    randomise(buf, n, (1u << 0) | (1u << 3) | (1u << 5) | (1u << 7));
+}
+
+void lk_tc_randomise(uint8_t *buf, size_t n)
+{
+    randomise(buf, n, (1u << 0) | (1u << 1) | (1u << 2) | (1u << 3) | (1u << 4) | (1u << 6));
+}
+
+/* Remainder (7 bits) of the 56 information bits times x^7 divided by g(x); g without its x^7 term
+ * is x^6 + x^2 + 1 = 0x45. */
+static unsigned bch_remainder(const uint8_t info[LK_BCH_INFO])
+{
+    unsigned r = 0;
+    for (int i = 0; i < LK_BCH_INFO; i++)
+        for (int b = 7; b >= 0; b--) {
+            unsigned fb = ((r >> 6) ^ ((unsigned)info[i] >> b)) & 1u;
+            r = (r << 1) & 0x7Fu;
+            if (fb)
+                r ^= 0x45u;
+        }
+    return r;
+}
+
+uint8_t lk_bch_parity(const uint8_t info[LK_BCH_INFO])
+{
+    return (uint8_t)((~bch_remainder(info) & 0x7Fu) << 1);
+}
+
+int lk_bch_decode(uint8_t block[LK_BCH_BLOCK])
+{
+    /* The code is linear and the complement cancels in the XOR, so the syndrome of a block with
+     * one error is the remainder of that error alone. */
+    unsigned syn = ((unsigned)(block[7] ^ lk_bch_parity(block)) >> 1) & 0x7Fu;
+    if (syn == 0)
+        return 0;
+    for (int j = 0; j < 7; j++)
+        if (syn == (1u << j)) { /* the error is in parity bit j (bit j+1 of the octet) */
+            block[7] ^= (uint8_t)(1u << (j + 1));
+            return 1;
+        }
+    uint8_t e[LK_BCH_INFO] = {0};
+    for (int i = 0; i < LK_BCH_INFO * 8; i++) {
+        e[i / 8] = (uint8_t)(0x80u >> (i % 8));
+        if (bch_remainder(e) == syn) {
+            block[i / 8] ^= e[i / 8];
+            return 1;
+        }
+        e[i / 8] = 0;
+    }
+    return -1;
+}
