@@ -8,6 +8,7 @@
 #include "models/aocs/aocs_models.h"
 #include "models/eps/eps_model.h"
 #include "models/fdm/fdm_model.h"
+#include "models/link/lnk_model.h"
 #include "models/payload/pld_model.h"
 #include "models/tcrs/tcrs_model.h"
 #include "models/thermal/thm_model.h"
@@ -19,6 +20,8 @@ static const struct model_def *const models[] = {
     &akm_model,
     /* EPS, thermal, TC&R, payload */
     &eps_model, &thermal_model, &tcrs_model, &payload_model,
+    /* the space link's training faults */
+    &link_model,
     NULL, /* keeps the table non-empty; models are added above this line */
 };
 

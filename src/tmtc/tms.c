@@ -134,6 +134,10 @@ int tms_bind(struct tms *t, const struct sim_core *c, char *err, size_t errlen)
         tcdb_check_handlers(t->tcdb, have_handler, (void *)c, err, errlen) != 0 ||
         tm_fmt_init(&t->fmt, t->tmdb, &c->pool, err, errlen) != 0)
         return -1;
+    const char *anom[4] = {"LINK.ANOM_TM_LOSS", "LINK.ANOM_TM_CORRUPT", "LINK.ANOM_TC_LOSS",
+                           "LINK.ANOM_LOCKOUT"};
+    for (int i = 0; i < 4; i++)
+        t->anom[i] = pool_find(&c->pool, anom[i]);
     return 0;
 }
 
@@ -201,10 +205,32 @@ static void link_publish(struct tms *t, struct pool *pool, int64_t t_ns)
 
 /* ccsds profile, end of a tick: no packet waits in a half-filled frame, and at least one frame
  * goes out every subsystem tick, so that the ground always has a fresh CLCW. */
+/* New faults the link model asks for (its totals grow; what was taken is remembered). */
+static void take_anomalies(struct tms *t, const struct sim_core *c)
+{
+    uint32_t *counts[3] = {&t->link.drop_tm, &t->link.corrupt_tm, &t->link.drop_tc};
+    for (int i = 0; i < 4; i++) {
+        if (t->anom[i] < 0)
+            continue;
+        double v = pool_get(&c->pool, t->anom[i]);
+        if (!(v > t->anom_taken[i]))
+            continue;
+        double more = v - t->anom_taken[i];
+        t->anom_taken[i] = v;
+        if (i < 3) {
+            *counts[i] += (uint32_t)more;
+        } else {
+            t->link.farm.lockout = true;
+            t->link.farm.state = LK_FARM_LOCKOUT;
+        }
+    }
+}
+
 static void link_tick(struct tms *t, const struct sim_core *c)
 {
     if (t->fring == NULL)
         return;
+    take_anomalies(t, c);
     if (t->tmdb != NULL && t->nqueue < TMS_QUEUE)
         lk_farm_buffer_free(&t->link.farm);
     for (int vc = 0; vc < LK_VC_N; vc++)

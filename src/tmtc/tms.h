@@ -49,6 +49,7 @@ struct tms {
     struct tm_pool_ids tmi;
     struct tc_pool_ids tci;
     struct tms_link_ids lki;
+    pool_id anom[4];     /* LINK.ANOM_* of the link model, -1 without it */
     int64_t tai_1958_ns; /* TAI nanoseconds from 1958-01-01 to the scenario epoch (CUC time) */
     /* State (plain data). */
     struct lk_link link; /* the profile, and in the ccsds profile the spacecraft's link end */
@@ -64,6 +65,7 @@ struct tms {
     uint64_t next_fseq;
     uint64_t fseq_at_subtick;
     bool put_this_tick[LK_VC_N];
+    double anom_taken[4];
 };
 
 /* Loads <spacecraft_dir>/tm.yaml, tc.yaml and the link profile (link.yaml, or link-VARIANT.yaml;

@@ -178,9 +178,29 @@ static void telemetry(FILE *o, const struct tmdb *tm)
                 "IntegerDataEncoding sizeInBits=\"%d\" encoding=\"unsigned\"/></" NS
                 "IntegerParameterType>\n",
                 uint_sizes[k], uint_sizes[k]);
+    /* The CUC as one 48-bit count of 2^-16 s from the CCSDS epoch (P-field 0x1E, implicit). */
+    fprintf(o, "    <" NS "AbsoluteTimeParameterType name=\"CUC_TIME_T\" shortDescription=\"CUC "
+               "4+2 octets, P-field 0x1E (not transmitted)\">\n"
+               "      <" NS "Encoding scale=\"0.0000152587890625\" offset=\"0\" units=\"seconds\">"
+               "<" NS "IntegerDataEncoding sizeInBits=\"48\" encoding=\"unsigned\"/></" NS
+               "Encoding>\n      <" NS "ReferenceTime><" NS "Epoch>TAI</" NS "Epoch></" NS
+               "ReferenceTime>\n    </" NS "AbsoluteTimeParameterType>\n");
+    /* The packet error control, checked by the ground over the whole packet before it. */
+    fprintf(o, "    <" NS "IntegerParameterType name=\"PEC_T\" signed=\"false\"><" NS
+               "IntegerDataEncoding sizeInBits=\"16\" encoding=\"unsigned\"><" NS
+               "ErrorDetectCorrect><" NS "CRC width=\"16\" reference=\"start\" "
+               "bitsFromReference=\"0\"><" NS "Polynomial>1021</" NS "Polynomial><" NS
+               "InitRemainder>FFFF</" NS "InitRemainder><" NS "FinalXOR>0000</" NS "FinalXOR></" NS
+               "CRC></" NS "ErrorDetectCorrect></" NS "IntegerDataEncoding></" NS
+               "IntegerParameterType>\n");
     for (int i = 0; i < tm->nparams; i++)
         param_type(o, &tm->p[i]);
     fprintf(o, "    </" NS "ParameterTypeSet>\n    <" NS "ParameterSet>\n");
+    fprintf(o,
+            "    <" NS "Parameter name=\"PACKET_TIME\" parameterTypeRef=\"CUC_TIME_T\" "
+            "shortDescription=\"Sampling time of the packet (TAI)\"/>\n"
+            "    <" NS "Parameter name=\"PACKET_CRC\" parameterTypeRef=\"PEC_T\" "
+            "shortDescription=\"Packet error control: CRC-16-CCITT of all octets before it\"/>\n");
     for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
         fprintf(o,
                 "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
@@ -217,6 +237,7 @@ static void telemetry(FILE *o, const struct tmdb *tm)
                "      <" NS "EntryList>\n");
     for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
         entry(o, tm_hdr[k].name, tm_hdr[k].offset);
+    entry(o, "PACKET_TIME", CCSDS_PRIMARY_LEN * 8);
     fprintf(o, "      </" NS "EntryList>\n    </" NS "SequenceContainer>\n");
 
     fprintf(o, "    <" NS "SequenceContainer name=\"MinorFrame\" "
@@ -227,6 +248,7 @@ static void telemetry(FILE *o, const struct tmdb *tm)
     for (int i = 0; i < tm->nparams; i++)
         if (tm->p[i].prime)
             entry(o, tm->p[i].name, param_bits(&tm->p[i]));
+    entry(o, "PACKET_CRC", (TM_PKT_FRAME_LEN - 2) * 8);
     fprintf(o, "      </" NS "EntryList>\n");
     char apid[8];
     snprintf(apid, sizeof(apid), "%d", TM_APID_FRAME);
@@ -415,7 +437,49 @@ static void commands(FILE *o, const struct tmdb *tm, const struct tcdb *tc)
     fprintf(o, "    </" NS "MetaCommandSet>\n  </" NS "CommandMetaData>\n");
 }
 
-int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *err, size_t errlen)
+static void ancillary(FILE *o, const char *name, const char *fmt, unsigned v)
+{
+    fprintf(o, "    <" NS "AncillaryData name=\"%s\">", name);
+    fprintf(o, fmt, v);
+    fprintf(o, "</" NS "AncillaryData>\n");
+}
+
+/* The link below the packets: XTCE has no transfer-frame model, so the settings a ground system
+ * needs are name/value pairs (docs/ground-systems.md lists them). */
+static void link_settings(FILE *o, const struct lk_profile *p)
+{
+    fprintf(o, "  <" NS "AncillaryDataSet>\n");
+    fprintf(o, "    <" NS "AncillaryData name=\"link.profile\">%s</" NS "AncillaryData>\n",
+            lk_kind_name(p->kind));
+    fprintf(o, "    <" NS "AncillaryData name=\"packet.crc\">CRC-16-CCITT poly 0x1021 init 0xFFFF, "
+               "no reflection, no final XOR, over the whole packet; last 2 octets of every TM and "
+               "TC packet</" NS "AncillaryData>\n");
+    fprintf(o,
+            "    <" NS "AncillaryData name=\"packet.time\">CUC P-field 0x1E: 4 coarse + 2 "
+            "fine octets, TAI from 1958-01-01T00:00:00, not transmitted</" NS "AncillaryData>\n");
+    if (p->kind == LK_PROFILE_CCSDS) {
+        ancillary(o, "ccsds.spacecraft_id", "%u", p->scid);
+        ancillary(o, "ccsds.tm.frame_length", "%u", p->tm_frame_len);
+        fprintf(o,
+                "    <" NS "AncillaryData name=\"ccsds.tm.asm\">1ACFFC1D</" NS "AncillaryData>\n");
+        ancillary(o, "ccsds.tm.ocf", "%u", p->tm_ocf);
+        ancillary(o, "ccsds.tm.fecf", "%u", p->tm_fecf);
+        ancillary(o, "ccsds.tm.randomise", "%u", p->tm_randomise);
+        ancillary(o, "ccsds.tm.vc_hk", "%u", p->vc_hk);
+        ancillary(o, "ccsds.tm.vc_dwell", "%u", p->vc_dwell);
+        ancillary(o, "ccsds.tm.vc_idle", "%u", p->vc_idle);
+        ancillary(o, "ccsds.tc.vc", "%u", p->tc_vc);
+        ancillary(o, "ccsds.tc.segment_header", "%u", p->tc_segment_header);
+        ancillary(o, "ccsds.tc.fecf", "%u", p->tc_fecf);
+        ancillary(o, "ccsds.tc.randomise", "%u", p->tc_randomise);
+        ancillary(o, "ccsds.tc.frame_max", "%u", p->tc_frame_max);
+        ancillary(o, "ccsds.tc.farm_window", "%u", p->farm_window);
+    }
+    fprintf(o, "  </" NS "AncillaryDataSet>\n");
+}
+
+int xtce_export(const struct tmdb *tm, const struct tcdb *tc, const struct lk_profile *link,
+                FILE *out, char *err, size_t errlen)
 {
     fprintf(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     fprintf(out,
@@ -426,6 +490,8 @@ int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *e
             "<" NS "SpaceSystem xmlns:xtce=\"http://www.omg.org/spec/XTCE/20180204\" "
             "name=\"%s\">\n",
             tm->spacecraft[0] != '\0' ? tm->spacecraft : "ARTSS");
+    if (link != NULL)
+        link_settings(out, link);
     fprintf(out,
             "  <" NS "Header version=\"%s\" "
             "classification=\"NotClassified\" validationStatus=\"Working\"/>\n",
@@ -441,15 +507,15 @@ int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *e
     return 0;
 }
 
-int xtce_export_file(const struct tmdb *tm, const struct tcdb *tc, const char *path, char *err,
-                     size_t errlen)
+int xtce_export_file(const struct tmdb *tm, const struct tcdb *tc, const struct lk_profile *link,
+                     const char *path, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "w");
     if (f == NULL) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
         return -1;
     }
-    int rc = xtce_export(tm, tc, f, err, errlen);
+    int rc = xtce_export(tm, tc, link, f, err, errlen);
     if (fclose(f) != 0 && rc == 0) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
         rc = -1;

@@ -7,13 +7,16 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "link/lk_profile.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
 
-/* Writes one SpaceSystem document to out. tc may be NULL (telemetry only). Returns 0, or -1 with
- * a reason when writing fails. */
-int xtce_export(const struct tmdb *tm, const struct tcdb *tc, FILE *out, char *err, size_t errlen);
-int xtce_export_file(const struct tmdb *tm, const struct tcdb *tc, const char *path, char *err,
-                     size_t errlen);
+/* Writes one SpaceSystem document to out. tc may be NULL (telemetry only); link, when given, adds
+ * the link profile's settings as AncillaryData. Returns 0, or -1 with a reason when writing
+ * fails. */
+int xtce_export(const struct tmdb *tm, const struct tcdb *tc, const struct lk_profile *link,
+                FILE *out, char *err, size_t errlen);
+int xtce_export_file(const struct tmdb *tm, const struct tcdb *tc, const struct lk_profile *link,
+                     const char *path, char *err, size_t errlen);
 
 #endif

@@ -4,7 +4,7 @@
 # `models`; its parameters are the section of the same name. Units are SI unless a key says so.
 name: artss-geo
 description: Geostationary communications satellite, momentum-bias three-axis stabilised
-models: [fdm, esa, rma, ssa, hsa, ace, ryt, mwa, cps, akm, eps, thermal, tcrs, payload]
+models: [fdm, esa, rma, ssa, hsa, ace, ryt, mwa, cps, akm, eps, thermal, tcrs, payload, link]
 
 # Flight dynamics (docs/models/fdm.md). Body axes: x roll (east on station, along velocity),
 # y pitch (south, negative orbit normal), z yaw (nadir). Values are of a 1990s ~1500 kg

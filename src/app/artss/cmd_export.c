@@ -11,14 +11,18 @@
 #include "subcmd.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
+#include "link/lk_profile.h"
 #include "tmtc/xtce.h"
 
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: artss export xtce [--spacecraft NAME] [--data-dir DIR] [-o FILE]\n"
-            "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document.\n"
+            "usage: artss export xtce [--spacecraft NAME] [--link VARIANT] [--data-dir DIR] "
+            "[-o FILE]\n"
+            "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document, with the\n"
+            "link profile (link.yaml, or link-VARIANT.yaml) as ancillary data.\n"
             "  --spacecraft NAME  spacecraft to export (default: artss-geo)\n"
+            "  --link VARIANT     link profile variant, as a scenario's link: (e.g. ccsds)\n"
             "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else %s)\n"
             "  -o, --output FILE  where to write (default: standard output)\n"
             "usage: artss export FILE --params A,B,... [--from T] [--to T] [--every SECONDS] "
@@ -35,10 +39,11 @@ static int export_xtce(int argc, char **argv)
         {"spacecraft", required_argument, NULL, 's'},
         {"data-dir", required_argument, NULL, 'd'},
         {"output", required_argument, NULL, 'o'},
+        {"link", required_argument, NULL, 'l'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *sc = "artss-geo", *dir = cfg_default_data_dir(), *out = NULL;
+    const char *sc = "artss-geo", *dir = cfg_default_data_dir(), *out = NULL, *link = NULL;
     int ch;
     optind = 1;
     while ((ch = getopt_long(argc, argv, "o:h", longs, NULL)) != -1) {
@@ -52,6 +57,9 @@ static int export_xtce(int argc, char **argv)
         case 'o':
             out = optarg;
             break;
+        case 'l':
+            link = optarg;
+            break;
         case 'h':
             usage(stdout);
             return 0;
@@ -60,7 +68,9 @@ static int export_xtce(int argc, char **argv)
             return 2;
         }
     }
-    char tm_path[1024], tc_path[1024], err[600];
+    char tm_path[1024], tc_path[1024], sc_dir[1024], err[800];
+    struct lk_profile prof;
+    snprintf(sc_dir, sizeof(sc_dir), "%s/spacecraft/%s", dir, sc);
     snprintf(tm_path, sizeof(tm_path), "%s/spacecraft/%s/tm.yaml", dir, sc);
     snprintf(tc_path, sizeof(tc_path), "%s/spacecraft/%s/tc.yaml", dir, sc);
     struct tmdb *tm = calloc(1, sizeof(*tm));
@@ -72,8 +82,9 @@ static int export_xtce(int argc, char **argv)
                tcdb_load(tc_path, tc, err, sizeof(err)) != 0 ||
                tcdb_check_tm(tc, tm, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss export: %s\n", err);
-    } else if ((out != NULL ? xtce_export_file(tm, tc, out, err, sizeof(err))
-                            : xtce_export(tm, tc, stdout, err, sizeof(err))) != 0) {
+    } else if (lk_profile_load(sc_dir, link, &prof, err, sizeof(err)) != 0 ||
+               (out != NULL ? xtce_export_file(tm, tc, &prof, out, err, sizeof(err))
+                            : xtce_export(tm, tc, &prof, stdout, err, sizeof(err))) != 0) {
         fprintf(stderr, "artss export: %s\n", err);
     } else {
         rc = 0;

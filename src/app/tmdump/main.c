@@ -8,7 +8,13 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include "dump.h"
+#include "config/cfg.h"
+#include "link/lk_demux.h"
 #include "ctl/ctl_client.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
@@ -23,6 +29,9 @@ static void usage(FILE *o)
             "frame counters, sequence counts) and prints engineering values.\n"
             "  --file F            read concatenated packets from file F ('-' = stdin)\n"
             "  --connect H:P       read from the TCP telemetry port H:P (e.g. 127.0.0.1:5101)\n"
+            "  --udp H:P           receive telemetry datagrams on H:P (artss --tm udp:H:P)\n"
+            "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
+            "                      link.yaml); profile ccsds reads TM transfer frames\n"
             "  --db DIR            directory holding tm.yaml (and tc.yaml)\n"
             "  --spacecraft NAME   use DATA/spacecraft/NAME (default artss-geo); DATA is\n"
             "                      $ARTSS_DATA_DIR or %s\n"
@@ -48,6 +57,52 @@ static int open_tcp(const char *hostport)
     return fd;
 }
 
+static int open_udp(const char *hostport)
+{
+    char host[64];
+    uint16_t port;
+    struct sockaddr_in sa;
+    memset(&sa, 0, sizeof(sa));
+    sa.sin_family = AF_INET;
+    if (cfg_parse_addr(hostport, host, sizeof(host), &port) != 0 ||
+        inet_pton(AF_INET, strcmp(host, "localhost") == 0 ? "127.0.0.1" : host, &sa.sin_addr) !=
+            1) {
+        fprintf(stderr, "artss-tmdump: --udp '%s': expected IPv4-HOST:PORT\n", hostport);
+        return -1;
+    }
+    sa.sin_port = htons(port);
+    int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd < 0 || bind(fd, (struct sockaddr *)&sa, sizeof(sa)) != 0) {
+        fprintf(stderr, "artss-tmdump: udp %s: %s\n", hostport, strerror(errno));
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* Frames decoded: each rebuilt packet goes to the packet decoder whole. */
+static void on_packet(void *ctx, unsigned vcid, const uint8_t *pkt, size_t n)
+{
+    (void)vcid;
+    dump_feed(ctx, pkt, n);
+}
+
+static void on_problem(void *ctx, uint64_t off, const char *what)
+{
+    struct dump *d = ctx;
+    fprintf(d->out, "BAD at byte %llu: %s\n", (unsigned long long)off, what);
+}
+
+/* The simulator's one-line refusal when the port has all its clients. */
+static bool refused(const uint8_t *b, size_t n)
+{
+    if (n < 7 || memcmp(b, "ARTSS: ", 7) != 0)
+        return false;
+    fprintf(stderr, "artss-tmdump: %.*s", (int)n, (const char *)b);
+    return true;
+}
+
 static void list_params(const struct tmdb *db)
 {
     printf("%-4s %-16s %-5s %-4s %-5s %-8s %-22s %s\n", "num", "name", "word", "bit", "bits",
@@ -70,6 +125,7 @@ static void list_params(const struct tmdb *db)
 int main(int argc, char **argv)
 {
     const char *file = NULL, *connect_to = NULL, *dbdir = NULL, *sc = "artss-geo", *xtce = NULL;
+    const char *udp = NULL, *link = NULL;
     bool major = false, raw = false, quiet = false, list = false;
     long count = -1;
     for (int i = 1; i < argc; i++) {
@@ -82,6 +138,10 @@ int main(int argc, char **argv)
             file = argv[++i];
         } else if (strcmp(a, "--connect") == 0 && more) {
             connect_to = argv[++i];
+        } else if (strcmp(a, "--udp") == 0 && more) {
+            udp = argv[++i];
+        } else if (strcmp(a, "--link") == 0 && more) {
+            link = argv[++i];
         } else if (strcmp(a, "--db") == 0 && more) {
             dbdir = argv[++i];
         } else if (strcmp(a, "--spacecraft") == 0 && more) {
@@ -118,8 +178,10 @@ int main(int argc, char **argv)
         return 2;
     }
     int rc = 2;
+    struct lk_profile prof;
     snprintf(path, sizeof(path), "%s/tm.yaml", dir);
-    if (tmdb_load(path, db, err, sizeof(err)) != 0) {
+    if (tmdb_load(path, db, err, sizeof(err)) != 0 ||
+        lk_profile_load(dir, link, &prof, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss-tmdump: %s\n", err);
         goto out;
     }
@@ -132,20 +194,22 @@ int main(int argc, char **argv)
         snprintf(path, sizeof(path), "%s/tc.yaml", dir);
         if (tcdb_load(path, tc, err, sizeof(err)) != 0 ||
             tcdb_check_tm(tc, db, err, sizeof(err)) != 0 ||
-            xtce_export_file(db, tc, xtce, err, sizeof(err)) != 0) {
+            xtce_export_file(db, tc, &prof, xtce, err, sizeof(err)) != 0) {
             fprintf(stderr, "artss-tmdump: %s\n", err);
             goto out;
         }
         rc = 0;
         goto out;
     }
-    if ((file == NULL) == (connect_to == NULL)) {
-        fprintf(stderr, "artss-tmdump: give one of --file or --connect (see --help)\n");
+    if ((file != NULL) + (connect_to != NULL) + (udp != NULL) != 1) {
+        fprintf(stderr, "artss-tmdump: give one of --file, --connect or --udp (see --help)\n");
         goto out;
     }
     int fd = -1;
     if (connect_to != NULL)
         fd = open_tcp(connect_to);
+    else if (udp != NULL)
+        fd = open_udp(udp);
     else if (strcmp(file, "-") == 0)
         fd = 0;
     else if ((fd = open(file, O_RDONLY)) < 0)
@@ -159,11 +223,18 @@ int main(int argc, char **argv)
     d->major = major;
     d->raw = raw;
     d->quiet = quiet;
+    struct lk_demux *dm = NULL;
+    if (prof.kind == LK_PROFILE_CCSDS) {
+        if ((dm = malloc(sizeof(*dm))) == NULL)
+            goto out;
+        lk_demux_init(dm, &prof, on_packet, on_problem, d);
+    }
     uint8_t chunk[4096];
+    uint64_t total_read = 0;
     rc = 0;
     for (;;) {
         /* Read at most one frame packet at a time when counting, so the count stops exactly. */
-        size_t want = count >= 0 ? TM_PKT_FRAME_LEN : sizeof(chunk);
+        size_t want = count >= 0 && dm == NULL && udp == NULL ? TM_PKT_FRAME_LEN : sizeof(chunk);
         ssize_t n = read(fd, chunk, want);
         if (n < 0 && errno == EINTR)
             continue;
@@ -174,9 +245,31 @@ int main(int argc, char **argv)
         }
         if (n == 0)
             break;
-        dump_feed(d, chunk, (size_t)n);
+        bool first = total_read == 0;
+        total_read += (uint64_t)n;
+        if (first && refused(chunk, (size_t)n)) {
+            rc = 2;
+            break;
+        }
+        if (dm != NULL && udp != NULL)
+            lk_demux_frame(dm, chunk, (size_t)n, dm->frames);
+        else if (dm != NULL)
+            lk_demux_stream(dm, chunk, (size_t)n);
+        else
+            dump_feed(d, chunk, (size_t)n);
         if (count >= 0 && d->packets >= (uint64_t)count)
             break;
+    }
+    if (dm != NULL) {
+        d->bad += dm->bad_frames;
+        d->gaps += dm->mc_missing > 0 ? 1 : 0;
+        d->skipped_bytes += dm->skipped;
+        printf("frames: %llu (%llu idle), bad %llu, missing %llu, octets skipped %llu, last "
+               "CLCW 0x%08X\n",
+               (unsigned long long)dm->frames, (unsigned long long)dm->idle_frames,
+               (unsigned long long)dm->bad_frames, (unsigned long long)dm->mc_missing,
+               (unsigned long long)dm->skipped, (unsigned)dm->last_clcw);
+        free(dm);
     }
     fflush(stdout);
     if (count < 0 || d->packets < (uint64_t)count)

@@ -1,0 +1,1 @@
+target_sources(artss_core PRIVATE lnk_model.c)
