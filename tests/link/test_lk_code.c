@@ -33,7 +33,10 @@ static void test_randomisers_period_and_involution(void **st)
     for (int p = 1; p < 255; p++)
         assert_true(memcmp(z, z + p, 255) != 0);
     assert_true(memcmp(z, tc, 255) != 0); /* two different polynomials */
-    assert_int_equal(tc[0], 0xFF);        /* both start from the all-ones state */
+    /* 231.0-B-3 section 6 gives the TC sequence's first 40 bits: 1111 1111 0011 1001 1001 1110
+     * 0101 1010 0110 1000 ... */
+    const uint8_t tc40[5] = {0xFF, 0x39, 0x9E, 0x5A, 0x68};
+    assert_memory_equal(tc, tc40, 5);
     for (size_t i = 0; i < sizeof(d); i++)
         d[i] = (uint8_t)(i * 37u);
     uint8_t e[600];

@@ -10,3 +10,7 @@ set_tests_properties(system_control PROPERTIES LABELS "system" ENVIRONMENT "${_e
 add_test(NAME system_link COMMAND ${PYTHON3} -m unittest -v test_link
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_link PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)
+add_test(NAME system_ccsds_ground COMMAND ${PYTHON3} -m unittest -v test_ccsds_ground
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_ccsds_ground PROPERTIES LABELS "system;link" ENVIRONMENT "${_env}"
+                     TIMEOUT 300)
