@@ -14,3 +14,9 @@ add_test(NAME system_ccsds_ground COMMAND ${PYTHON3} -m unittest -v test_ccsds_g
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_ccsds_ground PROPERTIES LABELS "system;link" ENVIRONMENT "${_env}"
                      TIMEOUT 300)
+# Hostile input on the TTC link (issue 18 defects 3, 4, 11); registered here until the hostile
+# suite's own CMakeLists.txt takes tests/hostile/test_*.py.
+add_test(NAME hostile_ttc_link COMMAND ${PYTHON3} -m unittest -v test_ttc_link
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/hostile)
+set_tests_properties(hostile_ttc_link PROPERTIES LABELS "system;hostile" ENVIRONMENT "${_env}"
+                     TIMEOUT 300)
