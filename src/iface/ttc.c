@@ -141,7 +141,7 @@ static size_t take_cltus(struct ttc_client *c, struct tms *tms, struct sim_core 
             tms_submit_cltu(tms, core, running, c->rx.info, c->rx.ninfo, c->conn.peer, &s->log);
         } else if (ev != LK_CLTU_MORE) {
             c->cltus++;
-            tms_link_cltu_lost(tms, core, ev, c->conn.peer, &s->log);
+            tms_link_cltu_lost(tms, core, (int)ev, c->conn.peer, &s->log);
         }
     }
     if (c->rx.skipped > skipped0)

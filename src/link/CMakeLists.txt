@@ -3,4 +3,4 @@
 # packet stream synchroniser of the packet profile, and the link profile loaded from spacecraft
 # data (docs/link.md).
 target_sources(artss_core PRIVATE lk_code.c lk_tmframe.c lk_tcframe.c lk_cltu.c lk_farm.c
-               lk_pktsync.c lk_profile.c lk_link.c lk_demux.c)
+               lk_pktsync.c lk_profile.c lk_link.c lk_demux.c lk_pus.c)

@@ -17,8 +17,13 @@ struct y_tc {
     int64_t *vc, *frame_max, *window;
     int *segment_header, *fecf, *randomise;
 };
+struct y_pus {
+    int64_t *time_report_frames;
+};
 struct y_link {
     int kind;
+    int *pus;
+    struct y_pus *pus_opts;
     int64_t *scid;
     struct y_tm *tm;
     struct y_tc *tc;
@@ -53,7 +58,14 @@ static const cyaml_schema_field_t y_tc_fields[] = {
     Y_BOOL("randomise", struct y_tc, randomise),
     CYAML_FIELD_END,
 };
+static const cyaml_schema_field_t y_pus_fields[] = {
+    Y_INT("time_report_frames", struct y_pus, time_report_frames),
+    CYAML_FIELD_END,
+};
 static const cyaml_schema_field_t y_link_fields[] = {
+    Y_BOOL("pus", struct y_link, pus),
+    CYAML_FIELD_MAPPING_PTR("pus_services", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_link,
+                            pus_opts, y_pus_fields),
     CYAML_FIELD_ENUM("profile", CYAML_FLAG_STRICT, struct y_link, kind, y_kinds,
                      CYAML_ARRAY_LEN(y_kinds)),
     Y_INT("spacecraft_id", struct y_link, scid),
@@ -79,6 +91,7 @@ void lk_profile_default(struct lk_profile *p)
     p->tc_segment_header = p->tc_fecf = true;
     p->tc_frame_max = LK_TCF_MAX;
     p->farm_window = 10;
+    p->pus_time_every = 8; /* 16 s */
 }
 
 /* Takes an optional integer: absent keeps *dst, present must lie in lo..hi. */
@@ -107,8 +120,12 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
     uint16_t v[9] = {0,          p->tm_frame_len, p->vc_hk,        p->vc_dwell,
                      p->vc_idle, p->tc_vc,        p->tc_frame_max, p->farm_window,
                      0};
-    if (opt_int(path, "spacecraft_id", y->scid, 0, 1023, &v[0], err, errlen) != 0)
+    if (opt_int(path, "spacecraft_id", y->scid, 0, 1023, &v[0], err, errlen) != 0 ||
+        (y->pus_opts != NULL &&
+         opt_int(path, "pus_services.time_report_frames", y->pus_opts->time_report_frames, 1, 1000,
+                 &p->pus_time_every, err, errlen) != 0))
         return -1;
+    opt_bool(y->pus, &p->pus);
     const struct y_tm *tm = y->tm;
     const struct y_tc *tc = y->tc;
     if (tm != NULL && (opt_int(path, "tm.frame_length", tm->frame_length, LK_TMF_MIN, LK_TMF_MAX,

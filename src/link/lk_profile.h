@@ -35,6 +35,9 @@ struct lk_profile {
     bool tc_randomise;     /* CLTU information randomised (231.0-B) */
     uint16_t tc_frame_max; /* longest TC frame accepted, octets */
     uint8_t farm_window;   /* FARM-1 sliding window width W, even, 2..254 */
+    /* PUS services 1, 3, 5, 9 and 17 (either profile). */
+    bool pus;
+    uint16_t pus_time_every; /* a TM[9,2] time report every this many minor frames */
 };
 
 /* The built-in packet profile (what a spacecraft without link.yaml gets). */

@@ -70,10 +70,42 @@ static enum tc_reject check_frame(const struct tcdb *db, const uint8_t *buf, siz
     return TC_ACCEPTED;
 }
 
+/* TC[17,1] (PUS services only): a whole, intact packet of our APID with nothing but the PUS
+ * header. */
+static bool are_you_alive(const struct tcdb *db, const uint8_t *buf, size_t len)
+{
+    struct ccsds_hdr h;
+    if (len != 13)
+        return false;
+    ccsds_hdr_get(buf, &h);
+    return ccsds_total_len(&h) == len && h.sec_hdr && h.type == 1 && h.version == 0 &&
+           h.seq_flags == 3 && h.apid == db->apid &&
+           ccsds_crc16(buf, len - 2, 0xFFFF) == ccsds_get16(buf + len - 2) &&
+           (buf[6] >> 4) == TC_PUS_VERSION && buf[7] == 17 && buf[8] == 1;
+}
+
 enum tc_reject tc_process(struct tc_state *st, const struct tcdb *db, const uint8_t *buf,
                           size_t len, const struct tc_env *env, struct tc_cmd *out)
 {
     struct ccsds_hdr h;
+    memset(out, 0, sizeof(*out));
+    if (len >= 4)
+        memcpy(out->req_id, buf, 4);
+    if (len > CCSDS_PRIMARY_LEN && (buf[0] & 0x08u))
+        out->ack = buf[CCSDS_PRIMARY_LEN] & 0x0Fu;
+    if (env->pus && are_you_alive(db, buf, len)) {
+        if (!env->running)
+            return reject(st, TC_REJ_SIM_STATE);
+        if (env->queue_full)
+            return reject(st, TC_REJ_QUEUE_FULL);
+        st->accepted++;
+        out->def = -1;
+        snprintf(out->mnemonic, sizeof(out->mnemonic), "%s", TC_MNEMONIC_17_1);
+        snprintf(out->target, sizeof(out->target), "%s", TC_TARGET_LOCAL);
+        snprintf(out->handler, sizeof(out->handler), "are_you_alive");
+        out->seq = (uint16_t)(ccsds_get16(buf + 2) & CCSDS_SEQ_MASK);
+        return TC_ACCEPTED;
+    }
     enum tc_reject r = check_frame(db, buf, len, &h);
     if (r != TC_ACCEPTED)
         return reject(st, r);
@@ -115,7 +147,6 @@ enum tc_reject tc_process(struct tc_state *st, const struct tcdb *db, const uint
         st->arm_t_ns = env->t_ns;
     }
     st->accepted++;
-    memset(out, 0, sizeof(*out));
     out->def = k;
     snprintf(out->mnemonic, sizeof(out->mnemonic), "%s", c->mnemonic);
     snprintf(out->target, sizeof(out->target), "%s", c->target);

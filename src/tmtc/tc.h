@@ -57,6 +57,7 @@ struct tc_env {
     int64_t t_ns;
     bool running;    /* false: every valid command is rejected with TC_REJ_SIM_STATE */
     bool queue_full; /* true: every valid command is rejected with TC_REJ_QUEUE_FULL */
+    bool pus;        /* PUS services on: TC[17,1] is a command too (handler are_you_alive) */
 };
 
 /* An accepted command, for routing: target "tmtc" goes to tc_execute_local(), any other target to
@@ -72,6 +73,8 @@ struct tc_cmd {
     uint32_t raw;
     double value; /* calibrated data word */
     bool critical;
+    uint8_t ack;       /* PUS acknowledgement flags asked for (0 without a secondary header) */
+    uint8_t req_id[4]; /* the request ID of its service 1 reports: packet ID, sequence control */
 };
 
 void tc_state_init(struct tc_state *st);
@@ -91,6 +94,8 @@ size_t tc_encode(uint16_t apid, uint16_t seq, bool pus, uint16_t opcode, uint32_
  * NULL/"" for none). Returns its length, or 0 with a reason in err. */
 size_t tc_build_packet(const struct tcdb *db, const char *mnemonic, const char *value, uint16_t seq,
                        uint8_t *out, size_t outlen, char *err, size_t errlen);
+
+#define TC_MNEMONIC_17_1 "PUS_ARE_YOU_ALIVE" /* the TC[17,1] of a spacecraft with PUS services */
 
 /* The handlers of target "tmtc" (for the loader) and their execution. */
 bool tc_local_handler_known(const char *handler);

@@ -26,7 +26,7 @@ int tc_execute_local(struct tc_state *tc, struct tm_state *tm, const struct tmdb
                      const struct tc_cmd *cmd, char *why, size_t whylen)
 {
     const char *h = cmd->handler;
-    if (strcmp(h, "noop") == 0 || strcmp(h, "arm") == 0)
+    if (strcmp(h, "noop") == 0 || strcmp(h, "arm") == 0 || strcmp(h, "are_you_alive") == 0)
         return 0;
     if (strcmp(h, "dwell_on") == 0) {
         if (tm_dwell_add(tm, tmdb, (int)cmd->raw, why, whylen) != 0)

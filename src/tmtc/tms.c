@@ -54,6 +54,7 @@ int tms_load(const char *dir, const char *variant, struct tms **out, char *err, 
         return -1;
     }
     lk_link_init(&t->link, &prof);
+    lk_pus_init(&t->pus, t->tcdb->apid);
     if (prof.kind == LK_PROFILE_CCSDS &&
         (t->fring = calloc(TMS_FRING, sizeof(*t->fring))) == NULL) {
         snprintf(err, errlen, "out of memory for the TM frame ring");
@@ -188,6 +189,48 @@ static struct ccsds_cuc now_cuc(const struct tms *t, const struct sim_core *c)
     return tms_cuc(t, c->t_ns);
 }
 
+/* A PUS report now, into the packet ring (and the frames) like any telemetry packet. */
+static void pus_emit(struct tms *t, const struct sim_core *c, enum lk_pus_kind k,
+                     const uint8_t *data, size_t n)
+{
+    uint8_t pkt[LK_PUS_TM_MAX];
+    size_t len = lk_pus_report(&t->pus, k, now_cuc(t, c), data, n, pkt, sizeof(pkt));
+    if (len > 0 && len <= TMS_PKT_MAX)
+        emit(t, pkt, len);
+}
+
+/* Service 1: success reports as the request's flags ask, failure reports always. */
+static void pus_verify(struct tms *t, const struct sim_core *c, const struct tc_cmd *cmd,
+                       enum lk_pus_kind k, uint16_t code)
+{
+    static const uint8_t flag[] = {LK_PUS_ACK_ACCEPT,   0, LK_PUS_ACK_START,    0,
+                                   LK_PUS_ACK_PROGRESS, 0, LK_PUS_ACK_COMPLETE, 0};
+    bool failure = k == LK_PUS_1_2 || k == LK_PUS_1_4 || k == LK_PUS_1_6 || k == LK_PUS_1_8;
+    if (!t->link.prof.pus || (!failure && (cmd->ack & flag[k]) == 0))
+        return;
+    uint8_t d[16];
+    bool progress = k == LK_PUS_1_5 || k == LK_PUS_1_6;
+    pus_emit(t, c, k, d, lk_pus_verification(d, cmd->req_id, failure, code, progress, 1));
+}
+
+/* Service 3: housekeeping structure 1, every prime parameter's raw field in database order,
+ * packed without padding (the XTCE export places each). */
+static void pus_housekeeping(struct tms *t, const struct sim_core *c)
+{
+    uint8_t d[2 + TM_FRAME_WORDS * 2] = {0, 1};
+    size_t bit = 16;
+    for (int i = 0; i < t->tmdb->nparams; i++) {
+        const struct tm_param *p = &t->tmdb->p[i];
+        if (!p->prime)
+            continue;
+        uint32_t v = t->tm.s[i].bits;
+        for (int b = p->bits - 1; b >= 0; b--, bit++)
+            if ((v >> b) & 1u)
+                d[bit / 8] |= (uint8_t)(0x80u >> (bit % 8));
+    }
+    pus_emit(t, c, LK_PUS_3_25, d, (bit + 7) / 8);
+}
+
 static void link_publish(struct tms *t, struct pool *pool, int64_t t_ns)
 {
     const struct lk_counters *n = &t->link.n;
@@ -252,6 +295,7 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
 {
     char why[200] = "";
     int rc;
+    pus_verify(t, c, cmd, LK_PUS_1_3, 0);
     if (strcmp(cmd->target, TC_TARGET_LOCAL) == 0) {
         rc = tc_execute_local(&t->tc, &t->tm, t->tmdb, cmd, why, sizeof(why));
     } else {
@@ -269,6 +313,14 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
                                 .log = log,
                                 .seed = m->seed};
         rc = m->def->command(m->state, m->params, m->io, &mc, &ctx, why, sizeof(why));
+    }
+    if (rc == 0 && strcmp(cmd->handler, "are_you_alive") == 0)
+        pus_emit(t, c, LK_PUS_17_2, NULL, 0);
+    if (rc == 0) {
+        pus_verify(t, c, cmd, LK_PUS_1_5, 0); /* one step: the handler's execution */
+        pus_verify(t, c, cmd, LK_PUS_1_7, 0);
+    } else {
+        pus_verify(t, c, cmd, LK_PUS_1_8, LK_PUS_FAIL_EXECUTION);
     }
     if (rc == 0)
         evlog_add(log, c->t_ns, EV_INFO, "tc", user, "executed %s (opcode 0x%04X, data %u) by %s",
@@ -290,6 +342,19 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
                                    : EV_WARNING;
         evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s", p->name, ev[i].eng,
                   p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to));
+        if (t->link.prof.pus) {
+            /* Service 5: event ID = parameter number; from and to levels, the raw sample. */
+            uint8_t d[8];
+            ccsds_put16(d, (uint16_t)ev[i].param);
+            d[2] = (uint8_t)ev[i].from;
+            d[3] = (uint8_t)ev[i].to;
+            ccsds_put32(d + 4, t->tm.s[ev[i].param].bits);
+            pus_emit(t, c,
+                     sev == EV_INFO      ? LK_PUS_5_1
+                     : sev == EV_WARNING ? LK_PUS_5_2
+                                         : LK_PUS_5_3,
+                     d, sizeof(d));
+        }
     }
     if (n > 16)
         evlog_add(log, c->t_ns, EV_WARNING, "limits", NULL,
@@ -309,6 +374,15 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
         tm_publish(&t->tm, &c->pool, &t->tmi, c->t_ns);
         link_publish(t, &c->pool, c->t_ns);
         emit(t, pkt, tm_build_frame_packet(&t->fmt, &t->tm, &c->pool, now_cuc(t, c), pkt));
+        if (t->link.prof.pus) {
+            pus_housekeeping(t, c);
+            if (t->tm.frames_sent % t->link.prof.pus_time_every == 1 ||
+                t->link.prof.pus_time_every == 1) {
+                uint8_t d[1 + CCSDS_CUC_LEN] = {CCSDS_CUC_PFIELD};
+                ccsds_cuc_put(now_cuc(t, c), d + 1); /* the P-field, then the time it explains */
+                pus_emit(t, c, LK_PUS_9_2, d, sizeof(d));
+            }
+        }
         check_limits(t, c, log);
     }
     if (c->tick % TICKS_PER_DWELL == 0) {
@@ -322,9 +396,15 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
 enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const uint8_t *pkt,
                           size_t len, const char *user, struct evlog *log, struct tc_cmd *cmd)
 {
-    struct tc_env env = {.t_ns = c->t_ns, .running = running, .queue_full = t->nqueue >= TMS_QUEUE};
-    memset(cmd, 0, sizeof(*cmd));
+    struct tc_env env = {.t_ns = c->t_ns,
+                         .running = running,
+                         .queue_full = t->nqueue >= TMS_QUEUE,
+                         .pus = t->link.prof.pus};
     enum tc_reject r = tc_process(&t->tc, t->tcdb, pkt, len, &env, cmd);
+    if (r != TC_ACCEPTED && len >= CCSDS_PRIMARY_LEN)
+        pus_verify(t, c, cmd, LK_PUS_1_2, (uint16_t)r);
+    else if (r == TC_ACCEPTED)
+        pus_verify(t, c, cmd, LK_PUS_1_1, 0);
     if (r != TC_ACCEPTED) {
         evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "telecommand rejected: %s%s%s",
                   tc_reject_name(r), cmd->mnemonic[0] ? " " : "", cmd->mnemonic);

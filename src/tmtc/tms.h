@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "link/lk_link.h"
+#include "link/lk_pus.h"
 #include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tm.h"
@@ -53,6 +54,7 @@ struct tms {
     int64_t tai_1958_ns; /* TAI nanoseconds from 1958-01-01 to the scenario epoch (CUC time) */
     /* State (plain data). */
     struct lk_link link; /* the profile, and in the ccsds profile the spacecraft's link end */
+    struct lk_pus pus;   /* PUS report counters (profile option pus) */
     struct tm_state tm;
     struct tc_state tc;
     int nqueue;

@@ -2,6 +2,8 @@
  * validating importer rejects anything else. */
 #include "tmtc/xtce.h"
 
+#include "link/lk_pus.h"
+
 #include <errno.h>
 #include <string.h>
 
@@ -137,7 +139,7 @@ static const struct hdr_field frame_hdr[] = {
     {"MINOR_FRAME_ID", "Minor frame ID 0-24", 8, TM_PKT_HDR_LEN * 8 + 24},
     {"FRAME_COUNTER", "Minor frame counter", 16, TM_PKT_HDR_LEN * 8 + 32},
 };
-static const int uint_sizes[] = {1, 2, 3, 8, 11, 14, 16, 24, 32};
+static const int uint_sizes[] = {1, 2, 3, 4, 8, 11, 14, 16, 24, 32};
 
 static void location(FILE *o, long bits, const char *ind)
 {
@@ -169,7 +171,117 @@ static void restriction(FILE *o, const char *base, const char *param, const char
     fprintf(o, "      </" NS "BaseContainer>\n");
 }
 
-static void telemetry(FILE *o, const struct tmdb *tm)
+/* PUS-C report fields (docs/link.md section 5), in bits from the packet start. */
+static const struct hdr_field pus_fields[] = {
+    {"PUS_VERSION", "PUS version (2)", 4, 48},
+    {"PUS_TIME_STATUS", "Spacecraft time reference status", 4, 52},
+    {"PUS_SERVICE", "Service type", 8, 56},
+    {"PUS_SUBTYPE", "Message subtype", 8, 64},
+    {"PUS_COUNTER", "Message type counter", 16, 72},
+    {"PUS_DEST", "Destination ID", 16, 88},
+};
+#define PUS_DATA_BITS (LK_PUS_TM_HDR * 8)
+static const struct hdr_field pus_data[] = {
+    {"REQ_PACKET_ID", "Verified request: its packet ID (version, type, flag, APID)", 16,
+     PUS_DATA_BITS},
+    {"REQ_SEQ_CTRL", "Verified request: its sequence flags and count", 16, PUS_DATA_BITS + 16},
+    {"FAILURE_CODE", "Failure code: the TC reject reason, or 100 execution failed", 16,
+     PUS_DATA_BITS + 32},
+    {"PROGRESS_STEP", "Progress step", 8, PUS_DATA_BITS + 32},
+    {"HK_SID", "Housekeeping structure ID", 16, PUS_DATA_BITS},
+    {"EVENT_ID", "Event definition ID: the TM parameter number", 16, PUS_DATA_BITS},
+    {"EVENT_FROM", "Limit level before (0 nominal 1 soft low 2 soft high 3 hard low 4 hard high)",
+     8, PUS_DATA_BITS + 16},
+    {"EVENT_TO", "Limit level after", 8, PUS_DATA_BITS + 24},
+    {"EVENT_RAW", "Raw sample, right-aligned", 32, PUS_DATA_BITS + 32},
+    {"TIME_PFIELD", "P-field of the time that follows (0x1E)", 8, PUS_DATA_BITS},
+};
+
+static void pus_parameters(FILE *o)
+{
+    for (size_t k = 0; k < sizeof(pus_fields) / sizeof(pus_fields[0]); k++)
+        fprintf(o,
+                "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
+                "shortDescription=\"%s\"/>\n",
+                pus_fields[k].name, pus_fields[k].bits, pus_fields[k].desc);
+    for (size_t k = 0; k < sizeof(pus_data) / sizeof(pus_data[0]); k++)
+        fprintf(o,
+                "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
+                "shortDescription=\"%s\"/>\n",
+                pus_data[k].name, pus_data[k].bits, pus_data[k].desc);
+    fprintf(o, "    <" NS "Parameter name=\"PUS_TIME\" parameterTypeRef=\"CUC_TIME_T\" "
+               "shortDescription=\"Report time (TAI)\"/>\n"
+               "    <" NS "Parameter name=\"TIME_REPORT\" parameterTypeRef=\"CUC_TIME_T\" "
+               "shortDescription=\"On-board time of a TM[9,2]\"/>\n");
+}
+
+static void pus_entry(FILE *o, const char *name)
+{
+    for (size_t k = 0; k < sizeof(pus_data) / sizeof(pus_data[0]); k++)
+        if (strcmp(pus_data[k].name, name) == 0)
+            entry(o, name, pus_data[k].offset);
+}
+
+/* One report type: derived from PUSReport, restricted to its service and subtype. */
+static void pus_report(FILE *o, const struct tmdb *tm, int apid, int service, int subtype)
+{
+    fprintf(o, "    <" NS "SequenceContainer name=\"PUS_%d_%d\">\n      <" NS "EntryList>\n",
+            service, subtype);
+    if (service == 1) {
+        pus_entry(o, "REQ_PACKET_ID");
+        pus_entry(o, "REQ_SEQ_CTRL");
+        if (subtype % 2 == 0)
+            pus_entry(o, "FAILURE_CODE");
+        else if (subtype == 5)
+            pus_entry(o, "PROGRESS_STEP");
+    } else if (service == 3) {
+        pus_entry(o, "HK_SID");
+        long at = PUS_DATA_BITS + 16;
+        for (int i = 0; i < tm->nparams; i++)
+            if (tm->p[i].prime) {
+                entry(o, tm->p[i].name, at);
+                at += tm->p[i].bits;
+            }
+    } else if (service == 5) {
+        pus_entry(o, "EVENT_ID");
+        pus_entry(o, "EVENT_FROM");
+        pus_entry(o, "EVENT_TO");
+        pus_entry(o, "EVENT_RAW");
+    } else if (service == 9) {
+        pus_entry(o, "TIME_PFIELD");
+        entry(o, "TIME_REPORT", PUS_DATA_BITS + 8);
+    }
+    fprintf(o,
+            "      </" NS "EntryList>\n      <" NS "BaseContainer containerRef=\"PUSReport\">\n"
+            "        <" NS "RestrictionCriteria><" NS "ComparisonList>\n"
+            "          <" NS "Comparison parameterRef=\"CCSDS_APID\" value=\"%d\"/>\n"
+            "          <" NS "Comparison parameterRef=\"PUS_SERVICE\" value=\"%d\"/>\n"
+            "          <" NS "Comparison parameterRef=\"PUS_SUBTYPE\" value=\"%d\"/>\n"
+            "        </" NS "ComparisonList></" NS "RestrictionCriteria>\n      </" NS
+            "BaseContainer>\n    </" NS "SequenceContainer>\n",
+            apid, service, subtype);
+}
+
+static void pus_containers(FILE *o, const struct tmdb *tm, int apid)
+{
+    fprintf(o, "    <" NS "SequenceContainer name=\"PUSReport\" abstract=\"true\" "
+               "shortDescription=\"PUS-C TM packet: primary header, PUS header with CUC "
+               "time\">\n      <" NS "EntryList>\n");
+    for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
+        if (tm_hdr[k].offset < 48)
+            entry(o, tm_hdr[k].name, tm_hdr[k].offset);
+    for (size_t k = 0; k < sizeof(pus_fields) / sizeof(pus_fields[0]); k++)
+        entry(o, pus_fields[k].name, pus_fields[k].offset);
+    entry(o, "PUS_TIME", 104);
+    fprintf(o, "      </" NS "EntryList>\n    </" NS "SequenceContainer>\n");
+    for (int k = 0; k < LK_PUS_KINDS; k++) {
+        uint8_t sv, st;
+        lk_pus_kind((enum lk_pus_kind)k, &sv, &st);
+        pus_report(o, tm, apid, sv, st);
+    }
+}
+
+static void telemetry(FILE *o, const struct tmdb *tm, int pus_apid)
 {
     fprintf(o, "  <" NS "TelemetryMetaData>\n    <" NS "ParameterTypeSet>\n");
     for (size_t k = 0; k < sizeof(uint_sizes) / sizeof(uint_sizes[0]); k++)
@@ -230,6 +342,8 @@ static void telemetry(FILE *o, const struct tmdb *tm)
         }
         fprintf(o, "/>\n");
     }
+    if (pus_apid >= 0)
+        pus_parameters(o);
     fprintf(o, "    </" NS "ParameterSet>\n    <" NS "ContainerSet>\n");
 
     fprintf(o, "    <" NS "SequenceContainer name=\"TMPacket\" abstract=\"true\" "
@@ -292,6 +406,8 @@ static void telemetry(FILE *o, const struct tmdb *tm)
     snprintf(apid, sizeof(apid), "%d", TM_APID_DWELL);
     restriction(o, "TMPacket", "CCSDS_APID", apid);
     fprintf(o, "    </" NS "SequenceContainer>\n");
+    if (pus_apid >= 0)
+        pus_containers(o, tm, pus_apid);
     fprintf(o, "    </" NS "ContainerSet>\n  </" NS "TelemetryMetaData>\n");
 }
 
@@ -352,27 +468,55 @@ static const char *verify_text(const struct tc_def *c, char *buf, size_t n)
 /* A verifier for expectations a comparison can state (a number or a state). The window lets the
  * parameter come round once: 4 s (two minor frames) when prime, 52 s (a major frame) otherwise.
  * 'data' and 'increment' have no plain XTCE comparison and stay in the long description. */
-static void verifier(FILE *o, const struct tmdb *tm, const struct tc_def *c)
+static void container_verifier(FILE *o, const char *kind, const char *container, int seconds)
 {
-    if (c->verify != TC_VERIFY_VALUE && c->verify != TC_VERIFY_STATE)
-        return;
-    int k = tmdb_find(tm, c->verify_param);
-    if (k < 0)
-        return;
-    char value[64];
-    if (c->verify == TC_VERIFY_VALUE)
-        snprintf(value, sizeof(value), "%.17g", c->verify_value);
-    else
-        snprintf(value, sizeof(value), "%s", c->verify_state);
     fprintf(o,
-            "      <" NS "VerifierSet><" NS "CompleteVerifier>\n"
-            "        <" NS "Comparison parameterRef=\"%s\" value=\"%s\"/>\n"
-            "        <" NS "CheckWindow timeToStopChecking=\"PT%dS\"/>\n"
-            "      </" NS "CompleteVerifier></" NS "VerifierSet>\n",
-            c->verify_param, value, tm->p[k].prime ? 4 : 52);
+            "        <" NS "%s><" NS "ContainerRef containerRef=\"%s\"/><" NS
+            "CheckWindow timeToStopChecking=\"PT%dS\"/></" NS "%s>\n",
+            kind, container, seconds, kind);
 }
 
-static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const struct tc_def *c)
+/* What shows that the command was accepted and executed: the telemetry it changes (a value, a
+ * state, or an increment), and with PUS services the service 1 reports (docs/link.md). */
+static void verifier(FILE *o, const struct tmdb *tm, const struct tc_def *c, bool pus)
+{
+    int k = tmdb_find(tm, c->verify_param);
+    bool tm_check = k >= 0 && (c->verify == TC_VERIFY_VALUE || c->verify == TC_VERIFY_STATE ||
+                               c->verify == TC_VERIFY_INCREMENT);
+    if (!tm_check && !pus)
+        return;
+    fprintf(o, "      <" NS "VerifierSet>\n");
+    if (pus)
+        container_verifier(o, "AcceptedVerifier", "PUS_1_1", 4);
+    if (tm_check) {
+        int window = tm->p[k].prime ? 4 : 52; /* two minor frames, or a major frame and one */
+        fprintf(o, "        <" NS "CompleteVerifier>");
+        if (c->verify == TC_VERIFY_INCREMENT) {
+            fprintf(o,
+                    "<" NS "ParameterValueChange><" NS "ParameterRef parameterRef=\"%s\"/><" NS
+                    "Change value=\"1\"/></" NS "ParameterValueChange>",
+                    c->verify_param);
+        } else {
+            char value[64];
+            if (c->verify == TC_VERIFY_VALUE)
+                snprintf(value, sizeof(value), "%.17g", c->verify_value);
+            else
+                snprintf(value, sizeof(value), "%s", c->verify_state);
+            fprintf(o, "<" NS "Comparison parameterRef=\"%s\" value=\"%s\"/>", c->verify_param,
+                    value);
+        }
+        fprintf(o, "<" NS "CheckWindow timeToStopChecking=\"PT%dS\"/></" NS "CompleteVerifier>\n",
+                window);
+    }
+    if (pus) {
+        container_verifier(o, "CompleteVerifier", "PUS_1_7", 4);
+        container_verifier(o, "FailedVerifier", "PUS_1_2", 4);
+    }
+    fprintf(o, "      </" NS "VerifierSet>\n");
+}
+
+static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const struct tc_def *c,
+                    bool pus)
 {
     fprintf(o, "    <" NS "MetaCommand name=\"%s\"", c->mnemonic);
     if (c->desc[0] != '\0') {
@@ -399,8 +543,9 @@ static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const
     fixed(o, "CCSDS_SEQ", "C000", 16);
     snprintf(hex, sizeof(hex), "%04X", TC_PKT_LEN - CCSDS_PRIMARY_LEN - 1);
     fixed(o, "CCSDS_LENGTH", hex, 16);
-    snprintf(hex, sizeof(hex), "%02X%02X%02X%04X", TC_PUS_VERSION << 4, TC_PUS_SERVICE,
-             TC_PUS_SUBTYPE, TC_SOURCE_GROUND);
+    /* With PUS services the ground asks for every service 1 report (acknowledgement flags). */
+    snprintf(hex, sizeof(hex), "%02X%02X%02X%04X", (TC_PUS_VERSION << 4) | (pus ? 0xF : 0),
+             TC_PUS_SERVICE, TC_PUS_SUBTYPE, TC_SOURCE_GROUND);
     fixed(o, "PUS_HEADER", hex, 40);
     snprintf(hex, sizeof(hex), "%04X", c->opcode);
     fixed(o, "OPCODE", hex, 16);
@@ -414,11 +559,33 @@ static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const
                 "      <" NS "DefaultSignificance consequenceLevel=\"critical\" "
                 "reasonForWarning=\"needs TC_ARM naming it at most %g s before\"/>\n",
                 c->arm_window_s);
-    verifier(o, tm, c);
+    verifier(o, tm, c, pus);
     fprintf(o, "    </" NS "MetaCommand>\n");
 }
 
-static void commands(FILE *o, const struct tmdb *tm, const struct tcdb *tc)
+/* TC[17,1]: the test service's are-you-alive, answered by TM[17,2]. */
+static void are_you_alive(FILE *o, const struct tcdb *tc)
+{
+    char hex[16];
+    fprintf(o,
+            "    <" NS "MetaCommand name=\"%s\" shortDescription=\"PUS TC[17,1] "
+            "are-you-alive; answered by TM[17,2]\">\n"
+            "      <" NS "CommandContainer name=\"%s_PKT\">\n        <" NS "EntryList>\n",
+            TC_MNEMONIC_17_1, TC_MNEMONIC_17_1);
+    snprintf(hex, sizeof(hex), "%04X", (1u << 12) | (1u << 11) | (tc->apid & CCSDS_APID_MAX));
+    fixed(o, "CCSDS_ID", hex, 16);
+    fixed(o, "CCSDS_SEQ", "C000", 16);
+    fixed(o, "CCSDS_LENGTH", "0006", 16);
+    snprintf(hex, sizeof(hex), "%02X1101%04X", (TC_PUS_VERSION << 4) | 0xF, TC_SOURCE_GROUND);
+    fixed(o, "PUS_HEADER", hex, 40);
+    fprintf(o, "        </" NS "EntryList>\n      </" NS "CommandContainer>\n"
+               "      <" NS "VerifierSet>\n");
+    container_verifier(o, "AcceptedVerifier", "PUS_1_1", 4);
+    container_verifier(o, "CompleteVerifier", "PUS_17_2", 4);
+    fprintf(o, "      </" NS "VerifierSet>\n    </" NS "MetaCommand>\n");
+}
+
+static void commands(FILE *o, const struct tmdb *tm, const struct tcdb *tc, bool pus)
 {
     fprintf(o, "  <" NS "CommandMetaData>\n");
     bool any = false;
@@ -433,7 +600,9 @@ static void commands(FILE *o, const struct tmdb *tm, const struct tcdb *tc)
     }
     fprintf(o, "    <" NS "MetaCommandSet>\n");
     for (int i = 0; i < tc->ncmds; i++)
-        command(o, tm, tc, &tc->c[i]);
+        command(o, tm, tc, &tc->c[i], pus);
+    if (pus)
+        are_you_alive(o, tc);
     fprintf(o, "    </" NS "MetaCommandSet>\n  </" NS "CommandMetaData>\n");
 }
 
@@ -496,9 +665,10 @@ int xtce_export(const struct tmdb *tm, const struct tcdb *tc, const struct lk_pr
             "  <" NS "Header version=\"%s\" "
             "classification=\"NotClassified\" validationStatus=\"Working\"/>\n",
             ARTSS_VERSION);
-    telemetry(out, tm);
+    bool pus = link != NULL && link->pus && tc != NULL;
+    telemetry(out, tm, pus ? tc->apid : -1);
     if (tc != NULL)
-        commands(out, tm, tc);
+        commands(out, tm, tc, pus);
     fprintf(out, "</" NS "SpaceSystem>\n");
     if (ferror(out)) {
         snprintf(err, errlen, "writing the XTCE document failed: %s", strerror(errno));

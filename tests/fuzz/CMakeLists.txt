@@ -12,7 +12,11 @@ if(ARTSS_FUZZ)
       ${CMAKE_SOURCE_DIR}/src/config/yamlpos.c ${CMAKE_SOURCE_DIR}/src/kernel/pool.c)
   set(_seed_fuzz_tc_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/tc)
   set(_seed_fuzz_db_load ${CMAKE_CURRENT_SOURCE_DIR}/seeds/db)
-  foreach(_f fuzz_tc_decode fuzz_db_load)
+  set(_seed_fuzz_link_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/link)
+  set(_l ${CMAKE_SOURCE_DIR}/src/link)
+  list(APPEND _fuzz_src ${_l}/lk_code.c ${_l}/lk_tmframe.c ${_l}/lk_tcframe.c ${_l}/lk_cltu.c
+       ${_l}/lk_farm.c ${_l}/lk_pktsync.c ${_l}/lk_profile.c ${_l}/lk_link.c ${_l}/lk_demux.c)
+  foreach(_f fuzz_tc_decode fuzz_db_load fuzz_link_decode)
     add_executable(${_f} ${_f}.c ${_fuzz_src})
     target_include_directories(${_f} PRIVATE ${CMAKE_SOURCE_DIR}/src)
     target_compile_definitions(${_f} PRIVATE ARTSS_DATA_DIR="${CMAKE_SOURCE_DIR}/data"

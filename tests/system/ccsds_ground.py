@@ -195,7 +195,7 @@ class Xtce:
             base = c.find("x:BaseContainer", NS)
             restr = []
             if base is not None:
-                for cmp in base.findall("x:RestrictionCriteria/x:Comparison", NS):
+                for cmp in base.findall("x:RestrictionCriteria//x:Comparison", NS):
                     restr.append((cmp.get("parameterRef"), cmp.get("value")))
             self.containers[c.get("name")] = {
                 "abstract": c.get("abstract") == "true", "entries": entries,

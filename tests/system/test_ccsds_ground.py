@@ -20,6 +20,8 @@ from artss_harness import ARTSS, Artss, DATA
 from ccsds_ground import Deframer, Fop, Xtce, clcw_fields, cltu, tc_frame, TC_PN
 
 LINK = """profile: ccsds
+pus: true
+pus_services: {time_report_frames: 2}
 spacecraft_id: 0x2A
 tm:
   frame_length: 223     # shorter than a minor frame packet (270): every packet spans frames
@@ -250,6 +252,63 @@ class Ground(unittest.TestCase):
             self.assertIn(why, log)
         self.assertTrue(self.sim.alive())
 
+    def reports(self, service, subtype):
+        out = []
+        for vc, p in self.df.packets:
+            if struct.unpack(">H", p[:2])[0] & 0x7FF != 16:
+                continue
+            v = self.x.decode(p)
+            if v["PUS_SERVICE"][1] == service and v["PUS_SUBTYPE"][1] == subtype:
+                out.append(v)
+        return out
+
+    def wait_report(self, service, subtype, pred=lambda v: True, within=10.0):
+        end = time.time() + within
+        while time.time() < end:
+            got = [v for v in self.reports(service, subtype) if pred(v)]
+            if got:
+                return got[-1]
+            self.pump(0.3)
+        self.fail("no TM[%d,%d] matching" % (service, subtype))
+
+    def test_5_pus_services(self):
+        """Service 1 for every stage the flags ask for, failures with the reject reason; 17
+        answers; 3 carries the prime parameters as the minor frame of the same time does; 9
+        reports the time with its P-field; 5 reports the limit transition a rejection causes."""
+        self.c.ok("continue") if self.c.ok("status").field("state") == "paused" else None
+        seq = 77
+        self.fop.bd(self.x.command("TC_NOOP", seq=seq))
+        for sub in (1, 3, 5, 7):
+            self.wait_report(1, sub, lambda v: v["REQ_SEQ_CTRL"][1] == 0xC000 | seq)
+        self.fop.bd(self.x.command("PUS_ARE_YOU_ALIVE", seq=78))
+        self.wait_report(17, 2)
+        self.wait_report(1, 7, lambda v: v["REQ_SEQ_CTRL"][1] == 0xC000 | 78)
+        # An unknown opcode: acceptance failure with reason 8, and TC_REJ_COUNT's soft limit.
+        bad = bytearray(self.x.command("TC_NOOP", seq=79))
+        bad[11:13] = b"\x77\x77"
+        bad[-2:] = struct.pack(">H", __import__("ccsds_ground").crc16(bytes(bad[:-2])))
+        self.c.ok("tc TC_ARM TC_CNT_RESET")
+        self.c.ok("tc TC_CNT_RESET")  # from nominal, so that the rejection is a transition
+        self.pump(3.0)
+        self.fop.bd(bytes(bad))
+        fail = self.wait_report(1, 2, lambda v: v["REQ_SEQ_CTRL"][1] == 0xC000 | 79)
+        self.assertEqual(fail["FAILURE_CODE"][1], 8)
+        ev = self.wait_report(5, 2, lambda v: v["EVENT_TO"][1] == 2)
+        self.assertEqual(ev["EVENT_FROM"][1], 0)
+        # Housekeeping against the minor frame of the same time.
+        hk = self.wait_report(3, 25)
+        frames = {round(self.x.decode(p)["PACKET_TIME"][0], 3): self.x.decode(p)
+                  for vc, p in self.df.packets
+                  if struct.unpack(">H", p[:2])[0] & 0x7FF == 100}
+        mf = frames[round(hk["PUS_TIME"][0], 3)]
+        same = [k for k in hk if k in mf and not k.startswith(("CCSDS", "PUS", "PACKET"))]
+        self.assertGreater(len(same), 40)
+        for k in same:
+            self.assertEqual(hk[k][1], mf[k][1], k)
+        t = self.wait_report(9, 2)
+        self.assertEqual(t["TIME_PFIELD"][1], 0x1E)
+        self.assertEqual(t["TIME_REPORT"][0], t["PUS_TIME"][0])
+
 
 class GroundUdp(unittest.TestCase):
     def test_frames_and_cltus_as_datagrams(self):
@@ -270,7 +329,10 @@ class GroundUdp(unittest.TestCase):
             fop = Fop(x.link, lambda b: tx.sendto(b, ("127.0.0.1", tc_port)))
             fop.ad(x.command("TC_NOOP", seq=1))
             end = time.time() + 15
-            while time.time() < end and (len(df.packets) < 2 or
+            def minor_frames():
+                return [p for vc, p in df.packets
+                        if struct.unpack(">H", p[:2])[0] & 0x7FF == 100]
+            while time.time() < end and (not minor_frames() or
                                          c.value("TC.ACC_COUNT") < acc0 + 1):
                 try:
                     d, _ = rx.recvfrom(65536)
@@ -279,7 +341,7 @@ class GroundUdp(unittest.TestCase):
                 self.assertEqual(len(d), 223)  # one bare frame per datagram
                 df.frame(d)
             self.assertEqual(c.value("TC.ACC_COUNT"), acc0 + 1)
-            frames = [p for vc, p in df.packets if struct.unpack(">H", p[:2])[0] & 0x7FF == 100]
+            frames = minor_frames()
             self.assertGreaterEqual(len(frames), 1)
             v = x.decode(frames[-1])
             self.assertEqual(v["FRAME_SYNC"][1], 0xFAF320)

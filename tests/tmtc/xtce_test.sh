@@ -16,6 +16,20 @@ for name in FDM_ROLL FDM_SMA TC_LAST_REJECT MinorFrame MinorFrame24 DwellPacket 
     grep -q "name=\"$name\"" "$OUT/artss-geo.xml" || fail "$name missing"
 done
 grep -q 'consequenceLevel="critical"' "$OUT/artss-geo.xml" || fail "no critical command"
+grep -q '<xtce:ParameterValueChange><xtce:ParameterRef parameterRef="TC_ACC_COUNT"/>' \
+    "$OUT/artss-geo.xml" || fail "increment verifier of TC_NOOP"
+grep -q '<xtce:AbsoluteTimeParameterType name="CUC_TIME_T"' "$OUT/artss-geo.xml" || fail "CUC time type"
+grep -q '<xtce:CRC width="16"' "$OUT/artss-geo.xml" || fail "packet CRC as error detection"
+
+# The standard link with PUS services: link settings, PUS report containers, service 1 verifiers.
+ARTSS_DATA_DIR=$DATA "$DUMP" --spacecraft artss-geo --link ccsds --export-xtce "$OUT/ccsds.xml"
+validate "$OUT/ccsds.xml"
+for name in PUSReport PUS_1_1 PUS_1_2 PUS_1_7 PUS_1_8 PUS_3_25 PUS_5_2 PUS_9_2 PUS_17_2 \
+    PUS_ARE_YOU_ALIVE ccsds.tm.frame_length ccsds.tc.farm_window; do
+    grep -q "name=\"$name\"" "$OUT/ccsds.xml" || fail "$name missing from the ccsds export"
+done
+grep -q '<xtce:AcceptedVerifier><xtce:ContainerRef containerRef="PUS_1_1"/>' "$OUT/ccsds.xml" ||
+    fail "service 1 acceptance verifier"
 
 "$DUMP" --db "$HERE/xtce-db" --export-xtce "$OUT/kinds.xml"
 validate "$OUT/kinds.xml"

@@ -2,6 +2,7 @@
 # (CCSDS 132.0-B) behind the attached sync marker, telecommands as CLTUs (231.0-B) holding TC
 # transfer frames (232.0-B) under COP-1 (232.1-B). Selected by a scenario's `link: ccsds`.
 profile: ccsds
+pus: true                    # PUS services 1, 3, 5, 9, 17 (ECSS-E-ST-70-41C), docs/link.md
 spacecraft_id: 0x2A          # 10 bits, the same on TM and TC (0..1023)
 tm:
   frame_length: 1115         # octets, primary header to FECF (32..2048)

@@ -1,6 +1,8 @@
 /* artss-tmdump's stream decoder (see dump.h). */
 #include "dump.h"
 
+#include "link/lk_pus.h"
+
 #include <erfa.h>
 #include <string.h>
 
@@ -15,17 +17,18 @@ void dump_init(struct dump *d, const struct tmdb *db, FILE *out)
     d->db = db;
     d->out = out;
     d->next_major_id = -1;
+    d->pus_apid = -1;
 }
 
 /* Could a packet start here? The checks are those a corrupted header is unlikely to pass. */
-static bool plausible(const uint8_t *b, size_t *total)
+static bool plausible(const struct dump *d, const uint8_t *b, size_t *total)
 {
     struct ccsds_hdr h;
     ccsds_hdr_get(b, &h);
     *total = ccsds_total_len(&h);
     return h.version == 0 && h.type == 0 && h.sec_hdr && h.seq_flags == 3 &&
-           (h.apid == TM_APID_FRAME || h.apid == TM_APID_DWELL) && *total >= TM_PKT_HDR_LEN + 2 &&
-           *total <= DUMP_BUF;
+           (h.apid == TM_APID_FRAME || h.apid == TM_APID_DWELL || h.apid == d->pus_apid) &&
+           *total >= TM_PKT_HDR_LEN + 2 && *total <= DUMP_BUF;
 }
 
 static void tai_text(struct ccsds_cuc t, char *buf, size_t n)
@@ -204,6 +207,31 @@ static void dwell_packet(struct dump *d, const struct tm_packet *pk, uint64_t of
     }
 }
 
+/* A PUS report (docs/link.md section 5): one line naming it, with the request it verifies. */
+static void pus_packet(struct dump *d, const uint8_t *b, size_t n, uint64_t off)
+{
+    if (n < LK_PUS_TM_HDR + 2 || ccsds_crc16(b, n - 2, 0xFFFF) != ccsds_get16(b + n - 2)) {
+        problem(d, "BAD", "PUS report too short or with a bad CRC", off);
+        d->bad++;
+        return;
+    }
+    d->pus_pkts++;
+    if (d->quiet || d->major)
+        return;
+    const uint8_t *s = b + CCSDS_PRIMARY_LEN, *data = b + LK_PUS_TM_HDR;
+    fprintf(d->out, "PUS TM[%u,%u] #%u", s[1], s[2], ccsds_get16(s + 3));
+    if (s[1] == 1 && n >= LK_PUS_TM_HDR + 6)
+        fprintf(d->out, " request APID %u seq %u", ccsds_get16(data) & 0x7FFu,
+                ccsds_get16(data + 2) & CCSDS_SEQ_MASK);
+    if (s[1] == 1 && s[2] % 2 == 0 && n >= LK_PUS_TM_HDR + 8)
+        fprintf(d->out, " failed: code %u", ccsds_get16(data + 4));
+    if (s[1] == 5 && n >= LK_PUS_TM_HDR + 4 && ccsds_get16(data) < d->db->nparams)
+        fprintf(d->out, " event %s: %s -> %s", d->db->p[ccsds_get16(data)].name,
+                tm_level_name((enum tm_level)(data[2] % 5)),
+                tm_level_name((enum tm_level)(data[3] % 5)));
+    fprintf(d->out, "\n");
+}
+
 void dump_feed(struct dump *d, const uint8_t *data, size_t n)
 {
     while (n > 0) {
@@ -216,7 +244,7 @@ void dump_feed(struct dump *d, const uint8_t *data, size_t n)
         bool resync = false;
         while (d->len - pos >= CCSDS_PRIMARY_LEN) {
             size_t total = 0;
-            if (!plausible(d->buf + pos, &total)) {
+            if (!plausible(d, d->buf + pos, &total)) {
                 if (!resync)
                     problem(d, "BAD", "no packet header here, resynchronising", d->offset + pos);
                 resync = true;
@@ -226,6 +254,12 @@ void dump_feed(struct dump *d, const uint8_t *data, size_t n)
             }
             if (d->len - pos < total)
                 break;
+            if ((ccsds_get16(d->buf + pos) & 0x7FFu) == (unsigned)d->pus_apid) {
+                d->packets++;
+                pus_packet(d, d->buf + pos, total, d->offset + pos);
+                pos += total;
+                continue;
+            }
             struct tm_packet pk;
             enum tm_pkt_error e = tm_packet_parse(d->buf + pos, total, &pk);
             if (e != TM_PKT_OK) {
@@ -275,4 +309,7 @@ void dump_summary(const struct dump *d)
             (unsigned long long)d->dwell_pkts, (unsigned long long)d->majors,
             (unsigned long long)d->bad, (unsigned long long)d->gaps, (unsigned long long)d->missing,
             (unsigned long long)d->skipped_bytes);
+    if (d->pus_apid >= 0)
+        fprintf(d->out, "PUS reports: %llu (APID %d; counted among the packets)\n",
+                (unsigned long long)d->pus_pkts, d->pus_apid);
 }

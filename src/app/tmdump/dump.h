@@ -16,9 +16,10 @@
 struct dump {
     const struct tmdb *db;
     FILE *out;
-    bool major; /* print whole major frames instead of every minor frame */
-    bool raw;   /* print raw counts beside engineering values */
-    bool quiet; /* only problems and the summary */
+    bool major;   /* print whole major frames instead of every minor frame */
+    bool raw;     /* print raw counts beside engineering values */
+    bool quiet;   /* only problems and the summary */
+    int pus_apid; /* APID of the PUS reports (link profile pus), -1 none */
     uint8_t buf[DUMP_BUF];
     size_t len;      /* bytes in buf */
     uint64_t offset; /* stream offset of buf[0] */
@@ -31,7 +32,7 @@ struct dump {
     int next_major_id; /* the ID expected next in the major frame being assembled, -1 none */
     double major_t;
     /* Counts for the summary. */
-    uint64_t packets, frame_pkts, dwell_pkts, bad, gaps, missing, skipped_bytes, majors;
+    uint64_t packets, frame_pkts, dwell_pkts, pus_pkts, bad, gaps, missing, skipped_bytes, majors;
 };
 
 void dump_init(struct dump *d, const struct tmdb *db, FILE *out);

@@ -223,6 +223,15 @@ int main(int argc, char **argv)
     d->major = major;
     d->raw = raw;
     d->quiet = quiet;
+    if (prof.pus) {
+        snprintf(path, sizeof(path), "%s/tc.yaml", dir);
+        if (tcdb_load(path, tc, err, sizeof(err)) != 0) {
+            fprintf(stderr, "artss-tmdump: %s\n", err);
+            free(d);
+            goto out;
+        }
+        d->pus_apid = tc->apid; /* the reports come from the TC application process */
+    }
     struct lk_demux *dm = NULL;
     if (prof.kind == LK_PROFILE_CCSDS) {
         if ((dm = malloc(sizeof(*dm))) == NULL)
