@@ -382,38 +382,38 @@ static void collect(void *ctx, const uint8_t *p, size_t n)
     sb_add(ctx, (const char *)p, n);
 }
 
-/* Appends a whole unit or nothing: a client that cannot keep up loses units, never halves. */
-static void deliver_tcp(struct ttc_server *t, struct ttc_client *c, const uint8_t *u, size_t n)
-{
-    uint8_t wrapped[LK_ASM_LEN + LK_TMF_MAX];
-    if (t->framed) {
-        n = lk_link_wrap(&t->prof, u, n, wrapped);
-        u = wrapped;
-    }
-    if (c->conn.out.len + n > TTC_OUT_LIMIT)
-        c->dropped++;
-    else
-        sb_add(&c->conn.out, (const char *)u, n);
-}
-
+/* Every unit to every client: a whole unit or nothing, so a client that cannot keep up loses
+ * units, never halves. On TCP a frame goes behind its sync marker, randomised once for all. */
 static void deliver(struct ttc_server *t, const uint8_t *data, size_t len)
 {
-    for (size_t off = 0; off + 2 <= len && t->tm.udp;) {
+    uint8_t wrapped[LK_ASM_LEN + LK_TMF_MAX];
+    for (size_t off = 0; off + 2 <= len;) {
         size_t n = ccsds_get16(data + off);
-        /* One unit per datagram, without the sync marker: the datagram delimits it. */
-        if (send(t->tm.fd, data + off + 2, n, MSG_DONTWAIT) < 0)
-            t->udp_errors++;
+        const uint8_t *u = data + off + 2;
         off += 2 + n;
+        if (t->tm.udp) { /* one unit per datagram, without the marker: the datagram delimits it */
+            if (send(t->tm.fd, u, n, MSG_DONTWAIT) < 0)
+                t->udp_errors++;
+            continue;
+        }
+        if (t->framed) {
+            n = lk_link_wrap(&t->prof, u, n, wrapped);
+            u = wrapped;
+        }
+        for (int i = 0; i < TTC_MAX_TM_CLIENTS; i++) {
+            struct ttc_client *c = t->tm_clients[i];
+            if (c == NULL)
+                continue;
+            if (c->conn.out.len + n > TTC_OUT_LIMIT)
+                c->dropped++;
+            else
+                sb_add(&c->conn.out, (const char *)u, n);
+        }
     }
     for (int i = 0; i < TTC_MAX_TM_CLIENTS; i++) {
         struct ttc_client *c = t->tm_clients[i];
         if (c == NULL)
             continue;
-        for (size_t off = 0; off + 2 <= len;) {
-            size_t n = ccsds_get16(data + off);
-            deliver_tcp(t, c, data + off + 2, n);
-            off += 2 + n;
-        }
         if (c->dropped > c->dropped_logged) {
             char msg[120];
             snprintf(msg, sizeof(msg), "not reading: %llu telemetry %s dropped so far",

@@ -1,33 +1,20 @@
 /* Attached sync marker, randomisers and BCH(63,56) (see lk_code.h). */
 #include "link/lk_code.h"
 
-/* Fibonacci LFSR shifting right: the output is bit 0, the feedback taps are the polynomial's
- * terms below x^8 seen from the output side (tm: 0 3 5 7, tc: 0 1 2 3 4 6). */
-static void randomise(uint8_t *buf, size_t n, unsigned taps)
+static void xor_seq(uint8_t *buf, size_t n, const uint8_t seq[255])
 {
-    /* 255 bits is the period, so the octets repeat every 255: no state beyond the frame. */
-    unsigned lfsr = 0xFF;
-    for (size_t i = 0; i < n; i++) {
-        unsigned byte = 0;
-        for (int b = 0; b < 8; b++) {
-            byte = (byte << 1) | (lfsr & 1u);
-            unsigned t = lfsr & taps, fb = 0;
-            for (; t != 0; t &= t - 1)
-                fb ^= 1u;
-            lfsr = (lfsr >> 1) | (fb << 7);
-        }
-        buf[i] ^= (uint8_t)byte;
-    }
+    for (size_t i = 0, k = 0; i < n; i++, k = k == 254 ? 0 : k + 1)
+        buf[i] ^= seq[k];
 }
 
 void lk_tm_randomise(uint8_t *buf, size_t n)
 {
-    randomise(buf, n, (1u << 0) | (1u << 3) | (1u << 5) | (1u << 7));
+    xor_seq(buf, n, lk_tm_pn);
 }
 
 void lk_tc_randomise(uint8_t *buf, size_t n)
 {
-    randomise(buf, n, (1u << 0) | (1u << 1) | (1u << 2) | (1u << 3) | (1u << 4) | (1u << 6));
+    xor_seq(buf, n, lk_tc_pn);
 }
 
 /* Remainder (7 bits) of the 56 information bits times x^7 divided by g(x); g without its x^7 term

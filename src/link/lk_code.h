@@ -10,6 +10,10 @@
 #define LK_ASM_LEN 4
 #define LK_ASM     0x1ACFFC1Du /* attached sync marker of an uncoded or RS-coded TM frame */
 
+/* One period of each sequence (lk_pn.c). */
+extern const uint8_t lk_tm_pn[255];
+extern const uint8_t lk_tc_pn[255];
+
 /* XOR with the 255-bit sequence of h(x) = x^8 + x^7 + x^5 + x^3 + 1 from the all-ones state
  * (131.0-B); randomising and derandomising are the same operation. */
 void lk_tm_randomise(uint8_t *buf, size_t n);

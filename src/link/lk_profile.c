@@ -11,7 +11,7 @@
 struct y_tm {
     int64_t *frame_length;
     int *ocf, *fecf, *randomise;
-    int64_t *vc_hk, *vc_dwell, *vc_idle;
+    int64_t *vc_hk, *vc_dwell, *vc_idle, *idle_ms;
 };
 struct y_tc {
     int64_t *vc, *frame_max, *window;
@@ -47,6 +47,7 @@ static const cyaml_schema_field_t y_tm_fields[] = {
     Y_INT("vc_hk", struct y_tm, vc_hk),
     Y_INT("vc_dwell", struct y_tm, vc_dwell),
     Y_INT("vc_idle", struct y_tm, vc_idle),
+    Y_INT("idle_frame_ms", struct y_tm, idle_ms),
     CYAML_FIELD_END,
 };
 static const cyaml_schema_field_t y_tc_fields[] = {
@@ -88,6 +89,7 @@ void lk_profile_default(struct lk_profile *p)
     p->vc_hk = 0;
     p->vc_dwell = 1;
     p->vc_idle = 7;
+    p->idle_ms = 1000;
     p->tc_segment_header = p->tc_fecf = true;
     p->tc_frame_max = LK_TCF_MAX;
     p->farm_window = 10;
@@ -128,12 +130,17 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
     opt_bool(y->pus, &p->pus);
     const struct y_tm *tm = y->tm;
     const struct y_tc *tc = y->tc;
-    if (tm != NULL && (opt_int(path, "tm.frame_length", tm->frame_length, LK_TMF_MIN, LK_TMF_MAX,
-                               &v[1], err, errlen) != 0 ||
-                       opt_int(path, "tm.vc_hk", tm->vc_hk, 0, 7, &v[2], err, errlen) != 0 ||
-                       opt_int(path, "tm.vc_dwell", tm->vc_dwell, 0, 7, &v[3], err, errlen) != 0 ||
-                       opt_int(path, "tm.vc_idle", tm->vc_idle, 0, 7, &v[4], err, errlen) != 0))
+    if (tm != NULL &&
+        (opt_int(path, "tm.frame_length", tm->frame_length, LK_TMF_MIN, LK_TMF_MAX, &v[1], err,
+                 errlen) != 0 ||
+         opt_int(path, "tm.vc_hk", tm->vc_hk, 0, 7, &v[2], err, errlen) != 0 ||
+         opt_int(path, "tm.vc_dwell", tm->vc_dwell, 0, 7, &v[3], err, errlen) != 0 ||
+         opt_int(path, "tm.vc_idle", tm->vc_idle, 0, 7, &v[4], err, errlen) != 0 ||
+         opt_int(path, "tm.idle_frame_ms", tm->idle_ms, 250, 60000, &p->idle_ms, err, errlen) != 0))
         return -1;
+    if (p->idle_ms % 250 != 0)
+        return yl_fail(err, errlen, path, "tm.idle_frame_ms",
+                       "%u: a multiple of 250 (the subsystem tick) is needed", p->idle_ms);
     if (tc != NULL &&
         (opt_int(path, "tc.vc", tc->vc, 0, 63, &v[5], err, errlen) != 0 ||
          opt_int(path, "tc.frame_max", tc->frame_max, 32, LK_TCF_MAX, &v[6], err, errlen) != 0 ||

@@ -28,6 +28,7 @@ struct lk_profile {
     bool tm_fecf;          /* frame error control field (CRC-16) */
     bool tm_randomise;     /* on the TCP stream (131.0-B pseudo-randomiser) */
     uint8_t vc_hk, vc_dwell, vc_idle;
+    uint16_t idle_ms; /* an idle frame when no other frame went out for this long (250 ms steps) */
     /* TC transfer frames and COP-1. */
     uint8_t tc_vc; /* the virtual channel the FARM serves */
     bool tc_segment_header;

@@ -5,13 +5,16 @@
 
 uint16_t ccsds_crc16(const uint8_t *buf, size_t len, uint16_t crc)
 {
-    /* Bitwise rather than table-driven: packets are at most a few hundred bytes and a const
-     * table would only duplicate what this loop says. */
+    /* A byte at a time without a table: the eight shift-and-XOR steps of polynomial 0x1021
+     * folded into three XORs (the polynomial's terms x^12 and x^5 are where the shifts come
+     * from). TM frames of a kilobyte go through this for every frame. */
     for (size_t i = 0; i < len; i++) {
-        crc = (uint16_t)(crc ^ ((uint16_t)buf[i] << 8));
-        for (int b = 0; b < 8; b++)
-            crc = (crc & 0x8000u) ? (uint16_t)(((unsigned)crc << 1) ^ 0x1021u)
-                                  : (uint16_t)((unsigned)crc << 1);
+        unsigned c = ((unsigned)crc >> 8 | (unsigned)crc << 8) & 0xFFFFu;
+        c ^= buf[i];
+        c ^= (c & 0xFFu) >> 4;
+        c ^= (c << 12) & 0xFFFFu;
+        c ^= (c & 0xFFu) << 5;
+        crc = (uint16_t)c;
     }
     return crc;
 }

@@ -247,7 +247,7 @@ static void link_publish(struct tms *t, struct pool *pool, int64_t t_ns)
 }
 
 /* ccsds profile, end of a tick: no packet waits in a half-filled frame, and at least one frame
- * goes out every subsystem tick, so that the ground always has a fresh CLCW. */
+ * goes out every idle_frame_ms (default 1 s), so that the ground always has a fresh CLCW. */
 /* New faults the link model asks for (its totals grow; what was taken is remembered). */
 static void take_anomalies(struct tms *t, const struct sim_core *c)
 {
@@ -282,7 +282,8 @@ static void link_tick(struct tms *t, const struct sim_core *c)
                         frame_out, t);
             t->put_this_tick[vc] = false;
         }
-    if (c->tick % TICKS_PER_SUBSYSTEM == 0) {
+    int64_t idle_ticks = (int64_t)t->link.prof.idle_ms * 1000000LL / MODEL_TICK_NS;
+    if (c->tick % idle_ticks == 0) {
         if (t->link.tm.frames + t->link.tm.idle_frames == t->fseq_at_subtick)
             lk_tm_idle(&t->link.tm, &t->link.prof, lk_link_clcw(&t->link), frame_out, t);
         t->fseq_at_subtick = t->link.tm.frames + t->link.tm.idle_frames;

@@ -14,8 +14,9 @@ if(ARTSS_FUZZ)
   set(_seed_fuzz_db_load ${CMAKE_CURRENT_SOURCE_DIR}/seeds/db)
   set(_seed_fuzz_link_decode ${CMAKE_CURRENT_SOURCE_DIR}/seeds/link)
   set(_l ${CMAKE_SOURCE_DIR}/src/link)
-  list(APPEND _fuzz_src ${_l}/lk_code.c ${_l}/lk_tmframe.c ${_l}/lk_tcframe.c ${_l}/lk_cltu.c
-       ${_l}/lk_farm.c ${_l}/lk_pktsync.c ${_l}/lk_profile.c ${_l}/lk_link.c ${_l}/lk_demux.c)
+  list(APPEND _fuzz_src ${_l}/lk_code.c ${_l}/lk_pn.c ${_l}/lk_tmframe.c ${_l}/lk_tcframe.c ${_l}/lk_cltu.c
+       ${_l}/lk_farm.c ${_l}/lk_pktsync.c ${_l}/lk_profile.c ${_l}/lk_link.c ${_l}/lk_demux.c
+       ${_l}/lk_pus.c)
   foreach(_f fuzz_tc_decode fuzz_db_load fuzz_link_decode)
     add_executable(${_f} ${_f}.c ${_fuzz_src})
     target_include_directories(${_f} PRIVATE ${CMAKE_SOURCE_DIR}/src)

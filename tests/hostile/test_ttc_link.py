@@ -112,11 +112,12 @@ class TtcHostile(unittest.TestCase):
         acc, rej = self.value("TC.ACC_COUNT"), self.value("TC.REJ_COUNT")
         self.c.cmd("event load " + ev)
         time.sleep(1.0)
-        got_acc = self.value("TC.ACC_COUNT") - acc
-        got_rej = self.value("TC.REJ_COUNT") - rej
-        self.assertEqual(got_acc + got_rej, 70)
-        if got_rej:
-            self.assertEqual(self.value("TC.LAST_REJECT"), 13)
+        # All 70 run within `event load`, in one tick: 64 fill the queue, 6 are refused.
+        self.assertEqual(self.value("TC.ACC_COUNT") - acc, 64)
+        self.assertEqual(self.value("TC.REJ_COUNT") - rej, 6)
+        self.assertEqual(self.value("TC.LAST_REJECT"), 13)
+        log = self.c.ok("log --last 200").lines
+        self.assertEqual(sum("telecommand rejected: command queue full" in l for l in log), 6)
 
     def test_defect11_wrong_length_does_not_desynchronise(self):
         acc, rej = self.value("TC.ACC_COUNT"), self.value("TC.REJ_COUNT")

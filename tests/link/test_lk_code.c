@@ -8,6 +8,7 @@
 
 #include "link/lk_cltu.h"
 #include "link/lk_code.h"
+#include "tmtc/ccsds.h"
 
 static void test_tm_randomiser_first_40_bits(void **st)
 {
@@ -18,6 +19,47 @@ static void test_tm_randomiser_first_40_bits(void **st)
     lk_tm_randomise(b, sizeof(b));
     const uint8_t want[5] = {0xFF, 0x48, 0x0E, 0xC0, 0x9A};
     assert_memory_equal(b, want, 5);
+}
+
+/* The shift register of the polynomial, run here, against the tables the link uses. */
+static void lfsr(unsigned taps, uint8_t *out, size_t n)
+{
+    unsigned reg = 0xFF;
+    for (size_t i = 0; i < n; i++) {
+        unsigned byte = 0;
+        for (int b = 0; b < 8; b++) {
+            byte = (byte << 1) | (reg & 1u);
+            unsigned fb = (unsigned)__builtin_parity(reg & taps);
+            reg = (reg >> 1) | (fb << 7);
+        }
+        out[i] = (uint8_t)byte;
+    }
+}
+
+static void test_tables_are_the_shift_registers(void **st)
+{
+    (void)st;
+    uint8_t tm[255], tc[255];
+    lfsr(0x01u | 0x08u | 0x20u | 0x80u, tm, 255);                 /* x^8 + x^7 + x^5 + x^3 + 1 */
+    lfsr(0x01u | 0x02u | 0x04u | 0x08u | 0x10u | 0x40u, tc, 255); /* + x^6 + x^4 + ... + x + 1 */
+    assert_memory_equal(tm, lk_tm_pn, 255);
+    assert_memory_equal(tc, lk_tc_pn, 255);
+}
+
+static void test_crc_bytewise_equals_bitwise(void **st)
+{
+    (void)st;
+    uint8_t b[300];
+    for (int i = 0; i < 300; i++)
+        b[i] = (uint8_t)(i * 97 + 5);
+    unsigned crc = 0xFFFF;
+    for (int i = 0; i < 300; i++) {
+        crc ^= (unsigned)b[i] << 8;
+        for (int k = 0; k < 8; k++)
+            crc = (crc & 0x8000u) ? ((crc << 1) ^ 0x1021u) & 0xFFFFu : (crc << 1) & 0xFFFFu;
+    }
+    assert_int_equal(ccsds_crc16(b, 300, 0xFFFF), crc);
+    assert_int_equal(ccsds_crc16((const uint8_t *)"123456789", 9, 0xFFFF), 0x29B1);
 }
 
 static void test_randomisers_period_and_involution(void **st)
@@ -168,6 +210,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tm_randomiser_first_40_bits),
+        cmocka_unit_test(test_tables_are_the_shift_registers),
+        cmocka_unit_test(test_crc_bytewise_equals_bitwise),
         cmocka_unit_test(test_randomisers_period_and_involution),
         cmocka_unit_test(test_bch_parity),
         cmocka_unit_test(test_bch_corrects_every_single_error_and_detects_doubles),

@@ -11,7 +11,8 @@ tm:
   randomise: false           # 131.0-B pseudo-randomiser on the TCP stream (never the ASM)
   vc_hk: 0                   # minor frame packets
   vc_dwell: 1                # dwell packets
-  vc_idle: 7                 # idle frames, at least one every 0.25 s when nothing else is sent
+  vc_idle: 7                 # idle frames ...
+  idle_frame_ms: 1000        # ... when no other frame went out for this long (250 ms steps)
 tc:
   vc: 0                      # the virtual channel FARM-1 serves
   segment_header: true       # 232.0-B segment header (unsegmented, MAP 0)
