@@ -309,6 +309,24 @@ class Ground(unittest.TestCase):
         self.assertEqual(t["TIME_PFIELD"][1], 0x1E)
         self.assertEqual(t["TIME_REPORT"][0], t["PUS_TIME"][0])
 
+    def test_6_tm_frame_faults_for_training(self):
+        """The anomaly framework loses and damages TM frames: the ground sees a master channel
+        gap of exactly the frames lost and a FECF failure for the damaged one, and recovers."""
+        self.c.ok("continue") if self.c.ok("status").field("state") == "paused" else None
+        self.pump(1.0)
+        gaps0, bad0 = self.df.mc_gaps, self.df.bad
+        self.c.ok("anomaly inject link.tm_frame_loss frames=2")
+        self.c.ok("anomaly inject link.tm_frame_corrupt frames=1")
+        end = time.time() + 15
+        while time.time() < end and (self.df.mc_gaps < gaps0 + 3 or self.df.bad < bad0 + 1):
+            self.pump(0.5)
+        # Two lost, and the damaged one is not counted as received either: three missing.
+        self.assertEqual(self.df.mc_gaps - gaps0, 3)
+        self.assertEqual(self.df.bad - bad0, 1)
+        n = len(self.df.packets)
+        self.pump(4.5)
+        self.assertGreater(len(self.df.packets), n)  # packets flow again
+
 
 class GroundUdp(unittest.TestCase):
     def test_frames_and_cltus_as_datagrams(self):

@@ -307,6 +307,39 @@ class Wireshark(unittest.TestCase):
             self.assertEqual(int(r[2]), p["len"] - 7)
             self.assertEqual(int(r[3]), 0)  # telemetry
 
+    def test_tshark_captures_udp_telemetry_live(self):
+        """The UDP transport (--tm udp:HOST:PORT): one space packet per datagram, so Wireshark
+        told that the port carries CCSDS dissects every datagram as one packet, live on lo."""
+        rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        rx.bind(("127.0.0.1", 0))
+        port = rx.getsockname()[1]
+        cap = subprocess.Popen(["tshark", "-i", "lo", "-f", "udp dst port %d" % port, "-a",
+                                "duration:12", "-l", "-d", "udp.port==%d,ccsds" % port,
+                                "-T", "fields", "-e", "ccsds.apid", "-e", "ccsds.length",
+                                "-e", "udp.length"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        while "Capturing on" not in cap.stderr.readline():  # listening from here on
+            self.assertIsNone(cap.poll(), "tshark could not capture on lo")
+        sim = Artss("--speed", "10", "--tm", "udp:127.0.0.1:%d" % port)
+        try:
+            rx.settimeout(1.0)
+            got = []
+            while len(got) < 10:
+                d, _ = rx.recvfrom(65536)
+                got.append(d)
+        finally:
+            sim.stop()
+            rx.close()
+        out, err = cap.communicate(timeout=60)
+        rows = [r.split("\t") for r in out.splitlines() if r.strip()]
+        self.assertGreaterEqual(len(rows), 10, err)
+        for r in rows:
+            self.assertEqual(int(r[0]), 100)
+            self.assertEqual(int(r[1]), TM_PACKET_LEN - 7)
+            self.assertEqual(int(r[2]), TM_PACKET_LEN + 8)  # the UDP header and one packet
+        for d in got:
+            self.assertEqual(len(d), TM_PACKET_LEN)
+
 
 if __name__ == "__main__":
     unittest.main()
