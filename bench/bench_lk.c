@@ -62,8 +62,8 @@ int main(int argc, char **argv)
     /* TM: one minor frame packet and a flush, as every 2 s of simulation time. */
     double t0 = now_s();
     for (long i = 0; i < iters; i++) {
-        lk_tm_put(&l.tm, &p, LK_VC_HK, pkt, sizeof(pkt), lk_link_clcw(&l), to_stream, &o);
-        lk_tm_flush(&l.tm, &p, LK_VC_HK, lk_link_clcw(&l), to_stream, &o);
+        lk_tm_put(&l.tm, &p, 0, pkt, sizeof(pkt), lk_link_clcw(&l), to_stream, &o);
+        lk_tm_flush(&l.tm, &p, 0, lk_link_clcw(&l), to_stream, &o);
     }
     double t1 = now_s();
     double us_frame = (t1 - t0) / (double)o.frames * 1e6;
@@ -72,8 +72,8 @@ int main(int argc, char **argv)
     size_t bytes = 0;
     lk_demux_init(&d, &p, count_packet, NULL, &bytes);
     o.len = 0;
-    lk_tm_put(&l.tm, &p, LK_VC_HK, pkt, sizeof(pkt), 0, to_stream, &o);
-    lk_tm_flush(&l.tm, &p, LK_VC_HK, 0, to_stream, &o);
+    lk_tm_put(&l.tm, &p, 0, pkt, sizeof(pkt), 0, to_stream, &o);
+    lk_tm_flush(&l.tm, &p, 0, 0, to_stream, &o);
     size_t unit = o.len;
     double t2 = now_s();
     for (long i = 0; i < iters; i++)

@@ -11,7 +11,7 @@
 struct y_tm {
     int64_t *frame_length;
     int *ocf, *fecf, *randomise;
-    int64_t *vc_hk, *vc_dwell, *vc_idle, *idle_ms;
+    int64_t *vc_hk, *vc_dwell, *vc_pus, *vc_idle, *idle_ms;
 };
 struct y_tc {
     int64_t *vc, *frame_max, *window;
@@ -46,6 +46,7 @@ static const cyaml_schema_field_t y_tm_fields[] = {
     Y_BOOL("randomise", struct y_tm, randomise),
     Y_INT("vc_hk", struct y_tm, vc_hk),
     Y_INT("vc_dwell", struct y_tm, vc_dwell),
+    Y_INT("vc_pus", struct y_tm, vc_pus),
     Y_INT("vc_idle", struct y_tm, vc_idle),
     Y_INT("idle_frame_ms", struct y_tm, idle_ms),
     CYAML_FIELD_END,
@@ -88,6 +89,7 @@ void lk_profile_default(struct lk_profile *p)
     p->tm_ocf = p->tm_fecf = true;
     p->vc_hk = 0;
     p->vc_dwell = 1;
+    p->vc_pus = 2;
     p->vc_idle = 7;
     p->idle_ms = 1000;
     p->tc_segment_header = p->tc_fecf = true;
@@ -136,6 +138,7 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
          opt_int(path, "tm.vc_hk", tm->vc_hk, 0, 7, &v[2], err, errlen) != 0 ||
          opt_int(path, "tm.vc_dwell", tm->vc_dwell, 0, 7, &v[3], err, errlen) != 0 ||
          opt_int(path, "tm.vc_idle", tm->vc_idle, 0, 7, &v[4], err, errlen) != 0 ||
+         opt_int(path, "tm.vc_pus", tm->vc_pus, 0, 7, &v[8], err, errlen) != 0 ||
          opt_int(path, "tm.idle_frame_ms", tm->idle_ms, 250, 60000, &p->idle_ms, err, errlen) != 0))
         return -1;
     if (p->idle_ms % 250 != 0)
@@ -154,6 +157,7 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
     p->tc_vc = (uint8_t)v[5];
     p->tc_frame_max = v[6];
     p->farm_window = (uint8_t)v[7];
+    p->vc_pus = (uint8_t)v[8];
     if (tm != NULL) {
         opt_bool(tm->ocf, &p->tm_ocf);
         opt_bool(tm->fecf, &p->tm_fecf);
@@ -167,7 +171,7 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
     if (p->farm_window % 2 != 0)
         return yl_fail(err, errlen, path, "tc.window",
                        "%u: the FARM-1 window must be even (232.1-B)", p->farm_window);
-    if (p->vc_idle == p->vc_hk || p->vc_idle == p->vc_dwell)
+    if (p->vc_idle == p->vc_hk || p->vc_idle == p->vc_dwell || p->vc_idle == p->vc_pus)
         return yl_fail(err, errlen, path, "tm.vc_idle",
                        "virtual channel %u also carries packets; idle frames need their own",
                        p->vc_idle);

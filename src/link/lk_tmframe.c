@@ -53,11 +53,12 @@ enum lk_tmf_err lk_tmf_parse(const struct lk_profile *p, const uint8_t *f, size_
 
 void lk_tm_init(struct lk_tm *t, const struct lk_profile *p)
 {
+    (void)p;
     memset(t, 0, sizeof(*t));
-    t->vc[LK_VC_HK].vcid = p->vc_hk;
-    t->vc[LK_VC_DWELL].vcid = p->vc_dwell;
-    for (int i = 0; i < LK_VC_N; i++)
+    for (int i = 0; i < LK_VC_N; i++) {
+        t->vc[i].vcid = (uint8_t)i;
         t->vc[i].fhp = LK_FHP_NONE;
+    }
 }
 
 /* Header, data field, OCF and FECF of one frame, out to fn. */
@@ -84,10 +85,10 @@ static void send_frame(struct lk_tm *t, const struct lk_profile *p, uint8_t vcid
     fn(ctx, f, n);
 }
 
-void lk_tm_put(struct lk_tm *t, const struct lk_profile *p, enum lk_tm_vc which, const uint8_t *pkt,
+void lk_tm_put(struct lk_tm *t, const struct lk_profile *p, unsigned vcid, const uint8_t *pkt,
                size_t n, uint32_t clcw, lk_frame_fn fn, void *ctx)
 {
-    struct lk_tmvc *v = &t->vc[which];
+    struct lk_tmvc *v = &t->vc[vcid % LK_VC_N];
     size_t dl = lk_profile_tm_data_len(p);
     if (v->fhp == LK_FHP_NONE)
         v->fhp = v->fill; /* this packet is the first to start in the frame */
@@ -113,10 +114,10 @@ static void idle_packet(uint8_t *out, size_t n)
     memset(out + CCSDS_PRIMARY_LEN, 0x55, n - CCSDS_PRIMARY_LEN);
 }
 
-bool lk_tm_flush(struct lk_tm *t, const struct lk_profile *p, enum lk_tm_vc which, uint32_t clcw,
+bool lk_tm_flush(struct lk_tm *t, const struct lk_profile *p, unsigned vcid, uint32_t clcw,
                  lk_frame_fn fn, void *ctx)
 {
-    struct lk_tmvc *v = &t->vc[which];
+    struct lk_tmvc *v = &t->vc[vcid % LK_VC_N];
     size_t dl = lk_profile_tm_data_len(p);
     bool sent = false;
     /* An idle packet needs 7 octets: with less room it spills into one more frame, which the
@@ -126,7 +127,7 @@ bool lk_tm_flush(struct lk_tm *t, const struct lk_profile *p, enum lk_tm_vc whic
         size_t room = dl - v->fill;
         size_t k = room < LK_IDLE_PKT_MIN ? LK_IDLE_PKT_MIN : room;
         idle_packet(idle, k);
-        lk_tm_put(t, p, which, idle, k, clcw, fn, ctx);
+        lk_tm_put(t, p, vcid, idle, k, clcw, fn, ctx);
         sent = true;
     }
     return sent;

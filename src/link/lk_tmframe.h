@@ -47,12 +47,12 @@ struct lk_tmvc {
     uint8_t data[LK_TMF_MAX];
 };
 
-enum lk_tm_vc { LK_VC_HK = 0, LK_VC_DWELL = 1, LK_VC_N = 2 };
+#define LK_VC_N 8 /* virtual channels of a TM master channel (3-bit VCID) */
 
 struct lk_tm {
     uint8_t mc; /* master channel frame count of the next frame */
     uint64_t frames, idle_frames;
-    struct lk_tmvc vc[LK_VC_N];
+    struct lk_tmvc vc[LK_VC_N]; /* by VCID: logical channels that share one share its frames */
 };
 
 typedef void (*lk_frame_fn)(void *ctx, const uint8_t *frame, size_t n);
@@ -60,11 +60,11 @@ typedef void (*lk_frame_fn)(void *ctx, const uint8_t *frame, size_t n);
 void lk_tm_init(struct lk_tm *t, const struct lk_profile *p);
 /* Appends one packet to a virtual channel; every frame it fills is finished with the CLCW given
  * and handed to fn. */
-void lk_tm_put(struct lk_tm *t, const struct lk_profile *p, enum lk_tm_vc vc, const uint8_t *pkt,
+void lk_tm_put(struct lk_tm *t, const struct lk_profile *p, unsigned vcid, const uint8_t *pkt,
                size_t n, uint32_t clcw, lk_frame_fn fn, void *ctx);
 /* Completes a partly filled frame with an idle packet and sends it, so that no packet waits for
  * later traffic. Returns whether a frame went out. */
-bool lk_tm_flush(struct lk_tm *t, const struct lk_profile *p, enum lk_tm_vc vc, uint32_t clcw,
+bool lk_tm_flush(struct lk_tm *t, const struct lk_profile *p, unsigned vcid, uint32_t clcw,
                  lk_frame_fn fn, void *ctx);
 /* An idle frame on the idle virtual channel (first header pointer LK_FHP_IDLE): keeps the CLCW
  * flowing when there is nothing to send. */

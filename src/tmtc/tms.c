@@ -167,7 +167,11 @@ static void emit(struct tms *t, const uint8_t *p, size_t n)
     slot->len = (uint16_t)n;
     memcpy(slot->data, p, n);
     if (t->fring != NULL && n > 0) {
-        enum lk_tm_vc vc = ccsds_get16(p) % 2048u == TM_APID_DWELL ? LK_VC_DWELL : LK_VC_HK;
+        unsigned apid = ccsds_get16(p) % 2048u;
+        const struct lk_profile *pr = &t->link.prof;
+        unsigned vc = apid == TM_APID_DWELL ? pr->vc_dwell
+                      : apid == t->pus.apid ? pr->vc_pus
+                                            : pr->vc_hk;
         lk_tm_put(&t->link.tm, &t->link.prof, vc, p, n, lk_link_clcw(&t->link), frame_out, t);
         t->put_this_tick[vc] = true;
     }
@@ -278,8 +282,8 @@ static void link_tick(struct tms *t, const struct sim_core *c)
         lk_farm_buffer_free(&t->link.farm);
     for (int vc = 0; vc < LK_VC_N; vc++)
         if (t->put_this_tick[vc]) {
-            lk_tm_flush(&t->link.tm, &t->link.prof, (enum lk_tm_vc)vc, lk_link_clcw(&t->link),
-                        frame_out, t);
+            lk_tm_flush(&t->link.tm, &t->link.prof, (unsigned)vc, lk_link_clcw(&t->link), frame_out,
+                        t);
             t->put_this_tick[vc] = false;
         }
     int64_t idle_ticks = (int64_t)t->link.prof.idle_ms * 1000000LL / MODEL_TICK_NS;

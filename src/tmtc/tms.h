@@ -66,7 +66,7 @@ struct tms {
     struct tms_frame *fring;
     uint64_t next_fseq;
     uint64_t fseq_at_subtick;
-    bool put_this_tick[LK_VC_N];
+    bool put_this_tick[LK_VC_N]; /* by VCID */
     double anom_taken[4];
 };
 

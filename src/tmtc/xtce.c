@@ -636,6 +636,7 @@ static void link_settings(FILE *o, const struct lk_profile *p)
         ancillary(o, "ccsds.tm.randomise", "%u", p->tm_randomise);
         ancillary(o, "ccsds.tm.vc_hk", "%u", p->vc_hk);
         ancillary(o, "ccsds.tm.vc_dwell", "%u", p->vc_dwell);
+        ancillary(o, "ccsds.tm.vc_pus", "%u", p->vc_pus);
         ancillary(o, "ccsds.tm.vc_idle", "%u", p->vc_idle);
         ancillary(o, "ccsds.tc.vc", "%u", p->tc_vc);
         ancillary(o, "ccsds.tc.segment_header", "%u", p->tc_segment_header);

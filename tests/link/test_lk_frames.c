@@ -111,10 +111,10 @@ static void test_packets_span_frames(void **st)
         for (int i = 6; i < 270; i++)
             pk[k][i] = (uint8_t)(k * 31 + i);
         memcpy(all + 270 * k, pk[k], 270);
-        lk_tm_put(&tm, &p, LK_VC_HK, pk[k], 270, 0x01000007u, to_sink, &s);
+        lk_tm_put(&tm, &p, 0, pk[k], 270, 0x01000007u, to_sink, &s);
     }
-    assert_true(lk_tm_flush(&tm, &p, LK_VC_HK, 0x01000007u, to_sink, &s));
-    assert_false(lk_tm_flush(&tm, &p, LK_VC_HK, 0x01000007u, to_sink, &s));
+    assert_true(lk_tm_flush(&tm, &p, 0, 0x01000007u, to_sink, &s));
+    assert_false(lk_tm_flush(&tm, &p, 0, 0x01000007u, to_sink, &s));
     /* 810 octets + idle fill = 16 frames of 52 (832 octets, an idle packet of 22) */
     assert_int_equal(s.count, 16);
     uint8_t out[2000];
@@ -150,8 +150,8 @@ static void test_flush_with_too_little_room_for_an_idle_packet(void **st)
     memset(&s, 0, sizeof(s));
     lk_tm_init(&tm, &p);
     uint8_t pk[49] = {0x08, 100, 0xC0, 0, 0, 49 - 7}; /* leaves 3 octets: less than 7 */
-    lk_tm_put(&tm, &p, LK_VC_HK, pk, sizeof(pk), 0, to_sink, &s);
-    lk_tm_flush(&tm, &p, LK_VC_HK, 0, to_sink, &s);
+    lk_tm_put(&tm, &p, 0, pk, sizeof(pk), 0, to_sink, &s);
+    lk_tm_flush(&tm, &p, 0, 0, to_sink, &s);
     assert_int_equal(s.count, 2);
     struct lk_tmf_hdr h;
     const uint8_t *d;

@@ -11,6 +11,8 @@ tm:
   randomise: false           # 131.0-B pseudo-randomiser on the TCP stream (never the ASM)
   vc_hk: 0                   # minor frame packets
   vc_dwell: 1                # dwell packets
+  vc_pus: 2                  # PUS reports (their own channel: a ground system can give it a PUS
+                             # packet preprocessor; the same VC as another is allowed)
   vc_idle: 7                 # idle frames ...
   idle_frame_ms: 1000        # ... when no other frame went out for this long (250 ms steps)
 tc:
