@@ -223,7 +223,7 @@ static void pus_entry(FILE *o, const char *name)
 }
 
 /* One report type: derived from PUSReport, restricted to its service and subtype. */
-static void pus_report(FILE *o, const struct tmdb *tm, int apid, int service, int subtype)
+static void pus_report(FILE *o, const struct tmdb *tm, int service, int subtype)
 {
     fprintf(o, "    <" NS "SequenceContainer name=\"PUS_%d_%d\">\n      <" NS "EntryList>\n",
             service, subtype);
@@ -254,12 +254,11 @@ static void pus_report(FILE *o, const struct tmdb *tm, int apid, int service, in
     fprintf(o,
             "      </" NS "EntryList>\n      <" NS "BaseContainer containerRef=\"PUSReport\">\n"
             "        <" NS "RestrictionCriteria><" NS "ComparisonList>\n"
-            "          <" NS "Comparison parameterRef=\"CCSDS_APID\" value=\"%d\"/>\n"
             "          <" NS "Comparison parameterRef=\"PUS_SERVICE\" value=\"%d\"/>\n"
             "          <" NS "Comparison parameterRef=\"PUS_SUBTYPE\" value=\"%d\"/>\n"
             "        </" NS "ComparisonList></" NS "RestrictionCriteria>\n      </" NS
             "BaseContainer>\n    </" NS "SequenceContainer>\n",
-            apid, service, subtype);
+            service, subtype);
 }
 
 static void pus_containers(FILE *o, const struct tmdb *tm, int apid)
@@ -267,17 +266,18 @@ static void pus_containers(FILE *o, const struct tmdb *tm, int apid)
     fprintf(o, "    <" NS "SequenceContainer name=\"PUSReport\" abstract=\"true\" "
                "shortDescription=\"PUS-C TM packet: primary header, PUS header with CUC "
                "time\">\n      <" NS "EntryList>\n");
-    for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
-        if (tm_hdr[k].offset < 48)
-            entry(o, tm_hdr[k].name, tm_hdr[k].offset);
     for (size_t k = 0; k < sizeof(pus_fields) / sizeof(pus_fields[0]); k++)
         entry(o, pus_fields[k].name, pus_fields[k].offset);
     entry(o, "PUS_TIME", 104);
-    fprintf(o, "      </" NS "EntryList>\n    </" NS "SequenceContainer>\n");
+    fprintf(o, "      </" NS "EntryList>\n");
+    char v[8];
+    snprintf(v, sizeof(v), "%d", apid);
+    restriction(o, "CCSDSPacket", "CCSDS_APID", v);
+    fprintf(o, "    </" NS "SequenceContainer>\n");
     for (int k = 0; k < LK_PUS_KINDS; k++) {
         uint8_t sv, st;
         lk_pus_kind((enum lk_pus_kind)k, &sv, &st);
-        pus_report(o, tm, apid, sv, st);
+        pus_report(o, tm, sv, st);
     }
 }
 
@@ -346,13 +346,25 @@ static void telemetry(FILE *o, const struct tmdb *tm, int pus_apid)
         pus_parameters(o);
     fprintf(o, "    </" NS "ParameterSet>\n    <" NS "ContainerSet>\n");
 
-    fprintf(o, "    <" NS "SequenceContainer name=\"TMPacket\" abstract=\"true\" "
-               "shortDescription=\"CCSDS TM space packet with CUC time\">\n"
+    /* One root for every packet on the link (a ground system's stream takes one root), then the
+     * ARTSS packets with their CUC time and, with PUS services, the PUS reports. */
+    fprintf(o, "    <" NS "SequenceContainer name=\"CCSDSPacket\" abstract=\"true\" "
+               "shortDescription=\"CCSDS space packet primary header\">\n"
                "      <" NS "EntryList>\n");
     for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
-        entry(o, tm_hdr[k].name, tm_hdr[k].offset);
-    entry(o, "PACKET_TIME", CCSDS_PRIMARY_LEN * 8);
+        if (tm_hdr[k].offset < CCSDS_PRIMARY_LEN * 8)
+            entry(o, tm_hdr[k].name, tm_hdr[k].offset);
     fprintf(o, "      </" NS "EntryList>\n    </" NS "SequenceContainer>\n");
+    fprintf(o, "    <" NS "SequenceContainer name=\"TMPacket\" abstract=\"true\" "
+               "shortDescription=\"ARTSS TM space packet with CUC time\">\n"
+               "      <" NS "EntryList>\n");
+    for (size_t k = 0; k < sizeof(tm_hdr) / sizeof(tm_hdr[0]); k++)
+        if (tm_hdr[k].offset >= CCSDS_PRIMARY_LEN * 8)
+            entry(o, tm_hdr[k].name, tm_hdr[k].offset);
+    entry(o, "PACKET_TIME", CCSDS_PRIMARY_LEN * 8);
+    fprintf(o,
+            "      </" NS "EntryList>\n      <" NS "BaseContainer containerRef=\"CCSDSPacket\"/>\n"
+            "    </" NS "SequenceContainer>\n");
 
     fprintf(o, "    <" NS "SequenceContainer name=\"MinorFrame\" "
                "shortDescription=\"256-word minor frame, APID 100; prime parameters\">\n"
