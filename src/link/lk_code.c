@@ -3,8 +3,12 @@
 
 static void xor_seq(uint8_t *buf, size_t n, const uint8_t seq[255])
 {
-    for (size_t i = 0, k = 0; i < n; i++, k = k == 254 ? 0 : k + 1)
-        buf[i] ^= seq[k];
+    /* A period at a time: a plain loop the compiler can vectorise. */
+    for (size_t off = 0; off < n; off += 255) {
+        size_t m = n - off < 255 ? n - off : 255;
+        for (size_t i = 0; i < m; i++)
+            buf[off + i] ^= seq[i];
+    }
 }
 
 void lk_tm_randomise(uint8_t *buf, size_t n)
