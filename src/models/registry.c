@@ -21,8 +21,7 @@ static const struct model_def *const models[] = {
     /* EPS, thermal, TC&R, payload */
     &eps_model, &thermal_model, &tcrs_model, &payload_model,
     /* the space link's training faults */
-    &link_model,
-    NULL, /* keeps the table non-empty; models are added above this line */
+    &link_model, NULL, /* keeps the table non-empty; models are added above this line */
 };
 
 const struct model_def *const *registry_models(int *count)

@@ -50,9 +50,9 @@ static bool have_shipped(void *ctx, const char *name)
     (void)ctx;
     return strncmp(name, "FDM.", 4) == 0 || strncmp(name, "TC.", 3) == 0 ||
            strncmp(name, "TM.", 3) == 0 || strcmp(name, "SIM.TIME") == 0 ||
-           strncmp(name, "LINK.", 5) == 0 ||
-           strncmp(name, "EPS.", 4) == 0 || strncmp(name, "THM.", 4) == 0 ||
-           strncmp(name, "TCRS.", 5) == 0 || strncmp(name, "PLD.", 4) == 0 ||
+           strncmp(name, "LINK.", 5) == 0 || strncmp(name, "EPS.", 4) == 0 ||
+           strncmp(name, "THM.", 4) == 0 || strncmp(name, "TCRS.", 5) == 0 ||
+           strncmp(name, "PLD.", 4) == 0 ||
            /* AOCS unit models */
            strncmp(name, "ESA.", 4) == 0 || strncmp(name, "RMA.", 4) == 0 ||
            strncmp(name, "ACE.", 4) == 0 || strncmp(name, "RYT.", 4) == 0 ||
