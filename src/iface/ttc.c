@@ -271,20 +271,17 @@ static void udp_tc_event(void *ctx, uint32_t events)
         struct tc_cmd cmd;
         tms_submit(tms, s->core, running, buf, (size_t)n, peer, &s->log, &cmd);
     } else if (tms != NULL) {
-        struct lk_cltu_rx *rx = malloc(sizeof(*rx));
-        if (rx != NULL) {
-            lk_cltu_rx_init(rx);
-            enum lk_cltu_ev ev;
-            size_t k = lk_cltu_rx_feed(rx, &t->prof, buf, (size_t)n, &ev);
-            if (ev == LK_CLTU_DONE)
-                tms_submit_cltu(tms, s->core, running, rx->info, rx->ninfo, peer, &s->log);
-            else
-                tms_link_cltu_lost(tms, s->core, ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
-                                   &s->log);
-            if (rx->skipped + ((size_t)n - k) > 0)
-                tms_link_skipped(tms, s->core, rx->skipped + ((size_t)n - k));
-            free(rx);
-        }
+        struct lk_cltu_rx *rx = &t->udp_rx;
+        lk_cltu_rx_init(rx);
+        enum lk_cltu_ev ev;
+        size_t k = lk_cltu_rx_feed(rx, &t->prof, buf, (size_t)n, &ev);
+        if (ev == LK_CLTU_DONE)
+            tms_submit_cltu(tms, s->core, running, rx->info, rx->ninfo, peer, &s->log);
+        else /* a datagram is one CLTU: one that does not end is lost */
+            tms_link_cltu_lost(tms, s->core, ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
+                               &s->log);
+        if (rx->skipped + ((size_t)n - k) > 0)
+            tms_link_skipped(tms, s->core, rx->skipped + ((size_t)n - k));
     }
     sim_unlock(s);
 }

@@ -65,7 +65,8 @@ struct ttc_server {
     uint64_t last_seq;
     uint64_t ring_lost, udp_errors;
     int64_t last_poll_ns;
-    struct strbuf batch; /* units collected under the lock: 2-octet length, then the unit */
+    struct strbuf batch;      /* units collected under the lock: 2-octet length, then the unit */
+    struct lk_cltu_rx udp_rx; /* a UDP datagram's CLTU */
 };
 
 /* Opens both ports ("HOST:PORT", "tcp:HOST:PORT" or "udp:HOST:PORT"). Returns 0, or -1 with a

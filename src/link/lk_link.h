@@ -20,7 +20,7 @@ enum lk_reject {
     LK_REJ_NONE = 0,
     LK_REJ_CLTU_BCH = 20,  /* CLTU with no decodable codeblock */
     LK_REJ_CLTU_LONG = 21, /* CLTU longer than a longest frame */
-    LK_REJ_FARM_WAIT = 30, /* FARM discards: LK_REJ_FARM_WAIT + (result - LK_FARM_NO_BUFFER) */
+    LK_REJ_FARM_WAIT = 30, /* FARM discards (lk_farm_reject): no buffer, ahead, behind ... */
     LK_REJ_FARM_AHEAD = 31,
     LK_REJ_FARM_BEHIND = 32,
     LK_REJ_FARM_LOCKOUT = 33,
@@ -31,7 +31,6 @@ enum lk_reject {
 
 struct lk_counters {
     uint32_t cltu_ok, cltu_rej, frame_ok, frame_rej;
-    uint32_t bch_corrected;
     uint64_t skipped;     /* octets of the TC streams skipped while hunting */
     uint32_t last_reject; /* enum lk_reject or an lk_tcf_err code */
 };
