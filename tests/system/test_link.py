@@ -313,8 +313,9 @@ class Wireshark(unittest.TestCase):
         rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         rx.bind(("127.0.0.1", 0))
         port = rx.getsockname()[1]
-        cap = subprocess.Popen(["tshark", "-i", "lo", "-f", "udp dst port %d" % port, "-a",
-                                "duration:12", "-l", "-d", "udp.port==%d,ccsds" % port,
+        # Stops by itself after 10 datagrams (a fixed duration is too short on a busy machine).
+        cap = subprocess.Popen(["tshark", "-i", "lo", "-f", "udp dst port %d" % port, "-c", "10",
+                                "-l", "-d", "udp.port==%d,ccsds" % port,
                                 "-T", "fields", "-e", "ccsds.apid", "-e", "ccsds.length",
                                 "-e", "udp.length"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -322,15 +323,18 @@ class Wireshark(unittest.TestCase):
             self.assertIsNone(cap.poll(), "tshark could not capture on lo")
         sim = Artss("--speed", "10", "--tm", "udp:127.0.0.1:%d" % port)
         try:
-            rx.settimeout(1.0)
+            rx.settimeout(5.0)
             got = []
             while len(got) < 10:
                 d, _ = rx.recvfrom(65536)
                 got.append(d)
+            out, err = cap.communicate(timeout=120)  # it has seen the same datagrams
         finally:
+            if cap.poll() is None:
+                cap.kill()
+                cap.wait()
             sim.stop()
             rx.close()
-        out, err = cap.communicate(timeout=60)
         rows = [r.split("\t") for r in out.splitlines() if r.strip()]
         self.assertGreaterEqual(len(rows), 10, err)
         for r in rows:
