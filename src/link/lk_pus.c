@@ -36,7 +36,8 @@ size_t lk_pus_report(struct lk_pus *p, enum lk_pus_kind k, struct ccsds_cuc t, c
     ccsds_put16(s + 3, p->counter[k]++);
     ccsds_put16(s + 5, LK_PUS_DEST);
     ccsds_cuc_put(t, s + 7);
-    memcpy(out + LK_PUS_TM_HDR, data, n);
+    if (n > 0) /* TM[17,2] has no data (and data may be NULL) */
+        memcpy(out + LK_PUS_TM_HDR, data, n);
     ccsds_put16(out + total - 2, ccsds_crc16(out, total - 2, 0xFFFF));
     p->sent[k]++;
     return total;
