@@ -9,3 +9,5 @@ artss_fuzz_target(fuzz_snap_restore fuzz_snap_restore.c fuzz_sim.c CORPUS ${_c}/
 artss_fuzz_target(fuzz_evf_load fuzz_evf_load.c fuzz_sim.c CORPUS ${_c}/fuzz_evf_load)
 artss_fuzz_target(fuzz_cfg_load fuzz_cfg_load.c CORPUS ${_c}/fuzz_cfg_load)
 artss_fuzz_target(fuzz_con_request fuzz_con_request.c CORPUS ${_c}/fuzz_con_request)
+# The space link's decoders (CLTU, TC frames and FARM-1, the TM deframer, the TC packet sync).
+artss_fuzz_target(fuzz_link_decode fuzz_link_decode.c CORPUS ${_c}/fuzz_link_decode)

@@ -10,7 +10,6 @@ set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/d
 add_test(NAME hostile_begin COMMAND ${CMAKE_COMMAND} -E rm -rf ${_fig})
 set_tests_properties(hostile_begin PROPERTIES LABELS "hostile" FIXTURES_SETUP hostile)
 set(_modules control snapshot console config link)
-# kill -9, SIGTERM and SIGINT during recording (issue 14): its own test, it records no figures.
 foreach(_m ${_modules})
   add_test(NAME hostile_${_m} COMMAND ${PYTHON3} -m unittest -v test_${_m}_hostile
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,7 +20,11 @@ endforeach()
 add_test(NAME hostile_report COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report.py ${_fig})
 set_tests_properties(hostile_report PROPERTIES LABELS "hostile" DEPENDS "${_deps}"
                      FIXTURES_REQUIRED hostile)
-add_test(NAME hostile_rec_kill COMMAND ${PYTHON3} -m unittest -v test_rec_kill
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(hostile_rec_kill PROPERTIES LABELS "system;hostile" ENVIRONMENT "${_env}"
-                     TIMEOUT 300)
+# Tests of their own, which record no figures: kill -9, SIGTERM and SIGINT during recording
+# (issue 14), and the TTC link's connection limits, TC bursts and stream resynchronisation.
+foreach(_t rec_kill ttc_link)
+  add_test(NAME hostile_${_t} COMMAND ${PYTHON3} -m unittest -v test_${_t}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(hostile_${_t} PROPERTIES LABELS "system;hostile" ENVIRONMENT "${_env}"
+                       TIMEOUT 300)
+endforeach()

@@ -188,19 +188,26 @@ class Link(unittest.TestCase):
         self.wait_value("TC.REJ_COUNT", lambda v: v == 0)
         self.assertEqual(self.c.value("TC.ACC_COUNT"), 0)
 
-    def test_random_bytes_are_rejected_and_the_client_dropped(self):
+    def test_random_bytes_are_skipped_and_the_next_packet_accepted(self):
+        """3200 random octets are at most a few rejected packets and then octets skipped while
+        hunting; the valid packet that follows them on the same connection is accepted."""
         rej0 = self.c.value("TC.REJ_COUNT")
+        acc0 = self.c.value("TC.ACC_COUNT")
+        skip0 = self.c.value("LINK.TC_SKIPPED")
         s = socket.create_connection(("127.0.0.1", self.sim.tc_port), timeout=10)
         rnd = random.Random(4)
-        try:
-            for _ in range(50):
-                s.sendall(bytes(rnd.randrange(256) for _ in range(64)))
-        except OSError:
-            pass
-        time.sleep(0.3)
+        garbage = bytes(rnd.randrange(256) for _ in range(3200))
+        s.sendall(garbage + tc_packet(1, 0, self.apid, seq=9))
+        deadline = time.time() + 10
+        while self.c.value("TC.ACC_COUNT") < acc0 + 1 and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertEqual(self.c.value("TC.ACC_COUNT"), acc0 + 1)
         self.assertGreater(self.c.value("TC.REJ_COUNT"), rej0)
-        log = self.c.ok("log --last 40").lines
-        self.assertTrue(any("too many rejected packets" in l for l in log), log)
+        # Every garbage octet is either in a rejected packet or skipped (LINK.TC_SKIPPED is a
+        # 16-bit counter: no wrap within this test).
+        self.assertGreater(self.c.value("LINK.TC_SKIPPED") - skip0, 3200 - 19 * 40)
+        log = self.c.ok("log --last 60").lines
+        self.assertTrue(any("back in step after" in l for l in log), log)
         s.close()
         self.assertEqual(self.c.ok("status").field("state"), "running")
 
@@ -299,6 +306,43 @@ class Wireshark(unittest.TestCase):
             # Wireshark shows the length field as sent: total length minus 7.
             self.assertEqual(int(r[2]), p["len"] - 7)
             self.assertEqual(int(r[3]), 0)  # telemetry
+
+    def test_tshark_captures_udp_telemetry_live(self):
+        """The UDP transport (--tm udp:HOST:PORT): one space packet per datagram, so Wireshark
+        told that the port carries CCSDS dissects every datagram as one packet, live on lo."""
+        rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        rx.bind(("127.0.0.1", 0))
+        port = rx.getsockname()[1]
+        # Stops by itself after 10 datagrams (a fixed duration is too short on a busy machine).
+        cap = subprocess.Popen(["tshark", "-i", "lo", "-f", "udp dst port %d" % port, "-c", "10",
+                                "-l", "-d", "udp.port==%d,ccsds" % port,
+                                "-T", "fields", "-e", "ccsds.apid", "-e", "ccsds.length",
+                                "-e", "udp.length"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        while "Capturing on" not in cap.stderr.readline():  # listening from here on
+            self.assertIsNone(cap.poll(), "tshark could not capture on lo")
+        sim = Artss("--speed", "10", "--tm", "udp:127.0.0.1:%d" % port)
+        try:
+            rx.settimeout(5.0)
+            got = []
+            while len(got) < 10:
+                d, _ = rx.recvfrom(65536)
+                got.append(d)
+            out, err = cap.communicate(timeout=120)  # it has seen the same datagrams
+        finally:
+            if cap.poll() is None:
+                cap.kill()
+                cap.wait()
+            sim.stop()
+            rx.close()
+        rows = [r.split("\t") for r in out.splitlines() if r.strip()]
+        self.assertGreaterEqual(len(rows), 10, err)
+        for r in rows:
+            self.assertEqual(int(r[0]), 100)
+            self.assertEqual(int(r[1]), TM_PACKET_LEN - 7)
+            self.assertEqual(int(r[2]), TM_PACKET_LEN + 8)  # the UDP header and one packet
+        for d in got:
+            self.assertEqual(len(d), TM_PACKET_LEN)
 
 
 if __name__ == "__main__":
