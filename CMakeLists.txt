@@ -34,16 +34,31 @@ find_library(MATH_LIB m REQUIRED)
 include(${CMAKE_SOURCE_DIR}/cmake/fuzz.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/timeouts.cmake)
 
-# Where the programs find data/ by default: the source tree, so `make run` works from a clone.
-set(ARTSS_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding spacecraft/ and scenarios/")
-# Where artss finds the built console page by default (make builds it from web/).
-set(ARTSS_WEB_DIR "${CMAKE_SOURCE_DIR}/web/dist" CACHE PATH "Directory holding the built web console")
+# The programs find their data and the console page beside themselves (src/config/paths.h):
+# installed, in share/artss/ reached from the programs' directory by ARTSS_REL_SHARE; in the build
+# tree, through the links data/ and web/ at its top, beside the programs. No source path is
+# compiled into a program.
+include(GNUInstallDirs)
+set(ARTSS_SHARE_DIR "${CMAKE_INSTALL_DATADIR}/artss")
+file(RELATIVE_PATH ARTSS_REL_SHARE "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/artss")
+if(NOT CMAKE_BINARY_DIR STREQUAL CMAKE_SOURCE_DIR)
+  foreach(_link "data=data" "web=web/dist")
+    string(REPLACE "=" ";" _pair "${_link}")
+    list(GET _pair 0 _name)
+    list(GET _pair 1 _target)
+    # Relative, so that a clone moved together with its build still finds its data.
+    file(RELATIVE_PATH _rel "${CMAKE_BINARY_DIR}" "${CMAKE_SOURCE_DIR}/${_target}")
+    if(NOT EXISTS "${CMAKE_BINARY_DIR}/${_name}" AND NOT IS_SYMLINK "${CMAKE_BINARY_DIR}/${_name}")
+      file(CREATE_LINK "${_rel}" "${CMAKE_BINARY_DIR}/${_name}" SYMBOLIC)
+    endif()
+  endforeach()
+endif()
 
 add_library(artss_core STATIC)
 target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(artss_core PUBLIC ARTSS_DATA_DIR="${ARTSS_DATA_DIR}"
-                           ARTSS_VERSION="${PROJECT_VERSION}"
-                           ARTSS_WEB_DIR="${ARTSS_WEB_DIR}")
+target_compile_definitions(artss_core PUBLIC ARTSS_VERSION="${PROJECT_VERSION}"
+                           PRIVATE ARTSS_REL_SHARE="${ARTSS_REL_SHARE}")
 target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
                       PkgConfig::SQLITE3 Threads::Threads ${MATH_LIB})
 
@@ -61,3 +76,4 @@ add_subdirectory(bench)
 # The instrumented copy of artss_core that the fuzz targets link (cmake/fuzz.cmake).
 artss_fuzz_core()
 
+add_subdirectory(packaging)

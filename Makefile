@@ -7,7 +7,11 @@ JOBS        ?= $(shell nproc 2>/dev/null || echo 2)
 SCENARIO    ?= data/scenarios/default.yaml
 ARTSS_FLAGS ?=
 
-.PHONY: all deps deps-test web build build-san run test test-fast bench fuzz format clean first-user
+.PHONY: all deps deps-test web build build-san run test test-fast bench fuzz format clean \
+        first-user install package
+
+# Where `make install` puts ARTSS (GNUInstallDirs layout under PREFIX; DESTDIR for staging).
+PREFIX      ?= /usr/local
 
 # The web console's users file (make run creates a first instructor when it has none).
 USERS       ?= artss.users
@@ -32,7 +36,7 @@ $(WEB_STAMP): web/package.json web/package-lock.json
 	@touch $@
 
 web: deps $(WEB_STAMP)
-	cd web && node build.mjs
+	cd web && node build.mjs && node licenses.mjs
 
 build: deps web $(BUILD)/Makefile
 	cmake --build $(BUILD) -j $(JOBS)
@@ -78,6 +82,15 @@ FUZZ_SECONDS ?= 600
 fuzz: build-san
 	cmake -S . -B $(BUILD_SAN) -DARTSS_FUZZ_LONG_SECONDS=$(FUZZ_SECONDS) >/dev/null
 	cmake --build $(BUILD_SAN) --target fuzz
+
+# The optimised build, installed: programs in PREFIX/bin, data and the console page in
+# PREFIX/share/artss, docs and man pages, the systemd unit (docs/install.md).
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The Debian package of the optimised build: $(BUILD)/artss_VERSION-1_ARCH.deb (docs/install.md).
+package: deps-test build
+	cd $(BUILD) && cpack -G DEB
 
 format:
 	clang-format -i $$(git ls-files '*.c' '*.h')

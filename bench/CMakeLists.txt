@@ -1,4 +1,6 @@
 # Benchmarks: built with the project, run by `make bench` (bench/run.sh), never by ctest.
+# They (unlike the programs) may name the source tree's data directory.
+add_compile_definitions(ARTSS_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 add_executable(bench_kernel bench_kernel.c)
 target_link_libraries(bench_kernel PRIVATE artss_core)
 add_executable(bench_tmtc bench_tmtc.c)
@@ -11,7 +13,6 @@ add_executable(bench_eps bench_eps.c)
 target_link_libraries(bench_eps PRIVATE artss_core)
 add_executable(bench_aocs bench_aocs.c)
 target_link_libraries(bench_aocs PRIVATE artss_core)
-target_compile_definitions(bench_aocs PRIVATE ARTSS_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 add_executable(bench_rec_tick bench_rec_tick.c)
 target_link_libraries(bench_rec_tick PRIVATE artss_core)
 add_executable(bench_lk bench_lk.c)

@@ -3,14 +3,17 @@
 # so that `make run` and `make test` work on a fresh Debian 12 machine and cost nothing afterwards.
 set -eu
 
-# Build and run: compiler, CMake, the libraries named in the README's dependency table, and what
-# configuring the build needs because the tests are part of it (cmocka, xmllint, python3).
+# Build and run: compiler, CMake, the libraries named in the README's dependency table, lowdown
+# for the man pages, and what configuring the build needs because the tests are part of it
+# (cmocka, xmllint, python3).
 RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
          libsqlite3-dev libcmocka-dev libxml2-utils libnova-dev python3 libwebsockets-dev
-         libsodium-dev"
-# Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test, and
-# Debian's chromium for the web console's browser tests (playwright-core drives it headless).
-TESTING="clang libclang-rt-14-dev clang-format tshark chromium"
+         libsodium-dev lowdown"
+# Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test,
+# Debian's chromium for the web console's browser tests (playwright-core drives it headless),
+# groff and systemd-analyze for the install test (man pages, the unit), and file, which CPack's
+# dependency scan needs for `make package`.
+TESTING="clang libclang-rt-14-dev clang-format tshark chromium groff-base systemd file"
 
 want="$RUNTIME"
 [ "${1:-}" = "--test" ] && want="$RUNTIME $TESTING"

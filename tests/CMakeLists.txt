@@ -1,6 +1,8 @@
 # Tests: cmocka unit tests (tests/unit and any area's own folder below) and system tests that start
 # the real programs and talk to them over their sockets (tests/system).
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# Tests (unlike the programs) may name the source tree's data directory.
+add_compile_definitions(ARTSS_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 # artss_unit_test(NAME SOURCES... [LABELS ...]) builds one cmocka test program and registers it.
 function(artss_unit_test name)

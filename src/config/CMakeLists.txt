@@ -1,1 +1,1 @@
-target_sources(artss_core PRIVATE yamlpos.c yamlload.c cfg.c)
+target_sources(artss_core PRIVATE yamlpos.c yamlload.c cfg.c paths.c)

@@ -16,12 +16,6 @@
 #include "kernel/simtime.h"
 #include "models/registry.h"
 
-const char *cfg_default_data_dir(void)
-{
-    const char *env = getenv("ARTSS_DATA_DIR");
-    return env != NULL && env[0] != '\0' ? env : ARTSS_DATA_DIR;
-}
-
 int cfg_parse_speed(const char *s, double *speed)
 {
     if (strcmp(s, "max") == 0) {

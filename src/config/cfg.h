@@ -76,7 +76,4 @@ int cfg_parse_link_addr(const char *s, bool *udp, char *host, size_t hostlen, ui
 /* Parses a speed: a factor from 0.1 to 100, or "max" (0). */
 int cfg_parse_speed(const char *s, double *speed);
 
-/* The data directory: $ARTSS_DATA_DIR, else the one compiled in. */
-const char *cfg_default_data_dir(void);
-
 #endif

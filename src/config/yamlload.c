@@ -109,7 +109,7 @@ int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, ch
     if (strncmp(l.reason, unexpected, strlen(unexpected)) == 0 && l.line > 0) {
         const char *key = l.reason + strlen(unexpected);
         l.line = key_line(path, key, l.line);
-        snprintf(l.field, sizeof(l.field), "%s", key);
+        snprintf(l.field, sizeof(l.field), "%.*s", (int)sizeof(l.field) - 1, key);
         why = "not a field here (misspelt, or in the wrong place)";
     }
     if (l.line > 0 && l.field[0] != '\0')

@@ -71,7 +71,7 @@ static int load(const char *path, struct utable *t, char *err, size_t errlen)
             fclose(f);
             return -1;
         }
-        snprintf(u->name, sizeof(u->name), "%s", name);
+        memcpy(u->name, name, strlen(name) + 1); /* its length was checked above */
         snprintf(u->hash, sizeof(u->hash), "%s", hash);
         t->n++;
     }

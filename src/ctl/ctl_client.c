@@ -178,7 +178,7 @@ int ctlc_connect(struct ctlc *c, const char *host, int port, int timeout_ms, cha
 int ctlc_dial(const char *hostport, int timeout_ms, char *err, size_t errlen)
 {
     char host[256];
-    int port;
+    int port = 0;
     struct ctlc c;
     if (ctlc_parse_endpoint(hostport, host, sizeof(host), &port, err, errlen) != 0 ||
         tcp_connect(&c, host, port, timeout_ms, err, errlen) != 0)

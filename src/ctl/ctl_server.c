@@ -92,8 +92,9 @@ static void watch_set(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl
         bool have = false;
         for (int k = 0; k < c->nwatch; k++)
             have |= strcmp(c->watch[k], cmd->args[i]) == 0;
+        /* The caller found each name in the pool, so it fits a pool name. */
         if (!have && c->nwatch < CTL_MAX_WATCH)
-            snprintf(c->watch[c->nwatch++], POOL_NAME_MAX, "%s", cmd->args[i]);
+            snprintf(c->watch[c->nwatch++], POOL_NAME_MAX, "%.*s", POOL_NAME_MAX - 1, cmd->args[i]);
     }
     const struct cl_opt *every = cl_get_opt(cmd, "every");
     c->watch_period_ns = (int64_t)((every != NULL ? every->num : 1.0) * 1e9);

@@ -64,7 +64,7 @@ static int resolve(const struct sim_core *c, const char *name, int *model, int *
     if (found == 0)
         snprintf(err, errlen, "no anomaly '%s' (see 'anomaly list')", name);
     else
-        snprintf(err, errlen, "anomaly '%s' is ambiguous: name one of %s", name, which);
+        snprintf(err, errlen, "anomaly '%.64s' is ambiguous: name one of %.150s", name, which);
     return -1;
 }
 

@@ -131,21 +131,21 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
             char e[200];
             l.tag = EVF_ABS;
             if (simtime_from_utc(ld->epoch, tag + 1, &l.tag_ns, e, sizeof(e)) != 0) {
-                snprintf(why, whylen, "time tag '%s': %s", tag, e);
+                snprintf(why, whylen, "time tag '%.40s': %s", tag, e);
                 return -1;
             }
         } else {
             l.tag = *tag == '+' ? EVF_AFTER_PREV : EVF_FROM_START;
             if (evf_parse_duration(tag + (*tag == '+' ? 1 : 2), &l.tag_ns) != 0) {
                 snprintf(why, whylen,
-                         "time tag '%s': expected +DURATION, T+DURATION or @UTC, with DURATION "
+                         "time tag '%.40s': expected +DURATION, T+DURATION or @UTC, with DURATION "
                          "in seconds or [HH:]MM:SS[.sss]",
                          tag);
                 return -1;
             }
         }
         if (*s == '\0') {
-            snprintf(why, whylen, "time tag '%s' without a command", tag);
+            snprintf(why, whylen, "time tag '%.40s' without a command", tag);
             return -1;
         }
     }

@@ -59,14 +59,20 @@ int fconf_path(const char *root, const char *name, bool for_write, char *out, si
         snprintf(err, errlen, "empty file name");
         return -1;
     }
-    if (has_dotdot(name)) {
+    bool open_root = strcmp(root, "/") == 0;
+    if (!open_root && has_dotdot(name)) {
         snprintf(err, errlen, "'%s': file names may not contain '..'", name);
         return -1;
     }
-    char joined[PATH_MAX];
+    char joined[PATH_MAX], cwd[PATH_MAX];
+    if (open_root && name[0] != '/' && getcwd(cwd, sizeof(cwd)) == NULL) {
+        snprintf(err, errlen, "'%s': working directory: %s", name, strerror(errno));
+        return -1;
+    }
     if (name[0] == '/')
         snprintf(joined, sizeof(joined), "%s", name);
-    else if (snprintf(joined, sizeof(joined), "%s/%s", root, name) >= (int)sizeof(joined)) {
+    else if (snprintf(joined, sizeof(joined), "%s/%s", open_root ? cwd : root, name) >=
+             (int)sizeof(joined)) {
         snprintf(err, errlen, "'%s': file name too long", name);
         return -1;
     }

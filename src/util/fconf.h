@@ -15,7 +15,9 @@
 int fconf_root(const char *dir, char *out, size_t outlen, char *err, size_t errlen);
 
 /* Resolves NAME inside ROOT into out (absolute). for_write: the file may be missing, its folder
- * must exist. Returns 0, or -1 with the reason in err (naming NAME, never the file's contents). */
+ * must exist. ROOT "/" confines nothing (a batch run's own files): there a relative NAME is taken
+ * from the working directory, as a shell would, and may go up with '..'. Returns 0, or -1 with the
+ * reason in err (naming NAME, never the file's contents). */
 int fconf_path(const char *root, const char *name, bool for_write, char *out, size_t outlen,
                char *err, size_t errlen);
 

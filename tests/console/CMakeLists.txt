@@ -11,5 +11,5 @@ if(NODE_EXE)
            COMMAND ${NODE_EXE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/console.test.mjs)
   set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 2400
                        RUN_SERIAL TRUE
-                       ENVIRONMENT "ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>;ARTSS_BIN=$<TARGET_FILE:artss>;ARTSS_WEB_DIR=${ARTSS_WEB_DIR};ARTSS_ARTEFACTS=${CMAKE_BINARY_DIR}/artefacts/console;ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+                       ENVIRONMENT "ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>;ARTSS_BIN=$<TARGET_FILE:artss>;ARTSS_ARTEFACTS=${CMAKE_BINARY_DIR}/artefacts/console;ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 endif()

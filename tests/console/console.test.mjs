@@ -174,10 +174,14 @@ test("telemetry modification: limits colour the table and raise an alarm that is
 test("the subscription defect: updates already on their way for an old list are never read against the new names", async () => {
   await browse(page, ["desks", "desk~fd"]);
   await page.waitForSelector("[data-testid=view-orbit]", { timeout: 90000 });
-  // Every 60 ms for 6 s, subscribe to the orbit position with other names before or after it,
-  // so that its place in the list changes, while the 5 Hz updates flow. Each update is read as
-  // the console reads it (against its own subscription) and as the first console did (against
-  // the newest list at arrival); the orbit radius tells which reading is right.
+  // Thirty times, subscribe to the orbit position with other names before or after it, so that
+  // its place in the list changes, while the 5 Hz updates flow. Before each change the page's
+  // thread is held for 260 ms, longer than the update period, so that at least one update for
+  // the old list has arrived and waits in the queue when the list changes: the race the first
+  // console lost, made certain rather than left to the machine's load (on a quiet machine an
+  // update is in flight for well under a millisecond). Each update is read as the console reads
+  // it (against its own subscription) and as the first console did (against the newest list at
+  // arrival); the orbit radius tells which reading is right.
   const r = await page.evaluate(async () => {
     const c = window.__artssConsole, conn = c.conn;
     const R = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z"], extra = ["EPS.BATT.VOLTAGE", "FDM.ALT", "TC.ACC_COUNT", "FDM.MASS"];
@@ -194,9 +198,11 @@ test("the subscription defect: updates already on their way for an old list are 
       if (m.sub !== conn.subSeq && (old === null || !ok(old))) oldBad++;
     };
     conn.on("live", onLive);
-    for (let k = 0; k < 100; k++) {
+    for (let k = 0; k < 30; k++) {
+      const until = performance.now() + 260;
+      while (performance.now() < until); // hold the thread: the next update queues behind us
       conn.subscribe(k % 2 ? [...extra.slice(0, 1 + (k % 4)), ...R] : [...R, ...extra]);
-      await new Promise((res) => setTimeout(res, 60));
+      await new Promise((res) => setTimeout(res, 0));
     }
     c.watch.changed(); // back to what the displays need
     await new Promise((res) => setTimeout(res, 800));

@@ -232,7 +232,7 @@ static void test_help(void **st)
     assert_non_null(strstr(r.out, "--port P"));
     char *bad[] = {"artss-cli", "--bogus", NULL};
     run_cli(&r, NULL, bad);
-    assert_int_equal(r.status, 1);
+    assert_int_equal(r.status, 2); /* bad usage, as in every ARTSS program (docs/cli.md) */
     assert_string_equal(r.err, "artss-cli: unknown flag '--bogus' (try --help)\n");
 }
 

@@ -141,7 +141,7 @@ class OpsSystem(unittest.TestCase):
             self.assertEqual(float(acc), 2.0)
         bad = subprocess.run([ARTSS, "export", db, "--params", "FDM.NOPE", "--csv"],
                              capture_output=True, text=True)
-        self.assertEqual(bad.returncode, 1)
+        self.assertEqual(bad.returncode, 2)  # nothing exported (docs/cli.md)
         self.assertIn("FDM.NOPE is not in recording", bad.stderr)
 
     def test_event_file_over_control_port(self):

@@ -320,7 +320,7 @@ class Lifecycle(unittest.TestCase):
         p = subprocess.run([os.path.join(os.path.dirname(CLI), "artss"), "--data-dir", DATA,
                             "--scenario", path, "--control", "127.0.0.1:0"],
                            capture_output=True, text=True, timeout=20)
-        self.assertEqual(p.returncode, 1)
+        self.assertEqual(p.returncode, 2)  # could not start (docs/cli.md)
         self.assertIn(path + ":4: speed:", p.stderr)
         self.assertIn("'warp'", p.stderr)
 

@@ -1,11 +1,16 @@
 /* Unit tests of configuration loading: the shipped scenario loads; broken scenario and spacecraft
- * files are refused with file, line, field and reason. */
+ * files are refused with file, line, field and reason; the data directory is found from the flag,
+ * the environment or beside the program. */
 #include "testutil.h"
 
+#include <limits.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "config/cfg.h"
+#include "config/paths.h"
 
 #define DIR "test_cfg_data"
 
@@ -42,7 +47,7 @@ static void test_shipped_default(void **st)
     (void)st;
     struct cfg c;
     char err[800];
-    int rc = cfg_load(&c, cfg_default_data_dir(), "default", err, sizeof(err));
+    int rc = cfg_load(&c, getenv("ARTSS_DATA_DIR"), "default", err, sizeof(err));
     if (rc != 0)
         fail_msg("%s", err);
     assert_string_equal(c.scen->name, "default");
@@ -138,13 +143,51 @@ static void test_parsers(void **st)
     assert_int_equal(cfg_parse_speed("2x", &s), -1);
 }
 
+/* --data-dir wins over $ARTSS_DATA_DIR, which wins over the data/ beside the program; an empty
+ * variable counts as unset; with none of them, the error names where it looked and what to give. */
+static void test_data_dir_lookup(void **st)
+{
+    (void)st;
+    char buf[CFG_PATH_MAX], err[1200], saved[CFG_PATH_MAX];
+    snprintf(saved, sizeof(saved), "%s", getenv("ARTSS_DATA_DIR"));
+    setenv("ARTSS_DATA_DIR", "/from/env", 1);
+    assert_string_equal(paths_data_dir("/from/flag", buf, sizeof(buf), err, sizeof(err)),
+                        "/from/flag");
+    assert_string_equal(paths_data_dir(NULL, buf, sizeof(buf), err, sizeof(err)), "/from/env");
+
+    /* Nothing beside this test program yet: a clear refusal. */
+    setenv("ARTSS_DATA_DIR", "", 1);
+    char exe[PATH_MAX];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+    assert_true(n > 0);
+    exe[n] = '\0';
+    *strrchr(exe, '/') = '\0';
+    char beside[PATH_MAX + 8];
+    snprintf(beside, sizeof(beside), "%s/data", exe);
+    rmdir(beside);
+    assert_null(paths_data_dir(NULL, buf, sizeof(buf), err, sizeof(err)));
+    assert_non_null(strstr(err, beside));
+    assert_non_null(strstr(err, "--data-dir DIR"));
+    assert_non_null(strstr(err, "$ARTSS_DATA_DIR"));
+
+    /* data/ beside the program (as in the build tree) is found, as an absolute path. */
+    assert_int_equal(mkdir(beside, 0755), 0);
+    unsetenv("ARTSS_DATA_DIR");
+    assert_string_equal(paths_data_dir(NULL, buf, sizeof(buf), err, sizeof(err)), beside);
+    /* A path that does not fit is refused rather than cut. */
+    assert_null(paths_data_dir(NULL, buf, 8, err, sizeof(err)));
+    rmdir(beside);
+    assert_null(paths_web_dir(NULL, buf, sizeof(buf), err, sizeof(err)));
+    assert_non_null(strstr(err, "--web-dir DIR"));
+    setenv("ARTSS_DATA_DIR", saved, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_shipped_default),
-        cmocka_unit_test(test_good_and_path),
-        cmocka_unit_test(test_bad_scenarios),
-        cmocka_unit_test(test_parsers),
+        cmocka_unit_test(test_shipped_default), cmocka_unit_test(test_good_and_path),
+        cmocka_unit_test(test_bad_scenarios),   cmocka_unit_test(test_parsers),
+        cmocka_unit_test(test_data_dir_lookup),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -1,38 +1,50 @@
-/* `artss export xtce`: writes the spacecraft's telemetry and telecommand databases as one XTCE 1.2
- * document, for a ground system (e.g. Yamcs) to import. */
+/* `artss export`: the spacecraft's telemetry and telecommand databases as one XTCE 1.2 document,
+ * for a ground system (e.g. Yamcs) to import; a recording's entries as CSV, its TM as a packet
+ * file or pcapng. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "config/cfg.h"
+#include "config/paths.h"
 #include "ops/evf.h"
 #include "ops/rec_export.h"
 #include "subcmd.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
 #include "link/lk_profile.h"
+#include "util/exitcode.h"
 #include "tmtc/xtce.h"
 
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "usage: artss export xtce [--spacecraft NAME] [--link VARIANT] [--data-dir DIR] "
-            "[-o FILE]\n"
-            "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document, with the\n"
-            "link profile (link.yaml, or link-VARIANT.yaml) as ancillary data.\n"
-            "  --spacecraft NAME  spacecraft to export (default: artss-geo)\n"
-            "  --link VARIANT     link profile variant, as a scenario's link: (e.g. ccsds)\n"
-            "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else %s)\n"
-            "  -o, --output FILE  where to write (default: standard output)\n"
-            "usage: artss export FILE --params A,B,... [--from T] [--to T] [--every SECONDS] "
-            "--csv [-o OUT]\n"
-            "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n"
-            "Writes pool entries of the recording FILE (record start, artss run --record) as "
-            "CSV,\n"
-            "or its TM packets as sent: back to back (--ccsds) or as pcapng for Wireshark;\n"
-            "T and SECONDS in seconds from the scenario epoch or [HH:]MM:SS.\n",
-            ARTSS_DATA_DIR);
+    fputs("usage: artss export xtce [--spacecraft NAME] [--link VARIANT] [--data-dir DIR] "
+          "[-o FILE]\n"
+          "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document, with the\n"
+          "link profile (link.yaml, or link-VARIANT.yaml) as ancillary data (DATA/xtce/ holds\n"
+          "the schema to validate it against: docs/xtce-validation.md).\n"
+          "  --spacecraft NAME  spacecraft to export (default: artss-geo)\n"
+          "  --link VARIANT     link profile variant, as a scenario's link: (e.g. ccsds)\n"
+          "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else the data/\n"
+          "                     beside the program)\n"
+          "  -o, --output FILE  where to write (default: standard output)\n"
+          "usage: artss export FILE --params A,B,... [--from T] [--to T] [--every SECONDS] "
+          "--csv [-o OUT]\n"
+          "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n"
+          "Writes pool entries of the recording FILE (record start, artss run --record) as "
+          "CSV,\n"
+          "or its TM packets as sent: back to back (--ccsds) or as pcapng for Wireshark;\n"
+          "T and SECONDS in seconds from the scenario epoch or [HH:]MM:SS.\n"
+          "  --params A,B,...   the pool entries for --csv, in this order\n"
+          "  --from T, --to T   the time span (default: the whole recording)\n"
+          "  --every SECONDS    a CSV row every SECONDS, sample and hold (default: a row per\n"
+          "                     time at which any of the entries has a sample)\n"
+          "  --csv              pool entries as CSV\n"
+          "  --ccsds            the TM packets back to back, as the TM port sent them\n"
+          "  --pcapng           the TM packets as pcapng (Wireshark's ccsds dissector)\n"
+          "  -h, --help         print this help and exit\n",
+          f);
 }
 
 static int export_xtce(int argc, char **argv)
@@ -45,7 +57,7 @@ static int export_xtce(int argc, char **argv)
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *sc = "artss-geo", *dir = cfg_default_data_dir(), *out = NULL, *link = NULL;
+    const char *sc = "artss-geo", *dir = NULL, *out = NULL, *link = NULL;
     int ch;
     optind = 1;
     while ((ch = getopt_long(argc, argv, "o:h", longs, NULL)) != -1) {
@@ -65,19 +77,29 @@ static int export_xtce(int argc, char **argv)
         case 'h':
             usage(stdout);
             return 0;
-        default:
-            usage(stderr);
-            return 2;
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss export: see artss export --help\n");
+            return ARTSS_EXIT_TROUBLE;
         }
     }
-    char tm_path[1024], tc_path[1024], sc_dir[1024], err[800];
+    if (optind < argc) {
+        fprintf(stderr, "artss export: unexpected argument '%s' (see artss export --help)\n",
+                argv[optind]);
+        return ARTSS_EXIT_TROUBLE;
+    }
+    char tm_path[1024], tc_path[1024], sc_dir[1024], err[1024], data_dir[CFG_PATH_MAX];
+    if ((dir = paths_data_dir(dir, data_dir, sizeof(data_dir), err, sizeof(err))) == NULL) {
+        fprintf(stderr, "artss export: %s\n", err);
+        return ARTSS_EXIT_TROUBLE;
+    }
     struct lk_profile prof;
     snprintf(sc_dir, sizeof(sc_dir), "%s/spacecraft/%s", dir, sc);
     snprintf(tm_path, sizeof(tm_path), "%s/spacecraft/%s/tm.yaml", dir, sc);
     snprintf(tc_path, sizeof(tc_path), "%s/spacecraft/%s/tc.yaml", dir, sc);
     struct tmdb *tm = calloc(1, sizeof(*tm));
     struct tcdb *tc = calloc(1, sizeof(*tc));
-    int rc = 1;
+    int rc = ARTSS_EXIT_TROUBLE; /* nothing exported: a database that does not load, or a file
+                                  * not written */
     if (tm == NULL || tc == NULL) {
         fprintf(stderr, "artss export: out of memory\n");
     } else if (tmdb_load(tm_path, tm, err, sizeof(err)) != 0 ||
@@ -101,22 +123,18 @@ static int export_xtce(int argc, char **argv)
 static int export_recording(int argc, char **argv)
 {
     static const struct option longs[] = {
-        {"params", required_argument, NULL, 'p'},
-        {"from", required_argument, NULL, 'f'},
-        {"to", required_argument, NULL, 't'},
-        {"every", required_argument, NULL, 'e'},
-        {"csv", no_argument, NULL, 'c'},
-        {"ccsds", no_argument, NULL, 'r'},
-        {"pcapng", no_argument, NULL, 'n'},
-        {"output", required_argument, NULL, 'o'},
-        {NULL, 0, NULL, 0},
+        {"params", required_argument, NULL, 'p'}, {"from", required_argument, NULL, 'f'},
+        {"to", required_argument, NULL, 't'},     {"every", required_argument, NULL, 'e'},
+        {"csv", no_argument, NULL, 'c'},          {"ccsds", no_argument, NULL, 'r'},
+        {"pcapng", no_argument, NULL, 'n'},       {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0},
     };
     struct rec_csv_opts o = {.db = argv[1], .from_ns = INT64_MIN, .to_ns = INT64_MAX};
     int ch, formats = 0;
     char fmt = 0;
     const char *out_path = NULL;
     optind = 2;
-    while ((ch = getopt_long(argc, argv, "o:", longs, NULL)) != -1) {
+    while ((ch = getopt_long(argc, argv, "o:h", longs, NULL)) != -1) {
         int64_t *dst = ch == 'f' ? &o.from_ns : ch == 't' ? &o.to_ns : &o.every_ns;
         switch (ch) {
         case 'p':
@@ -133,7 +151,7 @@ static int export_recording(int argc, char **argv)
                         : ch == 't' ? "to"
                                     : "every",
                         ch == 'e' ? " above 0" : "", optarg);
-                return 2;
+                return ARTSS_EXIT_TROUBLE;
             }
             break;
         case 'c':
@@ -145,9 +163,12 @@ static int export_recording(int argc, char **argv)
         case 'o':
             out_path = optarg;
             break;
-        default:
-            usage(stderr);
-            return 2;
+        case 'h':
+            usage(stdout);
+            return ARTSS_EXIT_OK;
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss export: see artss export --help\n");
+            return ARTSS_EXIT_TROUBLE;
         }
     }
     if (formats != 1 || optind < argc || (fmt == 'c') != (o.params != NULL) ||
@@ -155,12 +176,12 @@ static int export_recording(int argc, char **argv)
         fprintf(stderr, "artss export: usage: artss export FILE --params A,B,... [--from T] "
                         "[--to T] [--every SECONDS] --csv [-o OUT]\n"
                         "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n");
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
     FILE *out = stdout;
     if (out_path != NULL && (out = fopen(out_path, "wb")) == NULL) {
         fprintf(stderr, "artss export: cannot write %s\n", out_path);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     char err[600];
     long n = 0;
@@ -171,9 +192,9 @@ static int export_recording(int argc, char **argv)
         snprintf(err, sizeof(err), "cannot write %s", out_path);
         rc = -1;
     }
-    if (rc != 0) {
+    if (rc != 0) { /* nothing exported: the recording, or an entry in it, is not there */
         fprintf(stderr, "artss export: %s\n", err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     if (fmt != 'c')
         fprintf(stderr, "artss export: %ld TM packets\n", n);
@@ -192,5 +213,5 @@ int cmd_export(int argc, char **argv)
     }
     fprintf(stderr, "artss export: expected 'xtce' (see artss export xtce --help), got '%s'\n",
             argc >= 2 ? argv[1] : "nothing");
-    return 2;
+    return ARTSS_EXIT_TROUBLE;
 }

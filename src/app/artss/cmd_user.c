@@ -21,7 +21,12 @@ static void user_usage(FILE *f)
             "       artss user remove NAME [--file FILE]\n"
             "Manages the web console's users (default file: %s, or $ARTSS_USERS).\n"
             "Roles: instructor (everything) and operator (telecommands and displays; the\n"
-            "default). Passwords: %d to %d characters.\n",
+            "default). Passwords: %d to %d characters.\n"
+            "  --role ROLE       the new user's role: instructor or operator (default operator)\n"
+            "  --file FILE       the users file\n"
+            "  --password-stdin  read the password as one line from standard input, without\n"
+            "                    asking twice (for scripts)\n"
+            "  -h, --help        print this help and exit\n",
             CON_USERS_DEFAULT, CON_PASS_MIN, CON_PASS_MAX);
 }
 
@@ -98,13 +103,13 @@ int cmd_user(int argc, char **argv)
         case 'h':
             user_usage(stdout);
             return 0;
-        default:
-            user_usage(stderr);
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss user: see artss user --help\n");
             return 2;
         }
     }
     if (argc - optind != 2) {
-        user_usage(stderr);
+        fprintf(stderr, "artss user: expected an operation and a NAME (see artss user --help)\n");
         return 2;
     }
     const char *op = argv[optind], *name = argv[optind + 1];
@@ -123,7 +128,7 @@ int cmd_user(int argc, char **argv)
     if (strcmp(op, "add") == 0 || strcmp(op, "passwd") == 0) {
         if (get_password(from_stdin, pass, sizeof(pass)) != 0) {
             fprintf(stderr, "artss user: no password given\n");
-            return 1;
+            return 2;
         }
         rc = op[0] == 'a' ? con_users_add(file, name, role, pass, err, sizeof(err))
                           : con_users_passwd(file, name, pass, err, sizeof(err));

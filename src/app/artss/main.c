@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "config/cfg.h"
+#include "config/paths.h"
 #include "console/con_server.h"
 #include "console/con_users.h"
 #include "ctl/ctl_server.h"
@@ -21,16 +22,18 @@
 #include "ops/ops.h"
 #include "subcmd.h"
 #include "util/fconf.h"
+#include "util/exitcode.h"
 #include "util/ioloop.h"
 
 struct opts {
     const char *scenario;
-    const char *data_dir;
-    const char *addr[4]; /* control, tm, tc, console: NULL = from the scenario */
+    const char *data_dir; /* --data-dir, --web-dir: NULL until given, then found (paths.h) */
+    const char *addr[4];  /* control, tm, tc, console: NULL = from the scenario */
     const char *speed;
     const char *log_path;
     const char *users_path;
     const char *web_dir;
+    const char *web_why; /* why no page directory was found, when none was */
     const char *xpd_device;
     const char *files_dir; /* NULL: the working directory */
     const char *key_path;  /* NULL: ctl_key_default_path */
@@ -46,15 +49,18 @@ static const char *const addr_defaults[4] = {"127.0.0.1:5100", "127.0.0.1:5101",
 
 static void usage(FILE *f)
 {
+    char data[CFG_PATH_MAX], web[CFG_PATH_MAX], err[1024];
+    const char *data_dir = paths_data_dir(NULL, data, sizeof(data), err, sizeof(err));
+    const char *web_dir = paths_web_dir(NULL, web, sizeof(web), err, sizeof(err));
     fprintf(f,
             "usage: artss [OPTION]...\n"
             "Runs the ARTSS satellite simulator on a scenario, in real time, and serves its\n"
             "control port (use artss-cli to talk to it).\n\n"
             "  --scenario NAME|FILE  scenario to load: a name under DATA/scenarios or a .yaml\n"
             "                        path (default: default)\n"
-            "  --data-dir DIR        where spacecraft/ and scenarios/ are (default: "
-            "$ARTSS_DATA_DIR,\n"
-            "                        else %s)\n"
+            "  --data-dir DIR        where spacecraft/ and scenarios/ are (default:\n"
+            "                        $ARTSS_DATA_DIR, else the data/ beside the program;\n"
+            "                        now %s)\n"
             "  --control HOST:PORT   control port (default: the scenario's, else %s;\n"
             "                        port 0 picks a free port, printed at start)\n"
             "  --tm HOST:PORT        telemetry out (default: the scenario's, else %s)\n"
@@ -69,7 +75,8 @@ static void usage(FILE *f)
             "                        takes at most 2N MB (default: 16)\n"
             "  --users FILE          the web console's users (default: $ARTSS_USERS, else\n"
             "                        %s; manage with `artss user`)\n"
-            "  --web-dir DIR         the built console page (default: %s)\n"
+            "  --web-dir DIR         the built console page (default: $ARTSS_WEB_DIR, else\n"
+            "                        the web/ beside the program; now %s)\n"
             "  --files DIR           the only directory whose files clients may name in save,\n"
             "                        restore, event load and record (default: the working\n"
             "                        directory)\n"
@@ -84,10 +91,11 @@ static void usage(FILE *f)
             "  --check               load and validate the configuration, print it, and exit\n"
             "  --list-models         list the models this build can run, and exit\n"
             "  --version             print the version and exit\n"
-            "  --help                print this help and exit\n\n"
+            "  -h, --help            print this help and exit\n\n"
             "Subcommands:\n",
-            ARTSS_DATA_DIR, addr_defaults[0], addr_defaults[1], addr_defaults[2], addr_defaults[3],
-            CON_USERS_DEFAULT, ARTSS_WEB_DIR);
+            data_dir != NULL ? data_dir : "none found", addr_defaults[0], addr_defaults[1],
+            addr_defaults[2], addr_defaults[3], CON_USERS_DEFAULT,
+            web_dir != NULL ? web_dir : "none found");
     for (const struct subcmd *c = artss_subcmds; c->name != NULL; c++)
         fprintf(f, "  %s\n", c->synopsis);
 }
@@ -138,11 +146,9 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     };
     memset(o, 0, sizeof(*o));
     o->scenario = "default";
-    o->data_dir = cfg_default_data_dir();
     o->log_path = "artss.log";
     o->rt_priority = 20;
     o->users_path = getenv("ARTSS_USERS") != NULL ? getenv("ARTSS_USERS") : CON_USERS_DEFAULT;
-    o->web_dir = ARTSS_WEB_DIR;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
@@ -194,6 +200,16 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             }
             break;
         }
+        case O_RT: {
+            char *end;
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 0 || v > 99) {
+                fprintf(stderr, "artss: --rt-priority: expected 0 to 99, got '%s'\n", optarg);
+                return -1;
+            }
+            o->rt_priority = (int)v;
+            break;
+        }
         case 'p':
             o->paused = 1;
             break;
@@ -214,8 +230,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         case 'h':
             usage(stdout);
             exit(0);
-        default:
-            usage(stderr);
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss: see artss --help\n");
             return -1;
         }
     }
@@ -271,7 +287,9 @@ static void banner(const struct sim *s, const struct opts *o, const struct ctl_s
     }
     printf("  console        http://%s:%u/   (web console; users in %s)\n", con_server_host(con),
            con_server_port(con), o->users_path);
-    if (con_server_page_missing(con))
+    if (o->web_why != NULL)
+        printf("                 page not found: %s\n", o->web_why);
+    else if (con_server_page_missing(con))
         printf("                 page not built: no %s (run `make build`, or give --web-dir)\n",
                o->web_dir);
     printf("  event log      %s\n", o->log_path);
@@ -296,25 +314,36 @@ int main(int argc, char **argv)
             if (strcmp(argv[1], c->name) == 0)
                 return c->run(argc - 1, argv + 1);
         fprintf(stderr, "artss: unknown subcommand '%s' (see artss --help)\n", argv[1]);
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
     struct opts o;
     if (parse_opts(argc, argv, &o) != 0)
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
+    char err[1024], data_dir[CFG_PATH_MAX], web_dir[CFG_PATH_MAX], web_why[1024];
+    o.data_dir = paths_data_dir(o.data_dir, data_dir, sizeof(data_dir), err, sizeof(err));
+    if (o.data_dir == NULL) {
+        fprintf(stderr, "artss: %s\n", err);
+        return ARTSS_EXIT_TROUBLE;
+    }
+    o.web_dir = paths_web_dir(o.web_dir, web_dir, sizeof(web_dir), web_why, sizeof(web_why));
+    if (o.web_dir == NULL) {
+        o.web_dir = "";
+        o.web_why = web_why;
+    }
     struct sim *s = calloc(1, sizeof(*s));
-    char err[1024];
     if (s == NULL ||
         sim_init(s, o.data_dir, o.scenario, o.check ? NULL : o.log_path, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", s != NULL ? err : "out of memory");
         free(s);
-        return 1;
+        /* For --check an invalid configuration is the answer; otherwise nothing could start. */
+        return o.check ? ARTSS_EXIT_FAIL : ARTSS_EXIT_TROUBLE;
     }
     if (o.speed != NULL && cfg_parse_speed(o.speed, &s->speed) != 0) {
         fprintf(stderr, "artss: --speed: expected a factor from 0.1 to 100 or 'max', got '%s'\n",
                 o.speed);
         sim_destroy(s);
         free(s);
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
     s->rt_priority = o.rt_priority;
     if (o.log_max_mb > 0)
@@ -338,7 +367,7 @@ int main(int argc, char **argv)
     const char *ctl_addr = endpoint(&o, s->core, 0);
     if (cfg_parse_addr(ctl_addr, host, sizeof(host), &port) != 0) {
         fprintf(stderr, "artss: control address '%s': expected HOST:PORT\n", ctl_addr);
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
     for (int i = 1; i < 4; i++) {
         char h2[64];
@@ -349,7 +378,7 @@ int main(int argc, char **argv)
                  : cfg_parse_link_addr(endpoint(&o, s->core, i), &udp, h2, sizeof(h2), &p2)) != 0) {
             fprintf(stderr, "artss: --%s '%s': expected %sHOST:PORT\n", addr_names[i],
                     endpoint(&o, s->core, i), i == 3 ? "" : "[tcp:|udp:]");
-            return 2;
+            return ARTSS_EXIT_TROUBLE;
         }
     }
     struct ioloop loop;
@@ -357,7 +386,7 @@ int main(int argc, char **argv)
     if (srv == NULL || io_open(&loop) != 0 ||
         ctl_server_open(srv, s, &loop, host, port, o.key_path, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", srv != NULL ? err : "out of memory");
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
 
     struct ttc_server *ttc = NULL;
@@ -366,13 +395,13 @@ int main(int argc, char **argv)
         if (ttc == NULL || ttc_open(ttc, s, &loop, endpoint(&o, s->core, 1),
                                     endpoint(&o, s->core, 2), err, sizeof(err)) != 0) {
             fprintf(stderr, "artss: %s\n", ttc != NULL ? err : "out of memory");
-            return 1;
+            return ARTSS_EXIT_TROUBLE;
         }
     }
     struct xpd_link *xpd = calloc(1, sizeof(*xpd));
     if (xpd == NULL || xpd_open(xpd, s, o.xpd_device, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", xpd != NULL ? err : "out of memory");
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     /* Signals arrive as a readable fd in the I/O loop, never in the middle of a tick. */
     sigset_t mask;
@@ -385,7 +414,7 @@ int main(int argc, char **argv)
 
     if (ops_attach(s, false, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
 
     char users_dir[1100];
@@ -395,13 +424,13 @@ int main(int argc, char **argv)
     struct con_server *con = con_server_start(s, &ccfg, err, sizeof(err));
     if (con == NULL) {
         fprintf(stderr, "artss: %s\n", err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
 
     pthread_t th;
     if (pthread_create(&th, NULL, sim_thread_main, s) != 0) {
         fprintf(stderr, "artss: cannot start the simulation thread\n");
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     evlog_add(&s->log, 0, EV_INFO, "kernel", NULL, "artss %s started: scenario %s, spacecraft %s",
               ARTSS_VERSION, s->core->cfg.scen->name, s->core->cfg.sc->name);

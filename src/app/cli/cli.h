@@ -8,8 +8,16 @@
 #include "cli_opts.h"
 #include "ctl/cl.h"
 #include "ctl/ctl_client.h"
+#include "util/exitcode.h"
 
-enum { CLI_OK = 0, CLI_REFUSED = 1, CLI_NOCONN = 2 };
+/* The exit statuses in artss-cli's words (util/exitcode.h): a bad flag is trouble like no
+ * connection. */
+enum {
+    CLI_OK = ARTSS_EXIT_OK,
+    CLI_REFUSED = ARTSS_EXIT_FAIL,
+    CLI_NOCONN = ARTSS_EXIT_TROUBLE,
+    CLI_USAGE = ARTSS_EXIT_TROUBLE
+};
 
 struct cli {
     struct cli_opts opts;

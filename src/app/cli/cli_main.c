@@ -119,7 +119,7 @@ int cli_oneshot(struct cli *c, int nwords, char *const *words)
     }
     if (c->opts.count > 0 && !watch) {
         fprintf(stderr, "artss-cli: --count applies to 'watch' only\n");
-        return CLI_REFUSED;
+        return CLI_USAGE;
     }
     if (cli_connect(c) < 0)
         return CLI_NOCONN;
@@ -142,7 +142,7 @@ static int run(struct cli *c, int argc, char **argv)
     char err[512];
     if (cli_parse_args(argc, argv, getenv("ARTSS_CONTROL"), &c->opts, err, sizeof(err)) < 0) {
         fprintf(stderr, "artss-cli: %s\n", err);
-        return CLI_REFUSED;
+        return CLI_USAGE;
     }
     if (c->opts.help) {
         cli_usage(stdout);

@@ -26,13 +26,13 @@ void cli_usage(FILE *f)
             "  --count N     one-shot 'watch': exit after N '* watch' lines (default 0: run\n"
             "                until SIGINT or SIGTERM)\n"
             "  --version     print the version and exit\n"
-            "  --help        print this help and exit\n"
+            "  -h, --help    print this help and exit\n"
             "\n"
             "environment:\n"
             "  ARTSS_CONTROL=HOST:PORT   default host and port (the flags win)\n"
             "\n"
             "exit status: 0 done, 1 the command was refused (by the server or as a syntax\n"
-            "error) or bad flags, 2 no connection or the connection was lost.\n"
+            "error), 2 bad flags, no connection or the connection was lost.\n"
             "'artss-cli help' lists the commands; docs/control-language.md describes them.\n",
             CTLC_HOST, CTLC_PORT, CLI_TIMEOUT_S);
 }

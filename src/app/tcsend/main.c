@@ -3,6 +3,7 @@
  * simulator's TC port, or prints it as hex. */
 #include <arpa/inet.h>
 #include <errno.h>
+#include <getopt.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <stdbool.h>
@@ -13,34 +14,41 @@
 #include <unistd.h>
 
 #include "config/cfg.h"
+#include "config/paths.h"
 #include "ctl/ctl_client.h"
 #include "link/lk_cltu.h"
 #include "link/lk_tcframe.h"
 #include "tmtc/tc.h"
 #include "tmtc/tcdb.h"
+#include "util/exitcode.h"
 
 static void usage(FILE *o)
 {
-    fprintf(o,
-            "usage: artss-tcsend [options] MNEMONIC [VALUE]\n"
-            "Builds the CCSDS TC packet of MNEMONIC (VALUE: a state name, or a number in the\n"
-            "command's engineering unit; for TC_ARM the mnemonic of the command to arm) and\n"
-            "sends it to the simulator's TC port. In the ccsds link profile the packet goes in a\n"
-            "Type-BD TC frame (COP-1 bypass) inside a CLTU.\n"
-            "  --to [tcp:|udp:]HOST:PORT  where to send (default 127.0.0.1:5102)\n"
-            "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
-            "                      link.yaml)\n"
-            "  --hex               print the packet as hex instead of sending it\n"
-            "  --seq N             packet sequence count (default 0)\n"
-            "  --db DIR            directory holding tc.yaml\n"
-            "  --spacecraft NAME   use DATA/spacecraft/NAME (default artss-geo); DATA is\n"
-            "                      $ARTSS_DATA_DIR or %s\n"
-            "  --list              list the commands and exit\n"
-            "  --help              this text\n"
-            "Exit status: 0 the simulator took it in, 1 refused (e.g. its TC port is full) or\n"
-            "not delivered, 2 usage or database error. Whether the command was then accepted\n"
-            "shows in TC_ACC_COUNT / TC_LAST_REJECT and in the event log.\n",
-            ARTSS_DATA_DIR);
+    fputs("usage: artss-tcsend [OPTION]... MNEMONIC [VALUE]\n"
+          "       artss-tcsend [OPTION]... --list\n"
+          "Builds the CCSDS TC packet of MNEMONIC (VALUE: a state name, or a number in the\n"
+          "command's engineering unit; for TC_ARM the mnemonic of the command to arm) and\n"
+          "sends it to the simulator's TC port. In the ccsds link profile the packet goes in a\n"
+          "Type-BD TC frame (COP-1 bypass) inside a CLTU. Options come before MNEMONIC.\n"
+          "  --to [tcp:|udp:]HOST:PORT  where to send (default 127.0.0.1:5102)\n"
+          "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
+          "                      link.yaml)\n"
+          "  --hex               print the packet as hex instead of sending it\n"
+          "  --seq N             packet sequence count, 0 to 16383 (default 0)\n"
+          "  --db DIR            directory holding tc.yaml (default DATA/spacecraft/NAME)\n"
+          "  --spacecraft NAME   the spacecraft (default artss-geo)\n"
+          "  --data-dir DATA     data directory (default: $ARTSS_DATA_DIR, else the data/\n"
+          "                      beside the program)\n"
+          "  --list              list the commands and exit\n"
+          "  --version           print the version and exit\n"
+          "  -h, --help          print this help and exit\n"
+          "Exit status: 0 the simulator took it in (or it was printed), 1 the database check\n"
+          "refused it (unknown mnemonic, value out of range), 2 bad usage, a database that\n"
+          "does not load, no connection, or the simulator turned the connection away (its TC\n"
+          "port is full).\n"
+          "Whether the command was then accepted shows in TC_ACC_COUNT / TC_LAST_REJECT and\n"
+          "in the event log.\n",
+          o);
 }
 
 /* The TC port says nothing unless it turns the connection away: then one line of text. Waits up
@@ -126,60 +134,92 @@ static int send_tcp(const char *hostport, const uint8_t *b, size_t n)
 
 int main(int argc, char **argv)
 {
-    const char *to = "127.0.0.1:5102", *dbdir = NULL, *sc = "artss-geo";
-    const char *mnemonic = NULL, *value = NULL, *link = NULL;
+    static const struct option longs[] = {
+        {"to", required_argument, NULL, 't'},
+        {"link", required_argument, NULL, 'L'},
+        {"hex", no_argument, NULL, 'x'},
+        {"seq", required_argument, NULL, 's'},
+        {"db", required_argument, NULL, 'd'},
+        {"spacecraft", required_argument, NULL, 'c'},
+        {"data-dir", required_argument, NULL, 'D'},
+        {"list", no_argument, NULL, 'l'},
+        {"version", no_argument, NULL, 'V'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    const char *to = "127.0.0.1:5102", *dbdir = NULL, *sc = "artss-geo", *data = NULL;
+    const char *link = NULL;
     bool hex = false, list = false;
     long seq = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        bool more = i + 1 < argc;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--to") == 0 && more) {
-            to = argv[++i];
-        } else if (strcmp(a, "--link") == 0 && more) {
-            link = argv[++i];
-        } else if (strcmp(a, "--db") == 0 && more) {
-            dbdir = argv[++i];
-        } else if (strcmp(a, "--spacecraft") == 0 && more) {
-            sc = argv[++i];
-        } else if (strcmp(a, "--seq") == 0 && more) {
-            seq = strtol(argv[++i], NULL, 10);
-        } else if (strcmp(a, "--hex") == 0) {
+    int ch;
+    /* '+': options stop at MNEMONIC, so that a negative VALUE is not taken for one. */
+    while ((ch = getopt_long(argc, argv, "+h", longs, NULL)) != -1) {
+        char *end;
+        switch (ch) {
+        case 't':
+            to = optarg;
+            break;
+        case 'L':
+            link = optarg;
+            break;
+        case 'x':
             hex = true;
-        } else if (strcmp(a, "--list") == 0) {
+            break;
+        case 's':
+            seq = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || seq < 0 || seq > 0x3FFF) {
+                fprintf(stderr, "artss-tcsend: --seq: expected 0 to 16383, got '%s'\n", optarg);
+                return ARTSS_EXIT_TROUBLE;
+            }
+            break;
+        case 'd':
+            dbdir = optarg;
+            break;
+        case 'c':
+            sc = optarg;
+            break;
+        case 'D':
+            data = optarg;
+            break;
+        case 'l':
             list = true;
-        } else if (a[0] == '-' && a[1] == '-') {
-            fprintf(stderr, "artss-tcsend: unknown or incomplete option '%s'\n", a);
-            usage(stderr);
-            return 2;
-        } else if (mnemonic == NULL) {
-            mnemonic = a;
-        } else if (value == NULL) {
-            value = a;
-        } else {
-            fprintf(stderr, "artss-tcsend: too many arguments\n");
-            return 2;
+            break;
+        case 'V':
+            printf("artss-tcsend %s\n", ARTSS_VERSION);
+            return ARTSS_EXIT_OK;
+        case 'h':
+            usage(stdout);
+            return ARTSS_EXIT_OK;
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss-tcsend: see artss-tcsend --help\n");
+            return ARTSS_EXIT_TROUBLE;
         }
     }
-    if (seq < 0 || seq > 0x3FFF) {
-        fprintf(stderr, "artss-tcsend: --seq is 0 to 16383\n");
-        return 2;
+    const char *mnemonic = optind < argc ? argv[optind] : NULL;
+    const char *value = optind + 1 < argc ? argv[optind + 1] : NULL;
+    if (optind + 2 < argc || (mnemonic == NULL && !list)) {
+        fprintf(stderr, "artss-tcsend: %s (see artss-tcsend --help)\n",
+                mnemonic == NULL ? "give a MNEMONIC, or --list" : "too many arguments");
+        return ARTSS_EXIT_TROUBLE;
     }
-    char dir[1024], path[1100], err[1024];
+    char dir[CFG_PATH_MAX + 64], path[CFG_PATH_MAX + 80], err[1024], data_dir[CFG_PATH_MAX];
     if (dbdir != NULL) {
         snprintf(dir, sizeof(dir), "%s", dbdir);
+    } else if ((data = paths_data_dir(data, data_dir, sizeof(data_dir), err, sizeof(err))) ==
+               NULL) {
+        fprintf(stderr, "artss-tcsend: %s\n", err);
+        return ARTSS_EXIT_TROUBLE;
     } else {
-        const char *data = getenv("ARTSS_DATA_DIR");
-        snprintf(dir, sizeof(dir), "%s/spacecraft/%s", data ? data : ARTSS_DATA_DIR, sc);
+        snprintf(dir, sizeof(dir), "%s/spacecraft/%s", data, sc);
     }
     snprintf(path, sizeof(path), "%s/tc.yaml", dir);
     struct lk_profile prof;
     struct tcdb *db = malloc(sizeof(*db));
-    if (db == NULL)
-        return 2;
-    int rc = 2;
+    if (db == NULL) {
+        fprintf(stderr, "artss-tcsend: out of memory\n");
+        return ARTSS_EXIT_TROUBLE;
+    }
+    int rc = ARTSS_EXIT_TROUBLE;
     if (tcdb_load(path, db, err, sizeof(err)) != 0 ||
         lk_profile_load(dir, link, &prof, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss-tcsend: %s\n", err);
@@ -189,11 +229,7 @@ int main(int argc, char **argv)
         for (int i = 0; i < db->ncmds; i++)
             printf("%-16s 0x%04X %s%s\n", db->c[i].mnemonic, db->c[i].opcode,
                    db->c[i].critical ? "[critical] " : "", db->c[i].desc);
-        rc = 0;
-        goto out;
-    }
-    if (mnemonic == NULL) {
-        usage(stderr);
+        rc = ARTSS_EXIT_OK;
         goto out;
     }
     uint8_t pkt[LK_CLTU_MAX];
@@ -201,6 +237,7 @@ int main(int argc, char **argv)
         tc_build_packet(db, mnemonic, value, (uint16_t)seq, pkt, sizeof(pkt), err, sizeof(err));
     if (n == 0) {
         fprintf(stderr, "artss-tcsend: %s\n", err);
+        rc = ARTSS_EXIT_FAIL;
         goto out;
     }
     if (prof.kind == LK_PROFILE_CCSDS) {
@@ -214,9 +251,9 @@ int main(int argc, char **argv)
         for (size_t k = 0; k < n; k++)
             printf("%02X", pkt[k]);
         printf("\n");
-        rc = 0;
+        rc = ARTSS_EXIT_OK;
     } else {
-        rc = send_tcp(to, pkt, n) == 0 ? 0 : 1;
+        rc = send_tcp(to, pkt, n) == 0 ? ARTSS_EXIT_OK : ARTSS_EXIT_TROUBLE;
     }
 out:
     free(db);

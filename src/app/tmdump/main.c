@@ -1,51 +1,56 @@
 /* artss-tmdump: reads ARTSS telemetry (CCSDS TM packets) from a TCP port or a file, checks it and
  * prints engineering values decoded with the spacecraft's tm.yaml. Also lists the parameters and
  * exports the databases as XTCE. */
+#include <arpa/inet.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include "dump.h"
 #include "config/cfg.h"
-#include "link/lk_demux.h"
+#include "config/paths.h"
 #include "ctl/ctl_client.h"
+#include "link/lk_demux.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
 #include "tmtc/xtce.h"
+#include "util/exitcode.h"
 
 static void usage(FILE *o)
 {
-    fprintf(o,
-            "usage: artss-tmdump [options] (--file F | --connect HOST:PORT)\n"
-            "       artss-tmdump [options] --list | --export-xtce FILE\n"
-            "Checks a stream of ARTSS telemetry packets (headers, CRC, sync, minor frame IDs,\n"
-            "frame counters, sequence counts) and prints engineering values.\n"
-            "  --file F            read concatenated packets from file F ('-' = stdin)\n"
-            "  --connect H:P       read from the TCP telemetry port H:P (e.g. 127.0.0.1:5101)\n"
-            "  --udp H:P           receive telemetry datagrams on H:P (artss --tm udp:H:P)\n"
-            "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
-            "                      link.yaml); profile ccsds reads TM transfer frames\n"
-            "  --db DIR            directory holding tm.yaml (and tc.yaml)\n"
-            "  --spacecraft NAME   use DATA/spacecraft/NAME (default artss-geo); DATA is\n"
-            "                      $ARTSS_DATA_DIR or %s\n"
-            "  --major             print each complete major frame (25 minor frames) instead of\n"
-            "                      every minor frame\n"
-            "  --raw               print raw counts beside engineering values\n"
-            "  --quiet             print only problems and the summary\n"
-            "  --count N           stop after N packets\n"
-            "  --list              list the parameters (number, name, position, source) and exit\n"
-            "  --export-xtce FILE  write tm.yaml and tc.yaml as an XTCE 1.2 document and exit\n"
-            "  --help              this text\n"
-            "Exit status: 0 clean stream, 1 bad packets, gaps or skipped bytes seen, 2 usage or\n"
-            "I/O error.\n",
-            ARTSS_DATA_DIR);
+    fputs("usage: artss-tmdump [OPTION]... (--file F | --connect HOST:PORT | --udp HOST:PORT)\n"
+          "       artss-tmdump [OPTION]... --list | --export-xtce FILE\n"
+          "Checks a stream of ARTSS telemetry packets (headers, CRC, sync, minor frame IDs,\n"
+          "frame counters, sequence counts) and prints engineering values.\n"
+          "  --file F            read concatenated packets from file F ('-' = stdin)\n"
+          "  --connect H:P       read from the TCP telemetry port H:P (e.g. 127.0.0.1:5101)\n"
+          "  --udp H:P           receive telemetry datagrams on H:P (artss --tm udp:H:P)\n"
+          "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
+          "                      link.yaml); profile ccsds reads TM transfer frames\n"
+          "  --db DIR            directory holding tm.yaml (and tc.yaml) (default\n"
+          "                      DATA/spacecraft/NAME)\n"
+          "  --spacecraft NAME   the spacecraft (default artss-geo)\n"
+          "  --data-dir DATA     data directory (default: $ARTSS_DATA_DIR, else the data/\n"
+          "                      beside the program)\n"
+          "  --major             print each complete major frame (25 minor frames) instead of\n"
+          "                      every minor frame\n"
+          "  --raw               print raw counts beside engineering values\n"
+          "  --quiet             print only problems and the summary\n"
+          "  --count N           stop after N packets\n"
+          "  --list              list the parameters (number, name, position, source) and exit\n"
+          "  --export-xtce FILE  write tm.yaml and tc.yaml as an XTCE 1.2 document and exit\n"
+          "  --version           print the version and exit\n"
+          "  -h, --help          print this help and exit\n"
+          "Exit status: 0 clean stream, 1 bad packets, gaps or skipped bytes seen, 2 bad usage,\n"
+          "a database that does not load, no connection (or the TM port turned it away), or an\n"
+          "I/O error.\n",
+          o);
 }
 
 static int open_tcp(const char *hostport)
@@ -124,60 +129,109 @@ static void list_params(const struct tmdb *db)
 
 int main(int argc, char **argv)
 {
+    static const struct option longs[] = {
+        {"file", required_argument, NULL, 'f'},
+        {"connect", required_argument, NULL, 'c'},
+        {"udp", required_argument, NULL, 'u'},
+        {"link", required_argument, NULL, 'L'},
+        {"db", required_argument, NULL, 'd'},
+        {"spacecraft", required_argument, NULL, 's'},
+        {"data-dir", required_argument, NULL, 'D'},
+        {"export-xtce", required_argument, NULL, 'x'},
+        {"count", required_argument, NULL, 'n'},
+        {"major", no_argument, NULL, 'M'},
+        {"raw", no_argument, NULL, 'r'},
+        {"quiet", no_argument, NULL, 'q'},
+        {"list", no_argument, NULL, 'l'},
+        {"version", no_argument, NULL, 'V'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
     const char *file = NULL, *connect_to = NULL, *dbdir = NULL, *sc = "artss-geo", *xtce = NULL;
-    const char *udp = NULL, *link = NULL;
+    const char *data = NULL, *udp = NULL, *link = NULL;
     bool major = false, raw = false, quiet = false, list = false;
     long count = -1;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        bool more = i + 1 < argc;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--file") == 0 && more) {
-            file = argv[++i];
-        } else if (strcmp(a, "--connect") == 0 && more) {
-            connect_to = argv[++i];
-        } else if (strcmp(a, "--udp") == 0 && more) {
-            udp = argv[++i];
-        } else if (strcmp(a, "--link") == 0 && more) {
-            link = argv[++i];
-        } else if (strcmp(a, "--db") == 0 && more) {
-            dbdir = argv[++i];
-        } else if (strcmp(a, "--spacecraft") == 0 && more) {
-            sc = argv[++i];
-        } else if (strcmp(a, "--export-xtce") == 0 && more) {
-            xtce = argv[++i];
-        } else if (strcmp(a, "--count") == 0 && more) {
-            count = strtol(argv[++i], NULL, 10);
-        } else if (strcmp(a, "--major") == 0) {
+    int ch;
+    while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
+        char *end;
+        switch (ch) {
+        case 'f':
+            file = optarg;
+            break;
+        case 'c':
+            connect_to = optarg;
+            break;
+        case 'u':
+            udp = optarg;
+            break;
+        case 'L':
+            link = optarg;
+            break;
+        case 'd':
+            dbdir = optarg;
+            break;
+        case 's':
+            sc = optarg;
+            break;
+        case 'D':
+            data = optarg;
+            break;
+        case 'x':
+            xtce = optarg;
+            break;
+        case 'n':
+            count = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || count < 1) {
+                fprintf(stderr, "artss-tmdump: --count: expected a number above 0, got '%s'\n",
+                        optarg);
+                return ARTSS_EXIT_TROUBLE;
+            }
+            break;
+        case 'M':
             major = true;
-        } else if (strcmp(a, "--raw") == 0) {
+            break;
+        case 'r':
             raw = true;
-        } else if (strcmp(a, "--quiet") == 0) {
+            break;
+        case 'q':
             quiet = true;
-        } else if (strcmp(a, "--list") == 0) {
+            break;
+        case 'l':
             list = true;
-        } else {
-            fprintf(stderr, "artss-tmdump: unknown or incomplete option '%s'\n", a);
-            usage(stderr);
-            return 2;
+            break;
+        case 'V':
+            printf("artss-tmdump %s\n", ARTSS_VERSION);
+            return ARTSS_EXIT_OK;
+        case 'h':
+            usage(stdout);
+            return ARTSS_EXIT_OK;
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss-tmdump: see artss-tmdump --help\n");
+            return ARTSS_EXIT_TROUBLE;
         }
     }
-    char dir[1024], path[1100], err[1024];
+    if (optind < argc) {
+        fprintf(stderr, "artss-tmdump: unexpected argument '%s' (see artss-tmdump --help)\n",
+                argv[optind]);
+        return ARTSS_EXIT_TROUBLE;
+    }
+    char dir[1024], path[1100], err[1024], data_dir[CFG_PATH_MAX];
     if (dbdir != NULL) {
         snprintf(dir, sizeof(dir), "%s", dbdir);
+    } else if ((data = paths_data_dir(data, data_dir, sizeof(data_dir), err, sizeof(err))) ==
+               NULL) {
+        fprintf(stderr, "artss-tmdump: %s\n", err);
+        return ARTSS_EXIT_TROUBLE;
     } else {
-        const char *data = getenv("ARTSS_DATA_DIR");
-        snprintf(dir, sizeof(dir), "%s/spacecraft/%s", data ? data : ARTSS_DATA_DIR, sc);
+        snprintf(dir, sizeof(dir), "%s/spacecraft/%s", data, sc);
     }
     struct tmdb *db = malloc(sizeof(*db));
     struct tcdb *tc = malloc(sizeof(*tc));
     if (db == NULL || tc == NULL) {
         fprintf(stderr, "artss-tmdump: out of memory\n");
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
-    int rc = 2;
+    int rc = ARTSS_EXIT_TROUBLE;
     struct lk_profile prof;
     snprintf(path, sizeof(path), "%s/tm.yaml", dir);
     if (tmdb_load(path, db, err, sizeof(err)) != 0 ||
@@ -187,7 +241,7 @@ int main(int argc, char **argv)
     }
     if (list) {
         list_params(db);
-        rc = 0;
+        rc = ARTSS_EXIT_OK;
         goto out;
     }
     if (xtce != NULL) {
@@ -198,7 +252,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "artss-tmdump: %s\n", err);
             goto out;
         }
-        rc = 0;
+        rc = ARTSS_EXIT_OK;
         goto out;
     }
     if ((file != NULL) + (connect_to != NULL) + (udp != NULL) != 1) {
@@ -240,7 +294,7 @@ int main(int argc, char **argv)
     }
     uint8_t chunk[4096];
     uint64_t total_read = 0;
-    rc = 0;
+    rc = ARTSS_EXIT_OK;
     for (;;) {
         /* Read at most one frame packet at a time when counting, so the count stops exactly. */
         size_t want = count >= 0 && dm == NULL && udp == NULL ? TM_PKT_FRAME_LEN : sizeof(chunk);
@@ -249,7 +303,7 @@ int main(int argc, char **argv)
             continue;
         if (n < 0) {
             fprintf(stderr, "artss-tmdump: read: %s\n", strerror(errno));
-            rc = 2;
+            rc = ARTSS_EXIT_TROUBLE;
             break;
         }
         if (n == 0)
@@ -257,7 +311,7 @@ int main(int argc, char **argv)
         bool first = total_read == 0;
         total_read += (uint64_t)n;
         if (first && refused(chunk, (size_t)n)) {
-            rc = 2;
+            rc = ARTSS_EXIT_TROUBLE;
             break;
         }
         if (dm != NULL && udp != NULL)
@@ -284,8 +338,8 @@ int main(int argc, char **argv)
     if (count < 0 || d->packets < (uint64_t)count)
         dump_finish(d);
     dump_summary(d);
-    if (rc == 0 && (d->bad > 0 || d->gaps > 0 || d->skipped_bytes > 0))
-        rc = 1;
+    if (rc == ARTSS_EXIT_OK && (d->bad > 0 || d->gaps > 0 || d->skipped_bytes > 0))
+        rc = ARTSS_EXIT_FAIL;
     if (fd > 0)
         close(fd);
     free(d);

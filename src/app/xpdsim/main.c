@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "iface/xpd_serial.h"
+#include "util/exitcode.h"
 #include "xpdsim_unit.h"
 
 static double now_s(void)
@@ -28,14 +29,30 @@ static double now_s(void)
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: artss-xpdsim [--receivers N] [--channels N] [--gain STEP] [--baud B]\n"
-               "Emulates a Ku-band transponder's serial M&C port on a pseudo-terminal and prints\n"
-               "its path (\"pty /dev/pts/N\"); run artss with --xpd-device on that path.\n"
-               "  --receivers N   1 to 4 (default 2)\n"
-               "  --channels N    1 to 12 (default 4)\n"
-               "  --gain STEP     initial gain step of every channel, 0 to 15 (default 12)\n"
-               "  --baud B        line speed set on the pty (default 9600)\n"
-               "stdin: mute | unmute | garble | clean | quit\n");
+    fputs("usage: artss-xpdsim [--receivers N] [--channels N] [--gain STEP] [--baud B]\n"
+          "Emulates a Ku-band transponder's serial M&C port on a pseudo-terminal and prints\n"
+          "its path (\"pty /dev/pts/N\"); run artss with --xpd-device on that path.\n"
+          "  --receivers N   1 to 4 (default 2)\n"
+          "  --channels N    1 to 12 (default 4)\n"
+          "  --gain STEP     initial gain step of every channel, 0 to 15 (default 12)\n"
+          "  --baud B        line speed set on the pty (default 9600)\n"
+          "  --version       print the version and exit\n"
+          "  -h, --help      print this help and exit\n"
+          "stdin: mute | unmute | garble | clean | quit\n"
+          "Exit status: 0 stopped by quit or end of input, 2 bad usage or no pseudo-terminal.\n",
+          f);
+}
+
+/* A whole number from S for option NAME, or -1 with the reason on stderr. */
+static int number(const char *name, const char *s, long *out)
+{
+    char *end;
+    *out = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || *out < 0) {
+        fprintf(stderr, "artss-xpdsim: --%s: expected a whole number, got '%s'\n", name, s);
+        return -1;
+    }
+    return 0;
 }
 
 struct emu {
@@ -117,6 +134,7 @@ int main(int argc, char **argv)
                                           {"channels", required_argument, NULL, 'c'},
                                           {"gain", required_argument, NULL, 'g'},
                                           {"baud", required_argument, NULL, 'b'},
+                                          {"version", no_argument, NULL, 'V'},
                                           {"help", no_argument, NULL, 'h'},
                                           {NULL, 0, NULL, 0}};
     long nrx = 2, nch = 4, gain = 12, baud = 9600;
@@ -124,28 +142,35 @@ int main(int argc, char **argv)
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
         case 'r':
-            nrx = strtol(optarg, NULL, 10);
+            if (number("receivers", optarg, &nrx) != 0)
+                return ARTSS_EXIT_TROUBLE;
             break;
         case 'c':
-            nch = strtol(optarg, NULL, 10);
+            if (number("channels", optarg, &nch) != 0)
+                return ARTSS_EXIT_TROUBLE;
             break;
         case 'g':
-            gain = strtol(optarg, NULL, 10);
+            if (number("gain", optarg, &gain) != 0)
+                return ARTSS_EXIT_TROUBLE;
             break;
         case 'b':
-            baud = strtol(optarg, NULL, 10);
+            if (number("baud", optarg, &baud) != 0)
+                return ARTSS_EXIT_TROUBLE;
             break;
+        case 'V':
+            printf("artss-xpdsim %s\n", ARTSS_VERSION);
+            return ARTSS_EXIT_OK;
         case 'h':
             usage(stdout);
-            return 0;
-        default:
-            usage(stderr);
-            return 2;
+            return ARTSS_EXIT_OK;
+        default: /* getopt has said what was wrong */
+            fprintf(stderr, "artss-xpdsim: see artss-xpdsim --help\n");
+            return ARTSS_EXIT_TROUBLE;
         }
     }
     if (nrx < 1 || nrx > XPD_MAX_RX || nch < 1 || nch > XPD_MAX_CH || gain < 0 || gain > 15) {
         fprintf(stderr, "artss-xpdsim: receivers 1-4, channels 1-12, gain 0-15\n");
-        return 2;
+        return ARTSS_EXIT_TROUBLE;
     }
     struct emu e;
     memset(&e, 0, sizeof(e));
@@ -153,7 +178,7 @@ int main(int argc, char **argv)
     e.master = posix_openpt(O_RDWR | O_NOCTTY);
     if (e.master < 0 || grantpt(e.master) != 0 || unlockpt(e.master) != 0) {
         fprintf(stderr, "artss-xpdsim: cannot create a pseudo-terminal: %s\n", strerror(errno));
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     const char *path = ptsname(e.master);
     /* Hold the slave open in raw mode so that nothing is echoed back before artss opens it and
@@ -163,7 +188,7 @@ int main(int argc, char **argv)
     if (slave < 0 || xpd_serial_setup(slave, (unsigned)baud, 0, 1, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss-xpdsim: cannot set up %s: %s\n", path ? path : "the pty",
                 slave < 0 ? strerror(errno) : err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     fcntl(e.master, F_SETFL, fcntl(e.master, F_GETFL) | O_NONBLOCK);
     signal(SIGPIPE, SIG_IGN);
