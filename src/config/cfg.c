@@ -327,8 +327,44 @@ static void resolve_scenario(const char *data_dir, const char *scenario, char *p
         snprintf(path, len, "%s/scenarios/%s.yaml", data_dir, scenario);
 }
 
+/* The overrides of one file, as yamlload takes them. */
+static int overrides_for(const struct cfg_overrides *ov, enum cfg_file file,
+                         struct yl_override *out)
+{
+    int n = 0;
+    for (int i = 0; ov != NULL && i < ov->n; i++)
+        if (ov->o[i].file == file)
+            out[n++] = (struct yl_override){ov->o[i].path, ov->o[i].value};
+    return n;
+}
+
+/* A check made after loading may reject an overridden value: the message says which were. */
+static void note_overrides(const struct cfg_overrides *ov, char *err, size_t errlen)
+{
+    if (ov == NULL || ov->n == 0 || strstr(err, "(overridden: ") != NULL)
+        return;
+    size_t n = strlen(err);
+    for (int i = 0; i < ov->n && n < errlen; i++) {
+        int k = snprintf(err + n, errlen - n, "%s%s:%s=%s", i == 0 ? " (overridden: " : ", ",
+                         ov->o[i].file == CFG_SCENARIO ? "scenario" : "spacecraft",
+                         ov->o[i].path, ov->o[i].value);
+        if (k < 0)
+            return;
+        n += (size_t)k;
+    }
+    if (n < errlen)
+        snprintf(err + n, errlen - n, ")");
+}
+
 int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen)
 {
+    return cfg_load_over(c, data_dir, scenario, NULL, err, errlen);
+}
+
+int cfg_load_over(struct cfg *c, const char *data_dir, const char *scenario,
+                  const struct cfg_overrides *ov, char *err, size_t errlen)
+{
+    struct yl_override yo[CFG_MAX_OVERRIDES];
     memset(c, 0, sizeof(*c));
     snprintf(c->data_dir, sizeof(c->data_dir), "%s", data_dir);
     resolve_scenario(data_dir, scenario, c->scenario_path, sizeof(c->scenario_path));
@@ -341,7 +377,8 @@ int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *er
         cfg_free(c);
         return -1;
     }
-    if (yl_load(c->scenario_path, &c->scen_top, (void **)&c->scen, err, errlen) != 0 ||
+    if (yl_load_over(c->scenario_path, &c->scen_top, (void **)&c->scen, yo,
+                     overrides_for(ov, CFG_SCENARIO, yo), err, errlen) != 0 ||
         check_scenario(c, err, errlen) != 0)
         goto fail;
 
@@ -360,11 +397,13 @@ int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *er
                 c->spacecraft_path);
         goto fail;
     }
-    if (yl_load(c->spacecraft_path, &c->sc_top, (void **)&c->sc, err, errlen) != 0 ||
+    if (yl_load_over(c->spacecraft_path, &c->sc_top, (void **)&c->sc, yo,
+                     overrides_for(ov, CFG_SPACECRAFT, yo), err, errlen) != 0 ||
         check_spacecraft(c, err, errlen) != 0 || check_initial(c, err, errlen) != 0)
         goto fail;
     return 0;
 fail:
+    note_overrides(ov, err, errlen);
     cfg_free(c);
     return -1;
 }

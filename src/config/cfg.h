@@ -63,6 +63,23 @@ struct cfg {
 /* Resolves SCENARIO (a path to a .yaml file, or a name under <data_dir>/scenarios/), loads it and
  * the spacecraft it names, and validates both. Returns 0, or -1 with the first problem in err. */
 int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen);
+/* The same with values replaced before validation (campaign dispersions and seeds): each names
+ * the scenario file or the spacecraft file and a key path in it ("initial.fdm.lon_deg",
+ * "esa.bias_roll_deg", "fdm.inertia_kgm2.xx"); the value then passes the same schema and checks
+ * as one written there (config/yamlload.h). */
+#define CFG_MAX_OVERRIDES 32
+enum cfg_file { CFG_SCENARIO, CFG_SPACECRAFT };
+struct cfg_override {
+    enum cfg_file file;
+    char path[128];
+    char value[128];
+};
+struct cfg_overrides {
+    int n;
+    struct cfg_override o[CFG_MAX_OVERRIDES];
+};
+int cfg_load_over(struct cfg *c, const char *data_dir, const char *scenario,
+                  const struct cfg_overrides *ov, char *err, size_t errlen);
 void cfg_free(struct cfg *c);
 
 /* Whether HOST is an address or a host name this machine resolves. 0, or -1 with the reason. */

@@ -79,8 +79,92 @@ static int key_line(const char *path, const char *key, int from)
     return from;
 }
 
-int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
-            size_t errlen)
+/* Reads PATH whole into a NUL-terminated buffer (free it). NULL when it cannot be read. */
+static char *read_all(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (f == NULL)
+        return NULL;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    while (buf != NULL) {
+        if (n + 1024 > cap) {
+            char *nb = realloc(buf, cap * 2);
+            if (nb == NULL) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t r = fread(buf + n, 1, cap - n - 1, f);
+        n += r;
+        if (r == 0)
+            break;
+    }
+    fclose(f);
+    if (buf != NULL) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+/* Replaces the scalar at ov->keypath in *buf by ov->value as a double-quoted YAML scalar on the
+ * same line, so that every line number of the file stays what it was. */
+static int apply_override(char **buf, size_t *len, const char *path, const struct yl_override *ov,
+                          char *err, size_t errlen)
+{
+    size_t start = 0, end = 0;
+    int line = yamlpos_scalar_span(*buf, *len, ov->keypath, &start, &end);
+    if (line < 0) {
+        snprintf(err, errlen, "%s: %s: no such field to override (only values the file holds "
+                 "can be overridden)", path, ov->keypath);
+        return -1;
+    }
+    if (line == 0) {
+        snprintf(err, errlen, "%s: %s: not a single value (a mapping or a list): override its "
+                 "elements", path, ov->keypath);
+        return -1;
+    }
+    size_t vlen = strlen(ov->value), qcap = 2 * vlen + 3;
+    char *q = malloc(qcap), *nb = NULL;
+    if (q == NULL)
+        goto oom;
+    size_t k = 0;
+    q[k++] = '"';
+    for (const char *p = ov->value; *p != '\0'; p++) {
+        if (*p == '\n' || *p == '\r') {
+            free(q);
+            snprintf(err, errlen, "%s: %s: an override value is one line", path, ov->keypath);
+            return -1;
+        }
+        if (*p == '"' || *p == '\\')
+            q[k++] = '\\';
+        q[k++] = *p;
+    }
+    q[k++] = '"';
+    size_t nlen = *len - (end - start) + k;
+    if ((nb = malloc(nlen + 1)) == NULL)
+        goto oom;
+    memcpy(nb, *buf, start);
+    memcpy(nb + start, q, k);
+    memcpy(nb + start + k, *buf + end, *len - end);
+    nb[nlen] = '\0';
+    free(q);
+    free(*buf);
+    *buf = nb;
+    *len = nlen;
+    return 0;
+oom:
+    free(q);
+    snprintf(err, errlen, "%s: out of memory applying overrides", path);
+    return -1;
+}
+
+int yl_load_over(const char *path, const cyaml_schema_value_t *schema, void **out,
+                 const struct yl_override *ov, int nov, char *err, size_t errlen)
 {
     struct ylog l;
     memset(&l, 0, sizeof(l));
@@ -92,7 +176,25 @@ int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, ch
         .flags = CYAML_CFG_NO_ALIAS,
     };
     *out = NULL;
-    cyaml_err_t e = cyaml_load_file(path, &cfg, schema, (cyaml_data_t **)out, NULL);
+    cyaml_err_t e;
+    if (nov <= 0) {
+        e = cyaml_load_file(path, &cfg, schema, (cyaml_data_t **)out, NULL);
+    } else {
+        size_t len = 0;
+        char *buf = read_all(path, &len);
+        if (buf == NULL) {
+            snprintf(err, errlen, "%s: cannot open the file", path);
+            return -1;
+        }
+        for (int i = 0; i < nov; i++) {
+            if (apply_override(&buf, &len, path, &ov[i], err, errlen) != 0) {
+                free(buf);
+                return -1;
+            }
+        }
+        e = cyaml_load_data((const uint8_t *)buf, len, &cfg, schema, (cyaml_data_t **)out, NULL);
+        free(buf);
+    }
     if (e == CYAML_OK && *out == NULL) {
         /* libcyaml accepts an empty document and gives no data: nothing to run on. */
         snprintf(err, errlen, "%s:1: the file is empty", path);
@@ -112,13 +214,26 @@ int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, ch
         snprintf(l.field, sizeof(l.field), "%.*s", (int)sizeof(l.field) - 1, key);
         why = "not a field here (misspelt, or in the wrong place)";
     }
+    int n;
     if (l.line > 0 && l.field[0] != '\0')
-        snprintf(err, errlen, "%s:%d: %s: %s", path, l.line, l.field, why);
+        n = snprintf(err, errlen, "%s:%d: %s: %s", path, l.line, l.field, why);
     else if (l.line > 0)
-        snprintf(err, errlen, "%s:%d: %s", path, l.line, why);
+        n = snprintf(err, errlen, "%s:%d: %s", path, l.line, why);
     else
-        snprintf(err, errlen, "%s: %s", path, why);
+        n = snprintf(err, errlen, "%s: %s", path, why);
+    /* The value at fault may be one the overrides put there: say which they were. */
+    for (int i = 0; i < nov && n >= 0 && (size_t)n < errlen; i++)
+        n += snprintf(err + n, errlen - (size_t)n, "%s%s=%s", i == 0 ? " (overridden: " : ", ",
+                      ov[i].keypath, ov[i].value);
+    if (nov > 0 && n >= 0 && (size_t)n < errlen)
+        snprintf(err + n, errlen - (size_t)n, ")");
     return -1;
+}
+
+int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
+            size_t errlen)
+{
+    return yl_load_over(path, schema, out, NULL, 0, err, errlen);
 }
 
 void yl_free(const cyaml_schema_value_t *schema, void *data)

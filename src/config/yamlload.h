@@ -12,6 +12,16 @@
  * backtrace. */
 int yl_load(const char *path, const cyaml_schema_value_t *schema, void **out, char *err,
             size_t errlen);
+/* The same with overrides: each replaces the value at KEYPATH (yamlpos key path, which must be a
+ * scalar the file holds) by VALUE before libcyaml sees the text, so an overridden value goes
+ * through exactly the schema and the checks of a value written in the file, and every error still
+ * names the file's own lines. */
+struct yl_override {
+    const char *keypath;
+    const char *value;
+};
+int yl_load_over(const char *path, const cyaml_schema_value_t *schema, void **out,
+                 const struct yl_override *ov, int nov, char *err, size_t errlen);
 void yl_free(const cyaml_schema_value_t *schema, void *data);
 
 /* Formats "PATH:LINE: KEYPATH: why" with LINE from yamlpos_line(PATH, KEYPATH) and returns -1,

@@ -102,45 +102,77 @@ static int find_child(yaml_parser_t *ps, const yaml_event_t *coll, const struct 
     }
 }
 
-int yamlpos_line(const char *path, const char *keypath)
+/* Walks PS to the node at KEYPATH; on success *node is that node's first event (to delete) and
+ * the return is its line (for a mapping value: its key's line), else 0. */
+static int walk(yaml_parser_t *ps, const char *keypath, yaml_event_t *node)
 {
     struct step steps[16];
     int n = split_path(keypath, steps, 16);
+    yaml_event_t cur;
+    /* Move to the document's root node. */
+    for (;;) {
+        if (!yaml_parser_parse(ps, &cur))
+            return 0;
+        if (cur.type == YAML_MAPPING_START_EVENT || cur.type == YAML_SEQUENCE_START_EVENT ||
+            cur.type == YAML_SCALAR_EVENT)
+            break;
+        if (cur.type == YAML_STREAM_END_EVENT) {
+            yaml_event_delete(&cur);
+            return 0;
+        }
+        yaml_event_delete(&cur);
+    }
+    int line = (int)cur.start_mark.line + 1;
+    for (int i = 0; i < n && line > 0; i++) {
+        yaml_event_t child;
+        bool collection =
+            cur.type == YAML_MAPPING_START_EVENT || cur.type == YAML_SEQUENCE_START_EVENT;
+        line = collection ? find_child(ps, &cur, &steps[i], &child) : 0;
+        yaml_event_delete(&cur);
+        if (line == 0)
+            return 0;
+        cur = child;
+    }
+    *node = cur;
+    return line;
+}
+
+int yamlpos_line(const char *path, const char *keypath)
+{
     FILE *f = fopen(path, "r");
     if (f == NULL)
         return 0;
     yaml_parser_t ps;
     yaml_parser_initialize(&ps);
     yaml_parser_set_input_file(&ps, f);
-    int line = 0;
-    yaml_event_t cur;
-    /* Move to the document's root node. */
-    for (;;) {
-        if (!yaml_parser_parse(&ps, &cur))
-            goto out;
-        if (cur.type == YAML_MAPPING_START_EVENT || cur.type == YAML_SEQUENCE_START_EVENT ||
-            cur.type == YAML_SCALAR_EVENT)
-            break;
-        if (cur.type == YAML_STREAM_END_EVENT) {
-            yaml_event_delete(&cur);
-            goto out;
-        }
-        yaml_event_delete(&cur);
-    }
-    line = (int)cur.start_mark.line + 1;
-    for (int i = 0; i < n && line > 0; i++) {
-        yaml_event_t child;
-        bool collection =
-            cur.type == YAML_MAPPING_START_EVENT || cur.type == YAML_SEQUENCE_START_EVENT;
-        line = collection ? find_child(&ps, &cur, &steps[i], &child) : 0;
-        yaml_event_delete(&cur);
-        if (line == 0)
-            goto out;
-        cur = child;
-    }
-    yaml_event_delete(&cur);
-out:
+    yaml_event_t node;
+    int line = walk(&ps, keypath, &node);
+    if (line > 0)
+        yaml_event_delete(&node);
     yaml_parser_delete(&ps);
     fclose(f);
     return line;
+}
+
+int yamlpos_scalar_span(const char *buf, size_t len, const char *keypath, size_t *start,
+                        size_t *end)
+{
+    yaml_parser_t ps;
+    yaml_parser_initialize(&ps);
+    yaml_parser_set_input_string(&ps, (const unsigned char *)buf, len);
+    yaml_event_t node;
+    int line = walk(&ps, keypath, &node);
+    int rc = -1;
+    if (line > 0) {
+        if (node.type == YAML_SCALAR_EVENT) {
+            *start = node.start_mark.index;
+            *end = node.end_mark.index;
+            rc = line;
+        } else {
+            rc = 0; /* there, but a mapping or a sequence */
+        }
+        yaml_event_delete(&node);
+    }
+    yaml_parser_delete(&ps);
+    return rc;
 }

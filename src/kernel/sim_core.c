@@ -176,12 +176,19 @@ static int reset_models(struct sim_core *c, struct evlog *log, char *err, size_t
 struct sim_core *sim_core_build(const char *data_dir, const char *scenario, struct evlog *log,
                                 char *err, size_t errlen)
 {
+    return sim_core_build_over(data_dir, scenario, NULL, log, err, errlen);
+}
+
+struct sim_core *sim_core_build_over(const char *data_dir, const char *scenario,
+                                     const struct cfg_overrides *ov, struct evlog *log,
+                                     char *err, size_t errlen)
+{
     struct sim_core *c = calloc(1, sizeof(*c));
     if (c == NULL) {
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    if (cfg_load(&c->cfg, data_dir, scenario, err, errlen) != 0) {
+    if (cfg_load_over(&c->cfg, data_dir, scenario, ov, err, errlen) != 0) {
         free(c);
         return NULL;
     }

@@ -29,13 +29,19 @@ const char *sim_state_name(enum sim_state st)
 int sim_init(struct sim *s, const char *data_dir, const char *scenario, const char *log_path,
              char *err, size_t errlen)
 {
+    return sim_init_over(s, data_dir, scenario, NULL, log_path, err, errlen);
+}
+
+int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
+                  const struct cfg_overrides *ov, const char *log_path, char *err, size_t errlen)
+{
     memset(s, 0, sizeof(*s));
     snprintf(s->data_dir, sizeof(s->data_dir), "%s", data_dir);
     if (fconf_root(".", s->files_dir, sizeof(s->files_dir), err, errlen) != 0)
         return -1;
     if (evlog_init(&s->log, log_path, err, errlen) != 0)
         return -1;
-    s->core = sim_core_build(data_dir, scenario, &s->log, err, errlen);
+    s->core = sim_core_build_over(data_dir, scenario, ov, &s->log, err, errlen);
     if (s->core == NULL) {
         evlog_close(&s->log);
         return -1;
