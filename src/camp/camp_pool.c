@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -20,6 +21,13 @@ double camp_now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+void camp_poll_signal(const struct camp_exec *e)
+{
+    struct signalfd_siginfo si;
+    if (e->sigfd >= 0 && read(e->sigfd, &si, sizeof(si)) == (ssize_t)sizeof(si))
+        *e->interrupted = (int)si.ssi_signo;
 }
 
 pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen)
@@ -36,8 +44,20 @@ pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen
     char *argv[] = {"artss",      "campaign", (char *)e->file,     "--only",
                     r.id,         "--out",    (char *)e->out_dir,  "--data-dir",
                     (char *)e->data_dir, "--quiet", NULL};
+    /* The child gets the signals this process blocks for its signalfd back. */
+    posix_spawnattr_t at;
+    posix_spawnattr_init(&at);
+    sigset_t none, dfl;
+    sigemptyset(&none);
+    sigemptyset(&dfl);
+    sigaddset(&dfl, SIGINT);
+    sigaddset(&dfl, SIGTERM);
+    posix_spawnattr_setsigmask(&at, &none);
+    posix_spawnattr_setsigdefault(&at, &dfl);
+    posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
     pid_t pid;
-    int rc = posix_spawn(&pid, e->self, &fa, NULL, argv, environ);
+    int rc = posix_spawn(&pid, e->self, &fa, &at, argv, environ);
+    posix_spawnattr_destroy(&at);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) {
         snprintf(err, errlen, "cannot start %s: %s", e->self, strerror(rc));
@@ -118,6 +138,7 @@ int camp_pool_run(const struct camp_exec *e, const long *todo, long n, int jobs,
     long next = 0;
     int running = 0, rc = 0;
     for (;;) {
+        camp_poll_signal(e);
         while (*e->interrupted == 0 && running < jobs && next < n) {
             int k = 0;
             while (sl[k].pid != 0)

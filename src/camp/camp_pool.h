@@ -17,8 +17,12 @@ struct camp_exec {
     const char *data_dir; /* resolved */
     const char *out_dir;
     char self[CFG_PATH_MAX]; /* this program */
-    volatile sig_atomic_t *interrupted;
+    int sigfd;          /* SIGINT and SIGTERM as a signalfd (blocked in this process), or -1 */
+    int *interrupted;   /* the signal that interrupted the campaign, 0 while none */
 };
+
+/* Notes a pending SIGINT or SIGTERM in *e->interrupted. */
+void camp_poll_signal(const struct camp_exec *e);
 
 /* Starts run INDEX as a child process. Returns its pid or -1 (with err). */
 pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen);

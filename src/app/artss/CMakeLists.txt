@@ -1,2 +1,16 @@
-add_executable(artss main.c subcmd.c cmd_export.c cmd_recover.c cmd_replay.c cmd_run.c cmd_user.c)
+add_executable(artss main.c subcmd.c cmd_campaign.c cmd_export.c cmd_recover.c cmd_replay.c cmd_run.c cmd_user.c)
 target_link_libraries(artss PRIVATE artss_core)
+# With MPI (Open MPI from Debian: libopenmpi-dev), the same program distributes campaign runs over
+# the ranks when started by mpirun or srun (camp_mpi.c); without it, campaigns run locally only.
+option(ARTSS_MPI "Build artss campaign with MPI when MPI is found" ON)
+if(ARTSS_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(ARTSS_MPI AND MPI_C_FOUND)
+  target_sources(artss PRIVATE camp_mpi.c)
+  target_link_libraries(artss PRIVATE MPI::MPI_C)
+  target_compile_definitions(artss PRIVATE ARTSS_HAVE_MPI=1)
+  set(ARTSS_HAVE_MPI ON CACHE INTERNAL "artss built with MPI")
+else()
+  set(ARTSS_HAVE_MPI OFF CACHE INTERNAL "artss built with MPI")
+endif()

@@ -4,6 +4,10 @@
 #include <stddef.h>
 
 const struct subcmd artss_subcmds[] = {
+    {"campaign",
+     "artss campaign FILE.yaml [-j N] [-o DIR] [--only ID [--print]] [--list] (under mpirun: "
+     "runs over the ranks)",
+     cmd_campaign},
     {"export",
      "artss export xtce [--spacecraft NAME] [--data-dir DIR] [-o FILE] | artss export FILE "
      "--params A,B,... --csv | --ccsds | --pcapng [--from T] [--to T] [-o OUT]",

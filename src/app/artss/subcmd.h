@@ -12,6 +12,7 @@ struct subcmd {
 /* The table, ending with a NULL name. */
 extern const struct subcmd artss_subcmds[];
 
+int cmd_campaign(int argc, char **argv);
 int cmd_export(int argc, char **argv);
 int cmd_recover(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
