@@ -13,11 +13,11 @@
 #include "config/cfg.h"
 #include "ops/anom.h"
 
-#define CAMP_NAME_MAX  64
-#define CAMP_ID_MAX    (4 * CAMP_NAME_MAX + 24)
-#define CAMP_MAX_LIST  64 /* scenarios, procedures, anomaly sets, collected values each */
-#define CAMP_MAX_DISP  (CFG_MAX_OVERRIDES - 1) /* the scenario seed is an override too */
-#define CAMP_MAX_INJ   16 /* injections in one anomaly set */
+#define CAMP_NAME_MAX 64
+#define CAMP_ID_MAX   (4 * CAMP_NAME_MAX + 24)
+#define CAMP_MAX_LIST 64 /* scenarios, procedures, anomaly sets, collected values each */
+#define CAMP_MAX_DISP (CFG_MAX_OVERRIDES - 1) /* the scenario seed is an override too */
+#define CAMP_MAX_INJ  16                      /* injections in one anomaly set */
 
 struct camp_inject {
     int64_t at_ns;
@@ -60,7 +60,7 @@ struct camp_proc {
 struct camp {
     char path[CFG_PATH_MAX]; /* the campaign file */
     char name[CAMP_NAME_MAX];
-    uint64_t seed;                 /* the campaign seed: dispersions */
+    uint64_t seed;                  /* the campaign seed: dispersions */
     uint64_t seed_from, seed_count; /* scenario seeds seed_from .. seed_from + count - 1 */
     int64_t until_ns;               /* < 0: until the event file is done */
     double timeout_s;               /* wall-clock budget of one run */

@@ -77,8 +77,8 @@ static void histogram(FILE *f, const struct camp *c, const struct camp_all *a, i
         fprintf(f, "<p>no valid value in any run</p>\n");
         return;
     }
-    fprintf(f, "<p>%ld runs: min %.9g, median %.9g, p95 %.9g, max %.9g</p>\n", s.n, s.min,
-            s.median, s.p95, s.max);
+    fprintf(f, "<p>%ld runs: min %.9g, median %.9g, p95 %.9g, max %.9g</p>\n", s.n, s.min, s.median,
+            s.p95, s.max);
     long bins[HIST_BINS] = {0}, top = 1;
     double w = (s.max - s.min) / HIST_BINS;
     for (long i = 0; i < a->n; i++) {
@@ -94,12 +94,14 @@ static void histogram(FILE *f, const struct camp *c, const struct camp_all *a, i
             H + 20);
     for (int b = 0; b < HIST_BINS; b++) {
         int h = (int)((double)bins[b] * H / (double)top);
-        fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"#1565c0\">"
-                   "<title>%.6g .. %.6g: %ld</title></rect>\n",
+        fprintf(f,
+                "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"#1565c0\">"
+                "<title>%.6g .. %.6g: %ld</title></rect>\n",
                 1 + b * bw, H - h, bw - 1, h, s.min + b * w, s.min + (b + 1) * w, bins[b]);
     }
-    fprintf(f, "<text x=\"1\" y=\"%d\" font-size=\"11\">%.6g</text>"
-               "<text x=\"%d\" y=\"%d\" font-size=\"11\" text-anchor=\"end\">%.6g</text>\n</svg>\n",
+    fprintf(f,
+            "<text x=\"1\" y=\"%d\" font-size=\"11\">%.6g</text>"
+            "<text x=\"%d\" y=\"%d\" font-size=\"11\" text-anchor=\"end\">%.6g</text>\n</svg>\n",
             H + 15, s.min, W, H + 15, s.max);
 }
 
@@ -118,13 +120,13 @@ int camp_html_write(const struct camp *c, const struct camp_all *a, const char *
                ".c{display:inline-block;width:12px;height:12px;margin:1px}</style></head>\n"
                "<body><h1>Campaign ");
     camp_xml_escape(f, c->name);
-    fprintf(f, "</h1>\n<p>%ld runs: %ld passed (%.1f %%), %ld failed, %ld errors, %ld crashed, "
-               "%ld timed out. Campaign seed %llu, scenario seeds %llu to %llu.</p>\n",
+    fprintf(f,
+            "</h1>\n<p>%ld runs: %ld passed (%.1f %%), %ld failed, %ld errors, %ld crashed, "
+            "%ld timed out. Campaign seed %llu, scenario seeds %llu to %llu.</p>\n",
             a->n, a->count[CAMP_PASS],
             a->n > 0 ? 100.0 * (double)a->count[CAMP_PASS] / (double)a->n : 0.0,
-            a->count[CAMP_FAIL], a->count[CAMP_ERROR], a->count[CAMP_CRASH],
-            a->count[CAMP_TIMEOUT], (unsigned long long)c->seed,
-            (unsigned long long)c->seed_from,
+            a->count[CAMP_FAIL], a->count[CAMP_ERROR], a->count[CAMP_CRASH], a->count[CAMP_TIMEOUT],
+            (unsigned long long)c->seed, (unsigned long long)c->seed_from,
             (unsigned long long)(c->seed_from + c->seed_count - 1));
     matrix(f, c, a);
     if (c->ncoll > 0)

@@ -62,8 +62,8 @@ struct y_doc {
     unsigned collect_count;
 };
 
-static const cyaml_schema_value_t str_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1,
-                                                                   255)};
+static const cyaml_schema_value_t str_schema = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 255)};
 
 static const cyaml_schema_field_t inject_fields[] = {
     CYAML_FIELD_STRING_PTR("at", CYAML_FLAG_POINTER, struct y_inject, at, 1, 31),
@@ -84,16 +84,15 @@ static const cyaml_schema_value_t anom_schema = {
 
 static const cyaml_strval_t dists[] = {
     {"uniform", CAMP_UNIFORM}, {"normal", CAMP_NORMAL}, {"choice", CAMP_CHOICE}};
-static const cyaml_schema_value_t val_schema = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0,
-                                                                   127)};
+static const cyaml_schema_value_t val_schema = {
+    CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 0, 127)};
 static const cyaml_schema_field_t disp_fields[] = {
     CYAML_FIELD_STRING_PTR("path", CYAML_FLAG_POINTER, struct y_disp, path, 1, 140),
     CYAML_FIELD_ENUM("dist", CYAML_FLAG_DEFAULT, struct y_disp, dist, dists, 3),
     CYAML_FIELD_FLOAT_PTR("min", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp, min),
     CYAML_FIELD_FLOAT_PTR("max", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp, max),
     CYAML_FIELD_FLOAT_PTR("mean", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp, mean),
-    CYAML_FIELD_FLOAT_PTR("sigma", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp,
-                          sigma),
+    CYAML_FIELD_FLOAT_PTR("sigma", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp, sigma),
     CYAML_FIELD_SEQUENCE("values", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_disp, values,
                          &val_schema, 1, 16),
     CYAML_FIELD_END};
@@ -106,8 +105,7 @@ static const cyaml_schema_field_t coll_fields[] = {
     CYAML_FIELD_STRING_PTR("pool", CYAML_FLAG_POINTER, struct y_coll, pool, 1, 63),
     CYAML_FIELD_STRING_PTR("at", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_coll, at, 1,
                            31),
-    CYAML_FIELD_ENUM("stat", CYAML_FLAG_OPTIONAL, struct y_coll, stat, stats, 3),
-    CYAML_FIELD_END};
+    CYAML_FIELD_ENUM("stat", CYAML_FLAG_OPTIONAL, struct y_coll, stat, stats, 3), CYAML_FIELD_END};
 static const cyaml_schema_value_t coll_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct y_coll, coll_fields)};
 
@@ -125,14 +123,14 @@ static const cyaml_schema_field_t doc_fields[] = {
     CYAML_FIELD_FLOAT("timeout", CYAML_FLAG_OPTIONAL, struct y_doc, timeout),
     CYAML_FIELD_SEQUENCE("scenarios", CYAML_FLAG_POINTER, struct y_doc, scenarios, &str_schema, 1,
                          CAMP_MAX_LIST),
-    CYAML_FIELD_SEQUENCE("procedures", CYAML_FLAG_POINTER, struct y_doc, procedures, &str_schema,
-                         1, CAMP_MAX_LIST),
+    CYAML_FIELD_SEQUENCE("procedures", CYAML_FLAG_POINTER, struct y_doc, procedures, &str_schema, 1,
+                         CAMP_MAX_LIST),
     CYAML_FIELD_SEQUENCE("anomalies", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc,
                          anomalies, &anom_schema, 1, CAMP_MAX_LIST),
     CYAML_FIELD_SEQUENCE("dispersions", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc,
                          dispersions, &disp_schema, 1, CAMP_MAX_DISP),
-    CYAML_FIELD_SEQUENCE("collect", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc,
-                         collect, &coll_schema, 1, CAMP_MAX_LIST),
+    CYAML_FIELD_SEQUENCE("collect", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc, collect,
+                         &coll_schema, 1, CAMP_MAX_LIST),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t doc_schema = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, struct y_doc, doc_fields)};
@@ -161,8 +159,8 @@ static void stem(const char *file, char *out, size_t len)
 }
 
 /* NAMES: N strings STRIDE bytes apart (a member of an array of structs). */
-static int check_names(const char *path, const char *list, int n, const char *names,
-                       size_t stride, const char *field, char *err, size_t errlen)
+static int check_names(const char *path, const char *list, int n, const char *names, size_t stride,
+                       const char *field, char *err, size_t errlen)
 {
     for (int i = 0; i < n; i++) {
         const char *a = names + (size_t)i * stride;
@@ -173,8 +171,7 @@ static int check_names(const char *path, const char *list, int n, const char *na
                            "'%s': a name in run ids is letters, digits, '_' and '-'", a);
         for (int j = 0; j < i; j++)
             if (strcmp(a, names + (size_t)j * stride) == 0)
-                return yl_fail(err, errlen, path, kp, "'%s' twice: run ids would not be unique",
-                               a);
+                return yl_fail(err, errlen, path, kp, "'%s' twice: run ids would not be unique", a);
     }
     return 0;
 }
@@ -195,8 +192,7 @@ static int convert_disp(struct camp *c, const struct y_disp *y, int i, char *err
                        "'%s': expected scenario:KEY.PATH or spacecraft:KEY.PATH", y->path);
     snprintf(d->path, sizeof(d->path), "%s", colon + 1);
     if (d->path[0] == '\0' || (d->file == CFG_SCENARIO && strcmp(d->path, "seed") == 0))
-        return yl_fail(err, errlen, c->path, kp,
-                       "'%s': %s", y->path,
+        return yl_fail(err, errlen, c->path, kp, "'%s': %s", y->path,
                        d->path[0] == '\0' ? "no key path"
                                           : "the scenario seed is the campaign's `seeds` range");
     d->dist = (enum camp_dist)y->dist;
@@ -216,8 +212,7 @@ static int convert_disp(struct camp *c, const struct y_disp *y, int i, char *err
         if (y->mean == NULL || y->sigma == NULL || um || y->values != NULL)
             return yl_fail(err, errlen, c->path, kp, "normal takes mean and sigma (only)");
         if (!(*y->sigma > 0) || !isfinite(*y->sigma) || !isfinite(*y->mean))
-            return yl_fail(err, errlen, c->path, kp, "normal: sigma %g must be above 0",
-                           *y->sigma);
+            return yl_fail(err, errlen, c->path, kp, "normal: sigma %g must be above 0", *y->sigma);
         d->a = *y->mean;
         d->b = *y->sigma;
         break;
@@ -253,8 +248,7 @@ static int convert_anom(struct camp *c, const struct y_anom *y, int i, char *err
         for (int j = 0; j < in->nkv; j++) {
             if (strchr(yi->args[j], '=') == NULL) {
                 snprintf(kp, sizeof(kp), "anomalies[%d].inject[%d].args[%d]", i, k, j);
-                return yl_fail(err, errlen, c->path, kp, "'%s': expected PARAM=VALUE",
-                               yi->args[j]);
+                return yl_fail(err, errlen, c->path, kp, "'%s': expected PARAM=VALUE", yi->args[j]);
             }
             snprintf(in->kv[j], sizeof(in->kv[j]), "%s", yi->args[j]);
         }
@@ -335,8 +329,8 @@ static int convert(struct camp *c, const struct y_doc *y, char *err, size_t errl
             snprintf(c->proc[i].path, sizeof(c->proc[i].path), "%s/%s", folder, p);
         stem(p, c->proc[i].name, sizeof(c->proc[i].name));
     }
-    if (check_names(c->path, "procedures", c->nproc, c->proc[0].name,
-                    sizeof(struct camp_proc), "", err, errlen) != 0)
+    if (check_names(c->path, "procedures", c->nproc, c->proc[0].name, sizeof(struct camp_proc), "",
+                    err, errlen) != 0)
         return -1;
     c->nanom = (int)y->anomalies_count;
     for (int i = 0; i < c->nanom; i++)
@@ -345,8 +339,7 @@ static int convert(struct camp *c, const struct y_doc *y, char *err, size_t errl
     if (c->nanom == 0) { /* no anomaly sets: every run nominal */
         c->nanom = 1;
         snprintf(c->anom[0].name, sizeof(c->anom[0].name), "nominal");
-    } else if (check_names(c->path, "anomalies", c->nanom,
-                           c->anom[0].name,
+    } else if (check_names(c->path, "anomalies", c->nanom, c->anom[0].name,
                            sizeof(struct camp_anomset), ".name", err, errlen) != 0) {
         return -1;
     }
@@ -358,8 +351,8 @@ static int convert(struct camp *c, const struct y_doc *y, char *err, size_t errl
     for (int i = 0; i < c->ncoll; i++)
         if (convert_coll(c, &y->collect[i], i, err, errlen) != 0)
             return -1;
-    if (check_names(c->path, "collect", c->ncoll, c->coll[0].name,
-                    sizeof(struct camp_collect), ".name", err, errlen) != 0)
+    if (check_names(c->path, "collect", c->ncoll, c->coll[0].name, sizeof(struct camp_collect),
+                    ".name", err, errlen) != 0)
         return -1;
     return 0;
 }

@@ -41,9 +41,17 @@ pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen
     posix_spawn_file_actions_addopen(&fa, 1, out, O_WRONLY | O_CREAT | O_TRUNC, 0666);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    char *argv[] = {"artss",      "campaign", (char *)e->file,     "--only",
-                    r.id,         "--out",    (char *)e->out_dir,  "--data-dir",
-                    (char *)e->data_dir, "--quiet", NULL};
+    char *argv[] = {"artss",
+                    "campaign",
+                    (char *)e->file,
+                    "--only",
+                    r.id,
+                    "--out",
+                    (char *)e->out_dir,
+                    "--data-dir",
+                    (char *)e->data_dir,
+                    "--quiet",
+                    NULL};
     /* The child gets the signals this process blocks for its signalfd back. */
     posix_spawnattr_t at;
     posix_spawnattr_init(&at);
@@ -106,8 +114,8 @@ void camp_progress_run(struct camp_progress *p, const char *id, int status)
     long left = p->total - p->done;
     double eta = rate > 0 ? (double)left / rate : 0;
     if (p->tty) {
-        fprintf(stderr, "\r\033[K%ld/%ld runs done, %ld failed, %.1f runs/s, %d:%02d left",
-                p->done, p->total, p->failed, rate, (int)(eta / 60), (int)eta % 60);
+        fprintf(stderr, "\r\033[K%ld/%ld runs done, %ld failed, %.1f runs/s, %d:%02d left", p->done,
+                p->total, p->failed, rate, (int)(eta / 60), (int)eta % 60);
     } else {
         fprintf(stderr, "run %s: %s (%ld/%ld done, %ld failed, %.1f runs/s, %.0f s left)\n", id,
                 camp_status_name((enum camp_status)status), p->done, p->total, p->failed, rate,

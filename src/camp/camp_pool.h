@@ -17,8 +17,8 @@ struct camp_exec {
     const char *data_dir; /* resolved */
     const char *out_dir;
     char self[CFG_PATH_MAX]; /* this program */
-    int sigfd;          /* SIGINT and SIGTERM as a signalfd (blocked in this process), or -1 */
-    int *interrupted;   /* the signal that interrupted the campaign, 0 while none */
+    int sigfd;               /* SIGINT and SIGTERM as a signalfd (blocked in this process), or -1 */
+    int *interrupted;        /* the signal that interrupted the campaign, 0 while none */
 };
 
 /* Notes a pending SIGINT or SIGTERM in *e->interrupted. */

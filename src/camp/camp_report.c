@@ -215,8 +215,9 @@ static int write_csv(const struct camp *c, const struct camp_all *a, const char 
 
 static void summary(const struct camp *c, const struct camp_all *a, FILE *f)
 {
-    fprintf(f, "campaign %s: %ld runs: %ld passed, %ld failed, %ld errors, %ld crashed, %ld timed "
-               "out (pass rate %.1f %%)\n",
+    fprintf(f,
+            "campaign %s: %ld runs: %ld passed, %ld failed, %ld errors, %ld crashed, %ld timed "
+            "out (pass rate %.1f %%)\n",
             c->name, a->n, a->count[CAMP_PASS], a->count[CAMP_FAIL], a->count[CAMP_ERROR],
             a->count[CAMP_CRASH], a->count[CAMP_TIMEOUT],
             a->n > 0 ? 100.0 * (double)a->count[CAMP_PASS] / (double)a->n : 0.0);
@@ -239,8 +240,7 @@ static void summary(const struct camp *c, const struct camp_all *a, FILE *f)
         struct camp_stats s;
         camp_stats_of(a, v, &s);
         if (s.n == 0)
-            fprintf(f, "  %s (%s): no valid value in any run\n", c->coll[v].name,
-                    c->coll[v].pool);
+            fprintf(f, "  %s (%s): no valid value in any run\n", c->coll[v].name, c->coll[v].pool);
         else
             fprintf(f, "  %s (%s) over %ld runs: min %.9g median %.9g p95 %.9g max %.9g\n",
                     c->coll[v].name, c->coll[v].pool, s.n, s.min, s.median, s.p95, s.max);

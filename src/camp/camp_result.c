@@ -26,8 +26,7 @@ int camp_mkdirs(const char *dir, char *err, size_t errlen)
     char runs[CFG_PATH_MAX + 8];
     snprintf(runs, sizeof(runs), "%s/runs", dir);
     if ((mkdir(dir, 0777) != 0 && errno != EEXIST) || (mkdir(runs, 0777) != 0 && errno != EEXIST)) {
-        snprintf(err, errlen, "cannot create the results directory %s: %s", runs,
-                 strerror(errno));
+        snprintf(err, errlen, "cannot create the results directory %s: %s", runs, strerror(errno));
         return -1;
     }
     return 0;

@@ -307,8 +307,7 @@ int camp_check(const struct camp *c, const char *data_dir, char *err, size_t err
             break;
         }
         for (int p = 0; p < c->nproc && rc == 0; p++) {
-            struct evf_prog *prog = evf_load_for("/", c->proc[p].path, x->s.core, why,
-                                                 sizeof(why));
+            struct evf_prog *prog = evf_load_for("/", c->proc[p].path, x->s.core, why, sizeof(why));
             if (prog == NULL) {
                 snprintf(err, errlen, "%s: procedure %s: %s", c->path, c->proc[p].name, why);
                 rc = -1;

@@ -327,6 +327,32 @@ static void resolve_scenario(const char *data_dir, const char *scenario, char *p
         snprintf(path, len, "%s/scenarios/%s.yaml", data_dir, scenario);
 }
 
+int cfg_parse_override(const char *text, struct cfg_override *o, char *why, size_t whylen)
+{
+    const char *colon = strchr(text, ':'), *eq = strchr(text, '=');
+    size_t pre = colon != NULL ? (size_t)(colon - text) : 0;
+    if (colon != NULL && pre == 8 && strncmp(text, "scenario", 8) == 0)
+        o->file = CFG_SCENARIO;
+    else if (colon != NULL && pre == 10 && strncmp(text, "spacecraft", 10) == 0)
+        o->file = CFG_SPACECRAFT;
+    else
+        return snprintf(why, whylen,
+                        "'%s': expected scenario:KEY.PATH=VALUE or "
+                        "spacecraft:KEY.PATH=VALUE",
+                        text),
+               -1;
+    if (eq == NULL || eq < colon || eq == colon + 1 ||
+        (size_t)(eq - colon - 1) >= sizeof(o->path) || strlen(eq + 1) >= sizeof(o->value))
+        return snprintf(why, whylen,
+                        "'%s': expected a key path, '=' and a value (at most %zu "
+                        "and %zu bytes)",
+                        text, sizeof(o->path) - 1, sizeof(o->value) - 1),
+               -1;
+    snprintf(o->path, sizeof(o->path), "%.*s", (int)(eq - colon - 1), colon + 1);
+    snprintf(o->value, sizeof(o->value), "%s", eq + 1);
+    return 0;
+}
+
 /* The overrides of one file, as yamlload takes them. */
 static int overrides_for(const struct cfg_overrides *ov, enum cfg_file file,
                          struct yl_override *out)
@@ -346,8 +372,8 @@ static void note_overrides(const struct cfg_overrides *ov, char *err, size_t err
     size_t n = strlen(err);
     for (int i = 0; i < ov->n && n < errlen; i++) {
         int k = snprintf(err + n, errlen - n, "%s%s:%s=%s", i == 0 ? " (overridden: " : ", ",
-                         ov->o[i].file == CFG_SCENARIO ? "scenario" : "spacecraft",
-                         ov->o[i].path, ov->o[i].value);
+                         ov->o[i].file == CFG_SCENARIO ? "scenario" : "spacecraft", ov->o[i].path,
+                         ov->o[i].value);
         if (k < 0)
             return;
         n += (size_t)k;

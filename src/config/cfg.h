@@ -78,6 +78,9 @@ struct cfg_overrides {
     int n;
     struct cfg_override o[CFG_MAX_OVERRIDES];
 };
+/* Parses "scenario:KEY.PATH=VALUE" or "spacecraft:KEY.PATH=VALUE" (artss --set) into O.
+ * 0, or -1 with the reason in why. */
+int cfg_parse_override(const char *text, struct cfg_override *o, char *why, size_t whylen);
 int cfg_load_over(struct cfg *c, const char *data_dir, const char *scenario,
                   const struct cfg_overrides *ov, char *err, size_t errlen);
 void cfg_free(struct cfg *c);

@@ -119,13 +119,17 @@ static int apply_override(char **buf, size_t *len, const char *path, const struc
     size_t start = 0, end = 0;
     int line = yamlpos_scalar_span(*buf, *len, ov->keypath, &start, &end);
     if (line < 0) {
-        snprintf(err, errlen, "%s: %s: no such field to override (only values the file holds "
-                 "can be overridden)", path, ov->keypath);
+        snprintf(err, errlen,
+                 "%s: %s: no such field to override (only values the file holds "
+                 "can be overridden)",
+                 path, ov->keypath);
         return -1;
     }
     if (line == 0) {
-        snprintf(err, errlen, "%s: %s: not a single value (a mapping or a list): override its "
-                 "elements", path, ov->keypath);
+        snprintf(err, errlen,
+                 "%s: %s: not a single value (a mapping or a list): override its "
+                 "elements",
+                 path, ov->keypath);
         return -1;
     }
     size_t vlen = strlen(ov->value), qcap = 2 * vlen + 3;

@@ -91,8 +91,8 @@ struct sim_core *sim_core_build(const char *data_dir, const char *scenario, stru
                                 char *err, size_t errlen);
 /* The same with configuration overrides (campaign runs: config/cfg.h). */
 struct sim_core *sim_core_build_over(const char *data_dir, const char *scenario,
-                                     const struct cfg_overrides *ov, struct evlog *log,
-                                     char *err, size_t errlen);
+                                     const struct cfg_overrides *ov, struct evlog *log, char *err,
+                                     size_t errlen);
 void sim_core_free(struct sim_core *c);
 /* A core of the given models with zeroed parameters and initial conditions and no files behind
  * it: for unit tests and benchmarks of the kernel itself. */
@@ -105,8 +105,7 @@ void sim_core_tick(struct sim_core *c, struct evlog *log);
 int sim_init(struct sim *s, const char *data_dir, const char *scenario, const char *log_path,
              char *err, size_t errlen);
 int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
-                  const struct cfg_overrides *ov, const char *log_path, char *err,
-                  size_t errlen);
+                  const struct cfg_overrides *ov, const char *log_path, char *err, size_t errlen);
 void sim_destroy(struct sim *s);
 
 /* Lock for threads other than the sim thread: the sim thread hands over between ticks. */

@@ -180,8 +180,8 @@ struct sim_core *sim_core_build(const char *data_dir, const char *scenario, stru
 }
 
 struct sim_core *sim_core_build_over(const char *data_dir, const char *scenario,
-                                     const struct cfg_overrides *ov, struct evlog *log,
-                                     char *err, size_t errlen)
+                                     const struct cfg_overrides *ov, struct evlog *log, char *err,
+                                     size_t errlen)
 {
     struct sim_core *c = calloc(1, sizeof(*c));
     if (c == NULL) {

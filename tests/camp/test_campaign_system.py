@@ -143,6 +143,21 @@ class CampaignSystem(unittest.TestCase):
         root = junit(out)
         self.assertEqual(len(root.findall("testsuite/testcase/error")), 4)
 
+    def test_interactive_runs_the_same_configuration(self):
+        c = write_campaign(self.dir)
+        # --check after --: the simulator validates the run's configuration (its overrides
+        # applied through --set) and exits instead of serving.
+        r = campaign(c, "--only", "default.pass.esa-bias.2", "--interactive", "--",
+                     "--check", "--control", "127.0.0.1:0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("configuration ok", r.stdout)
+        self.assertIn("event load", r.stdout)
+        self.assertIn("anomaly inject esa.bias roll_deg=0.5", r.stdout)
+        bad = subprocess.run([ARTSS, "--set", "spacecraft:esa.noise_deg=-1", "--check"],
+                             capture_output=True, text=True, timeout=60)
+        self.assertNotEqual(bad.returncode, 0)
+        self.assertIn("esa.noise_deg", bad.stderr + bad.stdout)
+
     def test_bad_campaign_file_names_line_and_field(self):
         c = write_campaign(self.dir)
         text = open(c).read().replace("dist: uniform, min: -0.05, max: 0.05",

@@ -1,6 +1,7 @@
 /* `artss campaign FILE.yaml`: expands a campaign (src/camp) into runs and runs those without a
  * result yet on local worker processes, or over MPI ranks when started by mpirun or srun; then
  * writes the reports. `--only ID` runs (or with --print shows) one run by its id. */
+#include <errno.h>
 #include <getopt.h>
 #include <limits.h>
 #include <signal.h>
@@ -26,6 +27,7 @@ static void usage(FILE *f)
 {
     fputs("usage: artss campaign FILE.yaml [-j N] [-o DIR] [--data-dir DIR]\n"
           "       artss campaign FILE.yaml --only ID [--print] [-o DIR] [--quiet]\n"
+          "       artss campaign FILE.yaml --only ID --interactive [-- ARTSS-OPTIONS]\n"
           "       artss campaign FILE.yaml --list\n"
           "       mpirun -np N artss campaign FILE.yaml [-o DIR]   (or srun)\n"
           "Runs every run of campaign FILE (docs/campaigns.md) that has no result in DIR yet,\n"
@@ -41,6 +43,9 @@ static void usage(FILE *f)
           "  --print             with --only: print the run (scenario, procedure, anomalies,\n"
           "                      overrides) and do not run it\n"
           "  --list              list the ids of every run and exit\n"
+          "  --interactive       with --only: start the simulator (artss) paused on the run's\n"
+          "                      scenario and overrides, and say what to load and inject;\n"
+          "                      options after -- go to artss (--control, --speed ...)\n"
           "  --quiet             with --only: print nothing (the result file says it all)\n"
           "  --data-dir DIR      data directory (default: $ARTSS_DATA_DIR, else the data/\n"
           "                      beside the program)\n"
@@ -67,6 +72,68 @@ static void print_run(const struct camp *c, const struct camp_run *r)
     if (c->until_ns >= 0)
         printf("  until      t=%.3f s\n", NS_TO_S(c->until_ns));
     printf("  timeout    %.0f s of wall-clock time\n", c->timeout_s);
+}
+
+struct opts {
+    const char *file, *out, *only, *data_dir;
+    int jobs;
+    bool print, list, quiet, interactive, out_given;
+    char **sim_args; /* after --: options for the interactive simulator */
+    int nsim_args;
+};
+
+/* The run in the interactive simulator: artss with the run's scenario and overrides (--set),
+ * paused, with the procedure and the anomalies to give it from a client (artss-cli). */
+static int interactive(const struct camp *c, const struct camp_run *r, const struct opts *o)
+{
+    enum { MAXARGS = 8 + 2 * CFG_MAX_OVERRIDES + 64 };
+    if (o->nsim_args > 64) {
+        fprintf(stderr, "artss campaign: too many options after --\n");
+        return 2;
+    }
+    char set[CFG_MAX_OVERRIDES][300];
+    char *argv[MAXARGS], self[CFG_PATH_MAX];
+    int n = 0;
+    ssize_t sl = readlink("/proc/self/exe", self, sizeof(self) - 1);
+    if (sl <= 0) {
+        fprintf(stderr, "artss campaign: cannot find this program (/proc/self/exe)\n");
+        return 2;
+    }
+    self[sl] = '\0';
+    argv[n++] = "artss";
+    argv[n++] = "--scenario";
+    argv[n++] = (char *)c->scen[r->scen];
+    argv[n++] = "--data-dir";
+    argv[n++] = (char *)o->data_dir;
+    argv[n++] = "--paused";
+    for (int i = 0; i < r->ov.n; i++) {
+        snprintf(set[i], sizeof(set[i]), "%s:%s=%s",
+                 r->ov.o[i].file == CFG_SCENARIO ? "scenario" : "spacecraft", r->ov.o[i].path,
+                 r->ov.o[i].value);
+        argv[n++] = "--set";
+        argv[n++] = set[i];
+    }
+    for (int i = 0; i < o->nsim_args; i++)
+        argv[n++] = o->sim_args[i];
+    argv[n] = NULL;
+    print_run(c, r);
+    printf("starting the simulator paused; from artss-cli, run the procedure with\n"
+           "  event load %s\n"
+           "  start\n",
+           c->proc[r->proc].path);
+    const struct camp_anomset *a = &c->anom[r->anom];
+    if (a->n > 0)
+        printf("and inject the anomalies at their times (simulation time from start):\n");
+    for (int k = 0; k < a->n; k++) {
+        printf("  t=%.3f s: anomaly inject %s", NS_TO_S(a->inj[k].at_ns), a->inj[k].name);
+        for (int j = 0; j < a->inj[k].nkv; j++)
+            printf(" %s", a->inj[k].kv[j]);
+        printf("\n");
+    }
+    fflush(stdout);
+    execv(self, argv);
+    fprintf(stderr, "artss campaign: cannot start %s: %s\n", self, strerror(errno));
+    return 2;
 }
 
 /* The runs without a result in DIR (a result left by an interrupted write is a temporary file,
@@ -96,20 +163,14 @@ static int signals_fd(void)
     return signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
 }
 
-struct opts {
-    const char *file, *out, *only, *data_dir;
-    int jobs;
-    bool print, list, quiet;
-};
-
 static int parse(int argc, char **argv, struct opts *o)
 {
     static const struct option longs[] = {
-        {"jobs", required_argument, NULL, 'j'},   {"out", required_argument, NULL, 'o'},
-        {"only", required_argument, NULL, 'n'},   {"print", no_argument, NULL, 'p'},
-        {"list", no_argument, NULL, 'l'},         {"quiet", no_argument, NULL, 'q'},
-        {"data-dir", required_argument, NULL, 'd'}, {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0},
+        {"jobs", required_argument, NULL, 'j'},  {"out", required_argument, NULL, 'o'},
+        {"only", required_argument, NULL, 'n'},  {"print", no_argument, NULL, 'p'},
+        {"list", no_argument, NULL, 'l'},        {"quiet", no_argument, NULL, 'q'},
+        {"interactive", no_argument, NULL, 'i'}, {"data-dir", required_argument, NULL, 'd'},
+        {"help", no_argument, NULL, 'h'},        {NULL, 0, NULL, 0},
     };
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     o->jobs = cores > 0 ? (int)(cores < 256 ? cores : 256) : 1;
@@ -129,6 +190,10 @@ static int parse(int argc, char **argv, struct opts *o)
         }
         case 'o':
             o->out = optarg;
+            o->out_given = true;
+            break;
+        case 'i':
+            o->interactive = true;
             break;
         case 'n':
             o->only = optarg;
@@ -153,13 +218,22 @@ static int parse(int argc, char **argv, struct opts *o)
             return 2;
         }
     }
-    if (optind != argc - 1) {
+    /* getopt stops at "--" and leaves the file first among the rest: what follows it is for
+     * the interactive simulator. */
+    if (optind >= argc) {
         fprintf(stderr, "artss campaign: give one campaign file (see artss campaign --help)\n");
         return 2;
     }
     o->file = argv[optind];
-    if (o->print && o->only == NULL) {
-        fprintf(stderr, "artss campaign: --print goes with --only ID\n");
+    o->sim_args = argv + optind + 1;
+    o->nsim_args = argc - optind - 1;
+    if ((o->print || o->interactive) && o->only == NULL) {
+        fprintf(stderr, "artss campaign: --print and --interactive go with --only ID\n");
+        return 2;
+    }
+    if (o->nsim_args > 0 && !o->interactive) {
+        fprintf(stderr, "artss campaign: one campaign file; options after -- are for "
+                        "--interactive (see artss campaign --help)\n");
         return 2;
     }
     return -1;
@@ -185,8 +259,12 @@ static int run_campaign(const struct camp *c, const struct opts *o, const char *
     }
     long n = pending(c, out, todo);
     int interrupted = 0;
-    struct camp_exec e = {.c = c, .file = o->file, .data_dir = data_dir, .out_dir = out,
-                          .sigfd = signals_fd(), .interrupted = &interrupted};
+    struct camp_exec e = {.c = c,
+                          .file = o->file,
+                          .data_dir = data_dir,
+                          .out_dir = out,
+                          .sigfd = signals_fd(),
+                          .interrupted = &interrupted};
     ssize_t sl = readlink("/proc/self/exe", e.self, sizeof(e.self) - 1);
     if (sl <= 0) {
         fprintf(stderr, "artss campaign: cannot find this program (/proc/self/exe)\n");
@@ -194,8 +272,11 @@ static int run_campaign(const struct camp *c, const struct opts *o, const char *
         return 2;
     }
     e.self[sl] = '\0';
-    struct camp_progress pg = {.total = total, .done = total - n, .skipped = total - n,
-                               .t0 = camp_now_s(), .tty = isatty(2) != 0};
+    struct camp_progress pg = {.total = total,
+                               .done = total - n,
+                               .skipped = total - n,
+                               .t0 = camp_now_s(),
+                               .tty = isatty(2) != 0};
     int rc;
     bool root = true;
 #ifdef ARTSS_HAVE_MPI
@@ -217,8 +298,9 @@ static int run_campaign(const struct camp *c, const struct opts *o, const char *
     double wall = camp_now_s() - pg.t0;
     if (rc != 0) {
         if (rc > 128)
-            fprintf(stderr, "artss campaign: interrupted by %s: %ld of %ld runs done; run the "
-                            "same command again to finish\n",
+            fprintf(stderr,
+                    "artss campaign: interrupted by %s: %ld of %ld runs done; run the "
+                    "same command again to finish\n",
                     rc == 128 + SIGINT ? "SIGINT" : "SIGTERM", pg.done, total);
         return rc;
     }
@@ -228,8 +310,8 @@ static int run_campaign(const struct camp *c, const struct opts *o, const char *
         return 2;
     }
     rc = camp_report_write(c, &a, out, stdout, err, sizeof(err)) != 0 ? 2
-         : a.count[CAMP_PASS] == a.n                                 ? 0
-                                                                     : 1;
+         : a.count[CAMP_PASS] == a.n                                  ? 0
+                                                                      : 1;
     if (rc == 2)
         fprintf(stderr, "artss campaign: %s\n", err);
     printf("%ld runs this time in %.2f s (%.2f runs/s); reports in %s/ (report.html, junit.xml, "
@@ -265,8 +347,8 @@ int cmd_campaign(int argc, char **argv)
         rc = 0;
         goto out;
     }
-    if ((o.data_dir = paths_data_dir(o.data_dir, data_dir, sizeof(data_dir), err,
-                                     sizeof(err))) == NULL) {
+    if ((o.data_dir = paths_data_dir(o.data_dir, data_dir, sizeof(data_dir), err, sizeof(err))) ==
+        NULL) {
         fprintf(stderr, "artss campaign: %s\n", err);
         goto out;
     }
@@ -287,10 +369,12 @@ int cmd_campaign(int argc, char **argv)
             rc = 0;
             goto out;
         }
+        if (o.interactive) {
+            rc = interactive(c, &r, &o);
+            goto out;
+        }
         /* Without -o the run is shown, not recorded; with it, its result replaces the old. */
-        bool keep = false;
-        for (int i = 1; i < argc; i++)
-            keep |= strcmp(argv[i], "-o") == 0 || strncmp(argv[i], "--out", 5) == 0;
+        bool keep = o.out_given;
         if (keep && camp_mkdirs(o.out, err, sizeof(err)) != 0) {
             fprintf(stderr, "artss campaign: %s\n", err);
             goto out;

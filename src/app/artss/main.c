@@ -41,6 +41,7 @@ struct opts {
     int paused;
     int check;
     int rt_priority;
+    struct cfg_overrides ov; /* --set */
 };
 
 static const char *const addr_names[4] = {"control", "tm", "tc", "console"};
@@ -88,6 +89,9 @@ static void usage(FILE *f)
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
             "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
             "                        back to normal scheduling when the system refuses)\n"
+            "  --set FILE:KEY=VALUE  replace a value of the scenario or spacecraft file before it\n"
+            "                        is validated: scenario:seed=3,\n"
+            "                        spacecraft:esa.bias_roll_deg=0.02 (repeatable)\n"
             "  --check               load and validate the configuration, print it, and exit\n"
             "  --list-models         list the models this build can run, and exit\n"
             "  --version             print the version and exit\n"
@@ -119,7 +123,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_XPD,
         O_FILES,
         O_KEY,
-        O_LOGMAX
+        O_LOGMAX,
+        O_SET
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -137,6 +142,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"files", required_argument, NULL, O_FILES},
         {"control-key", required_argument, NULL, O_KEY},
         {"log-max-mb", required_argument, NULL, O_LOGMAX},
+        {"set", required_argument, NULL, O_SET},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -152,6 +158,19 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         switch (ch) {
+        case O_SET: {
+            char why[300];
+            if (o->ov.n == CFG_MAX_OVERRIDES) {
+                fprintf(stderr, "artss: --set: at most %d\n", CFG_MAX_OVERRIDES);
+                return -1;
+            }
+            if (cfg_parse_override(optarg, &o->ov.o[o->ov.n], why, sizeof(why)) != 0) {
+                fprintf(stderr, "artss: --set: %s\n", why);
+                return -1;
+            }
+            o->ov.n++;
+            break;
+        }
         case O_SCEN:
             o->scenario = optarg;
             break;
@@ -331,8 +350,8 @@ int main(int argc, char **argv)
         o.web_why = web_why;
     }
     struct sim *s = calloc(1, sizeof(*s));
-    if (s == NULL ||
-        sim_init(s, o.data_dir, o.scenario, o.check ? NULL : o.log_path, err, sizeof(err)) != 0) {
+    if (s == NULL || sim_init_over(s, o.data_dir, o.scenario, &o.ov, o.check ? NULL : o.log_path,
+                                   err, sizeof(err)) != 0) {
         fprintf(stderr, "artss: %s\n", s != NULL ? err : "out of memory");
         free(s);
         /* For --check an invalid configuration is the answer; otherwise nothing could start. */
