@@ -8,6 +8,8 @@ for b in "$BUILD"/bench/bench_*; do
     echo "== $(basename "$b")"
     "$b"
 done
+echo "== bench_campaign"
+python3 "$(dirname "$0")/bench_campaign.py" "$BUILD"
 echo "== bench_rec"
 python3 "$(dirname "$0")/bench_rec.py" "$BUILD"
 echo "== bench_link"

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "camp/camp_result.h"
+#include "camp/camp_run.h"
 
 extern char **environ;
 
@@ -30,12 +31,43 @@ void camp_poll_signal(const struct camp_exec *e)
         *e->interrupted = (int)si.ssi_signo;
 }
 
+/* The child of a fork_only spawn: the same as `artss campaign FILE --only ID --out DIR --quiet`
+ * without starting the program again (camp_run_one from the campaign already loaded). */
+static void forked_child(const struct camp_exec *e, const struct camp_run *r, const char *out)
+{
+    sigset_t none;
+    sigemptyset(&none);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    sigprocmask(SIG_SETMASK, &none, NULL);
+    if (e->sigfd >= 0)
+        close(e->sigfd);
+    int fd = open(out, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || in < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0 || dup2(in, 0) < 0)
+        _exit(CAMP_ERROR);
+    int st = camp_run_one(e->c, r, e->data_dir, e->out_dir, true);
+    fflush(stdout);
+    fflush(stderr);
+    _exit(st);
+}
+
 pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen)
 {
     struct camp_run r;
     camp_run_at(e->c, index, &r);
     char out[CFG_PATH_MAX + CAMP_ID_MAX + 16];
     camp_run_file(e->out_dir, r.id, "out", out, sizeof(out));
+    if (e->fork_only) {
+        fflush(stdout); /* nothing buffered here is written twice */
+        fflush(stderr);
+        pid_t pid = fork();
+        if (pid == 0)
+            forked_child(e, &r, out);
+        if (pid < 0)
+            snprintf(err, errlen, "cannot fork a run: %s", strerror(errno));
+        return pid;
+    }
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, out, O_WRONLY | O_CREAT | O_TRUNC, 0666);

@@ -19,12 +19,17 @@ struct camp_exec {
     char self[CFG_PATH_MAX]; /* this program */
     int sigfd;               /* SIGINT and SIGTERM as a signalfd (blocked in this process), or -1 */
     int *interrupted;        /* the signal that interrupted the campaign, 0 while none */
+    /* Local pool: a child is a fork() of this (single-threaded) process that runs the run and
+     * exits, which saves the program's start-up per run. Under MPI, where forking a process
+     * that has MPI open is not safe, the child executes this program afresh instead. */
+    bool fork_only;
 };
 
 /* Notes a pending SIGINT or SIGTERM in *e->interrupted. */
 void camp_poll_signal(const struct camp_exec *e);
 
-/* Starts run INDEX as a child process. Returns its pid or -1 (with err). */
+/* Starts run INDEX as a child process (`artss campaign FILE --only ID --out DIR --quiet`, or its
+ * fork_only equivalent). Returns its pid or -1 (with err). */
 pid_t camp_spawn(const struct camp_exec *e, long index, char *err, size_t errlen);
 /* After child PID of run INDEX ended with wait STATUS (or was killed for its budget when
  * timed_out): makes sure the run has a result file, writing the crash or timeout result when the

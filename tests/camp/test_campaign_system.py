@@ -114,20 +114,20 @@ class CampaignSystem(unittest.TestCase):
         p = subprocess.Popen([ARTSS, "campaign", c, "-j", "2", "-o", out],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         # Crash one hanging run from outside (SIGSEGV, as a fault in the run would): the child
-        # running it is the process whose command line names it.
+        # running it is the process whose standard output is the run's output file.
         victim = "default.hang.nominal.1"
+        target = os.path.realpath(os.path.join(out, "runs", victim + ".out"))
         pid = None
         deadline = time.time() + 60
         while pid is None and time.time() < deadline:
             for d in os.listdir("/proc"):
-                if not d.isdigit():
+                if not d.isdigit() or int(d) == p.pid:
                     continue
                 try:
-                    cmd = open("/proc/%s/cmdline" % d, "rb").read().split(b"\0")
+                    if os.readlink("/proc/%s/fd/1" % d) == target:
+                        pid = int(d)
                 except OSError:
                     continue
-                if victim.encode() in cmd and out.encode() in cmd:
-                    pid = int(d)
             time.sleep(0.02)
         self.assertIsNotNone(pid)
         os.kill(pid, signal.SIGSEGV)

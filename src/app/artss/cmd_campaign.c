@@ -285,6 +285,7 @@ static int run_campaign(const struct camp *c, const struct opts *o, const char *
     else
 #endif
     {
+        e.fork_only = true;
         if (total - n > 0)
             fprintf(stderr, "artss campaign: %ld of %ld runs already done in %s: skipped\n",
                     total - n, total, out);
