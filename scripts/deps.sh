@@ -12,8 +12,10 @@ RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev l
 # Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test,
 # Debian's chromium for the web console's browser tests (playwright-core drives it headless),
 # groff and systemd-analyze for the install test (man pages, the unit), and file, which CPack's
-# dependency scan needs for `make package`.
-TESTING="clang libclang-rt-14-dev clang-format tshark chromium groff-base systemd file"
+# dependency scan needs for `make package`, and Open MPI for the campaign test under mpirun
+# (artss builds with MPI when CMake finds it: docs/campaigns.md).
+TESTING="clang libclang-rt-14-dev clang-format tshark chromium groff-base systemd file
+         libopenmpi-dev openmpi-bin"
 
 want="$RUNTIME"
 [ "${1:-}" = "--test" ] && want="$RUNTIME $TESTING"
