@@ -113,7 +113,8 @@ class CampaignSystem(unittest.TestCase):
         out = self.out("h")
         p = subprocess.Popen([ARTSS, "campaign", c, "-j", "2", "-o", out],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        # Crash one hanging run from outside (SIGSEGV, as a fault in the run would): the child
+        # Crash one hanging run from outside (SIGABRT, as a failed assertion would; not SIGSEGV,
+        # which the sanitizer build catches and turns into an exit status): the child
         # running it is the process whose standard output is the run's output file.
         victim = "default.hang.nominal.1"
         target = os.path.realpath(os.path.join(out, "runs", victim + ".out"))
@@ -130,7 +131,7 @@ class CampaignSystem(unittest.TestCase):
                     continue
             time.sleep(0.02)
         self.assertIsNotNone(pid)
-        os.kill(pid, signal.SIGSEGV)
+        os.kill(pid, signal.SIGABRT)
         so, se = p.communicate(timeout=300)
         self.assertEqual(p.returncode, 1, se)
         st = {k: v["status"] for k, v in rows(out).items()}
@@ -139,7 +140,7 @@ class CampaignSystem(unittest.TestCase):
             self.assertEqual(st[k], "timeout")
         for k in ("default.pass.nominal.1", "default.pass.esa-bias.2"):
             self.assertEqual(st[k], "pass")
-        self.assertIn("signal 11", rows(out)[victim]["error"])
+        self.assertIn("signal 6", rows(out)[victim]["error"])
         root = junit(out)
         self.assertEqual(len(root.findall("testsuite/testcase/error")), 4)
 
