@@ -29,7 +29,7 @@ int cmd_recover(int argc, char **argv)
     int rc = rec_recover(argv[1], msg, sizeof(msg));
     if (rc < 0) {
         fprintf(stderr, "artss recover: %s\n", msg);
-        return ARTSS_EXIT_TROUBLE;
+        return ARTSS_EXIT_FAIL; /* a journal it refuses (damaged, or still held by a recording) */
     }
     if (rc == 0)
         printf("%s: no journal, nothing to recover\n", argv[1]);
