@@ -20,6 +20,10 @@
 #define LK_PUS_TM_MAX     1024
 #define LK_PUS_DEST       1 /* destination ID of every report: the ground (source ID 1) */
 #define LK_PUS_REQ_ID_LEN 4 /* a request's packet ID and sequence control */
+/* Service 5 event IDs: below this, a limit transition (the TM parameter number); from it, one of
+ * the spacecraft's own events (this plus the model's place in the spacecraft's models: list). */
+#define LK_PUS_EVENT_MODEL    0x8000u
+#define LK_PUS_EVENT_TEXT_MAX 199 /* octets of such an event's text, after its length octet */
 
 /* Failure codes of TM[1,2] are the telecommand reject reasons (docs/tmtc.md); of TM[1,8]: */
 #define LK_PUS_FAIL_EXECUTION 100 /* the target refused to execute (see the event log) */

@@ -366,6 +366,45 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
                   "%d more limit transitions in the same frame", n - 16);
 }
 
+/* The model that wrote an event-log entry (its source is the model's name), or -1: the kernel,
+ * the ground interfaces and the operators write entries too. */
+static int event_model(const struct sim_core *c, const struct ev_entry *e)
+{
+    for (int i = 0; i < c->nmodels; i++)
+        if (strcmp(c->models[i].def->name, e->source) == 0)
+            return i;
+    return -1;
+}
+
+/* Service 5 for the spacecraft's own events: every entry its models wrote since the last minor
+ * frame, with the text. An instructor's anomaly injection is logged by the model it reaches, but
+ * the spacecraft itself would not know of it, so it is not reported. */
+static void pus_model_events(struct tms *t, struct sim_core *c, struct evlog *log)
+{
+    struct ev_entry ev[32];
+    int n;
+    do {
+        n = evlog_since(log, t->ev_seen, ev, 32);
+        for (int i = 0; i < n; i++) {
+            t->ev_seen = ev[i].seq;
+            int m = event_model(c, &ev[i]);
+            if (m < 0 || ev[i].sev == EV_DEBUG || strncmp(ev[i].text, "anomaly ", 8) == 0)
+                continue;
+            _Static_assert(EVLOG_TEXT_MAX - 1 <= LK_PUS_EVENT_TEXT_MAX, "an entry's text fits");
+            uint8_t d[3 + LK_PUS_EVENT_TEXT_MAX];
+            size_t len = strnlen(ev[i].text, EVLOG_TEXT_MAX - 1);
+            ccsds_put16(d, (uint16_t)(LK_PUS_EVENT_MODEL + (unsigned)m));
+            d[2] = (uint8_t)len;
+            memcpy(d + 3, ev[i].text, len);
+            pus_emit(t, c,
+                     ev[i].sev == EV_INFO      ? LK_PUS_5_1
+                     : ev[i].sev == EV_WARNING ? LK_PUS_5_2
+                                               : LK_PUS_5_3,
+                     d, 3 + len);
+        }
+    } while (n == 32);
+}
+
 void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
 {
     if (c->tick % TICKS_PER_SUBSYSTEM == 0 && t->nqueue > 0) {
@@ -389,6 +428,8 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
             }
         }
         check_limits(t, c, log);
+        if (t->link.prof.pus)
+            pus_model_events(t, c, log);
     }
     if (c->tick % TICKS_PER_DWELL == 0) {
         size_t n = tm_build_dwell(&t->fmt, &t->tm, &c->pool, now_cuc(t, c), pkt);

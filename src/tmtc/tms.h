@@ -61,6 +61,7 @@ struct tms {
     struct tc_cmd queue[TMS_QUEUE];
     char queue_user[TMS_QUEUE][16];
     uint64_t next_seq;
+    uint64_t ev_seen; /* the last event-log entry looked at for service 5 (not in snapshots) */
     struct tms_packet ring[TMS_RING];
     /* ccsds profile: frames for the link, and whether any went out this subsystem tick. */
     struct tms_frame *fring;

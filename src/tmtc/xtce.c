@@ -189,13 +189,30 @@ static const struct hdr_field pus_data[] = {
      PUS_DATA_BITS + 32},
     {"PROGRESS_STEP", "Progress step", 8, PUS_DATA_BITS + 32},
     {"HK_SID", "Housekeeping structure ID", 16, PUS_DATA_BITS},
-    {"EVENT_ID", "Event definition ID: the TM parameter number", 16, PUS_DATA_BITS},
+    {"EVENT_ID",
+     "Event definition ID: below 32768 the TM parameter number of a limit transition; from "
+     "32768, 32768 plus the model number of one of the spacecraft's own events",
+     16, PUS_DATA_BITS},
     {"EVENT_FROM", "Limit level before (0 nominal 1 soft low 2 soft high 3 hard low 4 hard high)",
      8, PUS_DATA_BITS + 16},
     {"EVENT_TO", "Limit level after", 8, PUS_DATA_BITS + 24},
     {"EVENT_RAW", "Raw sample, right-aligned", 32, PUS_DATA_BITS + 32},
+    {"EVENT_TEXT_LEN", "Length of the event text in octets", 8, PUS_DATA_BITS + 16},
     {"TIME_PFIELD", "P-field of the time that follows (0x1E)", 8, PUS_DATA_BITS},
 };
+
+/* An entry of a service 5 report, there only for limit events (below LK_PUS_EVENT_MODEL) or
+ * only for the spacecraft's own events. */
+static void event_entry(FILE *o, const char *name, long bits, bool own)
+{
+    fprintf(o, "        <" NS "ParameterRefEntry parameterRef=\"%s\">\n", name);
+    location(o, bits, "        ");
+    fprintf(o,
+            "          <" NS "IncludeCondition><" NS
+            "Comparison parameterRef=\"EVENT_ID\" comparisonOperator=\"%s\" "
+            "value=\"%u\"/></" NS "IncludeCondition>\n        </" NS "ParameterRefEntry>\n",
+            own ? "&gt;=" : "&lt;", LK_PUS_EVENT_MODEL);
+}
 
 static void pus_parameters(FILE *o)
 {
@@ -209,6 +226,8 @@ static void pus_parameters(FILE *o)
                 "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"U%d_T\" "
                 "shortDescription=\"%s\"/>\n",
                 pus_data[k].name, pus_data[k].bits, pus_data[k].desc);
+    fprintf(o, "    <" NS "Parameter name=\"EVENT_TEXT\" parameterTypeRef=\"EVENT_TEXT_T\" "
+               "shortDescription=\"What the spacecraft's event says (its event-log text)\"/>\n");
     fprintf(o, "    <" NS "Parameter name=\"PUS_TIME\" parameterTypeRef=\"CUC_TIME_T\" "
                "shortDescription=\"Report time (TAI)\"/>\n"
                "    <" NS "Parameter name=\"TIME_REPORT\" parameterTypeRef=\"CUC_TIME_T\" "
@@ -244,9 +263,11 @@ static void pus_report(FILE *o, const struct tmdb *tm, int service, int subtype)
             }
     } else if (service == 5) {
         pus_entry(o, "EVENT_ID");
-        pus_entry(o, "EVENT_FROM");
-        pus_entry(o, "EVENT_TO");
-        pus_entry(o, "EVENT_RAW");
+        event_entry(o, "EVENT_FROM", PUS_DATA_BITS + 16, false);
+        event_entry(o, "EVENT_TO", PUS_DATA_BITS + 24, false);
+        event_entry(o, "EVENT_RAW", PUS_DATA_BITS + 32, false);
+        event_entry(o, "EVENT_TEXT_LEN", PUS_DATA_BITS + 16, true);
+        event_entry(o, "EVENT_TEXT", PUS_DATA_BITS + 24, true);
     } else if (service == 9) {
         pus_entry(o, "TIME_PFIELD");
         entry(o, "TIME_REPORT", PUS_DATA_BITS + 8);
@@ -305,6 +326,15 @@ static void telemetry(FILE *o, const struct tmdb *tm, int pus_apid)
                "InitRemainder>FFFF</" NS "InitRemainder><" NS "FinalXOR>0000</" NS "FinalXOR></" NS
                "CRC></" NS "ErrorDetectCorrect></" NS "IntegerDataEncoding></" NS
                "IntegerParameterType>\n");
+    /* A service 5 event's text: as many octets as EVENT_TEXT_LEN before it says. */
+    if (pus_apid >= 0)
+        fprintf(o,
+                "    <" NS "StringParameterType name=\"EVENT_TEXT_T\"><" NS
+                "StringDataEncoding encoding=\"US-ASCII\"><" NS "Variable maxSizeInBits=\"%d\"><" NS
+                "DynamicValue><" NS "ParameterInstanceRef parameterRef=\"EVENT_TEXT_LEN\"/><" NS
+                "LinearAdjustment slope=\"8\"/></" NS "DynamicValue></" NS "Variable></" NS
+                "StringDataEncoding></" NS "StringParameterType>\n",
+                LK_PUS_EVENT_TEXT_MAX * 8);
     for (int i = 0; i < tm->nparams; i++)
         param_type(o, &tm->p[i]);
     fprintf(o, "    </" NS "ParameterTypeSet>\n    <" NS "ParameterSet>\n");

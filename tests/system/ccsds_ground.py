@@ -270,6 +270,17 @@ class Xtce:
             return max(abs((e1 - e0) / (r1 - r0)) for (r0, e0), (r1, e1) in zip(pts, pts[1:])) / 2
         return 0.5
 
+    def string(self, t, pkt, loc, values):
+        """A variable-length string whose size in bits is another parameter's raw value times
+        the LinearAdjustment's slope (XTCE 1.2 StringDataEncoding/Variable/DynamicValue)."""
+        dyn = t.find("x:StringDataEncoding/x:Variable/x:DynamicValue", NS)
+        ref = dyn.find("x:ParameterInstanceRef", NS).get("parameterRef")
+        adj = dyn.find("x:LinearAdjustment", NS)
+        bits = values[ref][1] * int(adj.get("slope", "1")) + int(adj.get("intercept", "0"))
+        text = pkt[loc // 8:(loc + bits) // 8].decode(
+            t.find("x:StringDataEncoding", NS).get("encoding", "UTF-8"))
+        return text, text
+
     def _chain(self, name):
         out = []
         while name is not None:
@@ -300,8 +311,13 @@ class Xtce:
             for pname, loc, cond in entries:
                 if cond is not None:
                     v = self.raw(cond[0], pkt, where[cond[0]])[0]
-                    if not {">=": v >= int(cond[1]), "==": v == int(cond[1])}[cond[2]]:
+                    if not {">=": v >= int(cond[1]), "==": v == int(cond[1]),
+                            "<": v < int(cond[1])}[cond[2]]:
                         continue
+                t = self.types[self.params[pname]]
+                if t.tag.endswith("StringParameterType"):
+                    values[pname] = self.string(t, pkt, loc, values)
+                    continue
                 if loc + int(self._size(self.types[self.params[pname]]).get("sizeInBits")) \
                         <= len(pkt) * 8:
                     values[pname] = self.eng(pname, pkt, loc)

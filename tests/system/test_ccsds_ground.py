@@ -274,7 +274,8 @@ class Ground(unittest.TestCase):
     def test_5_pus_services(self):
         """Service 1 for every stage the flags ask for, failures with the reject reason; 17
         answers; 3 carries the prime parameters as the minor frame of the same time does; 9
-        reports the time with its P-field; 5 reports the limit transition a rejection causes."""
+        reports the time with its P-field; 5 reports the limit transition a rejection causes
+        and the spacecraft's own events with their text."""
         self.c.ok("continue") if self.c.ok("status").field("state") == "paused" else None
         seq = 77
         self.fop.bd(self.x.command("TC_NOOP", seq=seq))
@@ -293,8 +294,19 @@ class Ground(unittest.TestCase):
         self.fop.bd(bytes(bad))
         fail = self.wait_report(1, 2, lambda v: v["REQ_SEQ_CTRL"][1] == 0xC000 | 79)
         self.assertEqual(fail["FAILURE_CODE"][1], 8)
-        ev = self.wait_report(5, 2, lambda v: v["EVENT_TO"][1] == 2)
+        ev = self.wait_report(5, 2, lambda v: v.get("EVENT_TO", (0, 0))[1] == 2)
         self.assertEqual(ev["EVENT_FROM"][1], 0)
+        self.assertNotIn("EVENT_TEXT", ev)
+        # One of the spacecraft's own events: a heater disabled by telecommand, reported with the
+        # thermal model's number and the event log's text, decoded from the XTCE alone.
+        self.c.ok("tc THM_HTR_DIS 1")
+        own = self.wait_report(5, 1, lambda v: "disabled" in v.get("EVENT_TEXT", ("", ""))[0])
+        logged = [l for l in self.c.ok("log --last 50").lines if "thermal" in l and "disabled" in l]
+        self.assertTrue(logged)
+        self.assertIn(own["EVENT_TEXT"][0], logged[-1])
+        self.assertGreaterEqual(own["EVENT_ID"][1], 0x8000)
+        self.assertNotIn("EVENT_FROM", own)
+        self.c.ok("tc THM_HTR_ENA 1")
         # Housekeeping against the minor frame of the same time.
         hk = self.wait_report(3, 25)
         frames = {round(self.x.decode(p)["PACKET_TIME"][0], 3): self.x.decode(p)

@@ -3,6 +3,7 @@
 
 #include "link/lk_pus.h"
 
+#include <ctype.h>
 #include <erfa.h>
 #include <string.h>
 
@@ -229,6 +230,13 @@ static void pus_packet(struct dump *d, const uint8_t *b, size_t n, uint64_t off)
         fprintf(d->out, " event %s: %s -> %s", d->db->p[ccsds_get16(data)].name,
                 tm_level_name((enum tm_level)(data[2] % 5)),
                 tm_level_name((enum tm_level)(data[3] % 5)));
+    /* One of the spacecraft's own events: its text, printable characters only. */
+    if (s[1] == 5 && n >= LK_PUS_TM_HDR + 5 && ccsds_get16(data) >= LK_PUS_EVENT_MODEL &&
+        (size_t)data[2] + 5 <= n - LK_PUS_TM_HDR) {
+        fprintf(d->out, " event of model %u: ", ccsds_get16(data) - LK_PUS_EVENT_MODEL);
+        for (unsigned i = 0; i < data[2]; i++)
+            fputc(isprint(data[3 + i]) ? data[3 + i] : '?', d->out);
+    }
     fprintf(d->out, "\n");
 }
 
