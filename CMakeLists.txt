@@ -31,6 +31,9 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(Threads REQUIRED)
 find_library(READLINE_LIB readline REQUIRED)
 find_library(MATH_LIB m REQUIRED)
+# The Reed-Solomon code of the TM link's optional channel coding (libfec, no pkg-config file).
+find_library(FEC_LIB fec REQUIRED)
+find_path(FEC_INCLUDE fec.h REQUIRED)
 include(${CMAKE_SOURCE_DIR}/cmake/fuzz.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/timeouts.cmake)
 
@@ -60,7 +63,8 @@ target_include_directories(artss_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(artss_core PUBLIC ARTSS_VERSION="${PROJECT_VERSION}"
                            PRIVATE ARTSS_REL_SHARE="${ARTSS_REL_SHARE}")
 target_link_libraries(artss_core PUBLIC PkgConfig::ERFA PkgConfig::CYAML PkgConfig::YAML
-                      PkgConfig::SQLITE3 Threads::Threads ${MATH_LIB})
+                      PkgConfig::SQLITE3 Threads::Threads ${FEC_LIB} ${MATH_LIB})
+target_include_directories(artss_core PRIVATE ${FEC_INCLUDE})
 
 # Each area adds its own sources to artss_core (or its programs) in its own CMakeLists.txt.
 file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/src/*" "${CMAKE_SOURCE_DIR}/src/models/*")

@@ -8,7 +8,7 @@ set -eu
 # (cmocka, xmllint, python3).
 RUNTIME="build-essential cmake pkg-config liberfa-dev libcyaml-dev libyaml-dev libreadline-dev
          libsqlite3-dev libcmocka-dev libxml2-utils libnova-dev python3 libwebsockets-dev
-         libsodium-dev lowdown"
+         libsodium-dev libfec-dev lowdown"
 # Tests only: sanitizer runtimes, the formatter, Wireshark's tshark for the TM link test,
 # Debian's chromium for the web console's browser tests (playwright-core drives it headless),
 # groff and systemd-analyze for the install test (man pages, the unit), and file, which CPack's

@@ -391,7 +391,7 @@ static void collect(void *ctx, const uint8_t *p, size_t n)
  * units, never halves. On TCP a frame goes behind its sync marker, randomised once for all. */
 static void deliver(struct ttc_server *t, const uint8_t *data, size_t len)
 {
-    uint8_t wrapped[LK_ASM_LEN + LK_TMF_MAX];
+    uint8_t wrapped[LK_CADU_MAX];
     for (size_t off = 0; off + 2 <= len;) {
         size_t n = ccsds_get16(data + off);
         const uint8_t *u = data + off + 2;

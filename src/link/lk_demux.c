@@ -121,7 +121,7 @@ bool lk_demux_frame(struct lk_demux *d, const uint8_t *f, size_t n, uint64_t off
 
 void lk_demux_stream(struct lk_demux *d, const uint8_t *b, size_t n)
 {
-    size_t unit = LK_ASM_LEN + d->p.tm_frame_len;
+    size_t unit = lk_link_unit_len(&d->p), cb = unit - LK_ASM_LEN;
     while (n > 0) {
         size_t k = sizeof(d->buf) - d->len < n ? sizeof(d->buf) - d->len : n;
         memcpy(d->buf + d->len, b, k);
@@ -135,10 +135,20 @@ void lk_demux_stream(struct lk_demux *d, const uint8_t *b, size_t n)
                 d->skipped++;
                 continue;
             }
-            uint8_t f[LK_TMF_MAX];
-            memcpy(f, d->buf + off + LK_ASM_LEN, d->p.tm_frame_len);
+            uint8_t f[LK_TMF_MAX + LK_RS_PARITY_MAX];
+            memcpy(f, d->buf + off + LK_ASM_LEN, cb);
             if (d->p.tm_randomise)
-                lk_tm_randomise(f, d->p.tm_frame_len);
+                lk_tm_randomise(f, cb);
+            if (d->p.tm_rs_depth != 0) {
+                int fixed = lk_rs_decode(f, d->p.tm_rs_depth);
+                if (fixed < 0) {
+                    /* Beyond the code: the frame is taken as received, for its FECF to judge. */
+                    d->rs_failed++;
+                    problem(d, d->offset + off, "Reed-Solomon codeblock uncorrectable");
+                } else {
+                    d->rs_corrected += (uint64_t)fixed;
+                }
+            }
             /* A frame that fails its checks may have been a false marker: look again from the
              * next octet rather than lose a real one inside it. */
             if (lk_demux_frame(d, f, d->p.tm_frame_len, d->offset + off)) {

@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "link/lk_link.h"
 #include "link/lk_profile.h"
 #include "link/lk_tmframe.h"
 
@@ -31,7 +32,7 @@ struct lk_demux {
     lk_packet_fn on_packet;
     lk_problem_fn on_problem;
     void *ctx;
-    uint8_t buf[2 * (4 + LK_TMF_MAX)];
+    uint8_t buf[2 * LK_CADU_MAX];
     size_t len;
     uint64_t offset; /* of buf[0] in the stream */
     bool have_mc;
@@ -39,6 +40,7 @@ struct lk_demux {
     uint32_t last_clcw;
     uint64_t frames, idle_frames, bad_frames, mc_missing, vc_missing, skipped, packets,
         dropped_packets;
+    uint64_t rs_corrected, rs_failed; /* symbols corrected; codeblocks beyond the code */
     struct lk_demux_vc vc[8];
 };
 

@@ -18,11 +18,20 @@ uint32_t lk_link_clcw(const struct lk_link *l)
     return lk_farm_clcw(&l->farm, l->prof.tc_vc);
 }
 
+size_t lk_link_unit_len(const struct lk_profile *p)
+{
+    return LK_ASM_LEN + p->tm_frame_len + (size_t)LK_RS_PARITY * p->tm_rs_depth;
+}
+
 size_t lk_link_wrap(const struct lk_profile *p, const uint8_t *frame, size_t n, uint8_t *out)
 {
     ccsds_put32(out, LK_ASM);
     memcpy(out + LK_ASM_LEN, frame, n);
-    if (p->tm_randomise)
+    if (p->tm_rs_depth != 0) {
+        lk_rs_encode(out + LK_ASM_LEN, p->tm_rs_depth);
+        n += (size_t)LK_RS_PARITY * p->tm_rs_depth;
+    }
+    if (p->tm_randomise) /* the whole codeblock, check symbols included (131.0-B 10.4) */
         lk_tm_randomise(out + LK_ASM_LEN, n);
     return LK_ASM_LEN + n;
 }

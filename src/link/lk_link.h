@@ -11,6 +11,7 @@
 #include "link/lk_code.h"
 #include "link/lk_farm.h"
 #include "link/lk_profile.h"
+#include "link/lk_rs.h"
 #include "link/lk_tcframe.h"
 #include "link/lk_tmframe.h"
 
@@ -46,8 +47,14 @@ struct lk_link {
 
 void lk_link_init(struct lk_link *l, const struct lk_profile *p);
 uint32_t lk_link_clcw(const struct lk_link *l);
-/* The octets of one frame on a TCP stream: the attached sync marker, then the frame, randomised
- * when the profile says so (the marker never is). out must hold LK_ASM_LEN + n. */
+/* The longest unit a TCP stream carries: marker, frame and Reed-Solomon check symbols. */
+#define LK_CADU_MAX (LK_ASM_LEN + LK_TMF_MAX + LK_RS_PARITY_MAX)
+/* Octets of one frame's unit on a TCP stream in this profile. */
+size_t lk_link_unit_len(const struct lk_profile *p);
+/* The octets of one frame on a TCP stream: the attached sync marker, then the frame with its
+ * Reed-Solomon check symbols when the profile has the code, randomised when the profile says so
+ * (the marker never is). out must hold lk_link_unit_len(p) octets; n is the profile's frame
+ * length. Returns how many were written. */
 size_t lk_link_wrap(const struct lk_profile *p, const uint8_t *frame, size_t n, uint8_t *out);
 const char *lk_reject_name(uint32_t code);
 enum lk_reject lk_farm_reject(enum lk_farm_result r);

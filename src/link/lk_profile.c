@@ -6,12 +6,13 @@
 #include <sys/stat.h>
 
 #include "config/yamlload.h"
+#include "link/lk_rs.h"
 
 /* Every field optional: pointers, so that "absent" (keep the default) differs from 0. */
 struct y_tm {
     int64_t *frame_length;
     int *ocf, *fecf, *randomise;
-    int64_t *vc_hk, *vc_dwell, *vc_pus, *vc_idle, *idle_ms;
+    int64_t *vc_hk, *vc_dwell, *vc_pus, *vc_idle, *idle_ms, *rs_depth;
 };
 struct y_tc {
     int64_t *vc, *frame_max, *window;
@@ -49,6 +50,7 @@ static const cyaml_schema_field_t y_tm_fields[] = {
     Y_INT("vc_pus", struct y_tm, vc_pus),
     Y_INT("vc_idle", struct y_tm, vc_idle),
     Y_INT("idle_frame_ms", struct y_tm, idle_ms),
+    Y_INT("reed_solomon", struct y_tm, rs_depth),
     CYAML_FIELD_END,
 };
 static const cyaml_schema_field_t y_tc_fields[] = {
@@ -132,15 +134,26 @@ static int convert(const char *path, const struct y_link *y, struct lk_profile *
     opt_bool(y->pus, &p->pus);
     const struct y_tm *tm = y->tm;
     const struct y_tc *tc = y->tc;
-    if (tm != NULL &&
-        (opt_int(path, "tm.frame_length", tm->frame_length, LK_TMF_MIN, LK_TMF_MAX, &v[1], err,
-                 errlen) != 0 ||
-         opt_int(path, "tm.vc_hk", tm->vc_hk, 0, 7, &v[2], err, errlen) != 0 ||
-         opt_int(path, "tm.vc_dwell", tm->vc_dwell, 0, 7, &v[3], err, errlen) != 0 ||
-         opt_int(path, "tm.vc_idle", tm->vc_idle, 0, 7, &v[4], err, errlen) != 0 ||
-         opt_int(path, "tm.vc_pus", tm->vc_pus, 0, 7, &v[8], err, errlen) != 0 ||
-         opt_int(path, "tm.idle_frame_ms", tm->idle_ms, 250, 60000, &p->idle_ms, err, errlen) != 0))
+    if (tm != NULL && (opt_int(path, "tm.frame_length", tm->frame_length, LK_TMF_MIN, LK_TMF_MAX,
+                               &v[1], err, errlen) != 0 ||
+                       opt_int(path, "tm.vc_hk", tm->vc_hk, 0, 7, &v[2], err, errlen) != 0 ||
+                       opt_int(path, "tm.vc_dwell", tm->vc_dwell, 0, 7, &v[3], err, errlen) != 0 ||
+                       opt_int(path, "tm.vc_idle", tm->vc_idle, 0, 7, &v[4], err, errlen) != 0 ||
+                       opt_int(path, "tm.vc_pus", tm->vc_pus, 0, 7, &v[8], err, errlen) != 0 ||
+                       opt_int(path, "tm.idle_frame_ms", tm->idle_ms, 250, 60000, &p->idle_ms, err,
+                               errlen) != 0 ||
+                       opt_int(path, "tm.reed_solomon", tm->rs_depth, 0, LK_RS_DEPTH_MAX,
+                               &p->tm_rs_depth, err, errlen) != 0))
         return -1;
+    if (p->tm_rs_depth != 0 && !lk_rs_depth_ok(p->tm_rs_depth))
+        return yl_fail(err, errlen, path, "tm.reed_solomon",
+                       "interleaving depth %u: 131.0-B allows 1 to 5 or 8 (0: no code)",
+                       p->tm_rs_depth);
+    if (p->tm_rs_depth != 0 && v[1] != LK_RS_K * p->tm_rs_depth)
+        return yl_fail(err, errlen, path, "tm.frame_length",
+                       "%u octets with Reed-Solomon depth %u: the frame must be 223 x %u = %u "
+                       "octets (virtual fill is not supported)",
+                       v[1], p->tm_rs_depth, p->tm_rs_depth, LK_RS_K * p->tm_rs_depth);
     if (p->idle_ms % 250 != 0)
         return yl_fail(err, errlen, path, "tm.idle_frame_ms",
                        "%u: a multiple of 250 (the subsystem tick) is needed", p->idle_ms);

@@ -23,10 +23,11 @@ struct lk_profile {
     char path[700]; /* the file it came from, "" for the built-in packet profile */
     uint16_t scid;  /* spacecraft identifier, 10 bits, TM and TC */
     /* TM transfer frames. */
-    uint16_t tm_frame_len;                    /* octets, header to FECF */
-    bool tm_ocf;                              /* operational control field carrying the CLCW */
-    bool tm_fecf;                             /* frame error control field (CRC-16) */
-    bool tm_randomise;                        /* on the TCP stream (131.0-B pseudo-randomiser) */
+    uint16_t tm_frame_len; /* octets, header to FECF */
+    bool tm_ocf;           /* operational control field carrying the CLCW */
+    bool tm_fecf;          /* frame error control field (CRC-16) */
+    bool tm_randomise;     /* on the TCP stream (131.0-B pseudo-randomiser) */
+    uint16_t tm_rs_depth; /* Reed-Solomon (255,223) interleaving depth on the TCP stream, 0: none */
     uint8_t vc_hk, vc_dwell, vc_pus, vc_idle; /* minor frames, dwell, PUS reports, idle */
     uint16_t idle_ms; /* an idle frame when no other frame went out for this long (250 ms steps) */
     /* TC transfer frames and COP-1. */

@@ -676,6 +676,7 @@ static void link_settings(FILE *o, const struct lk_profile *p)
         ancillary(o, "ccsds.tm.ocf", "%u", p->tm_ocf);
         ancillary(o, "ccsds.tm.fecf", "%u", p->tm_fecf);
         ancillary(o, "ccsds.tm.randomise", "%u", p->tm_randomise);
+        ancillary(o, "ccsds.tm.reed_solomon_depth", "%u", p->tm_rs_depth);
         ancillary(o, "ccsds.tm.vc_hk", "%u", p->vc_hk);
         ancillary(o, "ccsds.tm.vc_dwell", "%u", p->vc_dwell);
         ancillary(o, "ccsds.tm.vc_pus", "%u", p->vc_pus);

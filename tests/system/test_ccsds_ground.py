@@ -33,12 +33,12 @@ tc:
 """
 
 
-def make_data(udp=False):
+def make_data(udp=False, link=LINK):
     """A copy of the data tree with a test link profile and scenario."""
     d = tempfile.mkdtemp(prefix="artss-ccsds-")
     shutil.copytree(DATA, d, dirs_exist_ok=True)
     with open(os.path.join(d, "spacecraft/artss-geo/link-test.yaml"), "w") as f:
-        f.write(LINK)
+        f.write(link)
     with open(os.path.join(DATA, "scenarios/default.yaml")) as f:
         scen = f.read().replace("name: default", "name: ccsds-test")
     scen = scen.replace("spacecraft: artss-geo", "spacecraft: artss-geo\nlink: test")
@@ -338,6 +338,71 @@ class Ground(unittest.TestCase):
         n = len(self.df.packets)
         self.pump(4.5)
         self.assertGreater(len(self.df.packets), n)  # packets flow again
+
+
+LINK_RS = """profile: ccsds
+spacecraft_id: 0x2A
+tm:
+  frame_length: 1115    # 223 x 5: Reed-Solomon (255,223) at interleaving depth 5
+  reed_solomon: 5
+  randomise: true
+"""
+
+
+class GroundReedSolomon(unittest.TestCase):
+    """The Reed-Solomon option: codeblocks taken live from the TM port, spoilt on the way as a
+    noisy channel would (symbol errors in every codeword, after coding and randomising), are
+    restored by the ground's decoder (artss-tmdump) up to the code's 16 symbols per codeword,
+    and a codeblock beyond that is reported, not passed on as good."""
+
+    UNIT = 4 + 255 * 5
+
+    def spoil(self, unit, codeword, errors, salt):
+        """`errors` distinct symbols of codeword `codeword` (131.0-B interleaving: symbol k of
+        codeword j is octet j + 5k of the codeblock after the marker)."""
+        for e in range(errors):
+            k = (salt * 37 + e * 11) % 255
+            unit[4 + codeword + 5 * k] ^= 1 + (salt + e) % 255
+
+    def test_symbol_errors_are_corrected_and_beyond_the_code_reported(self):
+        data = make_data(link=LINK_RS)
+        sim = Artss("--data-dir", data, "--speed", "10", scenario="ccsds-test")
+        try:
+            x = export_xtce(data)
+            self.assertEqual(x.link["ccsds.tm.reed_solomon_depth"], 5)
+            tm = socket.create_connection(("127.0.0.1", sim.tm_port), timeout=10)
+            got = b""
+            while len(got) < 8 * self.UNIT:
+                got += tm.recv(65536)
+            tm.close()
+            units = [bytearray(got[i * self.UNIT:(i + 1) * self.UNIT]) for i in range(8)]
+            for u in units:
+                self.assertEqual(u[:4], bytes.fromhex("1ACFFC1D"))
+            for i, u in enumerate(units):
+                for j in range(5):
+                    self.spoil(u, j, 16, 8 * i + j)
+
+            def dump(blob):
+                path = os.path.join(data, "rs.bin")
+                with open(path, "wb") as f:
+                    f.write(blob)
+                return subprocess.run([os.path.join(os.path.dirname(ARTSS), "artss-tmdump"),
+                                       "--data-dir", data, "--link", "test", "--quiet",
+                                       "--file", path],
+                                      capture_output=True, text=True, timeout=60)
+
+            r = dump(b"".join(units))
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("frames: 8 ", r.stdout)
+            self.assertIn("bad 0,", r.stdout)
+            self.assertIn("640 symbols corrected, 0 codeblocks uncorrectable", r.stdout)
+            self.spoil(units[3], 2, 1, 999)  # a 17th error in one codeword of unit 3
+            r = dump(b"".join(units))
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn("1 codeblocks uncorrectable", r.stdout)
+        finally:
+            sim.stop()
+            shutil.rmtree(data, ignore_errors=True)
 
 
 class GroundUdp(unittest.TestCase):

@@ -332,6 +332,14 @@ int main(int argc, char **argv)
                (unsigned long long)dm->frames, (unsigned long long)dm->idle_frames,
                (unsigned long long)dm->bad_frames, (unsigned long long)dm->mc_missing,
                (unsigned long long)dm->skipped, (unsigned)dm->last_clcw);
+        if (dm->p.tm_rs_depth != 0) {
+            /* Corrected symbols are the code doing its job; an uncorrectable codeblock is not. */
+            d->bad += dm->rs_failed;
+            printf("Reed-Solomon (255,223) depth %u: %llu symbols corrected, %llu codeblocks "
+                   "uncorrectable\n",
+                   dm->p.tm_rs_depth, (unsigned long long)dm->rs_corrected,
+                   (unsigned long long)dm->rs_failed);
+        }
         free(dm);
     }
     fflush(stdout);
