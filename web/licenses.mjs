@@ -6,7 +6,7 @@ import { readFileSync, readdirSync, writeFileSync } from "node:fs";
 const here = new URL(".", import.meta.url).pathname;
 const own = JSON.parse(readFileSync(here + "package.json", "utf8"));
 let out =
-  "Third-party software bundled into the ARTSS console page (app.js, uplot.css).\n" +
+  "Third-party software bundled into the ARTSS console page (app.js and the files beside it).\n" +
   "ARTSS itself: Apache-2.0 (see /usr/share/doc/artss/copyright or the sources' LICENSE).\n";
 for (const name of Object.keys(own.dependencies || {}).sort()) {
   const dir = here + "node_modules/" + name + "/";
