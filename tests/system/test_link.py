@@ -254,11 +254,15 @@ class Link(unittest.TestCase):
         stalled = socket.create_connection(("127.0.0.1", self.sim.tm_port))
         stalled.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
         self.c.ok("speed max")
-        # At max speed frames come thousands of times faster than real time; the stalled
-        # client's 1 MB allowance (docs/tmtc.md) fills within seconds.
-        deadline = time.monotonic() + 60
+        # What the stalled client can hold back before it loses packets: its 1 MB allowance
+        # (docs/tmtc.md) plus the kernel's socket buffers (the sender's grows to tcp_wmem's
+        # maximum, 4 MB by default; the receiver's is 4 KB here): under 6 MB, which the 270-octet
+        # minor frame every 2 s fills in 6e6 / 135 = 44,000 simulated seconds. Waiting on
+        # simulated time rather than on the clock keeps the test right however slow the build
+        # (sanitizers) or the machine (load).
+        t0 = self.c.value("SIM.TIME")
         dropped = False
-        while not dropped and time.monotonic() < deadline:
+        while not dropped and self.c.value("SIM.TIME") - t0 < 60000:
             time.sleep(0.5)
             log = self.c.ok("log --last 4000 --severity warning").lines
             dropped = any("telemetry packets dropped" in l for l in log)
