@@ -43,6 +43,8 @@ int fdm_h_load(struct fdm_harness *h, const char *epoch_utc)
      * run: the tests name their own TST.* inputs instead. */
     h->params->n_torque_inputs = h->params->n_force_inputs = 0;
     h->params->n_dipole_inputs = h->params->n_mass_flow_inputs = 0;
+    h->params->akm_mass_flow_input[0] = h->params->burnout_input[0] = 0;
+    h->params->deploy_input[0] = 0;
     for (unsigned w = 0; w < h->params->n_wheels; w++)
         h->params->wheels[w].motor_torque_input[0] = h->params->wheels[w].pivot_angle_input[0] = 0;
     cyaml_free(&conf, &doc_top, doc, 0);

@@ -10,8 +10,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "kernel/evlog.h"
 #include "kernel/model_check.h"
 #include "models/fdm/fdm_elements.h"
+#include "models/fdm/fdm_mass.h"
 #include "models/fdm/fdm_vec.h"
 
 #define DEG (M_PI / 180.0)
@@ -53,6 +55,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     }
     for (int w = 0; w < FDM_MAX_WHEELS; w++)
         io->motor_in[w] = io->pivot_in[w] = -1;
+    io->akm_mdot_in = io->burnout_in = io->deploy_in = -1;
 
     rc |= out3(s, io->r, "FDM.R_ECI", "km");
     rc |= out3(s, io->v, "FDM.V_ECI", "km/s");
@@ -87,6 +90,16 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= out3(s, io->h_b, "FDM.H_B", "N m s");
     rc |= model_out(s, &io->mass, "FDM.MASS", "kg");
     rc |= model_out(s, &io->propellant, "FDM.PROPELLANT", "kg");
+    rc |= model_out(s, &io->akm_prop, "FDM.AKM_PROPELLANT", "kg");
+    rc |= model_out(s, &io->mass_set, "FDM.MASS_SET", "");
+    rc |= model_out(s, &io->nutation, "FDM.NUTATION", "deg");
+    rc |= model_out(s, &io->spin_rpm, "FDM.SPIN_RATE", "rpm");
+    if (p->akm_mass_flow_input[0])
+        rc |= model_in(s, &io->akm_mdot_in, p->akm_mass_flow_input);
+    if (p->burnout_input[0])
+        rc |= model_in(s, &io->burnout_in, p->burnout_input);
+    if (p->deploy_input[0])
+        rc |= model_in(s, &io->deploy_in, p->deploy_input);
 
     for (unsigned i = 0; i < p->n_torque_inputs; i++)
         rc |= in3(s, io->torque_in[i], p->torque_inputs[i]);
@@ -114,6 +127,56 @@ static void force_model(const struct fdm_params *p, struct fdm_force_model *fm)
     fm->srp = p->srp.area_m2 > 0.0;
     fm->shadow = true;
     fm->surf = p->surf;
+    fm->atm = p->atmos.n > 0 ? &p->atmos : NULL;
+    fm->cd_area_m2 = p->drag.cd * p->drag.area_m2;
+}
+
+/* Total mass: the set's dry mass (or the fdm section's), hydrazine and AKM grain. */
+static double sc_mass(const struct fdm_state *st, const struct fdm_params *p)
+{
+    double dry = st->mass_set >= 0 ? p->mass_sets[st->mass_set].dry_mass_kg : p->dry_mass_kg;
+    return dry + st->propellant_kg + st->akm_kg;
+}
+
+/* Rebuilds the attitude model for the current set and propellant. keep_h: an internal change
+ * (deployment) keeps the body-axes angular momentum; otherwise (propellant leaving, a part
+ * separating) the body rate is kept, the departing mass taking its own share of momentum. */
+static void mass_update(struct fdm_state *st, const struct fdm_params *p, bool keep_h)
+{
+    if (st->mass_set < 0)
+        return;
+    double h[3];
+    fdm_att_momentum(&st->am, &st->geom, &st->att, h);
+    struct fdm_inertia body;
+    fdm_mass_body(p, st->mass_set, st->propellant_kg, st->akm_kg, &body);
+    /* Checked at start-up for each set's dry inertia; propellant only adds to it. */
+    (void)fdm_mass_model(p, &body, sc_mass(st, p), &st->am);
+    double piv[FDM_MAX_WHEELS];
+    memcpy(piv, st->geom.pivot_rad, sizeof(piv));
+    (void)fdm_att_geom(&st->am, piv, &st->geom);
+    if (keep_h)
+        fdm_att_set_momentum(&st->am, &st->geom, &st->att, h);
+}
+
+static int find_set(const struct fdm_params *p, const char *name)
+{
+    for (unsigned i = 0; i < p->n_mass_sets; i++)
+        if (strcmp(p->mass_sets[i].name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
+/* A configuration event: switch to the set NAME when the spacecraft data has one. */
+static void mass_event(struct fdm_state *st, const struct fdm_params *p,
+                       const struct model_ctx *ctx, const char *name, bool keep_h)
+{
+    int k = find_set(p, name);
+    if (k < 0 || k == st->mass_set)
+        return;
+    st->mass_set = k;
+    mass_update(st, p, keep_h);
+    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "fdm", NULL, "mass properties: set %s (%.1f kg)",
+              name, sc_mass(st, p));
 }
 
 /* Sun direction, shadow and magnetic field at the current position (slow environment). */
@@ -170,8 +233,10 @@ static void write_slow(struct fdm_state *st, const struct fdm_params *p, const s
     pool_put(pool, io->alt, hgt * 1e-3, t_ns);
     pool_put(pool, io->illum, st->illum, t_ns);
     pool_put(pool, io->eclipse, st->illum <= 0.0 ? 2.0 : (st->illum < 1.0 ? 1.0 : 0.0), t_ns);
-    pool_put(pool, io->mass, p->dry_mass_kg + st->propellant_kg, t_ns);
+    pool_put(pool, io->mass, sc_mass(st, p), t_ns);
     pool_put(pool, io->propellant, st->propellant_kg, t_ns);
+    pool_put(pool, io->akm_prop, st->akm_kg, t_ns);
+    pool_put(pool, io->mass_set, st->mass_set, t_ns);
     /* Sun aspect angles: between the Sun line and each body axis (the pitch one gives the solar
      * array incidence on station and the spin-axis Sun angle in transfer orbit). */
     double a[3][3], d[3], u[3], ub[3];
@@ -221,15 +286,20 @@ static void write_outputs(struct fdm_state *st, const struct fdm_params *p, cons
     pool_put(pool, io->pitch, rpy[1] / DEG, t_ns);
     pool_put(pool, io->yaw, rpy[2] / DEG, t_ns);
     for (int w = 0; w < FDM_MAX_WHEELS; w++) {
-        int on = w < p->att.nwheels;
+        int on = w < st->am.nwheels;
         pool_put(pool, io->mwa_speed[w], on ? st->att.ws[w] / RPM : 0.0, t_ns);
         pool_put(pool, io->pivot[w], on ? st->geom.pivot_rad[w] / DEG : 0.0, t_ns);
     }
     double h[3];
-    fdm_att_momentum(&p->att, &st->geom, &st->att, h);
+    fdm_att_momentum(&st->am, &st->geom, &st->att, h);
     for (int i = 0; i < 3; i++)
         pool_put(pool, io->h_b[i], h[i], t_ns);
-    pool_put(pool, io->h_total, v3_norm(h), t_ns);
+    double hn = v3_norm(h);
+    pool_put(pool, io->h_total, hn, t_ns);
+    /* Nutation: the angle of the angular momentum from the pitch axis, the transfer-orbit spin
+     * axis; spin rate: the body rate about the momentum. */
+    pool_put(pool, io->nutation, hn > 0.0 ? acos(fmin(1.0, fabs(h[1]) / hn)) / DEG : 0.0, t_ns);
+    pool_put(pool, io->spin_rpm, hn > 0.0 ? v3_dot(st->att.w_b, h) / hn / RPM : 0.0, t_ns);
 }
 
 /* Geostationary radius with the J2 correction (n^2 = GM/r^3 (1 + 3/2 J2 (R/r)^2)). */
@@ -308,6 +378,29 @@ static int initial_attitude(struct fdm_state *st, const struct fdm_params *p,
                 rpy[i] = in->rpy_deg[i] * DEG;
         fdm_rpy_to_dcm(rpy, M3C(lo), a);
         dcm_to_q(M3C(a), st->att.q);
+    } else if (kind == FDM_ATT_SPIN_RADEC) {
+        /* Spin axis (body, initial spin_axis) along RA/Dec; a body axis across it in the plane
+         * of the celestial pole. */
+        double sb[3] = {0, 0, 1}, ra = in->spin_radec_deg[0] * DEG, de = in->spin_radec_deg[1] * DEG;
+        if (v3_norm(in->spin_axis) > 0.0)
+            v3_unit(in->spin_axis, sb);
+        double si[3] = {cos(de) * cos(ra), cos(de) * sin(ra), sin(de)};
+        double ax[3] = {1, 0, 0}, rb[3], tb[3], ri[3], ti[3], zi[3] = {0, 0, 1};
+        if (fabs(sb[0]) > 0.9)
+            ax[0] = 0, ax[1] = 1;
+        v3_cross(sb, ax, rb);
+        v3_unit(rb, rb);
+        v3_cross(sb, rb, tb);
+        v3_cross(zi, si, ri);
+        if (v3_norm(ri) < 1e-9)
+            ri[0] = 1, ri[1] = ri[2] = 0;
+        v3_unit(ri, ri);
+        v3_cross(si, ri, ti);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                a[i][j] = sb[i] * si[j] + rb[i] * ri[j] + tb[i] * ti[j];
+        dcm_to_q(M3C(a), st->att.q);
+        q_normalize(st->att.q);
     } else {
         double n =
             sqrt(in->q_gcrs2body[0] * in->q_gcrs2body[0] + in->q_gcrs2body[1] * in->q_gcrs2body[1] +
@@ -335,13 +428,13 @@ static int initial_attitude(struct fdm_state *st, const struct fdm_params *p,
     }
     for (int i = 0; i < 3; i++)
         st->att.w_b[i] = w[i] + (in ? in->w_body_dps[i] * DEG : 0.0);
-    for (int k = 0; k < p->att.nwheels; k++) {
+    for (int k = 0; k < st->am.nwheels; k++) {
         double rpm =
             (in && in->n_wheel_rpm > (unsigned)k) ? in->wheel_rpm[k] : p->wheels[k].nominal_rpm;
         st->att.ws[k] = rpm * RPM;
     }
     double zero[FDM_MAX_WHEELS] = {0};
-    if (fdm_att_geom(&p->att, zero, &st->geom) != 0) {
+    if (fdm_att_geom(&st->am, zero, &st->geom) != 0) {
         snprintf(err, errlen, "fdm: singular effective inertia");
         return -1;
     }
@@ -364,6 +457,25 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     st->t_s = NS_TO_S(ctx->t_ns);
     st->propellant_kg = p->propellant_kg;
     st->igrf_day = -1e9;
+    st->mass_set = -1;
+    st->am = p->att;
+    if (in && in->mass_set[0]) {
+        st->mass_set = find_set(p, in->mass_set);
+        if (st->mass_set < 0) {
+            snprintf(err, errlen, "initial.fdm.mass_set: the fdm section has no mass set '%s'",
+                     in->mass_set);
+            return -1;
+        }
+        if (!(in->akm_propellant_kg >= 0.0 && in->akm_propellant_kg <= 5000.0)) {
+            snprintf(err, errlen, "initial.fdm.akm_propellant_kg: must be 0..5000 kg");
+            return -1;
+        }
+        st->akm_kg = in->akm_propellant_kg;
+        mass_update(st, p, false);
+    } else if (in && in->akm_propellant_kg != 0.0) {
+        snprintf(err, errlen, "initial.fdm.akm_propellant_kg: needs a mass_set");
+        return -1;
+    }
     if (initial_orbit(st, p, in, err, errlen) != 0)
         return -1;
     if (initial_attitude(st, p, in, err, errlen) != 0)
@@ -378,7 +490,7 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     force_model(p, &fm);
     struct fdm_orbit_load ld;
     memset(&ld, 0, sizeof(ld));
-    ld.mass_kg = p->dry_mass_kg + p->propellant_kg;
+    ld.mass_kg = sc_mass(st, p);
     double a[3][3];
     q_to_dcm(st->att.q, a);
     for (int i = 0; i < 3; i++)
@@ -482,16 +594,27 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             mdip[k] += get(pool, io->dipole_in[i][k]);
     for (unsigned i = 0; i < p->n_mass_flow_inputs; i++)
         mdot += get(pool, io->mdot_in[i]);
+    double akm_mdot = get(pool, io->akm_mdot_in);
+    if (st->mass_set >= 0) {
+        if (!st->burnout_seen && get(pool, io->burnout_in) > 0.5) {
+            st->burnout_seen = 1;
+            mass_event(st, p, ctx, "burnout", false);
+        }
+        if (!st->deployed_seen && get(pool, io->deploy_in) > 0.5) {
+            st->deployed_seen = 1;
+            mass_event(st, p, ctx, "deployed", true);
+        }
+    }
     double tm[FDM_MAX_WHEELS] = {0}, piv[FDM_MAX_WHEELS] = {0};
     int piv_changed = 0;
-    for (int w = 0; w < p->att.nwheels; w++) {
+    for (int w = 0; w < st->am.nwheels; w++) {
         tm[w] = get(pool, io->motor_in[w]);
         piv[w] = get(pool, io->pivot_in[w]) * DEG;
         if (piv[w] != st->geom.pivot_rad[w])
             piv_changed = 1;
     }
     if (piv_changed)
-        (void)fdm_att_set_pivot(&p->att, &st->geom, &st->att, piv); /* checked at start-up */
+        (void)fdm_att_set_pivot(&st->am, &st->geom, &st->att, piv); /* checked at start-up */
 
     if (st->t_s - st->env_t_s >= p->field_interval_s - 1e-9)
         env_update(st, p);
@@ -520,7 +643,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     struct fdm_force_model fm;
     force_model(p, &fm);
     struct fdm_orbit_load ld;
-    ld.mass_kg = p->dry_mass_kg + st->propellant_kg;
+    ld.mass_kg = sc_mass(st, p);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             ld.body2gcrs[i][j] = a[j][i];
@@ -533,11 +656,19 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         if (st->propellant_kg < 0.0)
             st->propellant_kg = 0.0;
     }
+    if (akm_mdot > 0.0)
+        st->akm_kg = fmax(0.0, st->akm_kg - akm_mdot * dt);
+    if (mdot > 0.0 || akm_mdot > 0.0)
+        mass_update(st, p, false);
 
-    fdm_att_step(&p->att, &st->geom, &st->att, tq, tm, dt);
+    fdm_att_step(&st->am, &st->geom, &st->att, tq, tm, dt);
+    if (st->mass_set >= 0 && p->mass_sets[st->mass_set].damper_tau_s > 0.0)
+        fdm_damper_step(&st->am, &st->geom, &st->att, p->mass_sets[st->mass_set].damper_tau_s,
+                        dt);
     st->t_s = t1;
     write_outputs(st, p, io, ctx->pool, ctx->t_ns,
-                  (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0);
+                  (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0 ||
+                      akm_mdot > 0.0);
 }
 
 /* A snapshot's FDM state: every number the integrators and the field evaluation read must be
@@ -545,7 +676,6 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
  * saved one is within 1e-12), the orbit outside the Earth, the field's degree within its table. */
 static int state_ok(const void *state, const void *params, char *why, size_t whylen)
 {
-    (void)params;
     const struct fdm_state *st = state;
     const struct fdm_att_state *a = &st->att;
     if (!mc_finite(st->x, 6) || !mc_finite(st->xa, 6) || !mc_finite(st->xb, 6) ||
@@ -563,6 +693,13 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
     if (v3_norm(st->x) < 6.3e6 || !isfinite(st->propellant_kg) || st->propellant_kg < 0.0 ||
         (st->powered != 0 && st->powered != 1)) {
         snprintf(why, whylen, "position inside the Earth, propellant or thrust flag out of range");
+        return -1;
+    }
+    if (st->mass_set < -1 || st->mass_set >= (int)((const struct fdm_params *)params)->n_mass_sets ||
+        !isfinite(st->akm_kg) || st->akm_kg < 0.0 || !MC_IN(st->burnout_seen, 0, 1) ||
+        !MC_IN(st->deployed_seen, 0, 1) || st->am.nwheels < 0 || st->am.nwheels > FDM_MAX_WHEELS ||
+        !mc_finite(&st->am.i_sys[0][0], 9)) {
+        snprintf(why, whylen, "mass properties out of range");
         return -1;
     }
     if (st->igrf.nmax < 1 || st->igrf.nmax > FDM_IGRF_NMAX || !isfinite(st->igrf.year) ||

@@ -17,10 +17,12 @@ struct fdm_io {
         q[4], roll, pitch, yaw, w_b[3], mwa_speed[FDM_MAX_WHEELS], h_total, mass;
     pool_id sun_gcrs[3], nadir_b[3], h_b[3], propellant, pivot[FDM_MAX_WHEELS], eclipse,
         sun_aspect[3];
+    pool_id akm_prop, mass_set, nutation, spin_rpm;
     /* inputs (-1: none) */
     pool_id torque_in[FDM_MAX_INPUTS][3], force_in[FDM_MAX_INPUTS][3], dipole_in[FDM_MAX_INPUTS][3],
         mdot_in[FDM_MAX_INPUTS];
     pool_id motor_in[FDM_MAX_WHEELS], pivot_in[FDM_MAX_WHEELS];
+    pool_id akm_mdot_in, burnout_in, deploy_in;
 };
 
 struct fdm_state {
@@ -32,6 +34,12 @@ struct fdm_state {
     double tb_s, xb[6], ab[3];
     double x[6]; /* state at t_s */
     double propellant_kg;
+    /* Mass properties: the set in use (-1: the fixed inertia of the fdm section), the AKM grain
+     * left, the events seen, and the attitude model they give. */
+    int mass_set;
+    double akm_kg;
+    int burnout_seen, deployed_seen;
+    struct fdm_att_model am;
     /* Attitude. */
     struct fdm_att_state att;
     struct fdm_att_geom geom;

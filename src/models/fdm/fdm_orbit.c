@@ -45,6 +45,18 @@ void fdm_orbit_accel(const struct fdm_force_model *fm, struct fdm_orbit_caches *
     }
     if (illum)
         *illum = nu;
+    if (fm->atm && fm->cd_area_m2 > 0.0) {
+        /* Altitude over a sphere of the gravity model's radius: below 1000 km only, where the
+         * oblateness (21 km pole to equator) matters less than the density model's own spread. */
+        double alt_km = (v3_norm(r) - fm->grav->r_m) * 1e-3;
+        double rho = fdm_atmos_density(fm->atm, alt_km);
+        if (rho > 0.0) {
+            const double we = 7.292115e-5; /* Earth rotation about the GCRS z axis [rad/s] */
+            double vr[3] = {x[3] + we * r[1], x[4] - we * r[0], x[5]};
+            double k = -0.5 * rho * fm->cd_area_m2 / ld->mass_kg * v3_norm(vr);
+            v3_axpy(a, k, vr, a);
+        }
+    }
     v3_axpy(a, 1.0, ld->a_thrust_gcrs, a);
 }
 

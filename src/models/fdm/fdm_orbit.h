@@ -1,12 +1,13 @@
 /* Orbit dynamics (paper eq. 1): Cowell propagation in GCRS of central gravity and the Earth's
  * harmonics (evaluated in ITRS), Sun and Moon attraction, solar radiation pressure with the
- * conical Earth shadow, and a thrust acceleration. Integrator: classical 4th-order Runge-Kutta
+ * conical Earth shadow, atmospheric drag below 1000 km (fdm_atmos.h) and a thrust acceleration. Integrator: classical 4th-order Runge-Kutta
  * with a fixed step per orbit regime (see fdm_orbit_step_for). */
 #ifndef ARTSS_FDM_ORBIT_H
 #define ARTSS_FDM_ORBIT_H
 
 #include <stdbool.h>
 
+#include "models/fdm/fdm_atmos.h"
 #include "models/fdm/fdm_earth.h"
 #include "models/fdm/fdm_ephem.h"
 #include "models/fdm/fdm_gravity.h"
@@ -18,6 +19,10 @@ struct fdm_force_model {
     int degree, order; /* 0: central gravity only */
     bool sun, moon, srp, shadow;
     struct fdm_srp_surface surf;
+    /* Drag (off while atm is NULL or cd_area_m2 is 0): a = -1/2 rho Cd A / m |v_r| v_r with the
+     * velocity relative to an atmosphere turning with the Earth. */
+    const struct fdm_atmos *atm;
+    double cd_area_m2;
 };
 
 /* The slowly varying inputs the force model needs, cached across calls (plain data). */

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "models/fdm/fdm_mass.h"
 #include "models/fdm/fdm_vec.h"
 
 static const cyaml_schema_value_t f64_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
@@ -68,6 +69,27 @@ static const cyaml_schema_field_t force_fields[] = {
 static const cyaml_schema_value_t force_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct fdm_force_input, force_fields)};
 
+static const cyaml_schema_field_t set_fields[] = {
+    CYAML_FIELD_STRING("name", CYAML_FLAG_DEFAULT, struct fdm_mass_set, name, 1),
+    CYAML_FIELD_FLOAT("dry_mass_kg", CYAML_FLAG_DEFAULT, struct fdm_mass_set, dry_mass_kg),
+    CYAML_FIELD_MAPPING("inertia_kgm2", CYAML_FLAG_DEFAULT, struct fdm_mass_set, inertia,
+                        inertia_fields),
+    CYAML_FIELD_MAPPING("propellant_inertia_m2", CYAML_FLAG_OPTIONAL, struct fdm_mass_set,
+                        propellant_inertia, inertia_fields),
+    CYAML_FIELD_MAPPING("akm_inertia_m2", CYAML_FLAG_OPTIONAL, struct fdm_mass_set, akm_inertia,
+                        inertia_fields),
+    CYAML_FIELD_FLOAT("damper_tau_s", CYAML_FLAG_OPTIONAL, struct fdm_mass_set, damper_tau_s),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t set_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct fdm_mass_set, set_fields)};
+
+static const cyaml_schema_field_t drag_fields[] = {
+    CYAML_FIELD_FLOAT("area_m2", CYAML_FLAG_DEFAULT, struct fdm_drag_params, area_m2),
+    CYAML_FIELD_FLOAT("cd", CYAML_FLAG_DEFAULT, struct fdm_drag_params, cd),
+    CYAML_FIELD_STRING("atmosphere_file", CYAML_FLAG_DEFAULT, struct fdm_drag_params,
+                       atmosphere_file, 1),
+    CYAML_FIELD_END};
+
 const cyaml_schema_field_t fdm_params_fields[] = {
     CYAML_FIELD_FLOAT("dry_mass_kg", CYAML_FLAG_DEFAULT, struct fdm_params, dry_mass_kg),
     CYAML_FIELD_FLOAT("propellant_kg", CYAML_FLAG_DEFAULT, struct fdm_params, propellant_kg),
@@ -93,6 +115,13 @@ const cyaml_schema_field_t fdm_params_fields[] = {
     CYAML_FIELD_SEQUENCE_COUNT("mass_flow_inputs", CYAML_FLAG_OPTIONAL, struct fdm_params,
                                mass_flow_inputs, n_mass_flow_inputs, &name_entry, 0,
                                FDM_MAX_INPUTS),
+    CYAML_FIELD_SEQUENCE_COUNT("mass_sets", CYAML_FLAG_OPTIONAL, struct fdm_params, mass_sets,
+                               n_mass_sets, &set_entry, 0, FDM_MAX_MASS_SETS),
+    CYAML_FIELD_STRING("akm_mass_flow_input", CYAML_FLAG_OPTIONAL, struct fdm_params,
+                       akm_mass_flow_input, 0),
+    CYAML_FIELD_STRING("burnout_input", CYAML_FLAG_OPTIONAL, struct fdm_params, burnout_input, 0),
+    CYAML_FIELD_STRING("deploy_input", CYAML_FLAG_OPTIONAL, struct fdm_params, deploy_input, 0),
+    CYAML_FIELD_MAPPING("drag", CYAML_FLAG_OPTIONAL, struct fdm_params, drag, drag_fields),
     CYAML_FIELD_END};
 
 static const cyaml_strval_t orbit_kinds[] = {
@@ -103,6 +132,7 @@ static const cyaml_strval_t orbit_kinds[] = {
 static const cyaml_strval_t att_kinds[] = {
     {"nadir", FDM_ATT_NADIR},
     {"quaternion", FDM_ATT_QUATERNION},
+    {"spin_radec", FDM_ATT_SPIN_RADEC},
 };
 
 const cyaml_schema_field_t fdm_init_fields[] = {
@@ -132,6 +162,11 @@ const cyaml_schema_field_t fdm_init_fields[] = {
                                &f64_entry, 3),
     CYAML_FIELD_SEQUENCE_COUNT("wheel_rpm", CYAML_FLAG_OPTIONAL, struct fdm_init, wheel_rpm,
                                n_wheel_rpm, &f64_entry, 0, FDM_MAX_WHEELS),
+    CYAML_FIELD_SEQUENCE_FIXED("spin_radec_deg", CYAML_FLAG_OPTIONAL, struct fdm_init,
+                               spin_radec_deg, &f64_entry, 2),
+    CYAML_FIELD_STRING("mass_set", CYAML_FLAG_OPTIONAL, struct fdm_init, mass_set, 0),
+    CYAML_FIELD_FLOAT("akm_propellant_kg", CYAML_FLAG_OPTIONAL, struct fdm_init,
+                      akm_propellant_kg),
     CYAML_FIELD_END};
 
 #define BAD(fld, ...)                                                                              \
@@ -218,16 +253,32 @@ int fdm_params_check(const void *params, char *field, size_t fieldlen, char *why
         for (int k = 0; k < 3; k++)
             if (!range(p->force_inputs[i].lever_m[k], -20.0, 20.0))
                 BAD("force_inputs", "lever_m components must be within +-20 m");
+    for (unsigned i = 0; i < p->n_mass_sets; i++) {
+        const struct fdm_mass_set *m = &p->mass_sets[i];
+        char f[64];
+        snprintf(f, sizeof(f), "mass_sets[%u]", i);
+        for (unsigned j = 0; j < i; j++)
+            if (strcmp(p->mass_sets[j].name, m->name) == 0)
+                BAD(f, "name '%s' given twice", m->name);
+        if (!range(m->dry_mass_kg, wheel_mass + 1.0, 20000.0))
+            BAD(f, "dry_mass_kg must exceed the wheels' mass and be at most 20000 kg");
+        const struct fdm_inertia *ii = &m->inertia;
+        if (!range(ii->xx, 1e-3, 1e6) || !range(ii->yy, 1e-3, 1e6) || !range(ii->zz, 1e-3, 1e6) ||
+            ii->xx + ii->yy < ii->zz || ii->yy + ii->zz < ii->xx || ii->xx + ii->zz < ii->yy)
+            BAD(f, "inertia_kgm2: moments 0.001..1e6 kg m^2 obeying the triangle inequality");
+        const struct fdm_inertia *pi[2] = {&m->propellant_inertia, &m->akm_inertia};
+        for (int k = 0; k < 2; k++)
+            if (!range(pi[k]->xx, 0.0, 100.0) || !range(pi[k]->yy, 0.0, 100.0) ||
+                !range(pi[k]->zz, 0.0, 100.0) || !range(pi[k]->xy, -100.0, 100.0) ||
+                !range(pi[k]->xz, -100.0, 100.0) || !range(pi[k]->yz, -100.0, 100.0))
+                BAD(f, "propellant_inertia_m2 and akm_inertia_m2: 0..100 m^2 per axis");
+        if (!range(m->damper_tau_s, 0.0, 1e7))
+            BAD(f, "damper_tau_s must be 0 (none) .. 1e7 s");
+    }
+    if (p->drag.area_m2 != 0.0 &&
+        (!range(p->drag.area_m2, 0.0, 1000.0) || !range(p->drag.cd, 1.0, 4.0)))
+        BAD("drag", "area_m2 0..1000 m^2 and cd 1..4");
     return 0;
-}
-
-/* -M (r~ r~) = M (|r|^2 E - r r^T): the paper's mass-offset term of H. */
-static void add_offset(double i[3][3], double m, const double r[3])
-{
-    double r2 = v3_dot(r, r);
-    for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++)
-            i[a][b] += m * ((a == b ? r2 : 0.0) - r[a] * r[b]);
 }
 
 int fdm_params_prepare(void *params, const char *data_dir, char *err, size_t errlen)
@@ -246,45 +297,23 @@ int fdm_params_prepare(void *params, const char *data_dir, char *err, size_t err
     if (fdm_igrf_load(path, &p->igrf, err, errlen) != 0)
         return -1;
 
-    /* System inertia about the system centre of mass (body at the origin of body axes). */
-    struct fdm_att_model *a = &p->att;
-    memset(a, 0, sizeof(*a));
-    a->nwheels = (int)p->n_wheels;
-    double mw = 0.0, cm[3] = {0, 0, 0};
-    for (int w = 0; w < a->nwheels; w++) {
-        mw += p->wheels[w].mass_kg;
-        v3_axpy(cm, p->wheels[w].mass_kg, p->wheels[w].position_m, cm);
-    }
-    double mtot = p->dry_mass_kg + p->propellant_kg;
-    double mbody = mtot - mw;
-    v3_scale(cm, 1.0 / mtot, cm);
-    const struct fdm_inertia *in = &p->inertia;
-    double ib[3][3] = {
-        {in->xx, in->xy, in->xz}, {in->xy, in->yy, in->yz}, {in->xz, in->yz, in->zz}};
-    memcpy(a->i_sys, ib, sizeof(ib));
-    double rb[3];
-    v3_scale(cm, -1.0, rb);
-    add_offset(a->i_sys, mbody, rb);
-    for (int w = 0; w < a->nwheels; w++) {
-        const struct fdm_wheel_params *wp = &p->wheels[w];
-        v3_unit(wp->spin_axis, a->axis0_b[w]);
-        v3_unit(wp->pivot_axis, a->pivot_b[w]);
-        a->js[w] = wp->spin_inertia_kgm2;
-        const double *u = a->axis0_b[w];
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                a->i_sys[i][j] +=
-                    wp->transverse_inertia_kgm2 * ((i == j ? 1.0 : 0.0) - u[i] * u[j]) +
-                    wp->spin_inertia_kgm2 * u[i] * u[j];
-        double rw[3];
-        v3_sub(wp->position_m, cm, rw);
-        add_offset(a->i_sys, wp->mass_kg, rw);
-    }
-    struct fdm_att_geom g;
-    double zero[FDM_MAX_WHEELS] = {0};
-    if (fdm_att_geom(a, zero, &g) != 0) {
+    if (fdm_mass_model(p, &p->inertia, p->dry_mass_kg + p->propellant_kg, &p->att) != 0) {
         snprintf(err, errlen, "wheels: spin inertia too large for the body inertia");
         return -1;
+    }
+    for (unsigned i = 0; i < p->n_mass_sets; i++) {
+        struct fdm_att_model am;
+        if (fdm_mass_model(p, &p->mass_sets[i].inertia, p->mass_sets[i].dry_mass_kg, &am) != 0) {
+            snprintf(err, errlen, "mass_sets[%u]: spin inertia too large for the body inertia",
+                     i);
+            return -1;
+        }
+    }
+    memset(&p->atmos, 0, sizeof(p->atmos));
+    if (p->drag.area_m2 > 0.0) {
+        snprintf(path, sizeof(path), "%s/%s", data_dir, p->drag.atmosphere_file);
+        if (fdm_atmos_load(path, &p->atmos, err, errlen) != 0)
+            return -1;
     }
 
     struct fdm_srp_surface *s = &p->surf;

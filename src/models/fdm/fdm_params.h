@@ -7,6 +7,7 @@
 #include <cyaml/cyaml.h>
 #include <stddef.h>
 
+#include "models/fdm/fdm_atmos.h"
 #include "models/fdm/fdm_attitude.h"
 #include "models/fdm/fdm_gravity.h"
 #include "models/fdm/fdm_igrf.h"
@@ -15,6 +16,8 @@
 #define FDM_MAX_INPUTS 8
 #define FDM_NAME_LEN   48 /* a pool name and its terminator */
 #define FDM_PATH_LEN   128
+#define FDM_MAX_MASS_SETS 4
+#define FDM_SET_NAME_LEN  24
 
 struct fdm_inertia {
     double xx, yy, zz, xy, xz, yz; /* tensor elements [kg m^2] (xy is the matrix entry, i.e. minus
@@ -40,6 +43,25 @@ struct fdm_srp_params {
     double specular, diffuse;
     double normal[3];
     double cop_offset_m[3]; /* centre of pressure from the system centre of mass, body axes */
+};
+
+/* A mass-property set (docs/leop.md): one configuration of the spacecraft (arrays stowed with
+ * the AKM loaded, after burn-out, deployed). The body inertia is the dry inertia plus each
+ * propellant's contribution per kilogram (tanks and grain about the centre of mass), so that
+ * propellant use moves mass and inertia. */
+struct fdm_mass_set {
+    char name[FDM_SET_NAME_LEN];
+    double dry_mass_kg;                    /* with the wheels, without any propellant */
+    struct fdm_inertia inertia;            /* dry body without wheels [kg m^2] */
+    struct fdm_inertia propellant_inertia; /* per kg of hydrazine [m^2] */
+    struct fdm_inertia akm_inertia;        /* per kg of AKM grain [m^2] */
+    double damper_tau_s;                   /* nutation damper relaxation time; 0: none */
+};
+
+struct fdm_drag_params {
+    double area_m2; /* 0: no drag */
+    double cd;
+    char atmosphere_file[FDM_PATH_LEN]; /* relative to the data directory */
 };
 
 struct fdm_force_input {
@@ -69,16 +91,25 @@ struct fdm_params {
     unsigned n_dipole_inputs;
     char mass_flow_inputs[FDM_MAX_INPUTS][FDM_NAME_LEN]; /* propellant use [kg/s] */
     unsigned n_mass_flow_inputs;
+    /* LEOP (optional): mass-property sets and the events that switch them, the AKM grain's
+     * mass flow (kept apart from the hydrazine), drag. */
+    struct fdm_mass_set mass_sets[FDM_MAX_MASS_SETS];
+    unsigned n_mass_sets;
+    char akm_mass_flow_input[FDM_NAME_LEN]; /* [kg/s] */
+    char burnout_input[FDM_NAME_LEN];       /* > 0.5 once the AKM has burnt out */
+    char deploy_input[FDM_NAME_LEN];        /* > 0.5 once the solar array is deployed */
+    struct fdm_drag_params drag;
 
     /* Filled by fdm_params_prepare (not in the schema). */
     struct fdm_gravity grav;
     struct fdm_igrf igrf;
     struct fdm_att_model att;
     struct fdm_srp_surface surf;
+    struct fdm_atmos atmos;
 };
 
 enum fdm_orbit_kind { FDM_ORBIT_DEFAULT = 0, FDM_ORBIT_GEO, FDM_ORBIT_KEPLER, FDM_ORBIT_STATE };
-enum fdm_att_kind { FDM_ATT_NADIR = 0, FDM_ATT_QUATERNION };
+enum fdm_att_kind { FDM_ATT_NADIR = 0, FDM_ATT_QUATERNION, FDM_ATT_SPIN_RADEC };
 
 #define FDM_DEFAULT_LON_DEG 116.0
 
@@ -95,6 +126,11 @@ struct fdm_init {
     double w_body_dps[3];
     double wheel_rpm[FDM_MAX_WHEELS];
     unsigned n_wheel_rpm;
+    double spin_radec_deg[2]; /* attitude spin_radec: the spin axis's right ascension and
+                                 declination (GCRS); the body's ref axis then lies in the plane of
+                                 the spin axis and the celestial pole */
+    char mass_set[FDM_SET_NAME_LEN]; /* "" = the fixed inertia of the fdm section */
+    double akm_propellant_kg;        /* AKM grain at the start (mass sets only) */
 };
 
 extern const cyaml_schema_field_t fdm_params_fields[];
