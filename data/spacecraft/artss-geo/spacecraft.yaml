@@ -55,7 +55,37 @@ fdm:
   torque_inputs: [CPS.TORQUE_B, AKM.TORQUE_B] # [N m] thrusters (torque-force table), AKM
   force_inputs: [{name: CPS.FORCE_B}, {name: AKM.FORCE_B}] # [N] torques come separately
   dipole_inputs: [RYT.DIPOLE_B]              # [A m^2] roll/yaw torquer
-  mass_flow_inputs: [CPS.MASS_FLOW, AKM.MASS_FLOW] # [kg/s]
+  mass_flow_inputs: [CPS.MASS_FLOW]          # hydrazine [kg/s]
+  akm_mass_flow_input: AKM.MASS_FLOW         # AKM grain [kg/s]
+  # Launch and early orbit phase (docs/leop.md). A scenario naming `initial.fdm.mass_set` flies
+  # these configurations; without one, the fixed values above (on station) hold as before.
+  # Inertias: dry body without wheels about its own centre of mass; the propellant terms are
+  # inertia per kg of hydrazine (two tanks beside the central cylinder) and of AKM grain (in the
+  # cylinder, near the centre of mass), so that propellant use moves mass and inertia. The spin
+  # axis in transfer orbit is pitch (y), the major axis while stowed.
+  burnout_input: AKM.BURNT_OUT               # switches to `burnout` (the spent case separates)
+  deploy_input: EPS.SA.DEPLOYED              # switches to `deployed` (momentum kept)
+  mass_sets:
+    - name: transfer                         # arrays stowed, AKM loaded, on the launcher adapter
+      dry_mass_kg: 885.0                     # 830 kg plus the 55 kg AKM case
+      inertia_kgm2: {xx: 620.0, yy: 780.0, zz: 600.0, xy: -2.0, xz: 4.0, yz: 1.5}
+      propellant_inertia_m2: {xx: 0.16, yy: 0.25, zz: 0.16}
+      akm_inertia_m2: {xx: 0.11, yy: 0.08, zz: 0.11}
+      damper_tau_s: 120.0                    # passive fluid nutation damper (data sheet value)
+    - name: burnout                          # after AKM burn-out: case separated
+      dry_mass_kg: 830.0
+      inertia_kgm2: {xx: 575.0, yy: 770.0, zz: 555.0, xy: -2.0, xz: 4.0, yz: 1.5}
+      propellant_inertia_m2: {xx: 0.16, yy: 0.25, zz: 0.16}
+      damper_tau_s: 120.0
+    - name: deployed                         # arrays deployed: the on-station values above less
+      dry_mass_kg: 830.0                     # their 670 kg of hydrazine
+      inertia_kgm2: {xx: 1342.8, yy: 122.5, zz: 1222.8, xy: -4.0, xz: 8.0, yz: 2.5}
+      propellant_inertia_m2: {xx: 0.16, yy: 0.25, zz: 0.16}
+      damper_tau_s: 0.0                      # three-axis control damps nutation on station
+  drag:                                      # below 1000 km only (transfer-orbit perigee)
+    area_m2: 6.0                             # stowed cross-section (one value for all sets)
+    cd: 2.2
+    atmosphere_file: env/atmosphere_exp.txt
 
 # AOCS (docs/models/aocs.md). Values of a 1990s momentum-bias GEO comsat; sources and
 # assumptions are in the document.
@@ -149,15 +179,28 @@ cps:
     - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 14 south
     - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 15 north
     - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 16 south
-akm:
-  thrust_n: 27000.0           # a STAR-30-class solid motor
-  burn_s: 55.0
+akm:                          # a STAR-37-class solid motor (docs/leop.md)
+  # Thrust-time profile from ignition (linear between points): ignition rise, a progressive
+  # then regressive grain, tail-off. Total impulse 3.124 MN s: 1091 kg of grain at Isp 292 s.
+  thrust_profile:
+    - {t_s: 0.0, thrust_n: 0.0}
+    - {t_s: 0.5, thrust_n: 40100.0}
+    - {t_s: 5.0, thrust_n: 44300.0}
+    - {t_s: 20.0, thrust_n: 48600.0}
+    - {t_s: 40.0, thrust_n: 50700.0}
+    - {t_s: 55.0, thrust_n: 47500.0}
+    - {t_s: 62.0, thrust_n: 42200.0}
+    - {t_s: 66.0, thrust_n: 21100.0}
+    - {t_s: 70.0, thrust_n: 5300.0}
+    - {t_s: 72.0, thrust_n: 0.0}
   isp_s: 292.0
-  direction: [0.0, 1.0, 0.0]
+  direction: [0.0, 1.0, 0.0]  # along the transfer-orbit spin axis (pitch)
   misalignment_deg: 0.25
   misalign_axis: [1.0, 0.0, 0.0]
   lever_m: [0.002, 0.0, -0.003]
-  propellant_kg: 0.0          # spent: this spacecraft file is the on-station configuration
+  fire_window_deg: 20.0       # an apogee pass begins 20 deg of true anomaly before apogee
+  # The grain loaded is the FDM's (initial.fdm.akm_propellant_kg with a mass set); without one
+  # (on station) the motor is spent.
 
 # --- EPS, thermal, TC&R, payload (issue 7) ------------------------------------------------------
 # Electrical power (docs/models/eps.md): unregulated bus, shunt-regulated at bus_voltage_v in

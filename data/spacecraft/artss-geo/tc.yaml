@@ -215,6 +215,46 @@ commands:
     description: "Stop a ground EHT firing"
     target: cps
     handler: eht_stop
+  # --- launch and early orbit phase (docs/leop.md): AKM and spin-phase sensors -------------
+  - mnemonic: AKM_ARM
+    opcode: 0x0160
+    description: "AKM arm (ARMED) or safe (SAFE: also cancels a timed fire)"
+    target: akm
+    handler: arm
+    data: {states: [{raw: 0, state: 'SAFE'}, {raw: 1, state: 'ARMED'}]}
+    critical: true
+    arm_window_s: 60
+    verify: {param: AKM_STATE, expect: data}
+  - mnemonic: AKM_APOGEE
+    opcode: 0x0161
+    description: "Authorise AKM firing from this apogee pass on (1 = the first after injection)"
+    target: akm
+    handler: apogee
+    data: {range: [1, 99], poly: [0, 1]}
+    verify: {param: AKM_APOGEE_AUTH, expect: data}
+  - mnemonic: AKM_FIRE
+    opcode: 0x0162
+    description: "AKM ignition now (refused and logged before the authorised apogee pass)"
+    target: akm
+    handler: fire
+    critical: true
+    arm_window_s: 60
+    verify: {param: AKM_STATE, expect: BURNING}
+  - mnemonic: AKM_FIRE_TIME
+    opcode: 0x0163
+    description: "AKM ignition at this simulation time [s from the epoch]; 0 cancels"
+    target: akm
+    handler: fire_time
+    data: {range: [0, 4000000000], poly: [0, 1]}
+    critical: true
+    arm_window_s: 60
+  - mnemonic: SSA_SELECT
+    opcode: 0x0170
+    description: "Select the sun sensor head (A or B)"
+    target: ssa
+    handler: select
+    data: {states: [{raw: 0, state: 'A'}, {raw: 1, state: 'B'}]}
+    verify: {param: SSA_HEAD, expect: data}
   # --- EPS, thermal, TC&R, payload (opcodes 0x0200-0x02FF) ----------------------------------
   - mnemonic: EPS_SA_DEPLOY
     opcode: 0x0200

@@ -1293,3 +1293,185 @@ parameters:
     bits: 16
     type: unsigned
     calibration: {poly: [0, 1]}
+  # --- launch and early orbit phase (docs/leop.md), words 120-159, every minor frame ---------
+  # Spin-phase sensors for the ground's attitude determination, the AKM, the spin and mass
+  # properties. Times are simulation seconds from the epoch.
+  - name: SSA_SUN_ANGLE
+    description: "SSA sun angle from the spin axis (0 while invalid)"
+    source: SSA.SUN_ANGLE
+    word: 120
+    bits: 32
+    type: float32
+    unit: deg
+    calibration: {poly: [0, 1]}
+  - name: SSA_PULSE_TIME
+    description: "SSA time of the last sun pulse (0.1 ms per count)"
+    source: SSA.PULSE_TIME
+    word: 124
+    bits: 32
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 1.0e-4]}
+  - name: SSA_SPIN_PERIOD
+    description: "Spin period between sun pulses (1 us per count)"
+    source: SSA.SPIN_PERIOD
+    word: 128
+    bits: 24
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 1.0e-6]}
+  - name: SSA_VALID
+    description: "SSA sun angle and pulse valid"
+    source: SSA.VALID
+    word: 131
+    bit: 0
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: SSA_HEAD
+    description: "SSA head in use"
+    source: SSA.HEAD
+    word: 131
+    bit: 1
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: A}
+        - {raw: 1, state: B}
+  - name: HSA_EARTH1
+    description: "HSA telescope 1 sees the Earth in this spin"
+    source: HSA.EARTH1
+    word: 131
+    bit: 2
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: HSA_EARTH2
+    description: "HSA telescope 2 sees the Earth in this spin"
+    source: HSA.EARTH2
+    word: 131
+    bit: 3
+    bits: 1
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: HSA_T1_IN
+    description: "HSA 1 Earth-in after the sun pulse (0.2 ms per count)"
+    source: HSA.T1_IN
+    word: 132
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 2.0e-4]}
+  - name: HSA_T1_OUT
+    description: "HSA 1 Earth-out after the sun pulse"
+    source: HSA.T1_OUT
+    word: 134
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 2.0e-4]}
+  - name: HSA_T2_IN
+    description: "HSA 2 Earth-in after the sun pulse"
+    source: HSA.T2_IN
+    word: 136
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 2.0e-4]}
+  - name: HSA_T2_OUT
+    description: "HSA 2 Earth-out after the sun pulse"
+    source: HSA.T2_OUT
+    word: 138
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 2.0e-4]}
+  - name: FDM_SPIN_RATE
+    description: "Body rate about the angular momentum (0.002 rpm per count)"
+    source: FDM.SPIN_RATE
+    word: 140
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.002]}
+  - name: FDM_NUTATION
+    description: "Angle of the angular momentum from the pitch axis"
+    source: FDM.NUTATION
+    word: 142
+    bits: 16
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: AKM_STATE
+    description: "AKM state"
+    source: AKM.STATE
+    word: 144
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: SAFE}
+        - {raw: 1, state: ARMED}
+        - {raw: 2, state: BURNING}
+        - {raw: 3, state: SPENT}
+  - name: AKM_APOGEE_PASS
+    description: "Apogee pass the spacecraft is in (passes done, +1 inside the window)"
+    source: AKM.APOGEE_PASS
+    word: 145
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: AKM_APOGEE_AUTH
+    description: "First apogee pass at which the AKM may fire (0 none)"
+    source: AKM.APOGEE_AUTH
+    word: 146
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: FDM_MASS_SET
+    description: "Mass-property set (-1 fixed, 0 transfer, 1 burnout, 2 deployed)"
+    source: FDM.MASS_SET
+    word: 147
+    bits: 8
+    type: unsigned
+    calibration: {poly: [-1, 1]}
+  - name: AKM_BURN_TIME
+    description: "AKM burn time since ignition (0.01 s per count)"
+    source: AKM.BURN_TIME
+    word: 148
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 0.01]}
+  - name: AKM_THRUST
+    description: "AKM thrust (1 N per count)"
+    source: AKM.THRUST
+    word: 150
+    bits: 16
+    type: unsigned
+    unit: N
+    calibration: {poly: [0, 1]}
+  - name: AKM_PROPELLANT
+    description: "AKM grain left (0.02 kg per count)"
+    source: AKM.PROPELLANT
+    word: 152
+    bits: 16
+    type: unsigned
+    unit: kg
+    calibration: {poly: [0, 0.02]}
+  - name: FDM_ECC_LEOP
+    description: "Eccentricity over the whole transfer-orbit range"
+    source: FDM.ECC
+    word: 154
+    bits: 32
+    type: float32
+    calibration: {poly: [0, 1]}
+  - name: FDM_TA
+    description: "True anomaly (0.01 deg per count)"
+    source: FDM.TA
+    word: 158
+    bits: 16
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.01]}

@@ -1,0 +1,39 @@
+# Launch and early orbit phase (docs/leop.md): the artss-geo spacecraft just separated from an
+# Ariane-class launcher in a standard geostationary transfer orbit from Kourou (200 x 35786 km,
+# 7 deg, perigee argument 178 deg so that apogee falls at the equator), spinning at 50 rpm about
+# its pitch axis (the major axis while stowed), arrays stowed, AKM loaded, the spin axis already
+# in the AKM firing attitude. Target slot: 116 deg E (procedures/leop/nominal.evt checks the
+# orbit the AKM leaves).
+name: leop
+description: GTO injection to near-synchronous orbit, target slot 116 deg E, June 2027
+spacecraft: artss-geo
+epoch: 2027-06-10T21:30:00Z
+ut1_utc: 0.0
+seed: 12
+speed: max
+autostart: false
+network:
+  control: 127.0.0.1:5100
+  tm: 127.0.0.1:5101
+  tc: 127.0.0.1:5102
+  console: 127.0.0.1:8080
+initial:
+  fdm:
+    orbit: kepler             # true equator and equinox of date
+    sma_km: 24371.137         # perigee 200 km, apogee 35786 km altitude
+    ecc: 0.730085
+    inc_deg: 7.0
+    raan_deg: 300.0
+    aop_deg: 178.0
+    ta_deg: 10.0              # just after injection
+    attitude: spin_radec      # spin axis (body pitch) at the AKM firing attitude: the direction
+    spin_axis: [0.0, 1.0, 0.0] # of the velocity change from the apogee velocity to a circular
+    spin_radec_deg: [27.705, -7.578] # equatorial one (28.047, -7.443 of date, precessed to GCRS)
+    spin_rpm: 50.0
+    wheel_rpm: [0.0, 0.0]
+    mass_set: transfer
+    akm_propellant_kg: 1075.0     # off-loaded for this mission (full: 1091 kg)
+  eps:
+    soc: 1.0
+    stowed: true
+    sada_hold: true
