@@ -3,7 +3,7 @@
 add_library(fdm_harness STATIC fdm_harness.c)
 target_link_libraries(fdm_harness PUBLIC artss_core)
 target_include_directories(fdm_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(t attitude orbit geo eclipse model env)
+foreach(t attitude orbit geo eclipse model env leop)
   artss_unit_test(test_fdm_${t} test_fdm_${t}.c LABELS fdm)
   target_link_libraries(test_fdm_${t} PRIVATE fdm_harness)
 endforeach()

@@ -175,8 +175,9 @@ static void mass_event(struct fdm_state *st, const struct fdm_params *p,
         return;
     st->mass_set = k;
     mass_update(st, p, keep_h);
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "fdm", NULL, "mass properties: set %s (%.1f kg)",
-              name, sc_mass(st, p));
+    if (ctx->log) /* the FDM test harness runs without a log */
+        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "fdm", NULL, "mass properties: set %s (%.1f kg)",
+                  name, sc_mass(st, p));
 }
 
 /* Sun direction, shadow and magnetic field at the current position (slow environment). */
@@ -595,6 +596,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     for (unsigned i = 0; i < p->n_mass_flow_inputs; i++)
         mdot += get(pool, io->mdot_in[i]);
     double akm_mdot = get(pool, io->akm_mdot_in);
+    int set_before = st->mass_set;
     if (st->mass_set >= 0) {
         if (!st->burnout_seen && get(pool, io->burnout_in) > 0.5) {
             st->burnout_seen = 1;
@@ -668,7 +670,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     st->t_s = t1;
     write_outputs(st, p, io, ctx->pool, ctx->t_ns,
                   (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0 ||
-                      akm_mdot > 0.0);
+                      akm_mdot > 0.0 || st->mass_set != set_before);
 }
 
 /* A snapshot's FDM state: every number the integrators and the field evaluation read must be
