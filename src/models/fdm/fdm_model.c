@@ -597,16 +597,6 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         mdot += get(pool, io->mdot_in[i]);
     double akm_mdot = get(pool, io->akm_mdot_in);
     int set_before = st->mass_set;
-    if (st->mass_set >= 0) {
-        if (!st->burnout_seen && get(pool, io->burnout_in) > 0.5) {
-            st->burnout_seen = 1;
-            mass_event(st, p, ctx, "burnout", false);
-        }
-        if (!st->deployed_seen && get(pool, io->deploy_in) > 0.5) {
-            st->deployed_seen = 1;
-            mass_event(st, p, ctx, "deployed", true);
-        }
-    }
     double tm[FDM_MAX_WHEELS] = {0}, piv[FDM_MAX_WHEELS] = {0};
     int piv_changed = 0;
     for (int w = 0; w < st->am.nwheels; w++) {
@@ -662,6 +652,17 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         st->akm_kg = fmax(0.0, st->akm_kg - akm_mdot * dt);
     if (mdot > 0.0 || akm_mdot > 0.0)
         mass_update(st, p, false);
+    /* Configuration events after this tick's thrust (the last AKM tick still pushes the case). */
+    if (st->mass_set >= 0) {
+        if (!st->burnout_seen && get(pool, io->burnout_in) > 0.5) {
+            st->burnout_seen = 1;
+            mass_event(st, p, ctx, "burnout", false);
+        }
+        if (!st->deployed_seen && get(pool, io->deploy_in) > 0.5) {
+            st->deployed_seen = 1;
+            mass_event(st, p, ctx, "deployed", true);
+        }
+    }
 
     fdm_att_step(&st->am, &st->geom, &st->att, tq, tm, dt);
     if (st->mass_set >= 0 && p->mass_sets[st->mass_set].damper_tau_s > 0.0)
