@@ -1,0 +1,96 @@
+"""System tests of the launch and early orbit phase on the real artss, headless: the nominal
+procedure (procedures/leop/nominal.evt) passes on data/scenarios/leop.yaml; two runs of it give
+the same telemetry byte for byte; a run restored from a snapshot taken in the spinning transfer
+orbit continues exactly as the uninterrupted one; an AKM fire before the authorised apogee is
+accepted by the telecommand chain but not executed by the motor, and logged."""
+import os
+import shutil
+import sqlite3
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
+from artss_harness import run_batch  # noqa: E402
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../..")
+SCENARIO = os.path.join(ROOT, "data/scenarios/leop.yaml")
+NOMINAL = os.path.join(ROOT, "procedures/leop/nominal.evt")
+
+
+class LeopSystem(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="artss-leop-")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def write(self, name, text):
+        with open(self.path(name), "w") as f:
+            f.write(text)
+        return self.path(name)
+
+    def tm(self, db, after_ns=-1):
+        con = sqlite3.connect(db)
+        rows = [bytes(r[0]) for r in
+                con.execute("SELECT data FROM tm WHERE t_ns > ? ORDER BY seq", (after_ns,))]
+        con.close()
+        return rows
+
+    def test_nominal_passes_twice_identically(self):
+        dbs = []
+        for k in range(2):
+            dbs.append(self.path("nominal%d.db" % k))
+            r = run_batch("--scenario", SCENARIO, "--events", NOMINAL, "--record", dbs[-1],
+                          timeout=1200)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("0 failed", r.stdout)
+            self.assertIn("PASS", r.stdout)
+        a, b = self.tm(dbs[0]), self.tm(dbs[1])
+        # A minor frame every 2 s over the 58,800 s from injection to the post-burn checks.
+        self.assertGreaterEqual(len(a), 29000)
+        self.assertEqual(a, b)
+
+    def test_restore_in_transfer_orbit(self):
+        snap = self.path("gto.snap")
+        a_db, b_db = self.path("a.db"), self.path("b.db")
+        ev_a = self.write("a.evt", "T+5 tc ACE_POWER OFF\nT+3000 save %s\n" % snap)
+        r = run_batch("--scenario", SCENARIO, "--events", ev_a, "--until", "3600", "--record",
+                      a_db, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        ev_b = self.write("b.evt", "restore %s\nexpect FDM.MASS_SET == 0\n" % snap)
+        r = run_batch("--scenario", SCENARIO, "--events", ev_b, "--until", "3600", "--record",
+                      b_db, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        a, b = self.tm(a_db, 3000 * 10**9), self.tm(b_db)
+        self.assertGreaterEqual(len(a), 299)
+        self.assertEqual(a, b)
+
+    def test_early_fire_refused_and_logged(self):
+        log = self.path("artss.log")
+        ev = self.write("early.evt", """T+5 tc ACE_POWER OFF
+T+10 tc AKM_APOGEE 2
+wait until AKM.APOGEE_PASS == 1 and FDM.TA > 179.9 timeout 06:00:00
+tc TC_ARM 352
+tc AKM_ARM ARMED
++5 tc TC_ARM 354
+tc AKM_FIRE
++5 expect AKM.STATE == 1
+expect AKM.PROPELLANT > 1000
+""")
+        r = run_batch("--scenario", SCENARIO, "--events", ev, "--log", log, timeout=600)
+        # The motor stayed armed with its grain: the run's expectations hold.
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("3 passed, 0 failed", r.stdout)
+        with open(log) as f:
+            text = f.read()
+        self.assertIn("AKM fire refused: apogee pass 1 is before the authorised pass 2", text)
+        self.assertIn("AKM_FIRE accepted but not executed", text)
+        self.assertNotIn("AKM ignition", text)
+
+
+if __name__ == "__main__":
+    unittest.main()
