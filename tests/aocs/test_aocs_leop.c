@@ -218,12 +218,87 @@ static void test_underperformance(void **s)
     at_free(&t);
 }
 
+static void h_inertial(struct aocs_t *t, double hi[3])
+{
+    double hb[3], q[4], a[3][3];
+    get3(t, "FDM.H_B", 1.0, hb);
+    q[0] = at_get(t, "FDM.Q0"), q[1] = at_get(t, "FDM.Q1"), q[2] = at_get(t, "FDM.Q2"),
+    q[3] = at_get(t, "FDM.Q3");
+    q_to_dcm(q, a);
+    m3t_mul_v(a, hb, hi);
+}
+
+/* One sun-synchronous precession manoeuvre: returns the angle the angular momentum turned and
+ * the CPS impulse it took [N s]. */
+static double precess(struct aocs_t *t, double phase, int count, double hi0[3], double hi1[3],
+                      double *impulse)
+{
+    h_inertial(t, hi0);
+    double i0 = at_get(t, "CPS.IMPULSE");
+    assert_int_equal(at_cmd(t, "toc", "prec_phase", phase), 0);
+    assert_int_equal(at_cmd(t, "toc", "prec_start", 1), 0);
+    at_run(t, 0.02);
+    assert_near(at_get(t, "TOC.MODE"), 1.0, 0.0);
+    while (at_get(t, "TOC.MODE") != 0.0)
+        at_run(t, 0.01);
+    at_run(t, 0.1);
+    assert_near(at_get(t, "TOC.PULSES_DONE"), count, 0.0);
+    h_inertial(t, hi1);
+    *impulse = at_get(t, "CPS.IMPULSE") - i0;
+    double c = v3_dot(hi0, hi1) / (v3_norm(hi0) * v3_norm(hi1));
+    return acos(fmin(1.0, c));
+}
+
+/* Sun-synchronous precession with REA 1 (3 N m about +roll from the torque-force table: 10 N at
+ * a 0.3 m lever): the momentum turns by the torque impulse across it over |H|, the torque
+ * impulse being the REA's impulse times the lever, reduced by sinc(omega w / 2) because the
+ * body turns by omega w (30 deg at 50 rpm for 100 ms) during each pulse (the pulses add up in
+ * one inertial direction only because they are synchronised to the sun pulse). Tolerance 1 %:
+ * the nutation (< 1 deg) spreads the pulse directions (1e-4), the REA's force through the
+ * centre of mass offset of the wheels (~1 cm of 30 cm: the table is about the body origin) and
+ * the damper moving the body under H (the momentum itself is only changed by the pulses).
+ * Then the same pulses half a spin later (phase + 180 deg) turn it back. */
+static void test_sun_synchronous_precession(void **s)
+{
+    (void)s;
+    struct aocs_t t;
+    start(&t);
+    assert_int_equal(at_cmd(&t, "toc", "prec_rea", 1), 0);
+    assert_int_equal(at_cmd(&t, "toc", "prec_width", 100), 0);
+    assert_int_equal(at_cmd(&t, "toc", "prec_count", 60), 0);
+    at_run(&t, 3.0); /* two sun pulses: a period */
+    double w = 2.0 * M_PI / at_get(&t, "SSA.SPIN_PERIOD");
+    double h0[3], h1[3], h2[3], imp;
+    double ang = precess(&t, 90.0, 60, h0, h1, &imp);
+    double x = 0.5 * w * 0.1, want = imp * 0.3 * sin(x) / x / v3_norm(h0);
+    printf("precession: %.4f deg for %.1f N s of REA impulse, theory %.4f deg\n", ang / M_PI * 180,
+           imp, want / M_PI * 180);
+    assert_near(imp, 60 * 10.0 * 0.1, 10.0 * 0.01 * 60); /* 100 ms each, to a tick */
+    assert_near(ang, want, 0.01 * want);
+    double back = precess(&t, 270.0, 60, h1, h2, &imp);
+    double c = v3_dot(h0, h2) / (v3_norm(h0) * v3_norm(h2));
+    double res = acos(fmin(1.0, c));
+    printf("back: %.4f deg, residual %.5f deg\n", back / M_PI * 180, res / M_PI * 180);
+    assert_near(back, ang, 0.02 * ang);
+    assert_true(res < 0.05 * ang);
+    /* Parameters are refused while a manoeuvre runs; a lost sun pulse suspends one. */
+    assert_int_equal(at_cmd(&t, "toc", "prec_start", 1), 0);
+    assert_int_not_equal(at_cmd(&t, "toc", "prec_count", 5), 0);
+    double head = 0.0;
+    at_anomaly(&t, "ssa", "head_failure", true, &head);
+    at_run(&t, 0.1);
+    assert_near(at_get(&t, "TOC.MODE"), 0.0, 0.0);
+    assert_true(log_has(&t, "precession suspended"));
+    at_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_early_fire_refused),
         cmocka_unit_test(test_burn_delta_v_and_orbit),
         cmocka_unit_test(test_underperformance),
+        cmocka_unit_test(test_sun_synchronous_precession),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,7 +4,7 @@
 # `models`; its parameters are the section of the same name. Units are SI unless a key says so.
 name: artss-geo
 description: Geostationary communications satellite, momentum-bias three-axis stabilised
-models: [fdm, esa, rma, ssa, hsa, ace, ryt, mwa, cps, akm, eps, thermal, tcrs, payload, link]
+models: [fdm, esa, rma, ssa, hsa, ace, toc, ryt, mwa, cps, akm, eps, thermal, tcrs, payload, link]
 
 # Flight dynamics (docs/models/fdm.md). Body axes: x roll (east on station, along velocity),
 # y pitch (south, negative orbit normal), z yaw (nadir). Values are of a 1990s ~1500 kg
@@ -160,8 +160,14 @@ mwa:
   pivot_limit_deg: 2.3
   pivot_rate_dps: 0.01
   power_on: [1, 0]
+toc:                          # ACE transfer-orbit control (docs/leop.md)
+  max_width_ms: 500.0
+  max_count: 2000
+  min_period_s: 0.5           # 120 rpm
+  max_period_s: 20.0          # 3 rpm
 cps:
   timer_s: 11.0
+  sync_mask_input: TOC.REA_MASK # REAs the transfer-orbit control pulses, every 10 ms
   thrusters:                  # 1-12 REA (10 N, Isp 220 s), 13-16 EHT (0.4 N, Isp 300 s)
     - {position_m: [0.0, 0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 1 +roll
     - {position_m: [0.0, -0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 2 -roll

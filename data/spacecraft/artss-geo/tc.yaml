@@ -248,6 +248,42 @@ commands:
     data: {range: [0, 4000000000], poly: [0, 1]}
     critical: true
     arm_window_s: 60
+  - mnemonic: ACE_PREC_PHASE
+    opcode: 0x0171
+    description: "Precession pulse centre after the sun pulse [deg of spin]"
+    target: toc
+    handler: prec_phase
+    data: {range: [0, 360], poly: [0, 0.01]}
+    verify: {param: TOC_PHASE, expect: data}
+  - mnemonic: ACE_PREC_WIDTH
+    opcode: 0x0172
+    description: "Precession pulse width [ms]"
+    target: toc
+    handler: prec_width
+    data: {range: [10, 500], poly: [0, 1]}
+    verify: {param: TOC_WIDTH, expect: data}
+  - mnemonic: ACE_PREC_COUNT
+    opcode: 0x0173
+    description: "Number of precession pulses (one per spin)"
+    target: toc
+    handler: prec_count
+    data: {range: [1, 2000], poly: [0, 1]}
+  - mnemonic: ACE_PREC_REA
+    opcode: 0x0174
+    description: "REA (1-12) that gives the precession pulses"
+    target: toc
+    handler: prec_rea
+    data: {range: [1, 12], poly: [0, 1]}
+    verify: {param: TOC_REA, expect: data}
+  - mnemonic: ACE_PREC_START
+    opcode: 0x0175
+    description: "Start (START) or stop (STOP) the sun-synchronous precession"
+    target: toc
+    handler: prec_start
+    data: {states: [{raw: 0, state: 'STOP'}, {raw: 1, state: 'START'}]}
+    critical: true
+    arm_window_s: 60
+    verify: {param: TOC_MODE, expect: data}
   - mnemonic: SSA_SELECT
     opcode: 0x0170
     description: "Select the sun sensor head (A or B)"

@@ -1475,3 +1475,50 @@ parameters:
     type: unsigned
     unit: deg
     calibration: {poly: [0, 0.01]}
+  - name: TOC_MODE
+    description: "Transfer-orbit control mode"
+    source: TOC.MODE
+    word: 95
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: IDLE}
+        - {raw: 1, state: PRECESSION}
+  - name: TOC_REA
+    description: "REA of the precession pulses"
+    source: TOC.REA
+    word: 96
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: TOC_PULSES_LEFT
+    description: "Precession pulses still to fire"
+    source: TOC.PULSES_LEFT
+    word: 97
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: TOC_PULSES_DONE
+    description: "Precession pulses fired in this manoeuvre"
+    source: TOC.PULSES_DONE
+    word: 99
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: TOC_PHASE
+    description: "Precession pulse centre after the sun pulse (0.01 deg per count)"
+    source: TOC.PHASE
+    word: 101
+    bits: 16
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.01]}
+  - name: TOC_WIDTH
+    description: "Precession pulse width"
+    source: TOC.WIDTH
+    word: 103
+    bits: 16
+    type: unsigned
+    unit: ms
+    calibration: {poly: [0, 1]}

@@ -1,1 +1,1 @@
-target_sources(artss_core PRIVATE esa.c rma.c ssa.c hsa.c ace.c ryt.c mwa.c cps.c akm.c)
+target_sources(artss_core PRIVATE esa.c rma.c ssa.c hsa.c ace.c toc.c ryt.c mwa.c cps.c akm.c)

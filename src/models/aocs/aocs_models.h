@@ -1,5 +1,5 @@
 /* The AOCS unit models (docs/models/aocs.md), in the registry's execution order: sensors (ESA,
- * RMA, SSA, HSA), the attitude control electronics (ACE), then the actuators (RYT, MWA, CPS, AKM)
+ * RMA, SSA, HSA), the attitude control electronics (ACE, its transfer-orbit control TOC), then the actuators (RYT, MWA, CPS, AKM)
  * whose outputs the FDM reads on the next tick. */
 #ifndef ARTSS_AOCS_MODELS_H
 #define ARTSS_AOCS_MODELS_H
@@ -11,6 +11,7 @@ extern const struct model_def rma_model;
 extern const struct model_def ssa_model;
 extern const struct model_def hsa_model;
 extern const struct model_def ace_model;
+extern const struct model_def toc_model;
 extern const struct model_def ryt_model;
 extern const struct model_def mwa_model;
 extern const struct model_def cps_model;

@@ -25,12 +25,13 @@ struct cps_params {
     struct cps_thruster thrusters[CPS_MAX_THRUSTERS];
     unsigned n_thrusters;
     double timer_s;
+    char sync_mask_input[48]; /* pool entry: REAs (bit 0 = REA 1) held on this tick; "" none */
     /* torque-force table, filled by prepare() */
     double force_b[CPS_MAX_THRUSTERS][3], torque_b[CPS_MAX_THRUSTERS][3], mdot[CPS_MAX_THRUSTERS];
 };
 
 struct cps_io {
-    pool_id ace_on[CPS_NUM_REA], ace_eht;
+    pool_id ace_on[CPS_NUM_REA], ace_eht, sync;
     pool_id force[3], torque[3], mdot, rea_mask, eht_mask, timer, eca[2], rejects, impulse, firings;
 };
 
@@ -61,7 +62,10 @@ static const cyaml_schema_value_t thr_entry = {
 static const cyaml_schema_field_t cps_fields[] = {
     CYAML_FIELD_SEQUENCE_COUNT("thrusters", CYAML_FLAG_DEFAULT, struct cps_params, thrusters,
                                n_thrusters, &thr_entry, CPS_MAX_THRUSTERS, CPS_MAX_THRUSTERS),
-    CYAML_FIELD_FLOAT("timer_s", CYAML_FLAG_DEFAULT, struct cps_params, timer_s), CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("timer_s", CYAML_FLAG_DEFAULT, struct cps_params, timer_s),
+    CYAML_FIELD_STRING("sync_mask_input", CYAML_FLAG_OPTIONAL, struct cps_params, sync_mask_input,
+                       0),
+    CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
 {
@@ -108,8 +112,11 @@ static void release(void *pv)
 static int setup(void *iov, const void *pv, struct model_setup *s)
 {
     struct cps_io *io = iov;
-    (void)pv;
+    const struct cps_params *p = pv;
     int rc = 0;
+    io->sync = -1;
+    if (p->sync_mask_input[0])
+        rc |= model_in(s, &io->sync, p->sync_mask_input);
     for (int i = 0; i < CPS_NUM_REA; i++) {
         char n[32];
         snprintf(n, sizeof(n), "ACE.REA%d_ON", i + 1);
@@ -155,8 +162,10 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     double dt = NS_TO_S(ctx->dt_ns);
     /* The ACE writes its pulse on-times every 250 ms, in the same tick before us. */
     int cycle = ctx->t_ns % MS_TO_NS(250) == 0;
+    /* Pulses of the transfer-orbit control, tick by tick. */
+    unsigned sync = io->sync >= 0 ? (unsigned)pool_get(pool, io->sync) : 0u;
     /* Nothing firing or about to: the outputs already say so (most ticks on station). */
-    if (!cycle && !st->prev_mask && !st->manual && !st->stuck_open && !st->eht_gnd &&
+    if (!cycle && !sync && !st->prev_mask && !st->manual && !st->stuck_open && !st->eht_gnd &&
         !st->ace_eht_prev && !st->ace_any)
         return;
     st->ace_any = 0;
@@ -173,7 +182,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     }
     if (st->timer_left_s < 0.0)
         st->timer_left_s = 0.0;
-    unsigned mask = st->manual;
+    unsigned mask = st->manual | sync;
     for (int i = 0; i < CPS_NUM_REA; i++)
         if (st->ace_left[i] > 1e-9) {
             mask |= 1u << i;
