@@ -1,5 +1,6 @@
 """System tests of the launch and early orbit phase on the real artss, headless: the nominal
-procedure (procedures/leop/nominal.evt) passes on data/scenarios/leop.yaml; two runs of it give
+procedure (procedures/leop/nominal.evt) and the contingency procedures pass on
+data/scenarios/leop.yaml; two runs of it give
 the same telemetry byte for byte; a run restored from a snapshot taken in the spinning transfer
 orbit continues exactly as the uninterrupted one; an AKM fire before the authorised apogee is
 accepted by the telecommand chain but not executed by the motor, and logged."""
@@ -53,6 +54,13 @@ class LeopSystem(unittest.TestCase):
         # A minor frame every 2 s over the 58,800 s from injection to the post-burn checks.
         self.assertGreaterEqual(len(a), 29000)
         self.assertEqual(a, b)
+
+    def test_contingencies_pass(self):
+        for name in ("contingency_ssa_head", "contingency_akm_underperformance"):
+            ev = os.path.join(ROOT, "procedures/leop/%s.evt" % name)
+            r = run_batch("--scenario", SCENARIO, "--events", ev, timeout=1200)
+            self.assertEqual(r.returncode, 0, name + ": " + r.stdout + r.stderr)
+            self.assertIn(" 0 failed", r.stdout)
 
     def test_restore_in_transfer_orbit(self):
         snap = self.path("gto.snap")
