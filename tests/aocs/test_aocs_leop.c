@@ -292,6 +292,101 @@ static void test_sun_synchronous_precession(void **s)
     at_free(&t);
 }
 
+/* Spin-axis attitude from telemetry alone (docs/leop.md, "Determining the spin axis"): the SSA
+ * sun angle beta and the HSA telescope 1 chord (half-width mu from its duration, dihedral angle
+ * Delta between Sun and Earth about the spin axis from its middle after the sun pulse), averaged
+ * over 60 s (50 spins, which averages out the body axis's 0.6 deg coning about the momentum),
+ * with the Sun direction and the position a ground station has from the ephemeris and orbit
+ * determination, after the transfer-orbit nutation has damped. The result against the simulated
+ * angular momentum direction (the mean spin axis): within 0.02 deg. Budget: the SSA noise
+ * averaged (0.05 deg / sqrt(6000) = 0.0006 deg), the coning's second-order bias (0.003 deg), the
+ * Sun and the position moving over the window (the middle is used: 0.002 deg). */
+static void test_spin_axis_from_telemetry(void **s)
+{
+    (void)s;
+    struct aocs_t t;
+    start(&t);
+    at_run(&t, 1500.0); /* nutation damped (time constant ~8 min) */
+    const double gam = 85.0 * M_PI / 180.0, rh = 6418.0; /* hsa.cone_deg[0], hsa.horizon_km */
+    double sum_b = 0.0, sum_mid = 0.0, sum_dur = 0.0, per_sum = 0.0;
+    static double mus[400], rhos[400];
+    int n = 0, nh = 0;
+    double r_mid[3] = {0, 0, 0}, u_mid[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int i = 0; i < 6000; i++) {
+        at_run(&t, 0.01);
+        if (at_get(&t, "SSA.VALID") > 0.5) {
+            sum_b += at_get(&t, "SSA.SUN_ANGLE");
+            n++;
+        }
+        if (i % 25 == 0 && at_get(&t, "HSA.EARTH1") > 0.5 &&
+            at_get(&t, "SSA.SPIN_PERIOD") > 0.0) {
+            double per = at_get(&t, "SSA.SPIN_PERIOD"), tin = at_get(&t, "HSA.T1_IN"),
+                   tout = at_get(&t, "HSA.T1_OUT");
+            if (tout < tin)
+                tout += per;
+            sum_mid += 0.5 * (tin + tout) / per;
+            sum_dur += (tout - tin) / per;
+            double rr3[3];
+            get3(&t, "FDM.R_ECI", 1.0, rr3);
+            if (nh < 400) {
+                mus[nh] = M_PI * (tout - tin) / per;
+                rhos[nh] = asin(rh / v3_norm(rr3));
+            }
+            per_sum += per;
+            nh++;
+        }
+        if (i == 3000) {
+            get3(&t, "FDM.R_ECI", 1.0, r_mid);
+            get3(&t, "FDM.SUN_ECI", 1.0, u_mid);
+            h_inertial(&t, hi);
+        }
+    }
+    assert_true(n > 5000 && nh > 200);
+    double beta = sum_b / n * M_PI / 180.0;
+    double mu = M_PI * sum_dur / nh, delta = 2.0 * M_PI * sum_mid / nh;
+    double nad[3], u[3];
+    v3_scale(r_mid, -1.0 / v3_norm(r_mid), nad);
+    v3_unit(u_mid, u);
+    double rho = asin(rh / v3_norm(r_mid));
+    /* cos rho = cos g cos eta + sin g sin eta cos mu: two roots for eta; the one that closes the
+     * spherical triangle (spin axis, Sun, nadir) with beta and Delta. */
+    double ca = cos(gam), cb = sin(gam) * cos(mu), rr = hypot(ca, cb), al = atan2(cb, ca);
+    double cpsi = v3_dot(u, nad), best = 1e9, eta = 0.0;
+    int root = 0;
+    for (int k = -1; k <= 1; k += 2) {
+        double e = al + k * acos(fmin(1.0, cos(rho) / rr));
+        double miss = fabs(cos(beta) * cos(e) + sin(beta) * sin(e) * cos(delta) - cpsi);
+        if (e > 0.0 && e < M_PI && miss < best)
+            best = miss, root = k;
+    }
+    /* With the root chosen, eta chord by chord and then averaged: the body axis the sensors are
+     * fixed to cones about the momentum (0.6 deg, the products of inertia), and the chord width
+     * is far from linear in eta near the chord's end, so averaging widths would bias eta. */
+    int nm = nh < 400 ? nh : 400;
+    for (int i = 0; i < nm; i++) {
+        double cbi = sin(gam) * cos(mus[i]), ri = hypot(ca, cbi);
+        eta += (atan2(cbi, ca) + root * acos(fmin(1.0, cos(rhos[i]) / ri))) / nm;
+    }
+    /* s = x u + y n + z (u x n): s.u = cos beta, s.n = cos eta, the sign of z from Delta. */
+    double c = cpsi, x = (cos(beta) - c * cos(eta)) / (1 - c * c),
+           y = (cos(eta) - c * cos(beta)) / (1 - c * c), un[3], sv[3];
+    v3_cross(u, nad, un);
+    double in_plane = x * x + y * y + 2 * x * y * c;
+    double z = sqrt(fmax(0.0, 1.0 - in_plane)) / v3_norm(un) * (sin(delta) >= 0.0 ? 1.0 : -1.0);
+    for (int k = 0; k < 3; k++)
+        sv[k] = x * u[k] + y * nad[k] + z * un[k];
+    double hu[3];
+    v3_unit(hi, hu);
+    double err = acos(fmin(1.0, v3_dot(sv, hu))) * 180.0 / M_PI;
+    printf("spin axis from TM: beta %.3f deg, eta %.3f deg (triangle miss %.1e), Delta %.2f deg; "
+           "RA %.3f Dec %.3f deg, momentum RA %.3f Dec %.3f deg: %.4f deg apart\n",
+           beta * 180 / M_PI, eta * 180 / M_PI, best, delta * 180 / M_PI,
+           atan2(sv[1], sv[0]) * 180 / M_PI, asin(sv[2]) * 180 / M_PI,
+           atan2(hu[1], hu[0]) * 180 / M_PI, asin(hu[2]) * 180 / M_PI, err);
+    assert_true(err < 0.02);
+    at_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -299,6 +394,7 @@ int main(void)
         cmocka_unit_test(test_burn_delta_v_and_orbit),
         cmocka_unit_test(test_underperformance),
         cmocka_unit_test(test_sun_synchronous_precession),
+        cmocka_unit_test(test_spin_axis_from_telemetry),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
