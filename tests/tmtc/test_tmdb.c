@@ -56,7 +56,10 @@ static bool have_shipped(void *ctx, const char *name)
            /* AOCS unit models */
            strncmp(name, "ESA.", 4) == 0 || strncmp(name, "RMA.", 4) == 0 ||
            strncmp(name, "ACE.", 4) == 0 || strncmp(name, "RYT.", 4) == 0 ||
-           strncmp(name, "MWA.", 4) == 0 || strncmp(name, "CPS.", 4) == 0;
+           strncmp(name, "MWA.", 4) == 0 || strncmp(name, "CPS.", 4) == 0 ||
+           /* transfer-orbit sensors, control and the AKM */
+           strncmp(name, "SSA.", 4) == 0 || strncmp(name, "HSA.", 4) == 0 ||
+           strncmp(name, "TOC.", 4) == 0 || strncmp(name, "AKM.", 4) == 0;
 }
 
 static void test_shipped_load(void **st)

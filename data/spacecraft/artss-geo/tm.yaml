@@ -1460,13 +1460,6 @@ parameters:
     type: unsigned
     unit: kg
     calibration: {poly: [0, 0.02]}
-  - name: FDM_ECC_LEOP
-    description: "Eccentricity over the whole transfer-orbit range"
-    source: FDM.ECC
-    word: 154
-    bits: 32
-    type: float32
-    calibration: {poly: [0, 1]}
   - name: FDM_TA
     description: "True anomaly (0.01 deg per count)"
     source: FDM.TA
