@@ -308,7 +308,7 @@ static void test_spin_axis_from_telemetry(void **s)
     start(&t);
     at_run(&t, 1500.0); /* nutation damped (time constant ~8 min) */
     const double gam = 85.0 * M_PI / 180.0, rh = 6418.0; /* hsa.cone_deg[0], hsa.horizon_km */
-    double sum_b = 0.0, sum_mid = 0.0, sum_dur = 0.0, per_sum = 0.0;
+    double sum_b = 0.0, sum_mid = 0.0, sum_dur = 0.0;
     static double mus[400], rhos[400];
     int n = 0, nh = 0;
     double r_mid[3] = {0, 0, 0}, u_mid[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
@@ -332,7 +332,6 @@ static void test_spin_axis_from_telemetry(void **s)
                 mus[nh] = M_PI * (tout - tin) / per;
                 rhos[nh] = asin(rh / v3_norm(rr3));
             }
-            per_sum += per;
             nh++;
         }
         if (i == 3000) {
