@@ -48,7 +48,7 @@ int main(void)
         double w = run_model(h, 21600.0);
         /* The orbit-only propagator for a day shows what the degree costs per force call. */
         struct fdm_force_model fm = {&h->params->grav, degs[k], degs[k], true, true, true, true,
-                                     h->params->surf, NULL, 0.0};
+                                     h->params->surf,  NULL,    0.0};
         struct fdm_orbit_caches c;
         struct fdm_orbit_load ld = {1500.0, {0, 0, 0}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
         fdm_time_init(&h->epoch, &c.time);

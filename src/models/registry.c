@@ -16,8 +16,8 @@
 static const struct model_def *const models[] = {
     &fdm_model,
     /* AOCS: sensors, control electronics, actuators */
-    &esa_model, &rma_model, &ssa_model, &hsa_model, &ace_model, &toc_model, &ryt_model, &mwa_model, &cps_model,
-    &akm_model,
+    &esa_model, &rma_model, &ssa_model, &hsa_model, &ace_model, &toc_model, &ryt_model, &mwa_model,
+    &cps_model, &akm_model,
     /* EPS, thermal, TC&R, payload */
     &eps_model, &thermal_model, &tcrs_model, &payload_model,
     /* the space link's training faults */

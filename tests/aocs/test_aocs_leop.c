@@ -42,7 +42,7 @@ static void test_early_fire_refused(void **s)
     (void)s;
     struct aocs_t t;
     start(&t);
-    assert_near(at_get(&t, "AKM.APOGEE_PASS"), 1.0, 0.0); /* inside the window before apogee 1 */
+    assert_near(at_get(&t, "AKM.APOGEE_PASS"), 1.0, 0.0);  /* inside the window before apogee 1 */
     assert_int_not_equal(at_cmd(&t, "akm", "fire", 1), 0); /* not armed */
     assert_int_equal(at_cmd(&t, "akm", "apogee", 2), 0);
     assert_int_equal(at_cmd(&t, "akm", "arm", 1), 0);
@@ -318,8 +318,7 @@ static void test_spin_axis_from_telemetry(void **s)
             sum_b += at_get(&t, "SSA.SUN_ANGLE");
             n++;
         }
-        if (i % 25 == 0 && at_get(&t, "HSA.EARTH1") > 0.5 &&
-            at_get(&t, "SSA.SPIN_PERIOD") > 0.0) {
+        if (i % 25 == 0 && at_get(&t, "HSA.EARTH1") > 0.5 && at_get(&t, "SSA.SPIN_PERIOD") > 0.0) {
             double per = at_get(&t, "SSA.SPIN_PERIOD"), tin = at_get(&t, "HSA.T1_IN"),
                    tout = at_get(&t, "HSA.T1_OUT");
             if (tout < tin)

@@ -87,8 +87,8 @@ static void test_damper_major_axis(void **state)
     int rose;
     double th = run_damped(600.0, 800.0, tau, th0, t, &dh, &rose);
     double want = th0 * exp(-(sigma - 1.0) * t / tau);
-    printf("major axis: theta %.4f deg after %.0f s, theory %.4f deg; |dH|/H %.2e\n", th / DEG,
-           t, want / DEG, dh);
+    printf("major axis: theta %.4f deg after %.0f s, theory %.4f deg; |dH|/H %.2e\n", th / DEG, t,
+           want / DEG, dh);
     assert_near(th, want, 0.02 * want);
     /* The damper is internal: the inertial momentum stays. What moves it is rounding in the
      * attitude and rate rebuilt every step (~1e-14 a step over 72,000 steps). */

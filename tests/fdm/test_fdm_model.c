@@ -237,8 +237,8 @@ static void test_tick_output_matches_orbit_propagator(void **state)
     for (long k = 0; k < ticks; k++)
         fdm_h_step(h);
     /* The same force model propagated alone, its last step cut to land on that instant. */
-    struct fdm_force_model fm = {&h->params->grav, 8,    8,   true, true, true,
-                                 true,              h->params->surf, NULL, 0.0};
+    struct fdm_force_model fm = {&h->params->grav, 8,    8,  true, true, true, true,
+                                 h->params->surf,  NULL, 0.0};
     struct fdm_orbit_caches c;
     fdm_time_init(&h->epoch, &c.time);
     fdm_earth_cache_init(&c.earth, 3600);

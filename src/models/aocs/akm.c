@@ -51,7 +51,7 @@ struct akm_state {
     int auth_pass;   /* first pass at which a fire is allowed (0: none authorised) */
     int have_ta;
     double prev_ta_deg;
-    double fire_at_s; /* timed ignition (simulation time), 0: none */
+    double fire_at_s;  /* timed ignition (simulation time), 0: none */
     double isp_factor; /* < 1 with the under-performance anomaly */
     double thrust_n;
 };
@@ -59,8 +59,7 @@ struct akm_state {
 static const cyaml_schema_value_t f64_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
 static const cyaml_schema_field_t pt_fields[] = {
     CYAML_FIELD_FLOAT("t_s", CYAML_FLAG_DEFAULT, struct akm_point, t_s),
-    CYAML_FIELD_FLOAT("thrust_n", CYAML_FLAG_DEFAULT, struct akm_point, thrust_n),
-    CYAML_FIELD_END};
+    CYAML_FIELD_FLOAT("thrust_n", CYAML_FLAG_DEFAULT, struct akm_point, thrust_n), CYAML_FIELD_END};
 static const cyaml_schema_value_t pt_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct akm_point, pt_fields)};
 static const cyaml_schema_field_t akm_fields[] = {
@@ -165,8 +164,8 @@ static double profile_at(const struct akm_params *p, double t)
  * next apogee. */
 static int current_pass(const struct akm_state *st, const struct akm_params *p)
 {
-    int in_window = st->have_ta && st->prev_ta_deg >= 180.0 - p->fire_window_deg &&
-                    st->prev_ta_deg < 180.0;
+    int in_window =
+        st->have_ta && st->prev_ta_deg >= 180.0 - p->fire_window_deg && st->prev_ta_deg < 180.0;
     return st->apogees + in_window;
 }
 
@@ -319,10 +318,9 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
                    st->auth_pass <= 99 && MC_IN(st->have_ta, 0, 1),
                "apogee counters out of range");
     MC_REQUIRE(MC_FINITE(st->burn_t_s) && MC_FINITE(st->left_kg) && st->left_kg >= 0.0 &&
-                   MC_FINITE(st->dir_b) && MC_FINITE(st->prev_ta_deg) &&
-                   MC_FINITE(st->fire_at_s) && st->fire_at_s >= 0.0 &&
-                   MC_FINITE(st->isp_factor) && st->isp_factor >= 0.3 && st->isp_factor <= 1.0 &&
-                   MC_FINITE(st->thrust_n),
+                   MC_FINITE(st->dir_b) && MC_FINITE(st->prev_ta_deg) && MC_FINITE(st->fire_at_s) &&
+                   st->fire_at_s >= 0.0 && MC_FINITE(st->isp_factor) && st->isp_factor >= 0.3 &&
+                   st->isp_factor <= 1.0 && MC_FINITE(st->thrust_n),
                "burn state not finite");
     (void)params;
     return 0;

@@ -1,6 +1,6 @@
 /* The AOCS unit models (docs/models/aocs.md), in the registry's execution order: sensors (ESA,
- * RMA, SSA, HSA), the attitude control electronics (ACE, its transfer-orbit control TOC), then the actuators (RYT, MWA, CPS, AKM)
- * whose outputs the FDM reads on the next tick. */
+ * RMA, SSA, HSA), the attitude control electronics (ACE, its transfer-orbit control TOC), then the
+ * actuators (RYT, MWA, CPS, AKM) whose outputs the FDM reads on the next tick. */
 #ifndef ARTSS_AOCS_MODELS_H
 #define ARTSS_AOCS_MODELS_H
 

@@ -16,10 +16,10 @@
 #include "models/aocs/aocs_util.h"
 
 struct toc_params {
-    double max_width_ms;  /* longest pulse allowed */
-    unsigned max_count;   /* most pulses one manoeuvre may command */
-    double min_period_s;  /* spin periods accepted from the SSA ... */
-    double max_period_s;  /* ... (outside: no valid sun pulse) */
+    double max_width_ms; /* longest pulse allowed */
+    unsigned max_count;  /* most pulses one manoeuvre may command */
+    double min_period_s; /* spin periods accepted from the SSA ... */
+    double max_period_s; /* ... (outside: no valid sun pulse) */
 };
 
 struct toc_io {

@@ -35,8 +35,8 @@ int fdm_atmos_load(const char *path, struct fdm_atmos *a, char *err, size_t errl
         if (!(r > 0.0) || !(sh > 0.0) || !isfinite(r) || !isfinite(sh) || !isfinite(h) ||
             (a->n == 0 && h != 0.0) || (a->n > 0 && !(h > a->h0_km[a->n - 1]))) {
             snprintf(err, errlen,
-                     "%s:%d: bands start at 0 km and rise; density and scale height positive",
-                     path, ln);
+                     "%s:%d: bands start at 0 km and rise; density and scale height positive", path,
+                     ln);
             rc = -1;
             break;
         }

@@ -59,8 +59,7 @@ void fdm_mass_body(const struct fdm_params *p, int set, double liquid_kg, double
                    struct fdm_inertia *o)
 {
     const struct fdm_mass_set *s = &p->mass_sets[set];
-    const struct fdm_inertia *i0 = &s->inertia, *il = &s->propellant_inertia,
-                             *ia = &s->akm_inertia;
+    const struct fdm_inertia *i0 = &s->inertia, *il = &s->propellant_inertia, *ia = &s->akm_inertia;
     o->xx = i0->xx + liquid_kg * il->xx + akm_kg * ia->xx;
     o->yy = i0->yy + liquid_kg * il->yy + akm_kg * ia->yy;
     o->zz = i0->zz + liquid_kg * il->zz + akm_kg * ia->zz;

@@ -382,7 +382,8 @@ static int initial_attitude(struct fdm_state *st, const struct fdm_params *p,
     } else if (kind == FDM_ATT_SPIN_RADEC) {
         /* Spin axis (body, initial spin_axis) along RA/Dec; a body axis across it in the plane
          * of the celestial pole. */
-        double sb[3] = {0, 0, 1}, ra = in->spin_radec_deg[0] * DEG, de = in->spin_radec_deg[1] * DEG;
+        double sb[3] = {0, 0, 1}, ra = in->spin_radec_deg[0] * DEG,
+               de = in->spin_radec_deg[1] * DEG;
         if (v3_norm(in->spin_axis) > 0.0)
             v3_unit(in->spin_axis, sb);
         double si[3] = {cos(de) * cos(ra), cos(de) * sin(ra), sin(de)};
@@ -666,8 +667,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
 
     fdm_att_step(&st->am, &st->geom, &st->att, tq, tm, dt);
     if (st->mass_set >= 0 && p->mass_sets[st->mass_set].damper_tau_s > 0.0)
-        fdm_damper_step(&st->am, &st->geom, &st->att, p->mass_sets[st->mass_set].damper_tau_s,
-                        dt);
+        fdm_damper_step(&st->am, &st->geom, &st->att, p->mass_sets[st->mass_set].damper_tau_s, dt);
     st->t_s = t1;
     write_outputs(st, p, io, ctx->pool, ctx->t_ns,
                   (ctx->t_ns / MODEL_TICK_NS) % FDM_SLOW_TICKS == 0 || mdot > 0.0 ||
@@ -698,7 +698,8 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
         snprintf(why, whylen, "position inside the Earth, propellant or thrust flag out of range");
         return -1;
     }
-    if (st->mass_set < -1 || st->mass_set >= (int)((const struct fdm_params *)params)->n_mass_sets ||
+    if (st->mass_set < -1 ||
+        st->mass_set >= (int)((const struct fdm_params *)params)->n_mass_sets ||
         !isfinite(st->akm_kg) || st->akm_kg < 0.0 || !MC_IN(st->burnout_seen, 0, 1) ||
         !MC_IN(st->deployed_seen, 0, 1) || st->am.nwheels < 0 || st->am.nwheels > FDM_MAX_WHEELS ||
         !mc_finite(&st->am.i_sys[0][0], 9)) {

@@ -1,7 +1,8 @@
 /* Orbit dynamics (paper eq. 1): Cowell propagation in GCRS of central gravity and the Earth's
  * harmonics (evaluated in ITRS), Sun and Moon attraction, solar radiation pressure with the
- * conical Earth shadow, atmospheric drag below 1000 km (fdm_atmos.h) and a thrust acceleration. Integrator: classical 4th-order Runge-Kutta
- * with a fixed step per orbit regime (see fdm_orbit_step_for). */
+ * conical Earth shadow, atmospheric drag below 1000 km (fdm_atmos.h) and a thrust acceleration.
+ * Integrator: classical 4th-order Runge-Kutta with a fixed step per orbit regime (see
+ * fdm_orbit_step_for). */
 #ifndef ARTSS_FDM_ORBIT_H
 #define ARTSS_FDM_ORBIT_H
 

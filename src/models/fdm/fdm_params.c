@@ -165,8 +165,7 @@ const cyaml_schema_field_t fdm_init_fields[] = {
     CYAML_FIELD_SEQUENCE_FIXED("spin_radec_deg", CYAML_FLAG_OPTIONAL, struct fdm_init,
                                spin_radec_deg, &f64_entry, 2),
     CYAML_FIELD_STRING("mass_set", CYAML_FLAG_OPTIONAL, struct fdm_init, mass_set, 0),
-    CYAML_FIELD_FLOAT("akm_propellant_kg", CYAML_FLAG_OPTIONAL, struct fdm_init,
-                      akm_propellant_kg),
+    CYAML_FIELD_FLOAT("akm_propellant_kg", CYAML_FLAG_OPTIONAL, struct fdm_init, akm_propellant_kg),
     CYAML_FIELD_END};
 
 #define BAD(fld, ...)                                                                              \
@@ -304,8 +303,7 @@ int fdm_params_prepare(void *params, const char *data_dir, char *err, size_t err
     for (unsigned i = 0; i < p->n_mass_sets; i++) {
         struct fdm_att_model am;
         if (fdm_mass_model(p, &p->mass_sets[i].inertia, p->mass_sets[i].dry_mass_kg, &am) != 0) {
-            snprintf(err, errlen, "mass_sets[%u]: spin inertia too large for the body inertia",
-                     i);
+            snprintf(err, errlen, "mass_sets[%u]: spin inertia too large for the body inertia", i);
             return -1;
         }
     }

@@ -13,9 +13,9 @@
 #include "models/fdm/fdm_igrf.h"
 #include "models/fdm/fdm_srp.h"
 
-#define FDM_MAX_INPUTS 8
-#define FDM_NAME_LEN   48 /* a pool name and its terminator */
-#define FDM_PATH_LEN   128
+#define FDM_MAX_INPUTS    8
+#define FDM_NAME_LEN      48 /* a pool name and its terminator */
+#define FDM_PATH_LEN      128
 #define FDM_MAX_MASS_SETS 4
 #define FDM_SET_NAME_LEN  24
 
@@ -126,9 +126,9 @@ struct fdm_init {
     double w_body_dps[3];
     double wheel_rpm[FDM_MAX_WHEELS];
     unsigned n_wheel_rpm;
-    double spin_radec_deg[2]; /* attitude spin_radec: the spin axis's right ascension and
-                                 declination (GCRS); the body's ref axis then lies in the plane of
-                                 the spin axis and the celestial pole */
+    double spin_radec_deg[2];        /* attitude spin_radec: the spin axis's right ascension and
+                                        declination (GCRS); the body's ref axis then lies in the plane of
+                                        the spin axis and the celestial pole */
     char mass_set[FDM_SET_NAME_LEN]; /* "" = the fixed inertia of the fdm section */
     double akm_propellant_kg;        /* AKM grain at the start (mass sets only) */
 };
