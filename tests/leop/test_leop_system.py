@@ -1,8 +1,8 @@
 """System tests of the launch and early orbit phase on the real artss, headless: the nominal
 procedure (procedures/leop/nominal.evt) and the contingency procedures pass on
 data/scenarios/leop.yaml; two runs of it give
-the same telemetry byte for byte; a run restored from a snapshot taken in the spinning transfer
-orbit continues exactly as the uninterrupted one; an AKM fire before the authorised apogee is
+the same telemetry byte for byte; runs restored from snapshots taken in the spinning transfer
+orbit and in the middle of the AKM burn continue exactly as the uninterrupted ones; an AKM fire before the authorised apogee is
 accepted by the telecommand chain but not executed by the motor, and logged."""
 import os
 import shutil
@@ -75,6 +75,38 @@ class LeopSystem(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         a, b = self.tm(a_db, 3000 * 10**9), self.tm(b_db)
         self.assertGreaterEqual(len(a), 299)
+        self.assertEqual(a, b)
+
+    def test_restore_during_the_akm_burn(self):
+        # Near apogee (tests/aocs/gto_apogee.yaml): saved 30 s into the burn, restored, the rest
+        # of the burn, burn-out, the mass-set switch and the coast after it identical.
+        scen = os.path.join(ROOT, "tests/aocs/gto_apogee.yaml")
+        snap = self.path("burn.snap")
+        a_db, b_db = self.path("a.db"), self.path("b.db")
+        ev_a = self.write("a.evt", """T+1 tc ACE_POWER OFF
++1 tc AKM_APOGEE 1
++1 tc TC_ARM 352
+tc AKM_ARM ARMED
+wait until FDM.TA > 179.92 timeout 900
+tc TC_ARM 354
+tc AKM_FIRE
+wait until AKM.STATE == 2 timeout 2
++30 save %s
+""" % snap)
+        r = run_batch("--scenario", scen, "--events", ev_a, "--until", "900", "--record", a_db,
+                      timeout=600)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        ev_b = self.write("b.evt", "restore %s\nexpect AKM.STATE == 2\n"
+                          "wait until AKM.STATE == 3 timeout 60\n"
+                          "expect FDM.MASS_SET == 1 within 1\n" % snap)
+        r = run_batch("--scenario", scen, "--events", ev_b, "--until", "900", "--record", b_db,
+                      timeout=600)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        con = sqlite3.connect(b_db)
+        t0 = con.execute("SELECT MIN(t_ns) FROM tm").fetchone()[0]
+        con.close()
+        a, b = self.tm(a_db, t0 - 1), self.tm(b_db)
+        self.assertGreaterEqual(len(a), 50)
         self.assertEqual(a, b)
 
     def test_early_fire_refused_and_logged(self):
