@@ -1,9 +1,10 @@
 # Launch and early orbit phase (docs/leop.md): the artss-geo spacecraft just separated from an
 # Ariane-class launcher in a standard geostationary transfer orbit from Kourou (200 x 35786 km,
 # 7 deg, perigee argument 178 deg so that apogee falls at the equator), spinning at 50 rpm about
-# its pitch axis (the major axis while stowed), arrays stowed, AKM loaded, the spin axis already
-# in the AKM firing attitude. Target slot: 116 deg E (procedures/leop/nominal.evt checks the
-# orbit the AKM leaves).
+# its pitch axis (the major axis while stowed), arrays stowed, AKM loaded, the spin axis 0.4 deg
+# north of the AKM firing attitude (the launcher's pointing error, which the nominal procedure
+# trims by precession). Target slot: 116 deg E (procedures/leop/nominal.evt checks the orbit the
+# AKM leaves).
 name: leop
 description: GTO injection to near-synchronous orbit, target slot 116 deg E, June 2027
 spacecraft: artss-geo
@@ -26,9 +27,10 @@ initial:
     raan_deg: 300.0
     aop_deg: 178.0
     ta_deg: 10.0              # just after injection
-    attitude: spin_radec      # spin axis (body pitch) at the AKM firing attitude: the direction
-    spin_axis: [0.0, 1.0, 0.0] # of the velocity change from the apogee velocity to a circular
-    spin_radec_deg: [27.705, -7.578] # equatorial one (28.047, -7.443 of date, precessed to GCRS)
+    attitude: spin_radec      # spin axis (body pitch) 0.4 deg north of the AKM firing attitude
+    spin_axis: [0.0, 1.0, 0.0] # RA 27.705, Dec -7.578 (GCRS): the direction of the velocity
+    spin_radec_deg: [27.705, -7.178] # change from the apogee velocity to a circular equatorial
+                              # one (28.047, -7.443 of date)
     spin_rpm: 50.0
     wheel_rpm: [0.0, 0.0]
     mass_set: transfer
