@@ -51,7 +51,7 @@ struct rec {
     char (*names)[POOL_NAME_MAX];
     char (*units)[POOL_UNIT_MAX];
     char (*rules)[48];
-    char meta[6][1200];
+    char meta[7][1200];
 
     struct rec_item *items;
     struct rec_bucket buckets[16];
@@ -61,6 +61,7 @@ struct rec {
     struct rec_journal j;
     /* Simulation thread only. */
     uint64_t tm_after, tm_count;
+    bool framed; /* ccsds profile: the units are TM frames behind their marker */
     _Alignas(64) _Atomic uint64_t waits, wait_ns; /* ticks that waited for the writer */
     /* Writer only, read by status. */
     _Alignas(64) _Atomic uint64_t written_samples, written_packets, written_events, rows;
@@ -98,6 +99,9 @@ static void wait_room(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *d
     atomic_fetch_add(&r->wait_ns, (uint64_t)(mono_ns() - t0));
 }
 
+/* One TM unit into the packet ring, as the TCP TM port sends it: a packet as it is; in the ccsds
+ * profile a frame behind its sync marker, randomised when the profile says (lk_link_wrap, the
+ * function the port itself uses), so that replay serves the stream the ground received. */
 static void push_packet(void *ctx, const uint8_t *p, size_t n)
 {
     struct rec *r = ctx;
@@ -109,8 +113,12 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
     struct rec_jpacket *slot = &r->j.packets[head % h->p_cap];
     slot->t_ns = r->sim->core->t_ns;
     slot->seq = ++r->tm_count;
-    slot->len = (uint32_t)(n < TMS_PKT_MAX ? n : TMS_PKT_MAX);
-    memcpy(slot->data, p, slot->len);
+    if (r->framed && n <= LK_TMF_MAX) {
+        slot->len = (uint32_t)lk_link_wrap(&r->sim->core->tms->link.prof, p, n, slot->data);
+    } else {
+        slot->len = (uint32_t)(n < REC_UNIT_MAX ? n : REC_UNIT_MAX);
+        memcpy(slot->data, p, slot->len);
+    }
     atomic_store_explicit(&h->p_head, head + 1, memory_order_release);
 }
 
@@ -191,10 +199,11 @@ void rec_tick(struct rec *r, const struct sim_core *c)
         }
         atomic_store_explicit(&h->s_head, head, memory_order_release);
     }
-    if (c->tms != NULL && c->tms->next_seq != r->tm_after) {
-        uint64_t lost = 0;
+    uint64_t lost = 0;
+    if (c->tms != NULL && r->framed && c->tms->next_fseq != r->tm_after)
+        r->tm_after = tms_read_frames(c->tms, r->tm_after, &lost, push_packet, r);
+    else if (c->tms != NULL && !r->framed && c->tms->next_seq != r->tm_after)
         r->tm_after = tms_read(c->tms, r->tm_after, &lost, push_packet, r);
-    }
 }
 
 /* ---- the writer thread ---- */
@@ -305,9 +314,9 @@ static void *writer_main(void *arg)
 /* Creates the database with the recording's meta and params (before the writer starts). */
 static int create_store(struct rec *r, char *err, size_t errlen)
 {
-    const char *meta[2 * 6 + 1] = {"spacecraft", r->meta[0], "scenario", r->meta[1], "epoch_utc",
+    const char *meta[2 * 7 + 1] = {"spacecraft", r->meta[0], "scenario", r->meta[1], "epoch_utc",
                                    r->meta[2],   "format",   r->meta[3], "profile",  r->meta[4],
-                                   "tm_unit",    r->meta[5], NULL};
+                                   "tm_unit",    r->meta[5], "link",     r->meta[6], NULL};
     struct rec_param_info *pi = calloc((size_t)r->nids + 1, sizeof(*pi));
     if (pi == NULL) {
         snprintf(err, errlen, "record: out of memory");
@@ -417,11 +426,23 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
     snprintf(r->meta[3], sizeof(r->meta[3]), "%s", REC_FORMAT);
     snprintf(r->meta[4], sizeof(r->meta[4]), "%s%s%s", profile->name,
              profile->path[0] != '\0' ? " " : "", profile->path);
-    /* What the TM port sends, one unit per row of tm (docs/operations.md, "Replay"). */
-    snprintf(r->meta[5], sizeof(r->meta[5]), "ccsds-space-packet");
-    /* The TM packets from now on, not those already in the link's ring. */
+    /* What the TCP TM port sends, one unit per row of tm (docs/operations.md, "Replay"), and
+     * the link profile that made them. */
+    const struct lk_profile *lp = c->tms != NULL ? &c->tms->link.prof : NULL;
+    r->framed = lp != NULL && lp->kind == LK_PROFILE_CCSDS;
+    snprintf(r->meta[5], sizeof(r->meta[5]), "%s",
+             r->framed ? "ccsds-tm-frame-asm" : "ccsds-space-packet");
+    if (r->framed)
+        snprintf(r->meta[6], sizeof(r->meta[6]),
+                 "ccsds %s frame_length %u ocf %s fecf %s randomise %s", lp->path,
+                 (unsigned)lp->tm_frame_len, lp->tm_ocf ? "true" : "false",
+                 lp->tm_fecf ? "true" : "false", lp->tm_randomise ? "true" : "false");
+    else
+        snprintf(r->meta[6], sizeof(r->meta[6]), "packet%s%s",
+                 lp != NULL && lp->path[0] != '\0' ? " " : "", lp != NULL ? lp->path : "");
+    /* The TM units from now on, not those already in the link's ring. */
     if (c->tms != NULL)
-        r->tm_after = c->tms->next_seq;
+        r->tm_after = r->framed ? c->tms->next_fseq : c->tms->next_seq;
     if (rec_journal_create(&r->j, path, n, err, errlen) != 0)
         goto fail;
     if (create_store(r, err, errlen) != 0) {

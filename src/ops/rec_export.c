@@ -45,7 +45,7 @@ sqlite3 *rec_open_read(const char *path, char *err, size_t errlen)
     return db;
 }
 
-static char *meta(sqlite3 *db, const char *key, char *buf, size_t len)
+char *rec_meta(sqlite3 *db, const char *key, char *buf, size_t len)
 {
     sqlite3_stmt *q;
     buf[0] = '\0';
@@ -201,8 +201,8 @@ int rec_export_csv(const struct rec_csv_opts *o, FILE *out, char *err, size_t er
     char ebuf[64];
     struct simtime_epoch ep, *epp = NULL;
     char why[100];
-    if (simtime_parse_utc(meta(db, "epoch_utc", ebuf, sizeof(ebuf)), 0.0, &ep, why, sizeof(why)) ==
-        0)
+    if (simtime_parse_utc(rec_meta(db, "epoch_utc", ebuf, sizeof(ebuf)), 0.0, &ep, why,
+                          sizeof(why)) == 0)
         epp = &ep;
     fprintf(out, "t_s,utc");
     for (int i = 0; i < n; i++) {
@@ -330,8 +330,20 @@ int rec_export_tm(const char *path, enum rec_tm_format fmt, int64_t from_ns, int
     sqlite3 *db = rec_open_read(path, err, errlen);
     if (db == NULL)
         return -1;
-    char ebuf[64];
-    int64_t base = epoch_unix_ns(meta(db, "epoch_utc", ebuf, sizeof(ebuf)));
+    char ebuf[64], ubuf[64];
+    int64_t base = epoch_unix_ns(rec_meta(db, "epoch_utc", ebuf, sizeof(ebuf)));
+    /* pcapng names Wireshark's CCSDS dissector, which reads space packets: a recording of TM
+     * frames (ccsds link profile) is the CCSDS stream (--ccsds) that artss-tmdump --link reads. */
+    const char *unit = rec_meta(db, "tm_unit", ubuf, sizeof(ubuf));
+    if (fmt == REC_TM_PCAPNG && strcmp(unit, "ccsds-space-packet") != 0) {
+        snprintf(err, errlen,
+                 "%s: --pcapng exports space packets, but this recording holds TM units '%s' "
+                 "(link profile ccsds): export them with --ccsds and read them with "
+                 "artss-tmdump --link",
+                 path, unit);
+        sqlite3_close(db);
+        return -1;
+    }
     sqlite3_stmt *q;
     if (sqlite3_prepare_v2(db,
                            "SELECT t_ns, data FROM tm WHERE t_ns >= ? AND t_ns <= ? ORDER BY seq",

@@ -29,5 +29,7 @@ int rec_export_tm(const char *db, enum rec_tm_format fmt, int64_t from_ns, int64
 /* Opens a recording read-only and checks its format; says on stderr when a journal of a crashed
  * recording holds data the database does not have yet. Returns NULL with the reason. */
 sqlite3 *rec_open_read(const char *path, char *err, size_t errlen);
+/* The meta value of KEY into buf ("" when it has none); returns buf. */
+char *rec_meta(sqlite3 *db, const char *key, char *buf, size_t len);
 
 #endif

@@ -14,11 +14,14 @@
 #include "tmtc/tms.h"
 
 #define REC_JMAGIC   "ARTSSJNL"
-#define REC_JVERSION 1u
+#define REC_JVERSION 2u /* 2: units up to REC_UNIT_MAX (TM frames behind their marker) */
 #define REC_SAMPLES                                                                                \
     (1u << 18) /* 6 MB: about 46 s of every entry of the default pool at its rate                  \
                 */
 #define REC_PACKETS 1024u
+/* The longest TM unit the link sends: a minor frame packet, or in the ccsds profile the attached
+ * sync marker and a longest TM transfer frame (what the TCP port sends per frame). */
+#define REC_UNIT_MAX (LK_ASM_LEN + LK_TMF_MAX)
 
 struct rec_jsample {
     int64_t t_ns;
@@ -31,7 +34,7 @@ struct rec_jpacket {
     int64_t t_ns;
     uint64_t seq;
     uint32_t len;
-    uint8_t data[TMS_PKT_MAX];
+    uint8_t data[REC_UNIT_MAX];
 };
 
 /* At the start of the file; the rings follow at the offsets given. */

@@ -60,7 +60,7 @@ static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns,
     }
     for (uint64_t i = atomic_load(&h->p_dur); rc == 0 && i != atomic_load(&h->p_head); i++) {
         const struct rec_jpacket *p = &j->packets[i % h->p_cap];
-        if (p->len > TMS_PKT_MAX) {
+        if (p->len > REC_UNIT_MAX) {
             snprintf(err, errlen, "journal packet %llu is %u bytes long", (unsigned long long)i,
                      p->len);
             rc = -2;

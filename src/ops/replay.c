@@ -148,6 +148,12 @@ int replay_run(const struct replay_opts *o)
     double t_first = (double)sqlite3_column_int64(cnt, 1) * 1e-9;
     double t_last = (double)sqlite3_column_int64(cnt, 2) * 1e-9;
     sqlite3_finalize(cnt);
+    /* The units as the TM port sent them: packets, or frames behind their marker (meta). */
+    char ubuf[64];
+    const char *units =
+        strcmp(rec_meta(db, "tm_unit", ubuf, sizeof(ubuf)), "ccsds-tm-frame-asm") == 0
+            ? "TM frames"
+            : "TM packets";
     struct rserver s = {.lfd = -1};
     uint16_t bound = 0;
     s.lfd = io_listen_tcp(o->host, o->port, &bound, err, sizeof(err));
@@ -157,9 +163,9 @@ int replay_run(const struct replay_opts *o)
         sqlite3_close(db);
         return 1;
     }
-    printf("artss replay: %s: %ld TM packets from t=%.3f s to t=%.3f s\n"
+    printf("artss replay: %s: %ld %s from t=%.3f s to t=%.3f s\n"
            "  telemetry      %s:%u   (waiting for the first ground station)\n",
-           o->db, total, t_first, t_last, o->host, bound);
+           o->db, total, units, t_first, t_last, o->host, bound);
     if (o->speed > 0)
         printf("  speed          %gx\n", o->speed);
     else
@@ -188,7 +194,7 @@ int replay_run(const struct replay_opts *o)
         if (pending)
             serve(&s, mono_ns() + 20000000);
     }
-    printf("artss replay: sent %ld of %ld TM packets%s\n", sent, total,
+    printf("artss replay: sent %ld of %ld %s%s\n", sent, total, units,
            s.n == 0 && sent < total ? " (every ground station left)" : "");
     for (int i = s.n - 1; i >= 0; i--) {
         shutdown(s.c[i].fd, SHUT_WR);

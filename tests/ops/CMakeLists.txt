@@ -10,3 +10,7 @@ set_tests_properties(system_ops PROPERTIES LABELS "system;ops" ENVIRONMENT "${_e
 add_test(NAME system_rec COMMAND ${PYTHON3} -m unittest -v test_rec_system
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_rec PROPERTIES LABELS "system;ops" ENVIRONMENT "${_env}" TIMEOUT 300)
+add_test(NAME system_rec_link COMMAND ${PYTHON3} -m unittest -v test_rec_link
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_rec_link PROPERTIES LABELS "system;ops" ENVIRONMENT "${_env}"
+                     TIMEOUT 300)
