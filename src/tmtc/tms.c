@@ -260,12 +260,21 @@ static void take_anomalies(struct tms *t, const struct sim_core *c)
         if (t->anom[i] < 0)
             continue;
         double v = pool_get(&c->pool, t->anom[i]);
+        if (v < t->anom_taken[i]) {
+            /* A restore took the model's totals back (what was taken is link state, not
+             * saved): count from the restored total, or injections after the restore would be
+             * ignored until the total passed the old one. */
+            t->anom_taken[i] = v;
+            continue;
+        }
         if (!(v > t->anom_taken[i]))
             continue;
         double more = v - t->anom_taken[i];
         t->anom_taken[i] = v;
         if (i < 3) {
-            *counts[i] += (uint32_t)more;
+            /* At most what the counter can still take (a total is a whole number, validated). */
+            double room = (double)(UINT32_MAX - *counts[i]);
+            *counts[i] += (uint32_t)(more < room ? more : room);
         } else {
             t->link.farm.lockout = true;
             t->link.farm.state = LK_FARM_LOCKOUT;

@@ -4,11 +4,16 @@ without a recomputed checksum, truncations and extensions. Every one is refused 
 simulation untouched, the good snapshot still restores, and telecommands still run."""
 import os
 import random
+import re
 import struct
+import subprocess
 import tempfile
+import time
 import unittest
 
-from hostile import Artss, crashed, record
+from hostile import BUILD, DATA, Artss, crashed, record
+
+TMDUMP = os.path.join(BUILD, "artss-tmdump")
 
 HDR = struct.Struct("<8sII64s64sQQQq")  # ops/snap.c struct snap_header
 
@@ -106,6 +111,99 @@ class SnapshotHostile(unittest.TestCase):
         r = self.c.cmd("restore len.snap")
         self.assertIn("announces", r.error)
         self.assertNotIn("layout", r.error.split("announces")[0])
+
+
+class SnapshotLink(unittest.TestCase):
+    """The ccsds link profile (issue 13) under save and restore: what is saved of the link (the
+    training faults of the model `link`) is checked like every model's state, what is not (the
+    link's own counters, docs/operations.md) stays consistent with what was restored."""
+
+    def setUp(self):
+        # One instance each: the faults a test asks for stay pending in the link.
+        self.files = tempfile.mkdtemp(prefix="artss-snaplink-")
+        self.sim = Artss("--files", self.files, scenario="ccsds")
+        self.c = self.sim.client()
+
+    def tearDown(self):
+        self.c.close()
+        self.sim.stop()
+
+    def save(self, name):
+        self.c.ok("save " + name)
+        with open(os.path.join(self.files, name), "rb") as f:
+            return f.read()
+
+    def wait_sim(self, seconds):
+        t = self.c.value("SIM.TIME")
+        while self.c.value("SIM.TIME") < t + seconds:
+            time.sleep(0.05)
+
+    def test_round_trip_is_bit_exact(self):
+        self.c.ok("speed 20")
+        self.c.cmd("continue")
+        self.wait_sim(10)
+        self.c.ok("pause")
+        a = self.save("rt_a.snap")
+        self.c.ok("restore rt_a.snap")
+        self.assertEqual(self.save("rt_b.snap"), a)
+        self.c.ok("continue")
+
+    def test_crafted_link_fault_totals_refused(self):
+        self.c.ok("speed 20")
+        for name, n in (("tm_frame_loss", 777), ("tm_frame_corrupt", 555), ("tc_frame_loss", 333)):
+            self.c.ok("anomaly inject link.%s frames=%d" % (name, n))
+        self.wait_sim(1)
+        self.c.ok("pause")
+        good = self.save("lk_good.snap")
+        head, payload = good[:HDR.size], good[HDR.size:]
+        totals = struct.pack("<4d", 777, 555, 333, 0)  # struct lnk_state in the model arena
+        self.assertEqual(payload.count(totals), 1)
+        at = payload.index(totals)
+        cases = [(float("nan"), "tm_frame_loss"), (-1.0, "tm_frame_loss"), (0.5, "tm_frame_loss"),
+                 (1e300, "tm_frame_loss")]
+        for i, (v, field) in enumerate(cases):
+            bad = payload[:at] + struct.pack("<d", v) + payload[at + 8:]
+            path = os.path.join(self.files, "lk%d.snap" % i)
+            with open(path, "wb") as f:
+                f.write(with_checksum(head, bad))
+            before = self.save("lk_before.snap")
+            r = self.c.cmd("restore lk%d.snap" % i)
+            self.assertFalse(r.ok, "total %r accepted" % v)
+            self.assertTrue(r.error.startswith("restore: "), r.error)
+            self.assertIn("model link", r.error)
+            self.assertIn(field, r.error)
+            # Untouched: the state is what it was before, byte for byte.
+            self.assertEqual(self.save("lk_after.snap"), before)
+        self.c.ok("restore lk_good.snap")
+        self.c.ok("anomaly clear link.tm_frame_loss")
+        self.c.ok("continue")
+        record("snapshot", "crafted link fault totals", inputs=len(cases),
+               crashes=crashed(self.sim))
+
+    def test_link_fault_after_restore_to_before_one(self):
+        """A restore to before a frame-loss injection, then a new one: the new one takes effect
+        (the link counted what it took from the model's total; the total went back)."""
+        self.c.ok("speed 20")
+        self.c.cmd("continue")
+        self.wait_sim(1)
+        self.save("lf0.snap")
+        self.c.ok("anomaly inject link.tm_frame_loss frames=5")
+        self.wait_sim(5)
+        self.c.ok("restore lf0.snap")
+        self.wait_sim(1)
+        g = subprocess.Popen([TMDUMP, "--connect", "127.0.0.1:%d" % self.sim.tm_port, "--link",
+                              "ccsds", "--quiet", "--count", "60", "--data-dir", DATA],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            self.wait_sim(4)
+            self.c.ok("anomaly inject link.tm_frame_loss frames=3")
+            out, err = g.communicate(timeout=120)
+        finally:
+            if g.poll() is None:
+                g.kill()
+        m = re.search(r"frames: \d+ \(\d+ idle\), bad (\d+), missing (\d+)", out)
+        self.assertIsNotNone(m, out + err)
+        self.assertEqual((int(m.group(1)), int(m.group(2))), (0, 3), out)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,15 @@
 /* The space link's training faults (see lnk_model.h). */
 #include "models/link/lnk_model.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "kernel/model_check.h"
+
+/* Totals a snapshot may hold: whole numbers, at most a thousand frames per injection for far
+ * longer than any session, and exact in a double. */
+#define LNK_TOTAL_MAX 1e12
 
 static const char *const pool_names[LNK_NFAULTS] = {"LINK.ANOM_TM_LOSS", "LINK.ANOM_TM_CORRUPT",
                                                     "LINK.ANOM_TC_LOSS", "LINK.ANOM_LOCKOUT"};
@@ -60,6 +67,20 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     return 0;
 }
 
+/* A snapshot's state (kernel/model.h state_ok): every total a whole number of faults in range,
+ * since the TM/TC service takes what a total grew by as a count of frames to lose. */
+static int state_ok(const void *state, const void *params, char *why, size_t whylen)
+{
+    (void)params;
+    const struct lnk_state *st = state;
+    for (int i = 0; i < LNK_NFAULTS; i++)
+        MC_REQUIRE(isfinite(st->total[i]) && st->total[i] >= 0.0 && st->total[i] <= LNK_TOTAL_MAX &&
+                       st->total[i] == floor(st->total[i]),
+                   "%s total %g is not a whole number of faults from 0 to %g", anomalies[i].name,
+                   st->total[i], LNK_TOTAL_MAX);
+    return 0;
+}
+
 const struct model_def link_model = {
     .name = "link",
     .title = "space link faults for training: lost or damaged frames, FARM lockout",
@@ -72,4 +93,5 @@ const struct model_def link_model = {
     .anomalies = anomalies,
     .nanomalies = 4,
     .anomaly = anomaly,
+    .state_ok = state_ok,
 };
