@@ -184,6 +184,10 @@ int con_api_callback(struct lws *wsi, enum lws_callback_reasons reason, void *us
             return 0; /* wait for the body */
         return api_request(srv, wsi, h, false);
     case LWS_CALLBACK_HTTP_BODY:
+        /* An empty body (Content-Length: 0, as a logout sends) comes as in == NULL, len == 0:
+         * memcpy from NULL is undefined even for no bytes (the sanitizer build aborted here). */
+        if (len == 0)
+            return 0;
         if (h->blen + len >= sizeof(h->body))
             h->too_big = true;
         else {

@@ -556,7 +556,7 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         }
         if (w->inlen + len > CON_IN_MAX)
             w->in_overflow = true;
-        else {
+        else if (len > 0) { /* an empty frame may come with in == NULL */
             memcpy(w->in + w->inlen, in, len);
             w->inlen += len;
         }

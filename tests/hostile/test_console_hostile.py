@@ -81,6 +81,27 @@ class ConsoleHostile(unittest.TestCase):
         self.assertEqual(acc0, acc1)
         record("console", "logged-out WebSocket", inputs=50, crashes=crashed(self.sim))
 
+    def test_empty_bodies_and_messages(self):
+        """An empty POST body (Content-Length: 0) and an empty WebSocket message: answered, and
+        the server lives (in the sanitizer build an empty logout body aborted artss: a memcpy
+        from the NULL libwebsockets passes for no data)."""
+        code, _, _ = http(self.port, "POST", "/api/login", "")
+        self.assertEqual(code, 400)
+        code, _, _ = http(self.port, "POST", "/api/logout", "")
+        self.assertEqual(code, 200)
+        code, sid, _ = login(self.port, "ops", "ops-password-1")
+        ws = WebSocket(self.port, sid)
+        ws.wait_for("hello")
+        ws.send("")
+        ws.send("cmd 7 get TC.ACC_COUNT")
+        while True:
+            m = ws.recv()
+            if m["t"] == "reply" and m["id"] == 7:
+                break
+        ws.close()
+        self.assertTrue(self.sim.alive())
+        record("console", "empty bodies and messages", inputs=3, crashes=crashed(self.sim))
+
     def test_300_commands_300_replies(self):
         """Defect 8: 300 commands back to back: every one gets its reply, in order."""
         code, sid, _ = login(self.port, "ops", "ops-password-1")
