@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "kernel/simtime.h"
+#include "link/lk_demux.h"
 #include "ops/rec_export.h"
 #include "ops/rec_store.h"
 
@@ -310,6 +311,46 @@ static void pcapng_packet(FILE *f, int64_t unix_ns, const void *data, size_t len
     put32(f, total);
 }
 
+/* Rebuilding the space packets of a frame recording for pcapng. */
+struct pcap_demux {
+    struct lk_profile prof;
+    struct lk_demux dm;
+    FILE *out;
+    int64_t base, t_ns;
+    long *count;
+};
+
+static void demux_packet(void *ctx, unsigned vcid, const uint8_t *pkt, size_t n)
+{
+    (void)vcid;
+    struct pcap_demux *pd = ctx;
+    pcapng_packet(pd->out, pd->base + pd->t_ns, pkt, n);
+    (*pd->count)++;
+}
+
+static bool flag(const char *w, bool *v)
+{
+    *v = strcmp(w, "true") == 0;
+    return *v || strcmp(w, "false") == 0;
+}
+
+/* The TM frame settings the recorder wrote into meta 'link' (rec.c). */
+static int link_profile(const char *text, struct lk_profile *p)
+{
+    unsigned scid, len;
+    char ocf[8], fecf[8], rnd[8];
+    lk_profile_default(p);
+    p->kind = LK_PROFILE_CCSDS;
+    if (sscanf(text, "ccsds scid %u frame_length %u ocf %7s fecf %7s randomise %7s", &scid, &len,
+               ocf, fecf, rnd) != 5 ||
+        scid > 1023 || len < LK_TMF_MIN || len > LK_TMF_MAX || !flag(ocf, &p->tm_ocf) ||
+        !flag(fecf, &p->tm_fecf) || !flag(rnd, &p->tm_randomise))
+        return -1;
+    p->scid = (uint16_t)scid;
+    p->tm_frame_len = (uint16_t)len;
+    return 0;
+}
+
 /* The epoch ("2027-03-15T00:00:00.000Z") in ns of Unix time (UTC, leap seconds not counted). */
 static int64_t epoch_unix_ns(const char *iso)
 {
@@ -332,15 +373,29 @@ int rec_export_tm(const char *path, enum rec_tm_format fmt, int64_t from_ns, int
         return -1;
     char ebuf[64], ubuf[64];
     int64_t base = epoch_unix_ns(rec_meta(db, "epoch_utc", ebuf, sizeof(ebuf)));
-    /* pcapng names Wireshark's CCSDS dissector, which reads space packets: a recording of TM
-     * frames (ccsds link profile) is the CCSDS stream (--ccsds) that artss-tmdump --link reads. */
+    /* pcapng names Wireshark's CCSDS dissector, which reads space packets: from a recording of
+     * TM frames (ccsds link profile) the packets are rebuilt as the ground rebuilds them. */
     const char *unit = rec_meta(db, "tm_unit", ubuf, sizeof(ubuf));
-    if (fmt == REC_TM_PCAPNG && strcmp(unit, "ccsds-space-packet") != 0) {
-        snprintf(err, errlen,
-                 "%s: --pcapng exports space packets, but this recording holds TM units '%s' "
-                 "(link profile ccsds): export them with --ccsds and read them with "
-                 "artss-tmdump --link",
-                 path, unit);
+    struct pcap_demux *pd = NULL;
+    if (fmt == REC_TM_PCAPNG && strcmp(unit, "ccsds-tm-frame-asm") == 0) {
+        char lbuf[1400];
+        pd = calloc(1, sizeof(*pd));
+        if (pd == NULL || link_profile(rec_meta(db, "link", lbuf, sizeof(lbuf)), &pd->prof) != 0) {
+            snprintf(err, errlen, "%s: %s", path,
+                     pd == NULL ? "out of memory"
+                                : "meta 'link' does not describe the TM frames (expected "
+                                  "'ccsds scid N frame_length N ocf B fecf B randomise B ...')");
+            free(pd);
+            sqlite3_close(db);
+            return -1;
+        }
+        pd->out = out;
+        pd->base = base;
+        pd->count = count;
+        lk_demux_init(&pd->dm, &pd->prof, demux_packet, NULL, pd);
+    } else if (unit[0] != '\0' && strcmp(unit, "ccsds-space-packet") != 0 &&
+               strcmp(unit, "ccsds-tm-frame-asm") != 0) {
+        snprintf(err, errlen, "%s: TM unit '%s' is not one this version knows", path, unit);
         sqlite3_close(db);
         return -1;
     }
@@ -360,12 +415,18 @@ int rec_export_tm(const char *path, enum rec_tm_format fmt, int64_t from_ns, int
     while ((step = sqlite3_step(q)) == SQLITE_ROW) {
         const void *d = sqlite3_column_blob(q, 1);
         size_t len = (size_t)sqlite3_column_bytes(q, 1);
+        if (pd != NULL) { /* the packets this frame completes, at the frame's time */
+            pd->t_ns = sqlite3_column_int64(q, 0);
+            lk_demux_stream(&pd->dm, d, len);
+            continue;
+        }
         if (fmt == REC_TM_PCAPNG)
             pcapng_packet(out, base + sqlite3_column_int64(q, 0), d, len);
         else
             fwrite(d, 1, len, out);
         (*count)++;
     }
+    free(pd);
     int rc = step == SQLITE_DONE && !ferror(out) ? 0 : -1;
     if (rc != 0)
         snprintf(err, errlen, "%s: %s", path,

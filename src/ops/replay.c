@@ -13,6 +13,7 @@
 
 #include "ops/rec_export.h"
 #include "ops/replay.h"
+#include "util/exitcode.h"
 #include "util/ioloop.h"
 #include "util/strbuf.h"
 
@@ -124,7 +125,7 @@ int replay_run(const struct replay_opts *o)
     sqlite3 *db = rec_open_read(o->db, err, sizeof(err));
     if (db == NULL) {
         fprintf(stderr, "artss replay: %s\n", err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     sqlite3_stmt *q = NULL, *cnt = NULL;
     const char *range = "FROM tm WHERE t_ns >= ?1 AND t_ns <= ?2";
@@ -137,7 +138,7 @@ int replay_run(const struct replay_opts *o)
         fprintf(stderr, "artss replay: %s: %s\n", o->db, sqlite3_errmsg(db));
         sqlite3_finalize(q);
         sqlite3_close(db);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     sqlite3_bind_int64(q, 1, o->from_ns);
     sqlite3_bind_int64(q, 2, o->to_ns);
@@ -161,7 +162,7 @@ int replay_run(const struct replay_opts *o)
         fprintf(stderr, "artss replay: %s\n", err);
         sqlite3_finalize(q);
         sqlite3_close(db);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     printf("artss replay: %s: %ld %s from t=%.3f s to t=%.3f s\n"
            "  telemetry      %s:%u   (waiting for the first ground station)\n",
@@ -203,5 +204,5 @@ int replay_run(const struct replay_opts *o)
     close(s.lfd);
     sqlite3_finalize(q);
     sqlite3_close(db);
-    return step == SQLITE_ROW || step == SQLITE_DONE ? 0 : 1;
+    return step == SQLITE_ROW || step == SQLITE_DONE ? ARTSS_EXIT_OK : ARTSS_EXIT_TROUBLE;
 }

@@ -7,6 +7,7 @@ must name the unit and the link. Everything over real sockets."""
 import os
 import shutil
 import socket
+import struct
 import sqlite3
 import subprocess
 import sys
@@ -17,6 +18,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
 from artss_harness import ARTSS, BUILD, DATA, Artss  # noqa: E402
+from ccsds_ground import Deframer  # noqa: E402
 
 TMDUMP = os.path.join(BUILD, "artss-tmdump")
 ASM = bytes.fromhex("1ACFFC1D")
@@ -176,12 +178,44 @@ class RecordingByLink(unittest.TestCase):
         d = subprocess.run([TMDUMP, "--file", raw, "--quiet", "--data-dir", self.data,
                             "--link", "rtest"], capture_output=True, text=True, timeout=60)
         self.assertEqual(d.returncode, 0, d.stdout + d.stderr)
-        # Wireshark's CCSDS dissector reads space packets, not frames: refused, saying so.
-        r = subprocess.run([ARTSS, "export", db, "--pcapng", "-o",
-                            os.path.join(self.dir, "tm.pcapng")], capture_output=True, text=True)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--ccsds", r.stderr)
+        # pcapng: the space packets the frames carry, as an independent deframer (written
+        # from the CCSDS standards, tests/system/ccsds_ground.py) rebuilds them from the
+        # recorded stream, each decoded by Wireshark's CCSDS dissector with no option.
+        g = Deframer({"ccsds.tm.frame_length": FRAME_LEN, "ccsds.spacecraft_id": 0x2A,
+                      "ccsds.tm.randomise": True, "ccsds.tm.ocf": True, "ccsds.tm.fecf": True})
+        g.stream(b"".join(units))
+        self.assertEqual((g.frames, g.bad, g.mc_gaps), (len(units), 0, 0))
+        want = [pkt for _, pkt in g.packets]
+        self.assertGreater(len(want), 20)
+        cap = os.path.join(self.dir, "tm.pcapng")
+        r = subprocess.run([ARTSS, "export", db, "--pcapng", "-o", cap], capture_output=True,
+                           text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(pcapng_payloads(cap), want)
+        if shutil.which("tshark"):
+            out = subprocess.run(["tshark", "-r", cap, "-T", "fields", "-e", "ccsds.apid", "-e",
+                                  "ccsds.seqnum"], capture_output=True, text=True, timeout=60)
+            rows = [tuple(int(x) for x in l.split("\t")) for l in out.stdout.splitlines()
+                    if l.strip()]
+            self.assertEqual(rows, [(((p[0] & 7) << 8) | p[1], ((p[2] & 0x3F) << 8) | p[3])
+                                    for p in want], out.stderr)
 
+
+def pcapng_payloads(path):
+    """The packets of a pcapng file's Enhanced Packet Blocks, behind the 16-octet upper-PDU
+    header naming the dissector (docs/operations.md, "pcapng")."""
+    with open(path, "rb") as f:
+        b = f.read()
+    out, i = [], 0
+    while i < len(b):
+        kind, total = struct.unpack("<II", b[i:i + 8])
+        if kind == 6:
+            cap = struct.unpack("<I", b[i + 20:i + 24])[0]
+            body = b[i + 28:i + 28 + cap]
+            assert body[:16] == bytes([0, 12, 0, 8]) + b"ccsds" + bytes(7), body[:16]
+            out.append(body[16:])
+        i += total
+    return out
 
 if __name__ == "__main__":
     unittest.main()

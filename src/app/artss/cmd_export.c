@@ -34,14 +34,15 @@ static void usage(FILE *f)
           "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n"
           "Writes pool entries of the recording FILE (record start, artss run --record) as "
           "CSV,\n"
-          "or its TM packets as sent: back to back (--ccsds) or as pcapng for Wireshark;\n"
+          "or its TM units as sent: back to back (--ccsds) or as pcapng for Wireshark;\n"
           "T and SECONDS in seconds from the scenario epoch or [HH:]MM:SS.\n"
           "  --params A,B,...   the pool entries for --csv, in this order\n"
           "  --from T, --to T   the time span (default: the whole recording)\n"
           "  --every SECONDS    a CSV row every SECONDS, sample and hold (default: a row per\n"
           "                     time at which any of the entries has a sample)\n"
           "  --csv              pool entries as CSV\n"
-          "  --ccsds            the TM packets back to back, as the TM port sent them\n"
+          "  --ccsds            the TM units back to back, as the TM port sent them\n"
+          "                     (packets, or in the ccsds link profile TM frames)\n"
           "  --pcapng           the TM packets as pcapng (Wireshark's ccsds dissector)\n"
           "  -h, --help         print this help and exit\n",
           f);
@@ -197,7 +198,7 @@ static int export_recording(int argc, char **argv)
         return ARTSS_EXIT_TROUBLE;
     }
     if (fmt != 'c')
-        fprintf(stderr, "artss export: %ld TM packets\n", n);
+        fprintf(stderr, "artss export: %ld TM %s\n", n, fmt == 'n' ? "packets" : "units");
     return 0;
 }
 
