@@ -14,7 +14,7 @@ struct replay_opts {
     int64_t from_ns, to_ns; /* INT64_MIN / INT64_MAX: the whole recording */
 };
 
-/* Returns the exit status: 0 when every packet was sent, 1 on an error (said on stderr). */
+/* Returns the exit status: 0 when every unit was served, 2 on an error (said on stderr). */
 int replay_run(const struct replay_opts *o);
 
 #endif
