@@ -97,11 +97,17 @@ class TtcHostile(unittest.TestCase):
         self.assertEqual(self.value("TC.REJ_COUNT"), rej)
         time.sleep(0.5)
         peer = "[127.0.0.1:%d]" % s.getsockname()[1]
+        # The log names a client by address and port only, and the earlier tests' clients (of
+        # either port) may have had this port number: only the lines from this connection's
+        # own "connected" on are its.
         log = [l for l in self.c.ok("log --last 2000").lines if peer in l]
+        start = max(i for i, l in enumerate(log) if "telecommand client: connected" in l)
+        log = log[start:]
         self.assertEqual(sum("executed TC_NOOP" in l for l in log), 300)
         self.assertTrue(any("executed TM_FRAME_RESET" in l for l in log))
-        self.assertFalse(any("simulator not running" in l or "queue full" in l or
-                             "disconnected" in l for l in log), log[-5:])
+        bad = [l for l in log if "simulator not running" in l or "queue full" in l or
+               "disconnected" in l]
+        self.assertEqual(bad, [])
         s.close()
 
     def test_defect4_control_language_burst_refused_with_the_right_reason(self):
