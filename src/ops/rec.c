@@ -434,9 +434,11 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
              r->framed ? "ccsds-tm-frame-asm" : "ccsds-space-packet");
     if (r->framed)
         snprintf(r->meta[6], sizeof(r->meta[6]),
-                 "ccsds scid %u frame_length %u ocf %s fecf %s randomise %s file %s",
+                 "ccsds scid %u frame_length %u ocf %s fecf %s randomise %s reed_solomon %u "
+                 "file %s",
                  (unsigned)lp->scid, (unsigned)lp->tm_frame_len, lp->tm_ocf ? "true" : "false",
-                 lp->tm_fecf ? "true" : "false", lp->tm_randomise ? "true" : "false", lp->path);
+                 lp->tm_fecf ? "true" : "false", lp->tm_randomise ? "true" : "false",
+                 (unsigned)lp->tm_rs_depth, lp->path);
     else
         snprintf(r->meta[6], sizeof(r->meta[6]), "packet%s%s",
                  lp != NULL && lp->path[0] != '\0' ? " " : "", lp != NULL ? lp->path : "");

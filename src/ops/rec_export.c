@@ -8,6 +8,7 @@
 
 #include "kernel/simtime.h"
 #include "link/lk_demux.h"
+#include "link/lk_rs.h"
 #include "ops/rec_export.h"
 #include "ops/rec_store.h"
 
@@ -337,17 +338,19 @@ static bool flag(const char *w, bool *v)
 /* The TM frame settings the recorder wrote into meta 'link' (rec.c). */
 static int link_profile(const char *text, struct lk_profile *p)
 {
-    unsigned scid, len;
+    unsigned scid, len, rs;
     char ocf[8], fecf[8], rnd[8];
     lk_profile_default(p);
     p->kind = LK_PROFILE_CCSDS;
-    if (sscanf(text, "ccsds scid %u frame_length %u ocf %7s fecf %7s randomise %7s", &scid, &len,
-               ocf, fecf, rnd) != 5 ||
+    if (sscanf(text, "ccsds scid %u frame_length %u ocf %7s fecf %7s randomise %7s reed_solomon %u",
+               &scid, &len, ocf, fecf, rnd, &rs) != 6 ||
         scid > 1023 || len < LK_TMF_MIN || len > LK_TMF_MAX || !flag(ocf, &p->tm_ocf) ||
-        !flag(fecf, &p->tm_fecf) || !flag(rnd, &p->tm_randomise))
+        !flag(fecf, &p->tm_fecf) || !flag(rnd, &p->tm_randomise) ||
+        (rs != 0 && (!lk_rs_depth_ok(rs) || len != LK_RS_K * rs)))
         return -1;
     p->scid = (uint16_t)scid;
     p->tm_frame_len = (uint16_t)len;
+    p->tm_rs_depth = (uint16_t)rs;
     return 0;
 }
 
@@ -384,7 +387,8 @@ int rec_export_tm(const char *path, enum rec_tm_format fmt, int64_t from_ns, int
             snprintf(err, errlen, "%s: %s", path,
                      pd == NULL ? "out of memory"
                                 : "meta 'link' does not describe the TM frames (expected "
-                                  "'ccsds scid N frame_length N ocf B fecf B randomise B ...')");
+                                  "'ccsds scid N frame_length N ocf B fecf B randomise B "
+                                  "reed_solomon I ...')");
             free(pd);
             sqlite3_close(db);
             return -1;

@@ -19,9 +19,9 @@
     (1u << 18) /* 6 MB: about 46 s of every entry of the default pool at its rate                  \
                 */
 #define REC_PACKETS 1024u
-/* The longest TM unit the link sends: a minor frame packet, or in the ccsds profile the attached
- * sync marker and a longest TM transfer frame (what the TCP port sends per frame). */
-#define REC_UNIT_MAX (LK_ASM_LEN + LK_TMF_MAX)
+/* The longest TM unit the link sends: a minor frame packet, or in the ccsds profile a CADU as the
+ * TCP port sends it (sync marker, longest frame, Reed-Solomon check symbols). */
+#define REC_UNIT_MAX LK_CADU_MAX
 
 struct rec_jsample {
     int64_t t_ns;

@@ -180,7 +180,7 @@ class RecordingKilled(unittest.TestCase):
         with open(db + ".ring", "r+b") as f:
             f.write(b"NOTAJRNL")
         r = recover(db)
-        self.assertEqual(r.returncode, 2)  # could not be done as asked (docs/cli.md)
+        self.assertEqual(r.returncode, 1)  # refused: a no, not a failure to run (docs/cli.md)
         self.assertIn("not a usable recording journal (wrong magic or version)", r.stderr)
         self.assertEqual(os.path.getsize(db), before)
         self.assertTrue(os.path.exists(db + ".ring"))

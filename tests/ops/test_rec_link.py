@@ -1,7 +1,7 @@
 """Recording and replay with each link profile, as a ground system sees them: a live artss records
 while a ground station reads its TM port; the recording must hold exactly a stretch of what that
 station received (bare space packets in the default profile; in the ccsds profile TM frames behind
-their sync marker, randomised), `artss replay` must serve it so that artss-tmdump (with the
+their sync marker, Reed-Solomon coded and randomised), `artss replay` must serve it so that artss-tmdump (with the
 matching --link) finds a clean stream, `artss export --ccsds` must give the same octets, and meta
 must name the unit and the link. Everything over real sockets."""
 import os
@@ -28,7 +28,9 @@ spacecraft_id: 0x2A
 tm:
   frame_length: %d
   randomise: true
+  reed_solomon: 1       # 32 check symbols after the frame, randomised with it
 """ % FRAME_LEN
+RS_PARITY = 32
 
 
 def data_with_link():
@@ -165,10 +167,10 @@ class RecordingByLink(unittest.TestCase):
         db, units, meta = self.record_live(self.data, "rec-link")
         self.assertEqual(meta["tm_unit"], "ccsds-tm-frame-asm")
         self.assertIn("frame_length %d" % FRAME_LEN, meta["link"])
-        self.assertIn("randomise true", meta["link"])
-        for u in units:  # each a frame behind its marker
+        self.assertIn("randomise true reed_solomon 1", meta["link"])
+        for u in units:  # each a frame behind its marker, its check symbols after it
             self.assertEqual(u[:4], ASM)
-            self.assertEqual(len(u), 4 + FRAME_LEN)
+            self.assertEqual(len(u), 4 + FRAME_LEN + RS_PARITY)
         d = self.replay_to_tmdump(db, self.data, ["--link", "rtest"])
         self.assertEqual(d.returncode, 0, d.stdout + d.stderr)
         self.assertIn("bad 0, missing 0, octets skipped 0", d.stdout)
@@ -183,7 +185,9 @@ class RecordingByLink(unittest.TestCase):
         # recorded stream, each decoded by Wireshark's CCSDS dissector with no option.
         g = Deframer({"ccsds.tm.frame_length": FRAME_LEN, "ccsds.spacecraft_id": 0x2A,
                       "ccsds.tm.randomise": True, "ccsds.tm.ocf": True, "ccsds.tm.fecf": True})
-        g.stream(b"".join(units))
+        # (This deframer knows no Reed-Solomon: it takes the frames without their check
+        # symbols, which the randomiser covers after the frame, so the frame reads the same.)
+        g.stream(b"".join(u[:4 + FRAME_LEN] for u in units))
         self.assertEqual((g.frames, g.bad, g.mc_gaps), (len(units), 0, 0))
         want = [pkt for _, pkt in g.packets]
         self.assertGreater(len(want), 20)
