@@ -195,6 +195,12 @@ class SnapshotLink(unittest.TestCase):
                               "ccsds", "--quiet", "--count", "60", "--data-dir", DATA],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
+            # The loss must come after the ground station is connected (under the sanitizers
+            # artss-tmdump takes longer to start than 20x takes for a few seconds).
+            while not any("telemetry client: connected" in l
+                          for l in self.c.ok("log --last 20").lines):
+                self.assertIsNone(g.poll(), "artss-tmdump ended before it connected")
+                time.sleep(0.05)
             self.wait_sim(4)
             self.c.ok("anomaly inject link.tm_frame_loss frames=3")
             out, err = g.communicate(timeout=120)
