@@ -13,6 +13,7 @@
 
 #include "ops/rec_export.h"
 #include "ops/replay.h"
+#include "util/exitcode.h"
 #include "util/ioloop.h"
 #include "util/strbuf.h"
 
@@ -124,7 +125,7 @@ int replay_run(const struct replay_opts *o)
     sqlite3 *db = rec_open_read(o->db, err, sizeof(err));
     if (db == NULL) {
         fprintf(stderr, "artss replay: %s\n", err);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     sqlite3_stmt *q = NULL, *cnt = NULL;
     const char *range = "FROM tm WHERE t_ns >= ?1 AND t_ns <= ?2";
@@ -137,7 +138,7 @@ int replay_run(const struct replay_opts *o)
         fprintf(stderr, "artss replay: %s: %s\n", o->db, sqlite3_errmsg(db));
         sqlite3_finalize(q);
         sqlite3_close(db);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
     sqlite3_bind_int64(q, 1, o->from_ns);
     sqlite3_bind_int64(q, 2, o->to_ns);
@@ -148,6 +149,12 @@ int replay_run(const struct replay_opts *o)
     double t_first = (double)sqlite3_column_int64(cnt, 1) * 1e-9;
     double t_last = (double)sqlite3_column_int64(cnt, 2) * 1e-9;
     sqlite3_finalize(cnt);
+    /* The units as the TM port sent them: packets, or frames behind their marker (meta). */
+    char ubuf[64];
+    const char *units =
+        strcmp(rec_meta(db, "tm_unit", ubuf, sizeof(ubuf)), "ccsds-tm-frame-asm") == 0
+            ? "TM frames"
+            : "TM packets";
     struct rserver s = {.lfd = -1};
     uint16_t bound = 0;
     s.lfd = io_listen_tcp(o->host, o->port, &bound, err, sizeof(err));
@@ -155,11 +162,11 @@ int replay_run(const struct replay_opts *o)
         fprintf(stderr, "artss replay: %s\n", err);
         sqlite3_finalize(q);
         sqlite3_close(db);
-        return 1;
+        return ARTSS_EXIT_TROUBLE;
     }
-    printf("artss replay: %s: %ld TM packets from t=%.3f s to t=%.3f s\n"
+    printf("artss replay: %s: %ld %s from t=%.3f s to t=%.3f s\n"
            "  telemetry      %s:%u   (waiting for the first ground station)\n",
-           o->db, total, t_first, t_last, o->host, bound);
+           o->db, total, units, t_first, t_last, o->host, bound);
     if (o->speed > 0)
         printf("  speed          %gx\n", o->speed);
     else
@@ -188,7 +195,7 @@ int replay_run(const struct replay_opts *o)
         if (pending)
             serve(&s, mono_ns() + 20000000);
     }
-    printf("artss replay: sent %ld of %ld TM packets%s\n", sent, total,
+    printf("artss replay: sent %ld of %ld %s%s\n", sent, total, units,
            s.n == 0 && sent < total ? " (every ground station left)" : "");
     for (int i = s.n - 1; i >= 0; i--) {
         shutdown(s.c[i].fd, SHUT_WR);
@@ -197,5 +204,5 @@ int replay_run(const struct replay_opts *o)
     close(s.lfd);
     sqlite3_finalize(q);
     sqlite3_close(db);
-    return step == SQLITE_ROW || step == SQLITE_DONE ? 0 : 1;
+    return step == SQLITE_ROW || step == SQLITE_DONE ? ARTSS_EXIT_OK : ARTSS_EXIT_TROUBLE;
 }
