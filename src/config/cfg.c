@@ -142,7 +142,7 @@ static int build_scenario_schema(struct cfg *c)
                                struct cfg_scenario_doc, link, 1, 32),
     };
     size_t nfixed = sizeof(fixed) / sizeof(fixed[0]);
-    c->scen_fields = calloc(nfixed + 2, sizeof(cyaml_schema_field_t));
+    c->scen_fields = calloc(nfixed + 3, sizeof(cyaml_schema_field_t));
     if (c->scen_fields == NULL)
         return -1;
     memcpy(c->scen_fields, fixed, sizeof(fixed));
@@ -154,6 +154,44 @@ static int build_scenario_schema(struct cfg *c)
     ini->value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
     ini->value.data_size = (uint32_t)(((size_t)n + 1) * sizeof(void *));
     ini->value.mapping.fields = c->scen_initial_fields;
+
+    /* `fleet`: a sequence of members, each with its own `initial` of the same schema. */
+    const cyaml_schema_field_t mfixed[] = {
+        CYAML_FIELD_STRING_PTR("name", CYAML_FLAG_POINTER, struct cfg_fleet_member, name, 1,
+                               CFG_SCNAME_MAX - 1),
+        CYAML_FIELD_STRING_PTR("spacecraft", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_fleet_member, spacecraft, 1, 64),
+        CYAML_FIELD_UINT_PTR("seed", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                             struct cfg_fleet_member, seed),
+        CYAML_FIELD_STRING_PTR("link", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_fleet_member, link, 1, 32),
+        CYAML_FIELD_STRING_PTR("tm", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_fleet_member, tm, 1, 80),
+        CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_fleet_member, tc, 1, 80),
+    };
+    size_t nm = sizeof(mfixed) / sizeof(mfixed[0]);
+    c->member_fields = calloc(nm + 2, sizeof(cyaml_schema_field_t));
+    if (c->member_fields == NULL)
+        return -1;
+    memcpy(c->member_fields, mfixed, sizeof(mfixed));
+    c->member_fields[nm] = *ini;
+    c->member_fields[nm].data_offset = (uint32_t)offsetof(struct cfg_fleet_member, initial);
+    c->member_entry.type = CYAML_MAPPING;
+    c->member_entry.flags = CYAML_FLAG_DEFAULT;
+    c->member_entry.data_size = sizeof(struct cfg_fleet_member);
+    c->member_entry.mapping.fields = c->member_fields;
+    cyaml_schema_field_t *fl = &c->scen_fields[nfixed + 1];
+    fl->key = "fleet";
+    fl->data_offset = (uint32_t)offsetof(struct cfg_scenario_doc, fleet);
+    fl->count_offset = (uint32_t)offsetof(struct cfg_scenario_doc, fleet_count);
+    fl->count_size = sizeof(unsigned);
+    fl->value.type = CYAML_SEQUENCE;
+    fl->value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
+    fl->value.data_size = sizeof(struct cfg_fleet_member);
+    fl->value.sequence.entry = &c->member_entry;
+    fl->value.sequence.min = 1;
+    fl->value.sequence.max = CFG_FLEET_MAX;
 
     c->scen_top.type = CYAML_MAPPING;
     c->scen_top.flags = CYAML_FLAG_POINTER;
@@ -327,7 +365,110 @@ static void resolve_scenario(const char *data_dir, const char *scenario, char *p
         snprintf(path, len, "%s/scenarios/%s.yaml", data_dir, scenario);
 }
 
+/* Checks the `fleet:` list and makes member K the spacecraft this cfg describes: its settings are
+ * swapped into the scenario document (swapped, not copied, so each libcyaml pointer is still
+ * freed once). */
+static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
+{
+    struct cfg_scenario_doc *s = c->scen;
+    const char *p = c->scenario_path;
+    c->member = k;
+    if (s->fleet == NULL) {
+        if (k != 0) {
+            snprintf(err, errlen, "%s: no `fleet:` list, so no spacecraft #%d", p, k);
+            return -1;
+        }
+        snprintf(c->sc_name, sizeof(c->sc_name), "%s", s->name);
+        return 0;
+    }
+    for (unsigned i = 0; i < s->fleet_count; i++) {
+        const struct cfg_fleet_member *m = &s->fleet[i];
+        char kp[64];
+        snprintf(kp, sizeof(kp), "fleet[%u].name", i);
+        for (const char *q = m->name; *q != '\0'; q++)
+            if (!((*q >= 'a' && *q <= 'z') || (*q >= 'A' && *q <= 'Z') ||
+                  (*q >= '0' && *q <= '9') || *q == '_' || *q == '-'))
+                return yl_fail(err, errlen, p, kp,
+                               "'%s': a name is letters, digits, '_' and '-' (it prefixes pool "
+                               "names as NAME:ENTRY)",
+                               m->name);
+        for (unsigned j = 0; j < i; j++)
+            if (strcmp(s->fleet[j].name, m->name) == 0)
+                return yl_fail(err, errlen, p, kp, "'%s' names fleet[%u] already", m->name, j);
+        const char *ports[2] = {m->tm, m->tc};
+        for (int q = 0; q < 2; q++) {
+            char host[64], why[200];
+            uint16_t port;
+            bool udp;
+            if (ports[q] == NULL)
+                continue;
+            snprintf(kp, sizeof(kp), "fleet[%u].%s", i, q == 0 ? "tm" : "tc");
+            if (cfg_parse_link_addr(ports[q], &udp, host, sizeof(host), &port) != 0)
+                return yl_fail(err, errlen, p, kp, "expected [tcp:|udp:]HOST:PORT, got '%s'",
+                               ports[q]);
+            if (cfg_check_host(host, why, sizeof(why)) != 0)
+                return yl_fail(err, errlen, p, kp, "%s", why);
+        }
+    }
+    if (k < 0 || (unsigned)k >= s->fleet_count) {
+        snprintf(err, errlen, "%s: the fleet has %u spacecraft, no #%d", p, s->fleet_count, k);
+        return -1;
+    }
+    struct cfg_fleet_member *m = &s->fleet[k];
+    snprintf(c->sc_name, sizeof(c->sc_name), "%s", m->name);
+    char *t;
+    if (m->spacecraft != NULL) {
+        t = s->spacecraft, s->spacecraft = m->spacecraft, m->spacecraft = t;
+    }
+    if (m->link != NULL) {
+        t = s->link, s->link = m->link, m->link = t;
+    }
+    if (m->seed != NULL)
+        s->seed = *m->seed;
+    c->tm = m->tm;
+    c->tc = m->tc;
+    if (m->initial != NULL) {
+        if (s->initial == NULL) {
+            s->initial = m->initial;
+            m->initial = NULL;
+        } else {
+            int n;
+            registry_models(&n);
+            for (int r = 0; r < n; r++) {
+                if (m->initial[r] == NULL)
+                    continue;
+                void *v = s->initial[r];
+                s->initial[r] = m->initial[r];
+                m->initial[r] = v;
+            }
+        }
+    }
+    return 0;
+}
+
 int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen)
+{
+    return cfg_load_member(c, data_dir, scenario, 0, err, errlen);
+}
+
+int cfg_fleet_size(const char *data_dir, const char *scenario, char *err, size_t errlen)
+{
+    struct cfg *c = malloc(sizeof(*c));
+    if (c == NULL) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    int n = -1;
+    if (cfg_load_member(c, data_dir, scenario, 0, err, errlen) == 0) {
+        n = c->scen->fleet != NULL ? (int)c->scen->fleet_count : 1;
+        cfg_free(c);
+    }
+    free(c);
+    return n;
+}
+
+int cfg_load_member(struct cfg *c, const char *data_dir, const char *scenario, int member,
+                    char *err, size_t errlen)
 {
     memset(c, 0, sizeof(*c));
     snprintf(c->data_dir, sizeof(c->data_dir), "%s", data_dir);
@@ -342,7 +483,7 @@ int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *er
         return -1;
     }
     if (yl_load(c->scenario_path, &c->scen_top, (void **)&c->scen, err, errlen) != 0 ||
-        check_scenario(c, err, errlen) != 0)
+        check_scenario(c, err, errlen) != 0 || apply_member(c, member, err, errlen) != 0)
         goto fail;
 
     const char *sc = c->scen->spacecraft;
@@ -375,8 +516,9 @@ void cfg_free(struct cfg *c)
     yl_free(&c->sc_top, c->sc);
     free(c->scen_initial_fields);
     free(c->scen_fields);
+    free(c->member_fields);
     free(c->sc_fields);
     c->scen = NULL;
     c->sc = NULL;
-    c->scen_initial_fields = c->scen_fields = c->sc_fields = NULL;
+    c->scen_initial_fields = c->scen_fields = c->sc_fields = c->member_fields = NULL;
 }

@@ -12,12 +12,26 @@
 
 #define CFG_MAX_MODELS 64
 #define CFG_PATH_MAX   512
+#define CFG_FLEET_MAX  4096 /* spacecraft in one scenario's `fleet:` list */
+#define CFG_SCNAME_MAX 32   /* a fleet member's name, with its NUL */
 
 struct cfg_network {
     char *control;
     char *tm;
     char *tc;
     char *console;
+};
+
+/* One entry of a scenario's `fleet:` list: a spacecraft of the fleet. Whatever it leaves out comes
+ * from the scenario around it; an `initial` section it gives replaces the scenario's whole section
+ * of that model. */
+struct cfg_fleet_member {
+    char *name;       /* how commands address it (`sc NAME`, `NAME:FDM.ALT`) */
+    char *spacecraft; /* NULL: the scenario's */
+    uint64_t *seed;   /* NULL: the scenario's */
+    char *link;       /* NULL: the scenario's */
+    char *tm, *tc;    /* its own TTC ports; NULL: no TTC link (the first member: the scenario's) */
+    void **initial;   /* NULL, or one pointer per registry model as in the scenario */
 };
 
 /* Layouts libcyaml loads into (pointer members are owned by libcyaml and freed with cyaml_free). */
@@ -33,6 +47,8 @@ struct cfg_scenario_doc {
     struct cfg_network *network;
     char *link;     /* link profile variant: <spacecraft>/link-<link>.yaml; NULL for link.yaml */
     void **initial; /* one pointer per registry model: its initial conditions, or NULL */
+    struct cfg_fleet_member *fleet; /* NULL: one spacecraft, as the fields above say */
+    unsigned fleet_count;
 };
 
 struct cfg_spacecraft_doc {
@@ -51,10 +67,15 @@ struct cfg {
     struct cfg_scenario_doc *scen;
     struct cfg_spacecraft_doc *sc;
     double speed;                 /* 0 = as fast as possible */
+    int member;                   /* which `fleet:` entry this spacecraft is; 0 without a fleet */
+    char sc_name[CFG_SCNAME_MAX]; /* the member's name; the spacecraft's without a fleet */
+    const char *tm, *tc;          /* the member's own TTC ports (NULL: the scenario's network) */
     bool enabled[CFG_MAX_MODELS]; /* by registry index */
     /* Schemas built for this load; kept because cyaml_free needs them. */
     cyaml_schema_field_t *scen_initial_fields;
     cyaml_schema_field_t *scen_fields;
+    cyaml_schema_field_t *member_fields;
+    cyaml_schema_value_t member_entry;
     cyaml_schema_value_t scen_top;
     cyaml_schema_field_t *sc_fields;
     cyaml_schema_value_t sc_top;
@@ -63,6 +84,12 @@ struct cfg {
 /* Resolves SCENARIO (a path to a .yaml file, or a name under <data_dir>/scenarios/), loads it and
  * the spacecraft it names, and validates both. Returns 0, or -1 with the first problem in err. */
 int cfg_load(struct cfg *c, const char *data_dir, const char *scenario, char *err, size_t errlen);
+/* The same for the MEMBER-th spacecraft of a fleet scenario (cfg_load is member 0; a scenario
+ * without `fleet:` has only member 0). The member's settings replace the scenario's. */
+int cfg_load_member(struct cfg *c, const char *data_dir, const char *scenario, int member,
+                    char *err, size_t errlen);
+/* How many spacecraft SCENARIO names (1 without `fleet:`), or -1 with the reason in err. */
+int cfg_fleet_size(const char *data_dir, const char *scenario, char *err, size_t errlen);
 void cfg_free(struct cfg *c);
 
 /* Whether HOST is an address or a host name this machine resolves. 0, or -1 with the reason. */

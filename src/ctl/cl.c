@@ -4,6 +4,7 @@
  * in the forms listed in docs/control-language.md. */
 #include "ctl/cl.h"
 
+#include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -197,9 +198,45 @@ static int parse_option(const struct cl_verbspec *v, const struct token *t, stru
     return 0;
 }
 
-static int parse_arg(const struct cl_verbspec *v, const struct token *t, struct cl_cmd *out,
+static bool sc_name_ok(const char *p, size_t n)
+{
+    if (n == 0 || n >= CL_SC_MAX)
+        return false;
+    for (size_t i = 0; i < n; i++)
+        if (!isalnum((unsigned char)p[i]) && p[i] != '_' && p[i] != '-')
+            return false;
+    return true;
+}
+
+/* Notes the spacecraft a command addresses; every prefix of one command must name the same. */
+static int note_sc(struct cl_cmd *out, const char *name, size_t n, struct perr *e)
+{
+    char sc[CL_SC_MAX];
+    snprintf(sc, sizeof(sc), "%.*s", (int)n, name);
+    if (out->sc[0] != '\0' && strcmp(out->sc, sc) != 0) {
+        fail(e, "one command addresses one spacecraft: '%s' and '%s' given", out->sc, sc);
+        return -1;
+    }
+    memcpy(out->sc, sc, sizeof(sc));
+    return 0;
+}
+
+static int parse_arg(const struct cl_verbspec *v, const struct token *t0, struct cl_cmd *out,
                      struct perr *e)
 {
+    /* A pool name or pattern may carry its spacecraft: SC:FDM.ALT (docs/fleet.md). */
+    struct token tk = *t0;
+    const struct token *t = &tk;
+    int ai = out->nargs < v->nargs ? out->nargs : v->nargs - 1;
+    if (ai >= 0 && (v->args[ai].kind == CL_K_NAME || v->args[ai].kind == CL_K_PATTERN ||
+                    (v->verb == CL_TC && out->nargs == 0))) {
+        const char *colon = strchr(tk.text, ':');
+        if (colon != NULL && sc_name_ok(tk.text, (size_t)(colon - tk.text))) {
+            if (note_sc(out, tk.text, (size_t)(colon - tk.text), e) < 0)
+                return -1;
+            memmove(tk.text, colon + 1, strlen(colon + 1) + 1);
+        }
+    }
     int i = out->nargs;
     const struct cl_argspec *a = NULL;
     if (i < v->nargs)
@@ -298,6 +335,17 @@ int cl_parse(const char *line, struct cl_cmd *out, char *err, size_t errlen)
     int r = lex_next(&lx, &t, &e);
     if (r <= 0)
         return r == 0 ? 1 : -1;
+    /* "SC: command ..." addresses spacecraft SC of a fleet. */
+    size_t tl = strlen(t.text);
+    if (!t.quoted && tl > 1 && t.text[tl - 1] == ':' && sc_name_ok(t.text, tl - 1)) {
+        note_sc(out, t.text, tl - 1, &e);
+        r = lex_next(&lx, &t, &e);
+        if (r <= 0) {
+            if (r == 0)
+                fail(&e, "'%s' names a spacecraft: a command must follow", out->sc);
+            return -1;
+        }
+    }
     const struct cl_verbspec *v = cl_lookup(t.text);
     if (v == NULL) {
         snprintf(e.verb, sizeof(e.verb), "%.32s", t.text);

@@ -31,6 +31,7 @@ enum cl_verb {
     CL_SAVE,
     CL_RESTORE,
     CL_RECORD,
+    CL_SC,
     CL_NVERBS
 };
 
@@ -45,8 +46,13 @@ struct cl_opt {
     double num;               /* numeric value when the option takes a number */
 };
 
+#define CL_SC_MAX 32 /* a fleet spacecraft's name, with its NUL (CFG_SCNAME_MAX) */
+
 struct cl_cmd {
     enum cl_verb verb;
+    /* The spacecraft the command addresses, from a "NAME: command" line prefix or NAME:ENTRY pool
+     * names; "" = the connection's current spacecraft (`sc`). Resolved by ctl_run. */
+    char sc[CL_SC_MAX];
     int nargs;
     char args[CL_MAX_ARGS][CL_TOKEN_MAX]; /* positional arguments, quotes removed */
     double num[CL_MAX_ARGS];              /* numeric value of args[i] where the grammar wants one */

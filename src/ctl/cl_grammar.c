@@ -282,6 +282,19 @@ static const struct cl_verbspec grammar[] = {
         .nopts = 2,
         .instructor = true,
     },
+    {
+        .word = "sc",
+        .verb = CL_SC,
+        .synopsis = "sc [NAME]",
+        .summary = "choose the spacecraft of a fleet this connection's commands address",
+        .help = "With NAME, makes spacecraft NAME of the fleet the current one for this "
+                "connection: later commands without a spacecraft prefix act on it. Without "
+                "NAME, lists the fleet ('sc NAME spacecraft TYPE' lines, the current one marked "
+                "'current'). One command can also address a spacecraft itself: a line prefix "
+                "'NAME: command ...', or pool names written NAME:ENTRY (see docs/fleet.md).",
+        .args = {{"NAME", CL_K_WORD, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
+    },
 };
 
 #define NGRAMMAR ((int)(sizeof(grammar) / sizeof(grammar[0])))

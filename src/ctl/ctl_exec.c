@@ -42,6 +42,18 @@ void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len)
         snprintf(buf + n, len - (size_t)n, " forced true=%.10g", e->eng);
 }
 
+/* One line per spacecraft of the fleet, for `status` and `sc`. */
+static void fleet_lines(struct sim *s, struct ctl_out *o)
+{
+    ctl_out_line(o, "fleet %d workers %d", sim_fleet_count(s), sim_workers_count(s));
+    for (int i = 0; i < sim_fleet_count(s); i++) {
+        const struct sim_core *c = sim_sc(s, i);
+        int32_t forced = pool_forced_count(&c->pool);
+        ctl_out_line(o, "sc %s spacecraft %s ticks %lld forced %d%s", c->cfg.sc_name,
+                     c->cfg.sc->name, (long long)c->tick, forced, c == s->core ? " current" : "");
+    }
+}
+
 static void status(struct sim *s, struct ctl_out *o)
 {
     const struct sim_core *c = s->core;
@@ -51,6 +63,9 @@ static void status(struct sim *s, struct ctl_out *o)
     ctl_out_line(o, "state %s", sim_state_name(s->state));
     ctl_out_line(o, "scenario %s %s", c->cfg.scen->name, c->cfg.scenario_path);
     ctl_out_line(o, "spacecraft %s", c->cfg.sc->name);
+    if (s->nfleet > 1)
+        ctl_out_line(o, "sc %s (%d of a fleet of %d)", c->cfg.sc_name, c->cfg.member + 1,
+                     s->nfleet);
     ctl_out_line(o, "sim_time %s", utc);
     ctl_out_line(o, "elapsed_s %.3f", NS_TO_S(c->t_ns));
     if (s->speed == 0)
@@ -82,6 +97,8 @@ static void status(struct sim *s, struct ctl_out *o)
         if (c->pool.e[i].forced)
             ctl_out_line(o, "forced_entry %s %.10g", c->pool.e[i].name, c->pool.e[i].forced_eng);
     ops_status(s, o);
+    if (s->nfleet > 1)
+        fleet_lines(s, o);
 }
 
 static void list_cb(const struct pool_entry *e, void *ctx)
@@ -282,16 +299,22 @@ int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     if (cmd->nargs > 0)
         snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
     int pre = snprintf(err, errlen, "init: ");
-    struct sim_core *fresh =
-        sim_core_build(s->data_dir, scenario, &s->log, err + pre, errlen - (size_t)pre);
+    int n = 0;
+    struct sim_core **fresh =
+        sim_fleet_build(s->data_dir, scenario, &s->log, &n, err + pre, errlen - (size_t)pre);
     if (fresh == NULL)
         return -1;
     sim_lock(s);
-    struct sim_core *old = sim_replace_core(s, fresh, user);
-    ctl_out_line(out, "scenario %s spacecraft %s state ready", fresh->cfg.scen->name,
-                 fresh->cfg.sc->name);
+    struct sim_core **old;
+    int oldn;
+    sim_replace_fleet(s, fresh, n, user, &old, &oldn);
+    if (n > 1)
+        ctl_out_line(out, "scenario %s fleet %d state ready", fresh[0]->cfg.scen->name, n);
+    else
+        ctl_out_line(out, "scenario %s spacecraft %s state ready", fresh[0]->cfg.scen->name,
+                     fresh[0]->cfg.sc->name);
     sim_unlock(s);
-    sim_core_free(old);
+    sim_fleet_free(old, oldn);
     return 0;
 }
 
@@ -326,6 +349,19 @@ int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return release(s, cmd, user, out, err, errlen);
     case CL_LOG:
         return show_log(s, cmd, out, err, errlen);
+    case CL_SC:
+        if (cmd->nargs > 0) {
+            int k = sim_fleet_find(s, cmd->args[0]);
+            if (k < 0) {
+                snprintf(err, errlen, "sc: no spacecraft '%s' in the fleet (see 'sc')",
+                         cmd->args[0]);
+                return -1;
+            }
+            ctl_out_line(out, "sc %s spacecraft %s", cmd->args[0], sim_sc(s, k)->cfg.sc->name);
+            return 0;
+        }
+        fleet_lines(s, out);
+        return 0;
     case CL_HELP:
         return help(cmd, out, err, errlen);
     case CL_TC:
@@ -344,15 +380,43 @@ int ctl_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     }
 }
 
+int ctl_target(struct sim *s, const struct cl_cmd *cmd, char *err, size_t errlen)
+{
+    if (cmd->sc[0] == '\0')
+        return 0;
+    int k = sim_fleet_find(s, cmd->sc);
+    if (k < 0) {
+        if (s->nfleet > 1)
+            snprintf(err, errlen, "%s: no spacecraft '%s' in the fleet (see 'sc')",
+                     cl_verb_word(cmd->verb), cmd->sc);
+        else
+            snprintf(err, errlen, "%s: no spacecraft '%s': this simulation runs only '%s'",
+                     cl_verb_word(cmd->verb), cmd->sc, sim_sc(s, 0)->cfg.sc_name);
+    }
+    return k;
+}
+
 int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
             char *err, size_t errlen)
 {
+    sim_lock(s);
+    int k = ctl_target(s, cmd, err, errlen);
+    sim_unlock(s);
+    if (k < 0)
+        return -1;
     if (cmd->verb == CL_SAVE || cmd->verb == CL_RESTORE || cmd->verb == CL_EVENT)
         return ops_exec_unlocked(s, cmd, user, out, err, errlen);
     if (cmd->verb == CL_HELP) /* reads the grammar only: no reason to make the simulation wait */
         return ctl_exec(s, cmd, user, out, err, errlen);
     sim_lock(s);
-    int rc = ctl_exec(s, cmd, user, out, err, errlen);
+    /* The command addresses spacecraft k: core points at it for the command's duration only. */
+    k = ctl_target(s, cmd, err, errlen);
+    int rc = -1;
+    if (k >= 0) {
+        s->core = sim_sc(s, k);
+        rc = ctl_exec(s, cmd, user, out, err, errlen);
+        s->core = sim_sc(s, 0);
+    }
     sim_unlock(s);
     return rc;
 }

@@ -37,6 +37,10 @@ int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ct
 int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
              char *err, size_t errlen);
 
+/* Lock held: the fleet index of the spacecraft CMD addresses (0 for none named), or -1 with the
+ * reason in err when it names one the fleet does not have. */
+int ctl_target(struct sim *s, const struct cl_cmd *cmd, char *err, size_t errlen);
+
 /* Formats one pool entry as a `get` data line. */
 void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len);
 

@@ -41,6 +41,7 @@ struct sim_kernel_io {
 
 struct tms;
 struct ops;
+struct sim_workers;
 
 struct sim_core {
     struct cfg cfg;
@@ -64,7 +65,14 @@ struct sim {
     atomic_int waiters;  /* other threads waiting for mu: the sim thread yields to them */
     atomic_bool stop;
 
+    /* The spacecraft: fleet[0..nfleet-1], all on one clock (one tick steps them all). `core` is
+     * fleet[0] except while a command runs for another spacecraft: ctl points it at that one for
+     * the command's duration, with the lock held, so every command addresses one spacecraft. */
     struct sim_core *core;
+    struct sim_core **fleet;
+    int nfleet;
+    struct sim_workers *workers; /* NULL: one spacecraft, stepped on the sim thread alone */
+    int nworkers_asked;          /* threads besides the sim thread; -1 = one per further core */
     uint64_t generation; /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
     /* The file directory: what save, restore, event load and record may name (util/fconf.h).
@@ -89,7 +97,36 @@ struct sim {
 /* Builds a core from SCENARIO (path or name). Returns NULL with the reason in err. */
 struct sim_core *sim_core_build(const char *data_dir, const char *scenario, struct evlog *log,
                                 char *err, size_t errlen);
+/* The same for the MEMBER-th spacecraft of a fleet scenario (sim_core_build is member 0). */
+struct sim_core *sim_core_build_member(const char *data_dir, const char *scenario, int member,
+                                       struct evlog *log, char *err, size_t errlen);
 void sim_core_free(struct sim_core *c);
+
+/* Every spacecraft SCENARIO names, in a new array of *n cores (sim_fleet_free). NULL with the
+ * reason in err: one spacecraft that does not load loads none. */
+struct sim_core **sim_fleet_build(const char *data_dir, const char *scenario, struct evlog *log,
+                                  int *n, char *err, size_t errlen);
+void sim_fleet_free(struct sim_core **fleet, int n);
+/* Spacecraft K of the fleet. A sim whose core a test set by hand (no fleet) is a fleet of one. */
+static inline struct sim_core *sim_sc(const struct sim *s, int k)
+{
+    return s->fleet != NULL ? s->fleet[k] : s->core;
+}
+static inline int sim_fleet_count(const struct sim *s)
+{
+    return s->fleet != NULL ? s->nfleet : 1;
+}
+/* The spacecraft called NAME (its fleet name), or -1. */
+int sim_fleet_find(const struct sim *s, const char *name);
+/* Swaps in a fleet from sim_fleet_build (lock held); the old one comes back in *old, *oldn. */
+void sim_replace_fleet(struct sim *s, struct sim_core **fresh, int n, const char *user,
+                       struct sim_core ***old, int *oldn);
+/* Runs one tick of every spacecraft: on the sim thread alone, or spread over the workers. */
+void sim_fleet_tick(struct sim *s);
+/* Starts or stops the worker threads to suit the fleet (lock held, sim thread not ticking). */
+int sim_workers_setup(struct sim *s, char *err, size_t errlen);
+void sim_workers_stop(struct sim *s);
+int sim_workers_count(const struct sim *s);
 /* A core of the given models with zeroed parameters and initial conditions and no files behind
  * it: for unit tests and benchmarks of the kernel itself. */
 struct sim_core *sim_core_from_defs(const struct model_def *const *defs, int n, const char *epoch,

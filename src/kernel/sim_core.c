@@ -176,12 +176,18 @@ static int reset_models(struct sim_core *c, struct evlog *log, char *err, size_t
 struct sim_core *sim_core_build(const char *data_dir, const char *scenario, struct evlog *log,
                                 char *err, size_t errlen)
 {
+    return sim_core_build_member(data_dir, scenario, 0, log, err, errlen);
+}
+
+struct sim_core *sim_core_build_member(const char *data_dir, const char *scenario, int member,
+                                       struct evlog *log, char *err, size_t errlen)
+{
     struct sim_core *c = calloc(1, sizeof(*c));
     if (c == NULL) {
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    if (cfg_load(&c->cfg, data_dir, scenario, err, errlen) != 0) {
+    if (cfg_load_member(&c->cfg, data_dir, scenario, member, err, errlen) != 0) {
         free(c);
         return NULL;
     }

@@ -35,11 +35,13 @@ int sim_init(struct sim *s, const char *data_dir, const char *scenario, const ch
         return -1;
     if (evlog_init(&s->log, log_path, err, errlen) != 0)
         return -1;
-    s->core = sim_core_build(data_dir, scenario, &s->log, err, errlen);
-    if (s->core == NULL) {
+    s->nworkers_asked = -1;
+    s->fleet = sim_fleet_build(data_dir, scenario, &s->log, &s->nfleet, err, errlen);
+    if (s->fleet == NULL) {
         evlog_close(&s->log);
         return -1;
     }
+    s->core = s->fleet[0];
     s->log.epoch = &s->core->epoch;
     pthread_mutex_init(&s->mu, NULL);
     pthread_condattr_t ca;
@@ -50,13 +52,20 @@ int sim_init(struct sim *s, const char *data_dir, const char *scenario, const ch
     s->speed = s->core->cfg.speed;
     s->state = SIM_READY;
     rth_reset(&s->health, rth_now_ns(), 0, 0);
+    if (sim_workers_setup(s, err, errlen) != 0) {
+        sim_destroy(s);
+        return -1;
+    }
     return 0;
 }
 
 void sim_destroy(struct sim *s)
 {
+    sim_workers_stop(s);
     evlog_close(&s->log);
-    sim_core_free(s->core);
+    sim_fleet_free(s->fleet, s->nfleet);
+    s->fleet = NULL;
+    s->nfleet = 0;
     s->core = NULL;
     pthread_cond_destroy(&s->wake);
     pthread_mutex_destroy(&s->mu);
@@ -149,9 +158,8 @@ int sim_set_speed(struct sim *s, double speed, const char *user)
     return 0;
 }
 
-struct sim_core *sim_replace_core(struct sim *s, struct sim_core *fresh, const char *user)
+static void adopt(struct sim *s, struct sim_core *fresh, const char *user)
 {
-    struct sim_core *old = s->core;
     s->core = fresh;
     s->generation++;
     s->log.epoch = &fresh->epoch;
@@ -159,19 +167,46 @@ struct sim_core *sim_replace_core(struct sim *s, struct sim_core *fresh, const c
     s->speed = fresh->cfg.speed;
     reset_health(s);
     s->health.win_cpu0_ns = -1;
-    evlog_add(&s->log, 0, EV_INFO, "kernel", user, "initialised: scenario %s, spacecraft %s",
-              fresh->cfg.scen->name, fresh->cfg.sc->name);
+    if (s->nfleet > 1)
+        evlog_add(&s->log, 0, EV_INFO, "kernel", user, "initialised: scenario %s, fleet of %d",
+                  fresh->cfg.scen->name, s->nfleet);
+    else
+        evlog_add(&s->log, 0, EV_INFO, "kernel", user, "initialised: scenario %s, spacecraft %s",
+                  fresh->cfg.scen->name, fresh->cfg.sc->name);
     pthread_cond_signal(&s->wake);
+}
+
+struct sim_core *sim_replace_core(struct sim *s, struct sim_core *fresh, const char *user)
+{
+    /* The old fleet's other spacecraft go with it: a single core replaces the whole fleet. */
+    if (s->fleet == NULL) { /* a core a test set by hand */
+        struct sim_core *was = s->core;
+        adopt(s, fresh, user);
+        return was;
+    }
+    struct sim_core *old = s->fleet[0];
+    for (int i = 1; i < s->nfleet; i++)
+        sim_core_free(s->fleet[i]);
+    s->fleet[0] = fresh;
+    s->nfleet = 1;
+    char err[200];
+    sim_workers_setup(s, err, sizeof(err)); /* stops them: one core needs none */
+    adopt(s, fresh, user);
     return old;
 }
 
-static void write_kernel_entries(struct sim *s)
+void sim_replace_fleet(struct sim *s, struct sim_core **fresh, int n, const char *user,
+                       struct sim_core ***old, int *oldn)
 {
-    struct sim_core *c = s->core;
-    if (c->tick % 25 != 0)
-        return;
-    pool_put(&c->pool, c->kio.speed, s->health.speed, c->t_ns);
-    pool_put(&c->pool, c->kio.load, s->health.load_pct, c->t_ns);
+    *old = s->fleet;
+    *oldn = s->nfleet;
+    s->fleet = fresh;
+    s->nfleet = n;
+    char err[200];
+    if (sim_workers_setup(s, err, sizeof(err)) != 0)
+        evlog_add(&s->log, 0, EV_WARNING, "kernel", user, "%s: stepping the fleet on one thread",
+                  err);
+    adopt(s, fresh[0], user);
 }
 
 /* One tick's work, with health bookkeeping. Lock held. */
@@ -179,8 +214,7 @@ static void run_tick(struct sim *s)
 {
     if (s->health.win_cpu0_ns < 0)
         s->health.win_cpu0_ns = rth_thread_cpu_ns();
-    sim_core_tick(s->core, &s->log);
-    write_kernel_entries(s);
+    sim_fleet_tick(s);
     if (s->tick_hook != NULL)
         s->tick_hook(s);
     rth_after_tick(&s->health, rth_now_ns(), s->core->t_ns);

@@ -25,7 +25,9 @@ static void sync_generation(struct sim *s)
     o->generation = s->generation;
     if (o->evf.prog != NULL && !o->evf.done)
         evf_abort(&o->evf, s, "the simulation was initialised");
-    o->anom.n = 0;
+    for (int i = 0; i < CFG_FLEET_MAX; i++)
+        if (o->anom[i].n != 0) /* reading an untouched entry keeps it an untouched page */
+            o->anom[i].n = 0;
     if (o->rec != NULL) {
         evlog_add(&s->log, s->core->t_ns, EV_WARNING, "rec", NULL,
                   "recording to %s stopped: the simulation was initialised", rec_path(o->rec));
@@ -61,7 +63,10 @@ void ops_tick(struct sim *s)
 int ops_attach(struct sim *s, bool batch, char *err, size_t errlen)
 {
     struct ops *o = calloc(1, sizeof(*o));
-    if (o == NULL) {
+    if (o != NULL)
+        o->anom = calloc(CFG_FLEET_MAX, sizeof(*o->anom));
+    if (o == NULL || o->anom == NULL) {
+        free(o);
         snprintf(err, errlen, "out of memory");
         return -1;
     }
@@ -86,6 +91,7 @@ void ops_detach(struct sim *s)
     }
     rec_stop(o->rec);
     evf_run_free(&o->evf);
+    free(o->anom);
     free(o);
     s->ops = NULL;
     s->tick_hook = NULL;
@@ -149,7 +155,6 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
 static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
                        struct ctl_out *out, char *err, size_t errlen)
 {
-    struct ops *o = s->ops;
     const char *sub = cmd->args[0];
     if (strcmp(sub, "list") == 0) {
         if (cmd->nargs > 1) {
@@ -164,14 +169,14 @@ static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user
         return -1;
     }
     if (strcmp(sub, "inject") == 0)
-        return anom_inject(&o->anom, s, cmd->args[1], cmd->args + 2, cmd->nargs - 2, user, out, err,
+        return anom_inject(ops_anom(s), s, cmd->args[1], cmd->args + 2, cmd->nargs - 2, user, out, err,
                            errlen);
     if (strcmp(sub, "clear") == 0) {
         if (cmd->nargs > 2) {
             snprintf(err, errlen, "anomaly clear: takes only the NAME");
             return -1;
         }
-        return anom_clear(&o->anom, s, cmd->args[1], user, out, err, errlen);
+        return anom_clear(ops_anom(s), s, cmd->args[1], user, out, err, errlen);
     }
     snprintf(err, errlen, "anomaly: expected list, inject or clear, got '%s'", sub);
     return -1;
@@ -281,8 +286,23 @@ static void restored(struct sim *s, const char *name, const char *user, struct c
     s->anchor_sim_ns = s->core->t_ns;
     evlog_add(&s->log, s->core->t_ns, EV_WARNING, "kernel", user,
               "state restored from %s: t=%.3f s, %d anomalies active", name, NS_TO_S(s->core->t_ns),
-              s->ops->anom.n);
+              ops_anom(s)->n);
     ctl_out_line(out, "restored %s t=%.3f", name, NS_TO_S(s->core->t_ns));
+}
+
+/* The client functions below take the lock more than once: each time, the core is pointed at the
+ * spacecraft the command addresses (ctl_run has checked the name) and put back before unlocking. */
+static void lock_sc(struct sim *s, const struct cl_cmd *cmd)
+{
+    sim_lock(s);
+    int k = cmd->sc[0] != '\0' ? sim_fleet_find(s, cmd->sc) : 0;
+    s->core = sim_sc(s, k > 0 ? k : 0);
+}
+
+static void unlock_sc(struct sim *s)
+{
+    s->core = sim_sc(s, 0);
+    sim_unlock(s);
 }
 
 /* `save`: the state is copied under the lock, the file written after it. */
@@ -292,23 +312,23 @@ static int save_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *us
     unsigned char *buf;
     size_t len;
     char why[600];
-    sim_lock(s);
+    lock_sc(s, cmd);
     uint64_t gen = s->generation;
-    int rc = snap_encode(s, &s->ops->anom, &buf, &len, err, errlen);
+    int rc = snap_encode(s, ops_anom(s), &buf, &len, err, errlen);
     int64_t t_ns = s->core->t_ns;
-    sim_unlock(s);
+    unlock_sc(s);
     if (rc != 0)
         return -1;
     rc = fconf_write(s->files_dir, cmd->args[0], buf, len, NULL, 0, why, sizeof(why));
     free(buf);
-    sim_lock(s);
+    lock_sc(s, cmd);
     if (rc != 0) {
         snprintf(err, errlen, "save: %s", why);
         evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
     } else if (gen == s->generation) {
         saved(s, cmd->args[0], t_ns, user, out);
     }
-    sim_unlock(s);
+    unlock_sc(s);
     return rc == 0 ? 0 : -1;
 }
 
@@ -322,16 +342,16 @@ static int restore_unlocked(struct sim *s, const struct cl_cmd *cmd, const char 
                         sizeof(why));
     if (rc != 0)
         snprintf(err, errlen, "restore: %s", why);
-    sim_lock(s);
+    lock_sc(s, cmd);
     sync_generation(s);
     if (rc == 0)
-        rc = snap_apply(s, &s->ops->anom, (const unsigned char *)buf, len, cmd->args[0], err,
+        rc = snap_apply(s, ops_anom(s), (const unsigned char *)buf, len, cmd->args[0], err,
                         errlen);
     if (rc != 0)
         evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
     else
         restored(s, cmd->args[0], user, out);
-    sim_unlock(s);
+    unlock_sc(s);
     free(buf);
     return rc;
 }
@@ -346,17 +366,17 @@ static int event_load_unlocked(struct sim *s, const struct cl_cmd *cmd, const ch
         snprintf(err, errlen, "event load: out of memory");
         return -1;
     }
-    sim_lock(s);
+    lock_sc(s, cmd);
     uint64_t gen = s->generation;
     memcpy(pool, &s->core->pool, sizeof(*pool));
     struct simtime_epoch epoch = s->core->epoch;
-    sim_unlock(s);
+    unlock_sc(s);
     char why[800];
     struct evf_prog *p = cmd->nargs < 2
                              ? NULL
                              : evf_load(s->files_dir, cmd->args[1], pool, &epoch, why, sizeof(why));
     free(pool);
-    sim_lock(s);
+    lock_sc(s, cmd);
     int rc = 0;
     if (cmd->nargs < 2) {
         snprintf(err, errlen, "event load: expected the event FILE");
@@ -374,7 +394,7 @@ static int event_load_unlocked(struct sim *s, const struct cl_cmd *cmd, const ch
         ctl_out_line(out, "loaded %s: %d lines from %d files", cmd->args[1], p->n, p->nfiles);
         evf_start(&s->ops->evf, p, s);
     }
-    sim_unlock(s);
+    unlock_sc(s);
     return rc;
 }
 
@@ -387,9 +407,9 @@ int ops_exec_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *user,
         return restore_unlocked(s, cmd, user, out, err, errlen);
     if (s->ops != NULL && cmd->verb == CL_EVENT && strcmp(cmd->args[0], "load") == 0)
         return event_load_unlocked(s, cmd, user, out, err, errlen);
-    sim_lock(s);
+    lock_sc(s, cmd);
     int rc = ops_exec(s, cmd, user, out, err, errlen);
-    sim_unlock(s);
+    unlock_sc(s);
     return rc;
 }
 
@@ -402,7 +422,12 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return -1;
     }
     sync_generation(s);
-    struct ops *o = s->ops;
+    if ((cmd->verb == CL_EVENT || cmd->verb == CL_RECORD) && s->core != sim_sc(s, 0)) {
+        /* Event files and the recorder follow the first spacecraft's pool (docs/fleet.md). */
+        snprintf(err, errlen, "%s: acts on the fleet's first spacecraft %s only, not on %s", word,
+                 sim_sc(s, 0)->cfg.sc_name, s->core->cfg.sc_name);
+        return -1;
+    }
     switch (cmd->verb) {
     case CL_EVENT:
         return event_cmd(s, cmd, user, out, err, errlen);
@@ -411,12 +436,12 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     case CL_RECORD:
         return record_cmd(s, cmd, user, out, err, errlen);
     case CL_SAVE:
-        if (snap_save(s, &o->anom, s->files_dir, cmd->args[0], err, errlen) != 0)
+        if (snap_save(s, ops_anom(s), s->files_dir, cmd->args[0], err, errlen) != 0)
             return -1;
         saved(s, cmd->args[0], s->core->t_ns, user, out);
         return 0;
     case CL_RESTORE:
-        if (snap_restore(s, &o->anom, s->files_dir, cmd->args[0], err, errlen) != 0) {
+        if (snap_restore(s, ops_anom(s), s->files_dir, cmd->args[0], err, errlen) != 0) {
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
             return -1;
         }
@@ -444,7 +469,7 @@ void ops_status(struct sim *s, struct ctl_out *out)
                      : r->done  ? "done"
                                 : "running",
                      r->next, r->prog->n, r->passed, r->failed, r->cmd_errors);
-    anom_status(&o->anom, s->core, out);
+    anom_status(ops_anom(s), s->core, out);
     if (o->rec != NULL) {
         char d[1400];
         rec_describe(o->rec, d, sizeof(d));

@@ -21,7 +21,8 @@ struct ctl_out;
 struct ops {
     uint64_t generation; /* of the core the state below belongs to */
     struct evf_run evf;
-    struct anom_set anom;
+    /* The active anomalies of each spacecraft, by fleet index (CFG_FLEET_MAX entries). */
+    struct anom_set *anom;
     struct rec *rec;
     /* Batch runs (artss run): record without loss; stop at until_ns, or when the event file is
      * done when until_ns < 0. */
@@ -29,6 +30,9 @@ struct ops {
     int64_t until_ns;
     atomic_bool finished;
 };
+
+/* The anomaly set of the spacecraft s->core is (lock held). */
+#define ops_anom(s) (&(s)->ops->anom[(s)->core->cfg.member])
 
 /* Creates the ops state of S and installs the tick hook (before the sim thread starts). */
 int ops_attach(struct sim *s, bool batch, char *err, size_t errlen);

@@ -153,10 +153,10 @@ static void test_run_timing(void **st)
     struct evf_run *r = &s->ops->evf;
     /* The anomaly is injected on the tick that ends at t = 1.5 s exactly, not before. */
     probe_ticks(s, 49);
-    assert_int_equal(s->ops->anom.n, 0);
+    assert_int_equal(ops_anom(s)->n, 0);
     probe_ticks(s, 1);
-    assert_int_equal(s->ops->anom.n, 1);
-    assert_true(s->ops->anom.a[0].t_ns == 1500000000LL);
+    assert_int_equal(ops_anom(s)->n, 1);
+    assert_true(ops_anom(s)->a[0].t_ns == 1500000000LL);
     /* The expectation holds on the next step (the model applies the bias in its step). */
     probe_ticks(s, 1);
     assert_int_equal(r->prog->line[1].result, EVF_PASS);
@@ -165,9 +165,9 @@ static void test_run_timing(void **st)
     assert_int_equal(r->prog->line[2].result, EVF_PASS);
     /* +1 s after the wait ended: stuck at 2.51 s. */
     probe_ticks(s, 99);
-    assert_int_equal(s->ops->anom.n, 1);
+    assert_int_equal(ops_anom(s)->n, 1);
     probe_ticks(s, 1);
-    assert_int_equal(s->ops->anom.n, 2);
+    assert_int_equal(ops_anom(s)->n, 2);
     probe_ticks(s, 20);
     /* Frozen since the step at 2.51 s: 2.51 + bias 2. */
     assert_int_equal(r->prog->line[4].result, EVF_PASS);
@@ -179,9 +179,9 @@ static void test_run_timing(void **st)
     /* The absolute time tag: t = 10 s. */
     while (s->core->t_ns < 10000000000LL - MODEL_TICK_NS)
         probe_ticks(s, 1);
-    assert_int_equal(s->ops->anom.n, 2);
+    assert_int_equal(ops_anom(s)->n, 2);
     probe_ticks(s, 1);
-    assert_int_equal(s->ops->anom.n, 1);
+    assert_int_equal(ops_anom(s)->n, 1);
     probe_ticks(s, 100);
     assert_int_equal(r->prog->line[7].result, EVF_FAIL);
     assert_non_null(strstr(r->prog->line[7].msg, "not met within the window"));

@@ -33,7 +33,7 @@ static void test_anomaly_list_and_names(void **st)
     /* Two models have 'stuck': the short name is ambiguous and changes nothing. */
     assert_int_equal(probe_cmd(s, "anomaly inject stuck", reply, sizeof(reply)), -1);
     assert_non_null(strstr(reply, "ambiguous: name one of probe.stuck, probe2.stuck"));
-    assert_int_equal(s->ops->anom.n, 0);
+    assert_int_equal(ops_anom(s)->n, 0);
     assert_int_equal(probe_cmd(s, "anomaly inject nosuch", reply, sizeof(reply)), -1);
     assert_non_null(strstr(reply, "no anomaly 'nosuch'"));
     /* Qualified: only probe2 freezes. */
@@ -57,7 +57,7 @@ static void test_anomaly_params(void **st)
     assert_int_equal(probe_cmd(s, "anomaly inject bias offset=x", reply, sizeof(reply)), -1);
     assert_int_equal(probe_cmd(s, "anomaly inject bias offset=7", reply, sizeof(reply)), -1);
     assert_non_null(strstr(reply, "offset 7 is refused by the model"));
-    assert_int_equal(s->ops->anom.n, 0);
+    assert_int_equal(ops_anom(s)->n, 0);
     assert_near(probe(s, 0)->bias, 0.0, 0.0);
     /* The default, then a new value for the active anomaly: still one entry. */
     assert_int_equal(probe_cmd(s, "anomaly inject bias", reply, sizeof(reply)), 0);
@@ -65,7 +65,7 @@ static void test_anomaly_params(void **st)
     assert_near(probe(s, 0)->bias, 1.0, 0.0);
     assert_int_equal(probe_cmd(s, "anomaly inject probe.bias offset=-2.5", reply, sizeof(reply)),
                      0);
-    assert_int_equal(s->ops->anom.n, 1);
+    assert_int_equal(ops_anom(s)->n, 1);
     assert_near(probe(s, 0)->bias, -2.5, 0.0);
     /* status shows it; the pool (telemetry) shows the effect after the next step. */
     struct ctl_out o;
@@ -80,7 +80,7 @@ static void test_anomaly_params(void **st)
     assert_near(probe(s, 0)->bias, 0.0, 0.0);
     assert_int_equal(probe_cmd(s, "anomaly clear bias", reply, sizeof(reply)), -1);
     assert_non_null(strstr(reply, "probe.bias is not active"));
-    assert_int_equal(s->ops->anom.n, 0);
+    assert_int_equal(ops_anom(s)->n, 0);
     probe_sim_free(s);
 }
 
@@ -121,7 +121,7 @@ static void test_snapshot_round_trip(void **st)
     assert_int_equal(probe_cmd(s, line, reply, sizeof(reply)), 0);
     assert_string_equal(strchr(reply, ' ') + strlen(path) + 1, " t=1.230\n");
     assert_int_equal(s->core->tick, 123);
-    assert_int_equal(s->ops->anom.n, 1);
+    assert_int_equal(ops_anom(s)->n, 1);
     assert_true(s->core->pool.e[pool_find(&s->core->pool, "PROBE2.LEVEL")].forced);
     run_noise(s, b, arena_b);
     /* Bit for bit: the generator state came back with the model state. */

@@ -1,0 +1,223 @@
+/* A fleet: every spacecraft a scenario names, built one core each, stepped on one clock. A tick
+ * of the fleet is one tick of every core; with more than one spacecraft the cores are shared out
+ * to a pool of worker threads (the sim thread works too) and the tick ends when all are done.
+ * Cores share nothing but the event log (which has its own lock), so the order in which workers
+ * take them cannot change any spacecraft's run: each is bit-identical to the same spacecraft
+ * simulated alone. */
+#include "kernel/sim.h"
+
+#include <sched.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define WORKERS_MAX 64
+/* Cores a worker takes at a time: few enough to balance, enough to keep the shared counter cool. */
+#define CHUNK 4
+
+struct sim_workers {
+    struct sim *s;
+    pthread_mutex_t mu;
+    pthread_cond_t go, done;
+    uint64_t job;     /* incremented for every tick handed out */
+    int busy;         /* workers still on this tick */
+    atomic_int next;  /* the next core to take */
+    int rt_priority;  /* the policy the sim thread has now: workers follow it */
+    bool quit;
+    int n;
+    pthread_t th[WORKERS_MAX];
+};
+
+struct sim_core **sim_fleet_build(const char *data_dir, const char *scenario, struct evlog *log,
+                                  int *n, char *err, size_t errlen)
+{
+    int count = cfg_fleet_size(data_dir, scenario, err, errlen);
+    if (count < 1)
+        return NULL;
+    struct sim_core **f = calloc((size_t)count, sizeof(*f));
+    if (f == NULL) {
+        snprintf(err, errlen, "out of memory for a fleet of %d", count);
+        return NULL;
+    }
+    for (int i = 0; i < count; i++) {
+        f[i] = sim_core_build_member(data_dir, scenario, i, log, err, errlen);
+        if (f[i] == NULL) {
+            sim_fleet_free(f, i);
+            return NULL;
+        }
+        /* Every spacecraft runs on the clock of the first: one epoch for the fleet. */
+        if (f[i]->epoch.tai1 != f[0]->epoch.tai1 || f[i]->epoch.tai2 != f[0]->epoch.tai2) {
+            snprintf(err, errlen, "fleet: spacecraft %s has another epoch than %s",
+                     f[i]->cfg.sc_name, f[0]->cfg.sc_name);
+            sim_fleet_free(f, i + 1);
+            return NULL;
+        }
+    }
+    *n = count;
+    return f;
+}
+
+void sim_fleet_free(struct sim_core **fleet, int n)
+{
+    if (fleet == NULL)
+        return;
+    for (int i = 0; i < n; i++)
+        sim_core_free(fleet[i]);
+    free(fleet);
+}
+
+int sim_fleet_find(const struct sim *s, const char *name)
+{
+    for (int i = 0; i < sim_fleet_count(s); i++)
+        if (strcmp(sim_sc(s, i)->cfg.sc_name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* One spacecraft's tick: its models, its TM/TC, and the kernel's entries in its pool. */
+static void tick_one(struct sim *s, struct sim_core *c)
+{
+    sim_core_tick(c, &s->log);
+    if (c->tick % 25 == 0) {
+        pool_put(&c->pool, c->kio.speed, s->health.speed, c->t_ns);
+        pool_put(&c->pool, c->kio.load, s->health.load_pct, c->t_ns);
+    }
+}
+
+static void take_cores(struct sim_workers *w)
+{
+    struct sim *s = w->s;
+    for (;;) {
+        int i = atomic_fetch_add(&w->next, CHUNK);
+        if (i >= s->nfleet)
+            return;
+        int end = i + CHUNK < s->nfleet ? i + CHUNK : s->nfleet;
+        for (; i < end; i++)
+            tick_one(s, sim_sc(s, i));
+    }
+}
+
+static void follow_policy(int want, int *have)
+{
+    if (want == *have)
+        return;
+    /* Refused or not, do not retry each tick: the sim thread has asked first and logged a refusal
+     * (and then dropped its own priority, which the workers follow). */
+    struct sched_param sp = {.sched_priority = want};
+    pthread_setschedparam(pthread_self(), want > 0 ? SCHED_FIFO : SCHED_OTHER, &sp);
+    *have = want;
+}
+
+static void *worker_main(void *arg)
+{
+    struct sim_workers *w = arg;
+    uint64_t seen = 0;
+    int prio = 0;
+    pthread_mutex_lock(&w->mu);
+    for (;;) {
+        while (w->job == seen && !w->quit)
+            pthread_cond_wait(&w->go, &w->mu);
+        if (w->quit)
+            break;
+        seen = w->job;
+        int want = w->rt_priority;
+        pthread_mutex_unlock(&w->mu);
+        follow_policy(want, &prio);
+        take_cores(w);
+        pthread_mutex_lock(&w->mu);
+        if (--w->busy == 0)
+            pthread_cond_signal(&w->done);
+    }
+    pthread_mutex_unlock(&w->mu);
+    return NULL;
+}
+
+void sim_fleet_tick(struct sim *s)
+{
+    struct sim_workers *w = s->workers;
+    if (w == NULL) {
+        for (int i = 0; i < sim_fleet_count(s); i++)
+            tick_one(s, sim_sc(s, i));
+        return;
+    }
+    pthread_mutex_lock(&w->mu);
+    atomic_store(&w->next, 0);
+    w->busy = w->n;
+    w->rt_priority = s->rt_active ? s->rt_priority : 0;
+    w->job++;
+    pthread_cond_broadcast(&w->go);
+    pthread_mutex_unlock(&w->mu);
+    take_cores(w);
+    pthread_mutex_lock(&w->mu);
+    while (w->busy > 0)
+        pthread_cond_wait(&w->done, &w->mu);
+    pthread_mutex_unlock(&w->mu);
+}
+
+static int workers_wanted(const struct sim *s)
+{
+    if (s->nfleet <= 1)
+        return 0;
+    int n = s->nworkers_asked;
+    if (n < 0) {
+        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+        n = cpus > 1 ? (int)cpus - 1 : 0;
+    }
+    int useful = (s->nfleet + CHUNK - 1) / CHUNK - 1; /* more would find no cores to take */
+    if (n > useful)
+        n = useful;
+    return n > WORKERS_MAX ? WORKERS_MAX : n;
+}
+
+int sim_workers_count(const struct sim *s)
+{
+    return s->workers != NULL ? s->workers->n : 0;
+}
+
+void sim_workers_stop(struct sim *s)
+{
+    struct sim_workers *w = s->workers;
+    if (w == NULL)
+        return;
+    pthread_mutex_lock(&w->mu);
+    w->quit = true;
+    pthread_cond_broadcast(&w->go);
+    pthread_mutex_unlock(&w->mu);
+    for (int i = 0; i < w->n; i++)
+        pthread_join(w->th[i], NULL);
+    pthread_cond_destroy(&w->go);
+    pthread_cond_destroy(&w->done);
+    pthread_mutex_destroy(&w->mu);
+    free(w);
+    s->workers = NULL;
+}
+
+int sim_workers_setup(struct sim *s, char *err, size_t errlen)
+{
+    int want = workers_wanted(s);
+    if (sim_workers_count(s) == want)
+        return 0;
+    sim_workers_stop(s);
+    if (want == 0)
+        return 0;
+    struct sim_workers *w = calloc(1, sizeof(*w));
+    if (w == NULL) {
+        snprintf(err, errlen, "out of memory for the worker threads");
+        return -1;
+    }
+    w->s = s;
+    pthread_mutex_init(&w->mu, NULL);
+    pthread_cond_init(&w->go, NULL);
+    pthread_cond_init(&w->done, NULL);
+    for (; w->n < want; w->n++) {
+        if (pthread_create(&w->th[w->n], NULL, worker_main, w) != 0) {
+            snprintf(err, errlen, "cannot start worker thread %d of %d", w->n + 1, want);
+            s->workers = w;
+            sim_workers_stop(s);
+            return -1;
+        }
+    }
+    s->workers = w;
+    return 0;
+}
