@@ -305,6 +305,15 @@ int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     if (fresh == NULL)
         return -1;
     sim_lock(s);
+    if (n < s->fleet_min) {
+        snprintf(err, errlen,
+                 "init: %s has %d spacecraft; this artss serves TTC links for %d (restart artss "
+                 "for a smaller fleet)",
+                 scenario, n, s->fleet_min);
+        sim_unlock(s);
+        sim_fleet_free(fresh, n);
+        return -1;
+    }
     struct sim_core **old;
     int oldn;
     sim_replace_fleet(s, fresh, n, user, &old, &oldn);

@@ -187,8 +187,21 @@ static void handle_line(struct ctl_client *c, const char *line)
         return;
     }
     struct sim *s = c->srv->sim;
+    if (rc == 0 && cmd->sc[0] == '\0' && cmd->verb != CL_WATCH && cmd->verb != CL_UNWATCH &&
+        (cmd->verb != CL_SC || cmd->nargs == 0))
+        memcpy(cmd->sc, c->sc, sizeof(cmd->sc));
+    if (rc == 0 && (cmd->verb == CL_WATCH || cmd->verb == CL_UNWATCH) && cmd->sc[0] != '\0') {
+        snprintf(err, sizeof(err), "%s: watches follow the fleet's first spacecraft only",
+                 cl_verb_word(cmd->verb));
+        rc = -1;
+    }
     if (rc == 0) {
         switch (cmd->verb) {
+        case CL_SC:
+            rc = ctl_run(s, cmd, c->conn.peer, &o, err, sizeof(err));
+            if (rc == 0 && cmd->nargs > 0)
+                snprintf(c->sc, sizeof(c->sc), "%.31s", cmd->args[0]);
+            break;
         case CL_INIT:
             rc = ctl_init(c->srv->sim, cmd, c->conn.peer, &o, err, sizeof(err));
             break;

@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "ctl/ctl_key.h"
+#include "ctl/cl.h"
 #include "kernel/sim.h"
 #include "util/conn.h"
 #include "util/ioloop.h"
@@ -46,6 +47,7 @@ struct ctl_client {
     char watch[CTL_MAX_WATCH][POOL_NAME_MAX];
     int nwatch;
     int64_t watch_period_ns, watch_next_ns;
+    char sc[CL_SC_MAX]; /* the current spacecraft of a fleet (`sc NAME`); "" = the first */
 };
 
 struct ctl_server {

@@ -19,7 +19,7 @@
 static void log_client(struct ttc_client *c, enum ev_severity sev, const char *what)
 {
     struct sim *s = c->srv->sim;
-    evlog_add(&s->log, s->core->t_ns, sev, "ttc", c->conn.peer, "%s client: %s",
+    evlog_add(&s->log, sim_sc(s, c->srv->sc)->t_ns, sev, "ttc", c->conn.peer, "%s client: %s",
               c->tm ? "telemetry" : "telecommand", what);
 }
 
@@ -161,11 +161,11 @@ static void tc_take(struct ttc_client *c)
 {
     struct sim *s = c->srv->sim;
     sim_lock(s);
-    struct tms *tms = s->core->tms;
+    struct tms *tms = sim_sc(s, c->srv->sc)->tms;
     size_t off = c->inlen;
     if (tms != NULL)
-        off = c->srv->framed ? take_cltus(c, tms, s->core, s->state == SIM_RUNNING)
-                             : take_packets(c, tms, s->core, s->state == SIM_RUNNING);
+        off = c->srv->framed ? take_cltus(c, tms, sim_sc(s, c->srv->sc), s->state == SIM_RUNNING)
+                             : take_packets(c, tms, sim_sc(s, c->srv->sc), s->state == SIM_RUNNING);
     sim_unlock(s);
     memmove(c->in, c->in + off, c->inlen - off);
     c->inlen -= off;
@@ -248,7 +248,7 @@ static void accept_event(void *ctx, uint32_t events)
     } else {
         struct sim *s = t->sim;
         sim_lock(s);
-        lk_pktsync_init(&c->ps, s->core->tms != NULL ? s->core->tms->tcdb->apid : 0);
+        lk_pktsync_init(&c->ps, sim_sc(s, t->sc)->tms != NULL ? sim_sc(s, t->sc)->tms->tcdb->apid : 0);
         sim_unlock(s);
         lk_cltu_rx_init(&c->rx);
     }
@@ -273,23 +273,23 @@ static void udp_tc_event(void *ctx, uint32_t events)
     inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
     snprintf(peer, sizeof(peer), "udp %s:%u", ip, ntohs(sa.sin_port));
     sim_lock(s);
-    struct tms *tms = s->core->tms;
+    struct tms *tms = sim_sc(s, t->sc)->tms;
     bool running = s->state == SIM_RUNNING;
     if (tms != NULL && !t->framed) {
         struct tc_cmd cmd;
-        tms_submit(tms, s->core, running, buf, (size_t)n, peer, &s->log, &cmd);
+        tms_submit(tms, sim_sc(s, t->sc), running, buf, (size_t)n, peer, &s->log, &cmd);
     } else if (tms != NULL) {
         struct lk_cltu_rx *rx = &t->udp_rx;
         lk_cltu_rx_init(rx);
         enum lk_cltu_ev ev;
         size_t k = lk_cltu_rx_feed(rx, &t->prof, buf, (size_t)n, &ev);
         if (ev == LK_CLTU_DONE)
-            tms_submit_cltu(tms, s->core, running, rx->info, rx->ninfo, peer, &s->log);
+            tms_submit_cltu(tms, sim_sc(s, t->sc), running, rx->info, rx->ninfo, peer, &s->log);
         else /* a datagram is one CLTU: one that does not end is lost */
-            tms_link_cltu_lost(tms, s->core, ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
+            tms_link_cltu_lost(tms, sim_sc(s, t->sc), ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
                                &s->log);
         if (rx->skipped + ((size_t)n - k) > 0)
-            tms_link_skipped(tms, s->core, rx->skipped + ((size_t)n - k));
+            tms_link_skipped(tms, sim_sc(s, t->sc), rx->skipped + ((size_t)n - k));
     }
     sim_unlock(s);
 }
@@ -362,15 +362,22 @@ static int listen_on(struct ttc_listener *l, struct ttc_server *t, const char *a
 int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const char *tm_addr,
              const char *tc_addr, char *err, unsigned errlen)
 {
+    return ttc_open_sc(t, sim, 0, loop, tm_addr, tc_addr, err, errlen);
+}
+
+int ttc_open_sc(struct ttc_server *t, struct sim *sim, int sc, struct ioloop *loop,
+                const char *tm_addr, const char *tc_addr, char *err, unsigned errlen)
+{
     memset(t, 0, sizeof(*t));
     t->sim = sim;
+    t->sc = sc;
     t->loop = loop;
     t->tm.fd = t->tc.fd = -1;
     sb_init(&t->batch);
     sim_lock(sim);
     lk_profile_default(&t->prof);
-    if (sim->core->tms != NULL)
-        t->prof = sim->core->tms->link.prof;
+    if (sim_sc(sim, t->sc)->tms != NULL)
+        t->prof = sim_sc(sim, t->sc)->tms->link.prof;
     sim_unlock(sim);
     t->framed = t->prof.kind == LK_PROFILE_CCSDS;
     return listen_on(&t->tm, t, tm_addr, true, err, errlen) != 0 ||
@@ -439,7 +446,7 @@ static void resume_held(struct ttc_server *t)
             continue;
         struct sim *s = t->sim;
         sim_lock(s);
-        bool room = s->core->tms == NULL || tms_queue_room(s->core->tms) > 0;
+        bool room = sim_sc(s, t->sc)->tms == NULL || tms_queue_room(sim_sc(s, t->sc)->tms) > 0;
         sim_unlock(s);
         if (room) {
             hold(c, false);
@@ -464,7 +471,7 @@ void ttc_poll(struct ttc_server *t)
         t->generation = s->generation;
         t->last_seq = 0;
     }
-    struct tms *tms = s->core->tms;
+    struct tms *tms = sim_sc(s, t->sc)->tms;
     if (tms != NULL)
         t->last_seq = t->framed
                           ? tms_read_frames(tms, t->last_seq, &t->ring_lost, collect, &t->batch)

@@ -55,6 +55,7 @@ struct ttc_listener {
 
 struct ttc_server {
     struct sim *sim;
+    int sc; /* the fleet index of the spacecraft this link serves (0: the first, or the only) */
     struct ioloop *loop;
     struct ttc_listener tm, tc;
     bool framed; /* profile ccsds: frames out, CLTUs in */
@@ -73,6 +74,9 @@ struct ttc_server {
  * reason (address in use ...). */
 int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const char *tm_addr,
              const char *tc_addr, char *err, unsigned errlen);
+/* The same for spacecraft SC of a fleet (sim->fleet_min keeps init from removing it). */
+int ttc_open_sc(struct ttc_server *t, struct sim *sim, int sc, struct ioloop *loop,
+                const char *tm_addr, const char *tc_addr, char *err, unsigned errlen);
 /* Sends new telemetry to every client and resumes held telecommand input; call every loop
  * iteration. */
 void ttc_poll(struct ttc_server *t);

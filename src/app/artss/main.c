@@ -41,6 +41,7 @@ struct opts {
     int paused;
     int check;
     int rt_priority;
+    int workers; /* --workers: -1 = one per further processor */
 };
 
 static const char *const addr_names[4] = {"control", "tm", "tc", "console"};
@@ -88,6 +89,9 @@ static void usage(FILE *f)
             "  --rt-priority N       SCHED_FIFO priority of the simulation thread while paced,\n"
             "                        1 to 99, or 0 for normal scheduling (default: 20; falls\n"
             "                        back to normal scheduling when the system refuses)\n"
+            "  --workers N           threads that step a fleet's spacecraft besides the\n"
+            "                        simulation thread, 0 to 64 (default: one per further\n"
+            "                        processor; a single spacecraft needs none)\n"
             "  --check               load and validate the configuration, print it, and exit\n"
             "  --list-models         list the models this build can run, and exit\n"
             "  --version             print the version and exit\n"
@@ -119,7 +123,8 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         O_XPD,
         O_FILES,
         O_KEY,
-        O_LOGMAX
+        O_LOGMAX,
+        O_WORKERS
     };
     static const struct option longs[] = {
         {"scenario", required_argument, NULL, O_SCEN},
@@ -137,6 +142,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
         {"files", required_argument, NULL, O_FILES},
         {"control-key", required_argument, NULL, O_KEY},
         {"log-max-mb", required_argument, NULL, O_LOGMAX},
+        {"workers", required_argument, NULL, O_WORKERS},
         {"paused", no_argument, NULL, 'p'},
         {"check", no_argument, NULL, 'c'},
         {"list-models", no_argument, NULL, O_MODELS},
@@ -148,6 +154,7 @@ static int parse_opts(int argc, char **argv, struct opts *o)
     o->scenario = "default";
     o->log_path = "artss.log";
     o->rt_priority = 20;
+    o->workers = -1;
     o->users_path = getenv("ARTSS_USERS") != NULL ? getenv("ARTSS_USERS") : CON_USERS_DEFAULT;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
@@ -200,6 +207,16 @@ static int parse_opts(int argc, char **argv, struct opts *o)
             }
             break;
         }
+        case O_WORKERS: {
+            char *end;
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 0 || v > 64) {
+                fprintf(stderr, "artss: --workers: expected 0 to 64, got '%s'\n", optarg);
+                return -1;
+            }
+            o->workers = (int)v;
+            break;
+        }
         case O_RT: {
             char *end;
             long v = strtol(optarg, &end, 10);
@@ -247,6 +264,10 @@ static const char *endpoint(const struct opts *o, const struct sim_core *c, int 
 {
     if (o->addr[i] != NULL)
         return o->addr[i];
+    if (i == 1 && c->cfg.tm != NULL) /* a fleet member's own ports */
+        return c->cfg.tm;
+    if (i == 2 && c->cfg.tc != NULL)
+        return c->cfg.tc;
     const struct cfg_network *n = c->cfg.scen->network;
     const char *v = n == NULL ? NULL
                     : i == 0  ? n->control
@@ -254,6 +275,21 @@ static const char *endpoint(const struct opts *o, const struct sim_core *c, int 
                     : i == 2  ? n->tc
                               : n->console;
     return v != NULL ? v : addr_defaults[i];
+}
+
+/* One line per further spacecraft of a fleet, with its TTC ports. */
+static void banner_fleet(const struct sim *s, struct ttc_server *const *links)
+{
+    if (s->nfleet <= 1)
+        return;
+    printf("  fleet          %d spacecraft, %d worker threads besides the simulation thread\n",
+           s->nfleet, sim_workers_count(s));
+    for (int i = 1; i < s->nfleet; i++) {
+        const struct ttc_server *t = links[i];
+        if (t != NULL)
+            printf("  sc %-12s tm %s:%u tc %s:%u\n", s->fleet[i]->cfg.sc_name, t->tm.host,
+                   t->tm.port, t->tc.host, t->tc.port);
+    }
 }
 
 static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv,
@@ -304,6 +340,12 @@ static int check_only(const struct sim *s)
     for (int i = 0; i < c->nmodels; i++)
         printf("  model %-10s every %lld ms\n", c->models[i].def->name,
                (long long)(c->models[i].def->period_ns / 1000000));
+    if (s->nfleet > 1) {
+        printf("  fleet of %d:\n", s->nfleet);
+        for (int i = 0; i < s->nfleet; i++)
+            printf("    sc %-12s spacecraft %s, seed %llu\n", s->fleet[i]->cfg.sc_name,
+                   s->fleet[i]->cfg.sc->name, (unsigned long long)s->fleet[i]->cfg.scen->seed);
+    }
     return 0;
 }
 
@@ -389,14 +431,32 @@ int main(int argc, char **argv)
         return ARTSS_EXIT_TROUBLE;
     }
 
-    struct ttc_server *ttc = NULL;
-    if (s->core->tms != NULL) {
-        ttc = calloc(1, sizeof(*ttc));
-        if (ttc == NULL || ttc_open(ttc, s, &loop, endpoint(&o, s->core, 1),
-                                    endpoint(&o, s->core, 2), err, sizeof(err)) != 0) {
-            fprintf(stderr, "artss: %s\n", ttc != NULL ? err : "out of memory");
+    /* A TTC link for the first spacecraft (as for one alone), and for each further spacecraft
+     * of a fleet that names its own ports. */
+    struct ttc_server **links = calloc((size_t)s->nfleet, sizeof(*links));
+    if (links == NULL) {
+        fprintf(stderr, "artss: out of memory\n");
+        return ARTSS_EXIT_TROUBLE;
+    }
+    for (int i = 0; i < s->nfleet; i++) {
+        const struct sim_core *c = s->fleet[i];
+        if (c->tms == NULL || (i > 0 && (c->cfg.tm == NULL || c->cfg.tc == NULL)))
+            continue;
+        links[i] = calloc(1, sizeof(*links[i]));
+        if (links[i] == NULL ||
+            ttc_open_sc(links[i], s, i, &loop, i == 0 ? endpoint(&o, c, 1) : c->cfg.tm,
+                        i == 0 ? endpoint(&o, c, 2) : c->cfg.tc, err, sizeof(err)) != 0) {
+            fprintf(stderr, "artss: %s%s%s\n", i > 0 ? c->cfg.sc_name : "", i > 0 ? ": " : "",
+                    links[i] != NULL ? err : "out of memory");
             return ARTSS_EXIT_TROUBLE;
         }
+        s->fleet_min = i + 1;
+    }
+    struct ttc_server *ttc = links[0];
+    s->nworkers_asked = o.workers;
+    if (sim_workers_setup(s, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss: %s\n", err);
+        return ARTSS_EXIT_TROUBLE;
     }
     struct xpd_link *xpd = calloc(1, sizeof(*xpd));
     if (xpd == NULL || xpd_open(xpd, s, o.xpd_device, err, sizeof(err)) != 0) {
@@ -442,14 +502,16 @@ int main(int argc, char **argv)
     }
     if (xpd->enabled) /* before the banner, whose last line tells scripts it is complete */
         printf("  transponder    %s   (%u baud, serial M&C link)\n", xpd->device, xpd->baud);
+    banner_fleet(s, links);
     banner(s, &o, srv, ttc, con);
 
     const char *why = "shutdown";
     while (!srv->shutdown && !con_server_shutdown_requested(con)) {
         io_run_once(&loop, 20);
         ctl_server_poll(srv);
-        if (ttc != NULL)
-            ttc_poll(ttc);
+        for (int i = 0; i < s->nfleet && i < s->fleet_min; i++)
+            if (links[i] != NULL)
+                ttc_poll(links[i]);
         xpd_poll(xpd);
         evlog_flush_file(&s->log);
         struct signalfd_siginfo si;
@@ -468,9 +530,12 @@ int main(int argc, char **argv)
     con_server_stop(con);
     ops_detach(s);
     ctl_server_close(srv, why);
-    if (ttc != NULL)
-        ttc_close(ttc);
-    free(ttc);
+    for (int i = 0; i < s->fleet_min; i++) {
+        if (links[i] != NULL)
+            ttc_close(links[i]);
+        free(links[i]);
+    }
+    free(links);
     xpd_close(xpd);
     free(xpd);
     io_close(&loop);
