@@ -1,0 +1,156 @@
+/* The fleet kernel: every spacecraft of a fleet stepped by the worker pool runs bit for bit as the
+ * same spacecraft simulated alone; an anomaly injected into one leaves the others exactly as they
+ * run alone; the control language's spacecraft prefixes parse as documented. */
+#include "testutil.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "ctl/cl.h"
+#include "ctl/ctl_exec.h"
+#include "kernel/sim.h"
+#include "ops/ops.h"
+
+#define TICKS 450 /* 4.5 s: every rate runs (10 ms, 250 ms, 2 s EPS and TM frames) */
+
+static const char *data_dir(void)
+{
+    return getenv("ARTSS_DATA_DIR");
+}
+
+/* Identical state arenas and pool values. SIM.SPEED and SIM.LOAD are the host's measurements of
+ * the run (written by the fleet tick only), not the spacecraft's state. */
+static bool same_run(const struct sim_core *a, const struct sim_core *b)
+{
+    if (a->state_bytes != b->state_bytes || a->pool.count != b->pool.count || a->tick != b->tick)
+        return false;
+    if (memcmp(a->state_arena, b->state_arena, a->state_bytes) != 0)
+        return false;
+    for (pool_id i = 0; i < a->pool.count; i++) {
+        const struct pool_entry *x = &a->pool.e[i], *y = &b->pool.e[i];
+        if (strcmp(x->name, "SIM.SPEED") == 0 || strcmp(x->name, "SIM.LOAD") == 0)
+            continue;
+        if (memcmp(&x->eng, &y->eng, sizeof(x->eng)) != 0 || x->valid != y->valid ||
+            x->t_ns != y->t_ns)
+            return false;
+    }
+    return true;
+}
+
+static struct sim *fleet_sim(int workers)
+{
+    struct sim *s = calloc(1, sizeof(*s));
+    char err[1024];
+    assert_non_null(s);
+    int rc = sim_init(s, data_dir(), "fleet", NULL, err, sizeof(err));
+    if (rc != 0)
+        fail_msg("%s", err);
+    s->nworkers_asked = workers;
+    assert_int_equal(sim_workers_setup(s, err, sizeof(err)), 0);
+    assert_int_equal(sim_workers_count(s), workers);
+    return s;
+}
+
+static struct sim_core *solo(struct sim *s, int k, int ticks)
+{
+    char err[1024];
+    struct sim_core *c = sim_core_build_member(data_dir(), "fleet", k, &s->log, err, sizeof(err));
+    if (c == NULL)
+        fail_msg("%s", err);
+    for (int t = 0; t < ticks; t++)
+        sim_core_tick(c, &s->log);
+    return c;
+}
+
+static void test_fleet_equals_solo(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(1); /* the sim thread and one worker: cores change threads */
+    assert_int_equal(s->nfleet, 8);
+    for (int t = 0; t < TICKS; t++)
+        sim_fleet_tick(s);
+    for (int k = 0; k < s->nfleet; k++) {
+        struct sim_core *c = solo(s, k, TICKS);
+        assert_true(same_run(s->fleet[k], c));
+        sim_core_free(c);
+    }
+    /* Not vacuous: the spacecraft are different runs (seeds, orbits). */
+    assert_false(same_run(s->fleet[0], s->fleet[1]));
+    assert_false(same_run(s->fleet[4], s->fleet[5]));
+    sim_destroy(s);
+    free(s);
+}
+
+static int run_line(struct sim *s, const char *line)
+{
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    char err[600];
+    struct ctl_out o;
+    ctl_out_init(&o);
+    assert_int_equal(cl_parse(line, cmd, err, sizeof(err)), 0);
+    int rc = ctl_run(s, cmd, "test", &o, err, sizeof(err));
+    ctl_out_free(&o);
+    free(cmd);
+    return rc;
+}
+
+static void test_anomaly_on_one(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(1);
+    char err[300];
+    assert_int_equal(ops_attach(s, false, err, sizeof(err)), 0);
+    for (int t = 0; t < 100; t++)
+        sim_fleet_tick(s);
+    assert_int_equal(run_line(s, "C3: anomaly inject esa.loss_of_earth"), 0);
+    assert_int_equal(s->ops->anom[2].n, 1);
+    assert_int_equal(s->ops->anom[0].n, 0);
+    assert_true(s->core == s->fleet[0]); /* the selection lasted one command */
+    for (int t = 100; t < TICKS; t++)
+        sim_fleet_tick(s);
+    for (int k = 0; k < s->nfleet; k++) {
+        struct sim_core *c = solo(s, k, TICKS);
+        if (k == 2)
+            assert_false(same_run(s->fleet[k], c)); /* the anomaly took effect there */
+        else
+            assert_true(same_run(s->fleet[k], c));
+        sim_core_free(c);
+    }
+    assert_int_not_equal(run_line(s, "Z9: get FDM.LON"), 0); /* no such spacecraft */
+    ops_detach(s);
+    sim_destroy(s);
+    free(s);
+}
+
+static void test_prefix_parse(void **state)
+{
+    (void)state;
+    struct cl_cmd cmd;
+    char err[600];
+    assert_int_equal(cl_parse("get C2:FDM.LON C2:SIM.TIME", &cmd, err, sizeof(err)), 0);
+    assert_string_equal(cmd.sc, "C2");
+    assert_string_equal(cmd.args[0], "FDM.LON");
+    assert_string_equal(cmd.args[1], "SIM.TIME");
+    assert_int_equal(cl_parse("A1: status", &cmd, err, sizeof(err)), 0);
+    assert_string_equal(cmd.sc, "A1");
+    assert_int_equal(cmd.verb, CL_STATUS);
+    assert_int_equal(cl_parse("get FDM.LON", &cmd, err, sizeof(err)), 0);
+    assert_string_equal(cmd.sc, "");
+    assert_int_equal(cl_parse("get C1:FDM.LON C2:FDM.LON", &cmd, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "one spacecraft"));
+    assert_int_equal(cl_parse("A1:", &cmd, err, sizeof(err)), -1);
+    /* A file path keeps its colon: only names, patterns and mnemonics carry a spacecraft. */
+    assert_int_equal(cl_parse("save a:b.snap", &cmd, err, sizeof(err)), 0);
+    assert_string_equal(cmd.sc, "");
+    assert_string_equal(cmd.args[0], "a:b.snap");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fleet_equals_solo),
+        cmocka_unit_test(test_anomaly_on_one),
+        cmocka_unit_test(test_prefix_parse),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
