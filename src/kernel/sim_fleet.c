@@ -7,14 +7,16 @@
 #include "kernel/sim.h"
 
 #include <sched.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #define WORKERS_MAX 64
-/* Cores a worker takes at a time: few enough to balance, enough to keep the shared counter cool. */
-#define CHUNK 4
+/* Spacecraft per thread below which another thread costs more (its wake-up, some 10 to 50 us on
+ * a loaded machine) than it saves: one spacecraft's tick is about half a microsecond. */
+#define PER_THREAD_MIN 32
 
 struct sim_workers {
     struct sim *s;
@@ -22,7 +24,7 @@ struct sim_workers {
     pthread_cond_t go, done;
     uint64_t job;     /* incremented for every tick handed out */
     int busy;         /* workers still on this tick */
-    atomic_int next;  /* the next core to take */
+    int next_slot;    /* hands each worker its fixed share once */
     int rt_priority;  /* the policy the sim thread has now: workers follow it */
     bool quit;
     int n;
@@ -85,17 +87,16 @@ static void tick_one(struct sim *s, struct sim_core *c)
     }
 }
 
-static void take_cores(struct sim_workers *w)
+/* Thread SLOT of the sim thread (slot 0) and the workers always steps the same contiguous share
+ * of the fleet: a spacecraft's state then stays in one processor's cache from tick to tick. */
+static void take_cores(struct sim_workers *w, int slot)
 {
     struct sim *s = w->s;
-    for (;;) {
-        int i = atomic_fetch_add(&w->next, CHUNK);
-        if (i >= s->nfleet)
-            return;
-        int end = i + CHUNK < s->nfleet ? i + CHUNK : s->nfleet;
-        for (; i < end; i++)
-            tick_one(s, sim_sc(s, i));
-    }
+    int threads = w->n + 1;
+    int from = (int)((int64_t)s->nfleet * slot / threads);
+    int to = (int)((int64_t)s->nfleet * (slot + 1) / threads);
+    for (int i = from; i < to; i++)
+        tick_one(s, s->fleet[i]);
 }
 
 static void follow_policy(int want, int *have)
@@ -115,6 +116,7 @@ static void *worker_main(void *arg)
     uint64_t seen = 0;
     int prio = 0;
     pthread_mutex_lock(&w->mu);
+    int slot = ++w->next_slot;
     for (;;) {
         while (w->job == seen && !w->quit)
             pthread_cond_wait(&w->go, &w->mu);
@@ -124,7 +126,7 @@ static void *worker_main(void *arg)
         int want = w->rt_priority;
         pthread_mutex_unlock(&w->mu);
         follow_policy(want, &prio);
-        take_cores(w);
+        take_cores(w, slot);
         pthread_mutex_lock(&w->mu);
         if (--w->busy == 0)
             pthread_cond_signal(&w->done);
@@ -142,13 +144,12 @@ void sim_fleet_tick(struct sim *s)
         return;
     }
     pthread_mutex_lock(&w->mu);
-    atomic_store(&w->next, 0);
     w->busy = w->n;
     w->rt_priority = s->rt_active ? s->rt_priority : 0;
     w->job++;
     pthread_cond_broadcast(&w->go);
     pthread_mutex_unlock(&w->mu);
-    take_cores(w);
+    take_cores(w, 0);
     pthread_mutex_lock(&w->mu);
     while (w->busy > 0)
         pthread_cond_wait(&w->done, &w->mu);
@@ -160,13 +161,15 @@ static int workers_wanted(const struct sim *s)
     if (s->nfleet <= 1)
         return 0;
     int n = s->nworkers_asked;
-    if (n < 0) {
+    if (n < 0) { /* as many as further processors, when each would have enough to do */
         long cpus = sysconf(_SC_NPROCESSORS_ONLN);
         n = cpus > 1 ? (int)cpus - 1 : 0;
+        int useful = s->nfleet / PER_THREAD_MIN - 1;
+        if (n > useful)
+            n = useful > 0 ? useful : 0;
     }
-    int useful = (s->nfleet + CHUNK - 1) / CHUNK - 1; /* more would find no cores to take */
-    if (n > useful)
-        n = useful;
+    if (n > s->nfleet - 1) /* asked for: at least one spacecraft each */
+        n = s->nfleet - 1;
     return n > WORKERS_MAX ? WORKERS_MAX : n;
 }
 

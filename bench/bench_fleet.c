@@ -1,0 +1,168 @@
+/* Fleet benchmark (issue 17). For fleets of N copies of the default scenario's spacecraft (each
+ * its own seed): (a) as fast as possible, the fleet tick on the worker pool: CPU per spacecraft
+ * per tick and simulated spacecraft-seconds per wall second; (b) at 1x for SECONDS, the real sim
+ * thread paced at 100 Hz, first with one spacecraft, then with the fleet, in the same run:
+ * late ticks, lateness p99 and max, and the process's CPU load (sim thread and workers).
+ *
+ * usage: bench_fleet [SECONDS] [N...]   (default 20 s, N = 10 100 1000)
+ * BENCH_WORKERS=W sets the worker threads (default: one per further processor). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "kernel/sim.h"
+
+static int64_t cpu_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+}
+
+/* The default scenario with a `fleet:` of N members, in a temporary file. */
+static int write_scenario(int n, char *path, size_t len)
+{
+    snprintf(path, len, "/tmp/bench_fleet_XXXXXX.yaml");
+    int fd = mkstemps(path, 5);
+    if (fd < 0)
+        return -1;
+    FILE *out = fdopen(fd, "w");
+    char src[600];
+    snprintf(src, sizeof(src), "%s/scenarios/default.yaml", ARTSS_DATA_DIR);
+    FILE *in = fopen(src, "r");
+    if (out == NULL || in == NULL)
+        return -1;
+    char line[512];
+    while (fgets(line, sizeof(line), in) != NULL)
+        fputs(strncmp(line, "autostart:", 10) == 0 ? "autostart: false\n" : line, out);
+    fclose(in);
+    if (n > 1) {
+        fputs("fleet:\n", out);
+        for (int i = 0; i < n; i++)
+            fprintf(out, "  - name: S%d\n    seed: %d\n", i, i + 1);
+    }
+    fclose(out);
+    return 0;
+}
+
+static struct sim *build(int n)
+{
+    char path[64], err[1024];
+    if (write_scenario(n, path, sizeof(path)) != 0) {
+        perror("bench_fleet: scenario");
+        return NULL;
+    }
+    struct sim *s = calloc(1, sizeof(*s));
+    int rc = s != NULL ? sim_init(s, ARTSS_DATA_DIR, path, NULL, err, sizeof(err)) : -1;
+    unlink(path);
+    if (rc == 0 && getenv("BENCH_WORKERS") != NULL) {
+        s->nworkers_asked = atoi(getenv("BENCH_WORKERS"));
+        rc = sim_workers_setup(s, err, sizeof(err));
+    }
+    if (rc != 0) {
+        fprintf(stderr, "bench_fleet: %s\n", s != NULL ? err : "out of memory");
+        free(s);
+        return NULL;
+    }
+    return s;
+}
+
+static void fast(struct sim *s, int n)
+{
+    int ticks = n >= 1000 ? 300 : n >= 100 ? 1500 : 6000;
+    int64_t w0 = rth_now_ns(), c0 = cpu_ns();
+    for (int t = 0; t < ticks; t++)
+        sim_fleet_tick(s);
+    double wall = (double)(rth_now_ns() - w0) * 1e-9, cpu = (double)(cpu_ns() - c0) * 1e-9;
+    double sc_ticks = (double)ticks * n;
+    printf("  max speed: %d spacecraft, %d workers: %.0f spacecraft-s per wall s, "
+           "%.2f us CPU per spacecraft per tick (%.0f us CPU per spacecraft-second)\n",
+           n, sim_workers_count(s), sc_ticks * 0.01 / wall, cpu / sc_ticks * 1e6,
+           cpu / (sc_ticks * 0.01) * 1e6);
+}
+
+struct paced {
+    struct rthealth h;
+    double cpu_pct;
+};
+
+static struct paced paced(struct sim *s, int seconds)
+{
+    char err[300];
+    s->speed = 1.0;
+    s->rt_priority = getenv("ARTSS_NO_RT") != NULL ? 0 : 20;
+    pthread_t th;
+    pthread_create(&th, NULL, sim_thread_main, s);
+    sim_lock(s);
+    sim_start(s, NULL, err, sizeof(err));
+    sim_unlock(s);
+    int64_t w0 = rth_now_ns(), c0 = cpu_ns();
+    struct timespec ts = {.tv_sec = seconds, .tv_nsec = 0};
+    nanosleep(&ts, NULL);
+    sim_lock(s);
+    atomic_store(&s->stop, true);
+    pthread_cond_signal(&s->wake);
+    struct paced r = {.h = s->health};
+    r.cpu_pct = 100.0 * (double)(cpu_ns() - c0) / (double)(rth_now_ns() - w0);
+    sim_unlock(s);
+    pthread_join(th, NULL);
+    return r;
+}
+
+static void report(const char *what, int n, const struct paced *p)
+{
+    printf("  1x, %s (%d): late %llu of %llu, slips %llu, lateness p50 %.0f us p99 %.0f us "
+           "max %.1f ms, CPU %.2f %% of one core (process)\n",
+           what, n, (unsigned long long)p->h.late, (unsigned long long)p->h.paced,
+           (unsigned long long)p->h.slips, (double)rth_percentile_ns(&p->h, 50) / 1e3,
+           (double)rth_percentile_ns(&p->h, 99) / 1e3, (double)p->h.max_late_ns / 1e6, p->cpu_pct);
+}
+
+int main(int argc, char **argv)
+{
+    int seconds = argc > 1 ? atoi(argv[1]) : 20;
+    int sizes[16] = {10, 100, 1000}, nsizes = 3;
+    if (argc > 2) {
+        nsizes = 0;
+        for (int i = 2; i < argc && nsizes < 16; i++)
+            sizes[nsizes++] = atoi(argv[i]);
+    }
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    printf("bench_fleet: %ld processors, %d s per paced run\n", cpus, seconds);
+    struct sim *one = build(1);
+    if (one == NULL)
+        return 1;
+    fast(one, 1);
+    sim_destroy(one);
+    free(one);
+    for (int i = 0; i < nsizes; i++) {
+        int n = sizes[i];
+        int64_t b0 = rth_now_ns();
+        struct sim *s = build(n);
+        if (s == NULL)
+            return 1;
+        printf("fleet of %d (built in %.1f s):\n", n, (double)(rth_now_ns() - b0) * 1e-9);
+        fast(s, n);
+        sim_destroy(s);
+        free(s);
+        if (seconds <= 0)
+            continue;
+        /* The baseline and the fleet, one after the other in this run, both from the epoch. */
+        one = build(1);
+        struct paced a = paced(one, seconds);
+        sim_destroy(one);
+        free(one);
+        s = build(n);
+        struct paced b = paced(s, seconds);
+        report("one spacecraft", 1, &a);
+        report("fleet", n, &b);
+        printf("  1x verdict for %d: %s late ticks than one spacecraft, p99 %s 1 ms\n", n,
+               b.h.late <= a.h.late ? "no more" : "MORE",
+               rth_percentile_ns(&b.h, 99) < 1000000 ? "under" : "OVER");
+        sim_destroy(s);
+        free(s);
+    }
+    return 0;
+}
