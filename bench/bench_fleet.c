@@ -71,7 +71,7 @@ static struct sim *build(int n)
 
 static void fast(struct sim *s, int n)
 {
-    int ticks = n >= 1000 ? 300 : n >= 100 ? 1500 : 6000;
+    int ticks = n >= 1000 ? 1000 : n >= 100 ? 3000 : 6000;
     int64_t w0 = rth_now_ns(), c0 = cpu_ns();
     for (int t = 0; t < ticks; t++)
         sim_fleet_tick(s);

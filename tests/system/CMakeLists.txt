@@ -14,3 +14,6 @@ add_test(NAME system_ccsds_ground COMMAND ${PYTHON3} -m unittest -v test_ccsds_g
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_ccsds_ground PROPERTIES LABELS "system;link" ENVIRONMENT "${_env}"
                      TIMEOUT 300)
+add_test(NAME system_fleet COMMAND ${PYTHON3} -m unittest -v test_fleet
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_fleet PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)
