@@ -237,15 +237,19 @@ static const struct cl_verbspec grammar[] = {
     {
         .word = "save",
         .verb = CL_SAVE,
-        .synopsis = "save FILE",
+        .synopsis = "save FILE [--fleet]",
         .summary = "save the whole simulation state to a snapshot file",
         .help = "Writes the whole simulation state (model states with their random "
                 "generators, the data pool with forced telemetry, simulation time and "
                 "counters, TM/TC service state, active anomalies) to FILE, atomically: a crash "
                 "leaves the old file or the new one, never half a file. The file names its "
-                "format version, spacecraft and a layout fingerprint and carries a checksum.",
+                "format version, spacecraft and a layout fingerprint and carries a checksum. "
+                "In a fleet it saves the addressed spacecraft; --fleet saves every spacecraft "
+                "of the fleet in one file, which 'restore' takes back whole.",
         .args = {{"FILE", CL_K_FILE, 0, 0, 0}},
         .nargs = 1,
+        .opts = {{"fleet", CL_K_WORD, NULL, 0, 0}},
+        .nopts = 1,
         .instructor = true,
     },
     {

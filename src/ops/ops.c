@@ -13,6 +13,7 @@
 #include "ops/rec.h"
 #include "ops/rec_profile.h"
 #include "ops/snap.h"
+#include "ops/snap_fleet.h"
 #include "util/fconf.h"
 
 /* `init` builds a new core: what belonged to the old one (its event file, anomalies and
@@ -290,6 +291,45 @@ static void restored(struct sim *s, const char *name, const char *user, struct c
     ctl_out_line(out, "restored %s t=%.3f", name, NS_TO_S(s->core->t_ns));
 }
 
+/* Lock held: applies a snapshot file's bytes, one spacecraft's or a whole fleet's (checked
+ * completely first either way). */
+static int restore_bytes(struct sim *s, const struct cl_cmd *cmd, const unsigned char *ub,
+                         size_t len, char *err, size_t errlen)
+{
+    bool fleet = snapf_is_fleet(ub, len);
+    int rc = 0;
+    int64_t t_file = 0;
+    /* A fleet file restores the whole fleet, whichever spacecraft the command addresses. */
+    if (!fleet && sim_fleet_count(s) > 1 && snap_time(ub, len, &t_file) == 0 &&
+               t_file != s->core->t_ns) {
+        /* One clock for the fleet: one spacecraft cannot jump in time alone. */
+        snprintf(err, errlen,
+                 "restore: %s is at t=%.3f s, the fleet at t=%.3f s: one spacecraft of a fleet "
+                 "restores only at the fleet's time (save and restore the fleet with --fleet)",
+                 cmd->args[0], NS_TO_S(t_file), NS_TO_S(s->core->t_ns));
+        rc = -1;
+    }
+    if (rc == 0)
+        rc = fleet ? snapf_apply(s, ub, len, cmd->args[0], err, errlen)
+                   : snap_apply(s, ops_anom(s), ub, len, cmd->args[0], err, errlen);
+    return rc;
+}
+
+/* `save --fleet` (lock held): every spacecraft in one file. */
+static int save_fleet_locked(struct sim *s, const char *name, char *err, size_t errlen)
+{
+    unsigned char *buf;
+    size_t len;
+    char why[600];
+    if (snapf_encode(s, &buf, &len, err, errlen) != 0)
+        return -1;
+    int rc = fconf_write(s->files_dir, name, buf, len, NULL, 0, why, sizeof(why));
+    if (rc != 0)
+        snprintf(err, errlen, "save: %s", why);
+    free(buf);
+    return rc;
+}
+
 /* The client functions below take the lock more than once: each time, the core is pointed at the
  * spacecraft the command addresses (ctl_run has checked the name) and put back before unlocking. */
 static void lock_sc(struct sim *s, const struct cl_cmd *cmd)
@@ -314,7 +354,9 @@ static int save_unlocked(struct sim *s, const struct cl_cmd *cmd, const char *us
     char why[600];
     lock_sc(s, cmd);
     uint64_t gen = s->generation;
-    int rc = snap_encode(s, ops_anom(s), &buf, &len, err, errlen);
+    bool fleet = cl_get_opt(cmd, "fleet") != NULL;
+    int rc = fleet ? snapf_encode(s, &buf, &len, err, errlen)
+                   : snap_encode(s, ops_anom(s), &buf, &len, err, errlen);
     int64_t t_ns = s->core->t_ns;
     unlock_sc(s);
     if (rc != 0)
@@ -338,15 +380,20 @@ static int restore_unlocked(struct sim *s, const struct cl_cmd *cmd, const char 
 {
     char *buf, why[600];
     size_t len;
-    int rc = fconf_read(s->files_dir, cmd->args[0], SNAP_MAX_BYTES, &buf, &len, NULL, 0, why,
+    int rc = fconf_read(s->files_dir, cmd->args[0], SNAPF_MAX_BYTES, &buf, &len, NULL, 0, why,
                         sizeof(why));
     if (rc != 0)
         snprintf(err, errlen, "restore: %s", why);
+    const unsigned char *ub = (const unsigned char *)buf;
+    if (rc == 0 && !snapf_is_fleet(ub, len) && len > SNAP_MAX_BYTES) {
+        snprintf(err, errlen, "restore: %s: %zu bytes is more than a snapshot can be", cmd->args[0],
+                 len);
+        rc = -1;
+    }
     lock_sc(s, cmd);
     sync_generation(s);
     if (rc == 0)
-        rc = snap_apply(s, ops_anom(s), (const unsigned char *)buf, len, cmd->args[0], err,
-                        errlen);
+        rc = restore_bytes(s, cmd, ub, len, err, errlen);
     if (rc != 0)
         evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
     else
@@ -436,17 +483,30 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
     case CL_RECORD:
         return record_cmd(s, cmd, user, out, err, errlen);
     case CL_SAVE:
-        if (snap_save(s, ops_anom(s), s->files_dir, cmd->args[0], err, errlen) != 0)
+        if (cl_get_opt(cmd, "fleet") != NULL
+                ? save_fleet_locked(s, cmd->args[0], err, errlen) != 0
+                : snap_save(s, ops_anom(s), s->files_dir, cmd->args[0], err, errlen) != 0)
             return -1;
         saved(s, cmd->args[0], s->core->t_ns, user, out);
         return 0;
-    case CL_RESTORE:
-        if (snap_restore(s, ops_anom(s), s->files_dir, cmd->args[0], err, errlen) != 0) {
+    case CL_RESTORE: {
+        char *buf, why[600];
+        size_t len;
+        int rc = fconf_read(s->files_dir, cmd->args[0], SNAPF_MAX_BYTES, &buf, &len, NULL, 0, why,
+                            sizeof(why));
+        if (rc != 0) {
+            snprintf(err, errlen, "restore: %s", why);
+        } else {
+            rc = restore_bytes(s, cmd, (const unsigned char *)buf, len, err, errlen);
+            free(buf);
+        }
+        if (rc != 0) {
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "kernel", user, "%s", err);
             return -1;
         }
         restored(s, cmd->args[0], user, out);
         return 0;
+    }
     default:
         snprintf(err, errlen, "%s: not an operations command", word);
         return -1;

@@ -357,8 +357,33 @@ static int check_stage(const struct stage *st, const struct sim_core *c, int64_t
     return check_anom(&st->anom, c, st->t_ns, why, whylen);
 }
 
+static int apply_or_check(struct sim *s, struct anom_set *anom, const unsigned char *buf,
+                          size_t len, const char *name, bool commit, char *err, size_t errlen);
+
 int snap_apply(struct sim *s, struct anom_set *anom, const unsigned char *buf, size_t len,
                const char *name, char *err, size_t errlen)
+{
+    return apply_or_check(s, anom, buf, len, name, true, err, errlen);
+}
+
+int snap_check(struct sim *s, struct anom_set *anom, const unsigned char *buf, size_t len,
+               const char *name, char *err, size_t errlen)
+{
+    return apply_or_check(s, anom, buf, len, name, false, err, errlen);
+}
+
+int snap_time(const unsigned char *buf, size_t len, int64_t *t_ns)
+{
+    struct snap_header h;
+    if (len < sizeof(h) || memcmp(buf, SNAP_MAGIC, 8) != 0)
+        return -1;
+    memcpy(&h, buf, sizeof(h));
+    *t_ns = h.t_ns;
+    return 0;
+}
+
+static int apply_or_check(struct sim *s, struct anom_set *anom, const unsigned char *buf,
+                          size_t len, const char *name, bool commit, char *err, size_t errlen)
 {
     struct sim_core *c = s->core;
     struct stage *st = calloc(1, sizeof(*st));
@@ -424,7 +449,7 @@ int snap_apply(struct sim *s, struct anom_set *anom, const unsigned char *buf, s
             snprintf(err, errlen, "restore: %s refused: %s", name, why);
         } else {
             /* Everything checked: only now does the running simulation change. */
-            for (int i = 0; i < n; i++)
+            for (int i = 0; i < n && commit; i++)
                 if (lsec[i].n > 0)
                     memcpy(lsec[i].p, ssec[i].p, lsec[i].n);
             rc = 0;

@@ -1,15 +1,19 @@
 /* The fleet kernel: every spacecraft of a fleet stepped by the worker pool runs bit for bit as the
  * same spacecraft simulated alone; an anomaly injected into one leaves the others exactly as they
- * run alone; the control language's spacecraft prefixes parse as documented. */
+ * run alone; a fleet snapshot restores every spacecraft bit for bit (a damaged one changes
+ * nothing); the control language's spacecraft prefixes parse as documented. */
 #include "testutil.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "ctl/cl.h"
 #include "ctl/ctl_exec.h"
 #include "kernel/sim.h"
 #include "ops/ops.h"
+#include "util/fconf.h"
 
 #define TICKS 450 /* 4.5 s: every rate runs (10 ms, 250 ms, 2 s EPS and TM frames) */
 
@@ -122,6 +126,94 @@ static void test_anomaly_on_one(void **state)
     free(s);
 }
 
+/* A copy of a core's state and pool, to compare with after a restore. */
+struct copy {
+    unsigned char *arena;
+    struct pool_entry *pool;
+    int64_t tick;
+};
+
+static void take(const struct sim_core *c, struct copy *k)
+{
+    k->arena = malloc(c->state_bytes);
+    k->pool = malloc(sizeof(struct pool_entry) * (size_t)c->pool.count);
+    memcpy(k->arena, c->state_arena, c->state_bytes);
+    memcpy(k->pool, c->pool.e, sizeof(struct pool_entry) * (size_t)c->pool.count);
+    k->tick = c->tick;
+}
+
+static bool equal(const struct sim_core *c, const struct copy *k)
+{
+    return c->tick == k->tick && memcmp(c->state_arena, k->arena, c->state_bytes) == 0 &&
+           memcmp(c->pool.e, k->pool, sizeof(struct pool_entry) * (size_t)c->pool.count) == 0;
+}
+
+static void test_fleet_save_restore(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(1);
+    char err[600], dir[] = "/tmp/test_fleet_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(fconf_root(dir, s->files_dir, sizeof(s->files_dir), err, sizeof(err)), 0);
+    assert_int_equal(ops_attach(s, false, err, sizeof(err)), 0);
+    for (int t = 0; t < 250; t++)
+        sim_fleet_tick(s);
+    assert_int_equal(run_line(s, "C2: anomaly inject esa.loss_of_earth"), 0);
+    assert_int_equal(run_line(s, "set A3:FDM.LON 1.5"), 0);
+    assert_int_equal(run_line(s, "save fleet.snap --fleet"), 0);
+    assert_int_equal(run_line(s, "C4: save c4.snap"), 0);
+    struct copy k[8];
+    for (int i = 0; i < s->nfleet; i++)
+        take(s->fleet[i], &k[i]);
+    for (int t = 0; t < 250; t++)
+        sim_fleet_tick(s);
+    assert_int_equal(run_line(s, "A3: release FDM.LON"), 0);
+    assert_int_equal(run_line(s, "C2: anomaly clear esa.loss_of_earth"), 0);
+    for (int i = 0; i < s->nfleet; i++)
+        assert_false(equal(s->fleet[i], &k[i])); /* the run moved on */
+    /* One spacecraft cannot jump in time alone. */
+    assert_int_not_equal(run_line(s, "C4: restore c4.snap"), 0);
+    assert_int_equal(run_line(s, "restore fleet.snap"), 0);
+    for (int i = 0; i < s->nfleet; i++)
+        assert_true(equal(s->fleet[i], &k[i])); /* bit for bit, every spacecraft */
+    assert_int_equal(s->ops->anom[1].n, 1);
+    assert_int_equal(s->ops->anom[0].n, 0);
+    /* At the fleet's time, one spacecraft restores alone. */
+    assert_int_equal(run_line(s, "C4: restore c4.snap"), 0);
+    assert_true(equal(s->fleet[3], &k[3]));
+
+    /* A damaged file changes nothing. */
+    char path[600];
+    snprintf(path, sizeof(path), "%s/fleet.snap", dir);
+    FILE *f = fopen(path, "r+b");
+    assert_non_null(f);
+    fseek(f, 5000, SEEK_SET);
+    int ch = fgetc(f);
+    fseek(f, 5000, SEEK_SET);
+    fputc(ch ^ 0x01, f);
+    fclose(f);
+    for (int t = 0; t < 10; t++)
+        sim_fleet_tick(s);
+    struct copy now[8];
+    for (int i = 0; i < s->nfleet; i++)
+        take(s->fleet[i], &now[i]);
+    assert_int_not_equal(run_line(s, "restore fleet.snap"), 0);
+    for (int i = 0; i < s->nfleet; i++) {
+        assert_true(equal(s->fleet[i], &now[i]));
+        free(now[i].arena);
+        free(now[i].pool);
+        free(k[i].arena);
+        free(k[i].pool);
+    }
+    unlink(path);
+    snprintf(path, sizeof(path), "%s/c4.snap", dir);
+    unlink(path);
+    rmdir(dir);
+    ops_detach(s);
+    sim_destroy(s);
+    free(s);
+}
+
 static void test_prefix_parse(void **state)
 {
     (void)state;
@@ -150,6 +242,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fleet_equals_solo),
         cmocka_unit_test(test_anomaly_on_one),
+        cmocka_unit_test(test_fleet_save_restore),
         cmocka_unit_test(test_prefix_parse),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
