@@ -67,8 +67,16 @@ static void run_command(struct evf_run *r, struct sim *s, struct evf_line *l)
     struct ctl_out out;
     ctl_out_init(&out);
     int rc = cmd != NULL ? cl_parse(l->text, cmd, err, sizeof(err)) : -1;
-    if (rc == 0)
+    /* "NAME: command" and NAME:ENTRY address another spacecraft of a fleet, for this command. */
+    int k = rc == 0 ? ctl_target(s, cmd, err, sizeof(err)) : 0;
+    if (k < 0)
+        rc = -1;
+    if (rc == 0) {
+        struct sim_core *was = s->core;
+        s->core = sim_sc(s, k);
         rc = ctl_exec(s, cmd, EVF_USER, &out, err, sizeof(err));
+        s->core = was;
+    }
     if (rc == 0) {
         /* The first data line is the useful part of a reply (one line in the log per line). */
         char *first = NULL;

@@ -4,6 +4,7 @@ ground station here sends telecommands to one link and reads telemetry from each
 import os
 import re
 import socket
+import tempfile
 import time
 import unittest
 
@@ -53,6 +54,22 @@ class Fleet(unittest.TestCase):
             pkts = g.frames(1, apid=g.packet()["apid"])
             g.close()
             self.assertTrue(pkts[0]["crc_ok"], sc)
+
+    def test_an_event_file_acts_on_the_spacecraft_it_names(self):
+        name = "fleet-%d.evt" % os.getpid()
+        path = os.path.join(tempfile.gettempdir(), name)
+        with open(path, "w") as f:
+            f.write("T+0 B: anomaly inject esa.loss_of_earth\n")
+        try:
+            self.c.ok("event load %s" % name)
+            self.wait(lambda: self.value("B", "ESA.EARTH_PRESENT") == 0.0,
+                      "the event file's anomaly never reached B")
+            self.assertEqual(self.value("A", "ESA.EARTH_PRESENT"), 1.0)
+            self.assertEqual(self.c.ok("B: status").field("anomalies"), "1")
+            self.assertEqual(self.c.ok("A: status").field("anomalies"), "0")
+        finally:
+            self.c.ok("B: anomaly clear esa.loss_of_earth")
+            os.unlink(path)
 
     def test_a_telecommand_reaches_only_its_spacecraft(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABC"}
