@@ -248,7 +248,8 @@ static void accept_event(void *ctx, uint32_t events)
     } else {
         struct sim *s = t->sim;
         sim_lock(s);
-        lk_pktsync_init(&c->ps, sim_sc(s, t->sc)->tms != NULL ? sim_sc(s, t->sc)->tms->tcdb->apid : 0);
+        lk_pktsync_init(&c->ps,
+                        sim_sc(s, t->sc)->tms != NULL ? sim_sc(s, t->sc)->tms->tcdb->apid : 0);
         sim_unlock(s);
         lk_cltu_rx_init(&c->rx);
     }
@@ -286,8 +287,8 @@ static void udp_tc_event(void *ctx, uint32_t events)
         if (ev == LK_CLTU_DONE)
             tms_submit_cltu(tms, sim_sc(s, t->sc), running, rx->info, rx->ninfo, peer, &s->log);
         else /* a datagram is one CLTU: one that does not end is lost */
-            tms_link_cltu_lost(tms, sim_sc(s, t->sc), ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
-                               &s->log);
+            tms_link_cltu_lost(tms, sim_sc(s, t->sc), ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev,
+                               peer, &s->log);
         if (rx->skipped + ((size_t)n - k) > 0)
             tms_link_skipped(tms, sim_sc(s, t->sc), rx->skipped + ((size_t)n - k));
     }

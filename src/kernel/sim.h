@@ -72,9 +72,9 @@ struct sim {
     struct sim_core **fleet;
     int nfleet;
     struct sim_workers *workers; /* NULL: one spacecraft, stepped on the sim thread alone */
-    int fleet_min;      /* spacecraft that links serve: init keeps at least this many */
+    int fleet_min;               /* spacecraft that links serve: init keeps at least this many */
     int nworkers_asked;          /* threads besides the sim thread; -1 = one per further core */
-    uint64_t generation; /* incremented each time init replaces the core */
+    uint64_t generation;         /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
     /* The file directory: what save, restore, event load and record may name (util/fconf.h).
      * The working directory at start unless --files says otherwise. */

@@ -22,10 +22,10 @@ struct sim_workers {
     struct sim *s;
     pthread_mutex_t mu;
     pthread_cond_t go, done;
-    uint64_t job;     /* incremented for every tick handed out */
-    int busy;         /* workers still on this tick */
-    int next_slot;    /* hands each worker its fixed share once */
-    int rt_priority;  /* the policy the sim thread has now: workers follow it */
+    uint64_t job;    /* incremented for every tick handed out */
+    int busy;        /* workers still on this tick */
+    int next_slot;   /* hands each worker its fixed share once */
+    int rt_priority; /* the policy the sim thread has now: workers follow it */
     bool quit;
     int n;
     pthread_t th[WORKERS_MAX];

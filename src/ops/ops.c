@@ -170,8 +170,8 @@ static int anomaly_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user
         return -1;
     }
     if (strcmp(sub, "inject") == 0)
-        return anom_inject(ops_anom(s), s, cmd->args[1], cmd->args + 2, cmd->nargs - 2, user, out, err,
-                           errlen);
+        return anom_inject(ops_anom(s), s, cmd->args[1], cmd->args + 2, cmd->nargs - 2, user, out,
+                           err, errlen);
     if (strcmp(sub, "clear") == 0) {
         if (cmd->nargs > 2) {
             snprintf(err, errlen, "anomaly clear: takes only the NAME");
@@ -301,7 +301,7 @@ static int restore_bytes(struct sim *s, const struct cl_cmd *cmd, const unsigned
     int64_t t_file = 0;
     /* A fleet file restores the whole fleet, whichever spacecraft the command addresses. */
     if (!fleet && sim_fleet_count(s) > 1 && snap_time(ub, len, &t_file) == 0 &&
-               t_file != s->core->t_ns) {
+        t_file != s->core->t_ns) {
         /* One clock for the fleet: one spacecraft cannot jump in time alone. */
         snprintf(err, errlen,
                  "restore: %s is at t=%.3f s, the fleet at t=%.3f s: one spacecraft of a fleet "

@@ -35,7 +35,8 @@ int snap_apply(struct sim *s, struct anom_set *anom, const unsigned char *buf, s
 /* snap_apply's checks alone: 0 when snap_apply would apply BUF, nothing changed either way. */
 int snap_check(struct sim *s, struct anom_set *anom, const unsigned char *buf, size_t len,
                const char *name, char *err, size_t errlen);
-/* The simulation time a snapshot was taken at (header only, unchecked). 0, or -1 for no snapshot. */
+/* The simulation time a snapshot was taken at (header only, unchecked). 0, or -1 for no snapshot.
+ */
 int snap_time(const unsigned char *buf, size_t len, int64_t *t_ns);
 
 /* Lock held, file work included: NAME inside the file directory ROOT (util/fconf.h). */

@@ -12,7 +12,7 @@
 
 struct sim;
 
-#define SNAPF_VERSION 1
+#define SNAPF_VERSION   1
 #define SNAPF_MAX_BYTES (1024u << 20)
 
 /* Whether BUF starts like a fleet snapshot file. */
