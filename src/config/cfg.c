@@ -419,6 +419,7 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
     char *t;
     if (m->spacecraft != NULL) {
         t = s->spacecraft, s->spacecraft = m->spacecraft, m->spacecraft = t;
+        c->member_sc = true;
     }
     if (m->link != NULL) {
         t = s->link, s->link = m->link, m->link = t;
@@ -487,8 +488,12 @@ int cfg_load_member(struct cfg *c, const char *data_dir, const char *scenario, i
         goto fail;
 
     const char *sc = c->scen->spacecraft;
+    /* Where the name came from: the scenario, or the member that gave its own. */
+    char sc_key[48] = "spacecraft";
+    if (c->member_sc)
+        snprintf(sc_key, sizeof(sc_key), "fleet[%d].spacecraft", member);
     if (strchr(sc, '/') != NULL || strcmp(sc, "..") == 0 || strcmp(sc, ".") == 0) {
-        yl_fail(err, errlen, c->scenario_path, "spacecraft",
+        yl_fail(err, errlen, c->scenario_path, sc_key,
                 "expected a spacecraft name (a directory under %s/spacecraft), got '%s'", data_dir,
                 sc);
         goto fail;
@@ -497,7 +502,7 @@ int cfg_load_member(struct cfg *c, const char *data_dir, const char *scenario, i
     snprintf(c->spacecraft_path, sizeof(c->spacecraft_path), "%s/spacecraft.yaml",
              c->spacecraft_dir);
     if (!file_exists(c->spacecraft_path)) {
-        yl_fail(err, errlen, c->scenario_path, "spacecraft", "no spacecraft '%s' (%s missing)", sc,
+        yl_fail(err, errlen, c->scenario_path, sc_key, "no spacecraft '%s' (%s missing)", sc,
                 c->spacecraft_path);
         goto fail;
     }

@@ -70,6 +70,7 @@ struct cfg {
     int member;                   /* which `fleet:` entry this spacecraft is; 0 without a fleet */
     char sc_name[CFG_SCNAME_MAX]; /* the member's name; the spacecraft's without a fleet */
     const char *tm, *tc;          /* the member's own TTC ports (NULL: the scenario's network) */
+    bool member_sc;               /* the member names its own spacecraft data */
     bool enabled[CFG_MAX_MODELS]; /* by registry index */
     /* Schemas built for this load; kept because cyaml_free needs them. */
     cyaml_schema_field_t *scen_initial_fields;

@@ -72,6 +72,38 @@ static void test_good_and_path(void **st)
     assert_non_null(strstr(err, "no such file"));
 }
 
+/* A fleet: each member takes the scenario's settings and replaces those it gives. */
+static void test_fleet_members(void **st)
+{
+    (void)st;
+    put(DIR "/scenarios/fleet.yaml", "name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\n"
+                                     "seed: 5\nfleet:\n  - name: A\n  - name: B\n    seed: 7\n"
+                                     "    tm: 127.0.0.1:7001\n    tc: 127.0.0.1:7002\n");
+    struct cfg c;
+    char err[800];
+    assert_int_equal(cfg_fleet_size(DIR, "fleet", err, sizeof(err)), 2);
+    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 0, err, sizeof(err)), 0);
+    assert_string_equal(c.sc_name, "A");
+    assert_int_equal(c.scen->seed, 5);
+    assert_null(c.tm);
+    cfg_free(&c);
+    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 1, err, sizeof(err)), 0);
+    assert_string_equal(c.sc_name, "B");
+    assert_int_equal(c.member, 1);
+    assert_int_equal(c.scen->seed, 7);
+    assert_string_equal(c.tm, "127.0.0.1:7001");
+    assert_string_equal(c.tc, "127.0.0.1:7002");
+    cfg_free(&c);
+    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 2, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "no #2"));
+    /* Without a fleet: one spacecraft, named after the scenario. */
+    put(DIR "/scenarios/one.yaml", good_scenario);
+    assert_int_equal(cfg_fleet_size(DIR, "one", err, sizeof(err)), 1);
+    assert_int_equal(cfg_load(&c, DIR, "one", err, sizeof(err)), 0);
+    assert_string_equal(c.sc_name, "s");
+    cfg_free(&c);
+}
+
 /* One broken scenario: its text and what the error must say. */
 struct bad_case {
     const char *text;
@@ -103,6 +135,23 @@ static void test_bad_scenarios(void **st)
         {"name: s\nspacecraft: sc2\nepoch: 2027-03-15T00:00:00Z\n",
          {"sc2/spacecraft.yaml:3:", "models[0]", "warpdrive"}},
         {"name: [s\nspacecraft: sc1\n", {"bad.yaml", NULL, NULL}},
+        /* Fleets (docs/fleet.md). */
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "  - name: A\n",
+         {"bad.yaml:6:", "fleet[1].name", "names fleet[0] already"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: \"A:B\"\n",
+         {"bad.yaml:5:", "fleet[0].name", "letters, digits"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    tm: 5101\n",
+         {"bad.yaml:6:", "fleet[0].tm", "HOST:PORT"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    sead: 2\n",
+         {"bad.yaml:", "sead", NULL}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    spacecraft: nowhere\n",
+         {"bad.yaml:6:", "fleet[0].spacecraft", "no spacecraft 'nowhere'"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet: []\n",
+         {"bad.yaml:4:", "Insufficient entries", NULL}},
         {"", {"bad.yaml:1:", "empty", NULL}},
         {"# only a comment\n", {"bad.yaml:1:", "empty", NULL}},
     };
@@ -187,7 +236,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shipped_default), cmocka_unit_test(test_good_and_path),
         cmocka_unit_test(test_bad_scenarios),   cmocka_unit_test(test_parsers),
-        cmocka_unit_test(test_data_dir_lookup),
+        cmocka_unit_test(test_data_dir_lookup), cmocka_unit_test(test_fleet_members),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }
