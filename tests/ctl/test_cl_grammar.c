@@ -127,7 +127,7 @@ static void test_complete(void **st)
     char out[512]; /* complete_all's result */
     assert_string_equal(complete_all("", CL_COMP_VERB, out),
                         "status init start pause continue speed shutdown list get watch unwatch "
-                        "set release log help tc dwell event anomaly save restore record");
+                        "set release log help tc dwell event anomaly save restore record sc");
     assert_string_equal(complete_all("st", CL_COMP_VERB, out), "status start");
     assert_string_equal(complete_all("  ST", CL_COMP_VERB, out), "status start");
     assert_string_equal(complete_all("get ", CL_COMP_NAME, out),
