@@ -53,7 +53,7 @@ void ops_tick(struct sim *s)
     sync_generation(s);
     evf_tick(&o->evf, s);
     if (o->rec != NULL)
-        rec_tick(o->rec, s->core);
+        rec_tick(o->rec, sim_sc(s, o->rec_sc));
     if (o->batch && !atomic_load(&o->finished)) {
         bool evf_done = o->evf.prog == NULL || o->evf.done;
         if (o->until_ns >= 0 ? s->core->t_ns >= o->until_ns : evf_done)
@@ -198,6 +198,7 @@ static int start_recording(struct sim *s, const char *path, const char *profile,
         snprintf(err, errlen, "record: %s", p == NULL ? "out of memory" : why);
     } else {
         s->ops->rec = rec_start(s, path, p, err, errlen);
+        s->ops->rec_sc = s->core->cfg.member; /* in a fleet: the spacecraft the command addresses */
         rc = s->ops->rec == NULL ? -1 : 0;
     }
     free(p);
@@ -469,8 +470,8 @@ int ops_exec(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         return -1;
     }
     sync_generation(s);
-    if ((cmd->verb == CL_EVENT || cmd->verb == CL_RECORD) && s->core != sim_sc(s, 0)) {
-        /* Event files and the recorder follow the first spacecraft's pool (docs/fleet.md). */
+    if (cmd->verb == CL_EVENT && s->core != sim_sc(s, 0)) {
+        /* Event files follow the first spacecraft's pool (their commands may address any). */
         snprintf(err, errlen, "%s: acts on the fleet's first spacecraft %s only, not on %s", word,
                  sim_sc(s, 0)->cfg.sc_name, s->core->cfg.sc_name);
         return -1;

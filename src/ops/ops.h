@@ -24,6 +24,7 @@ struct ops {
     /* The active anomalies of each spacecraft, by fleet index (CFG_FLEET_MAX entries). */
     struct anom_set *anom;
     struct rec *rec;
+    int rec_sc; /* the fleet index of the spacecraft being recorded */
     /* Batch runs (artss run): record without loss; stop at until_ns, or when the event file is
      * done when until_ns < 0. */
     bool batch;

@@ -4,6 +4,7 @@ ground station here sends telecommands to one link and reads telemetry from each
 import os
 import re
 import socket
+import sqlite3
 import tempfile
 import time
 import unittest
@@ -70,6 +71,24 @@ class Fleet(unittest.TestCase):
         finally:
             self.c.ok("B: anomaly clear esa.loss_of_earth")
             os.unlink(path)
+
+    def test_the_recorder_records_the_spacecraft_it_is_started_for(self):
+        db = os.path.join(tempfile.gettempdir(), "fleet-%d.db" % os.getpid())
+        try:
+            self.c.ok("C: record start FDM.LON --file %s" % db)
+            time.sleep(1.5)
+            self.c.ok("record stop")
+            con = sqlite3.connect(db)
+            lons = [r[0] for r in con.execute(
+                "SELECT s.eng FROM sample s JOIN param p ON p.id = s.param "
+                "WHERE p.name = 'FDM.LON'")]
+            con.close()
+            self.assertGreater(len(lons), 0)
+            for lon in lons:  # C's slot, not the first spacecraft's 116 deg E
+                self.assertAlmostEqual(lon, -30.0, places=2)
+        finally:
+            if os.path.exists(db):
+                os.unlink(db)
 
     def test_a_telecommand_reaches_only_its_spacecraft(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABC"}
