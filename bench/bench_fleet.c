@@ -158,6 +158,10 @@ int main(int argc, char **argv)
         struct paced b = paced(s, seconds);
         report("one spacecraft", 1, &a);
         report("fleet", n, &b);
+        /* 100 ticks a second at 1x: the process's CPU share, per spacecraft and tick. */
+        printf("  1x cost: %.2f us CPU per spacecraft per tick (one spacecraft alone: %.2f us, "
+               "which includes the tick's fixed costs)\n",
+               b.cpu_pct / 100.0 * 1e6 / (100.0 * n), a.cpu_pct / 100.0 * 1e6 / 100.0);
         printf("  1x verdict for %d: %s late ticks than one spacecraft, p99 %s 1 ms\n", n,
                b.h.late <= a.h.late ? "no more" : "MORE",
                rth_percentile_ns(&b.h, 99) < 1000000 ? "under" : "OVER");
