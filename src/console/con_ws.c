@@ -402,6 +402,16 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
                      cl_verb_word(cmd->verb));
             rc = -1;
             break;
+        case CL_SC:
+            if (cmd->nargs > 0) { /* the views show the first spacecraft: keep commands with them */
+                snprintf(err, sizeof(err),
+                         "sc: the console's views show the fleet's first spacecraft; address "
+                         "another one command by command ('NAME: command', NAME:ENTRY)");
+                rc = -1;
+            } else {
+                rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
+            }
+            break;
         default:
             rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
         }
