@@ -42,6 +42,17 @@ void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len)
         snprintf(buf + n, len - (size_t)n, " forced true=%.10g", e->eng);
 }
 
+/* TM parameters out of their limits now (soft or hard): the spacecraft's alarms. */
+static int alarms(const struct sim_core *c)
+{
+    if (c->tms == NULL)
+        return 0;
+    int n = 0;
+    for (int i = 0; i < c->tms->tmdb->nparams; i++)
+        n += c->tms->tm.level[i] != TM_LIM_NOMINAL;
+    return n;
+}
+
 /* One line per spacecraft of the fleet, for `status` and `sc`. */
 static void fleet_lines(struct sim *s, struct ctl_out *o)
 {
@@ -49,8 +60,10 @@ static void fleet_lines(struct sim *s, struct ctl_out *o)
     for (int i = 0; i < sim_fleet_count(s); i++) {
         const struct sim_core *c = sim_sc(s, i);
         int32_t forced = pool_forced_count(&c->pool);
-        ctl_out_line(o, "sc %s spacecraft %s ticks %lld forced %d%s", c->cfg.sc_name,
-                     c->cfg.sc->name, (long long)c->tick, forced, c == s->core ? " current" : "");
+        int anomalies = s->ops != NULL ? s->ops->anom[c->cfg.member].n : 0;
+        ctl_out_line(o, "sc %s spacecraft %s ticks %lld forced %d anomalies %d alarms %d%s",
+                     c->cfg.sc_name, c->cfg.sc->name, (long long)c->tick, forced, anomalies,
+                     alarms(c), c == s->core ? " current" : "");
     }
 }
 

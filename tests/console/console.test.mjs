@@ -278,12 +278,15 @@ test("plots open filled from the simulator's history, and a recorded run is plot
 });
 
 test("every ARTSS view opens on its own (screenshots)", async () => {
-  for (const kind of ["commander", "tcstack", "sensor", "attitude", "orbit", "groundtrack", "events", "anomalies", "log", "manoeuvre"]) {
+  for (const kind of ["commander", "tcstack", "sensor", "attitude", "orbit", "groundtrack", "events", "anomalies", "log", "manoeuvre", "fleet"]) {
     await browse(page, ["views", "view~" + kind], "?tc.mode=artss.sim&tc.startDelta=900000&tc.endDelta=30000&tc.timeSystem=utc");
     await page.waitForSelector(`[data-testid=view-${kind}]`, { timeout: 90000 });
     await page.waitForTimeout(1500);
     await shot("view-" + kind);
   }
+  // The fleet overview of a single-spacecraft simulation: one row, the scenario's name.
+  await browse(page, ["views", "view~fleet"]);
+  await page.waitForFunction(() => document.querySelectorAll("[data-testid=fleet-table] tbody tr").length === 1);
   await browse(page, ["views", "view~log"]);
   const log = page.locator("[data-testid=view-log]");
   await log.waitFor();

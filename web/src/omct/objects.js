@@ -17,6 +17,7 @@ export const VIEW_KINDS = {
   anomalies: "Anomalies",
   log: "Event log",
   manoeuvre: "Station keeping",
+  fleet: "Fleet overview",
 };
 
 export const id = (key) => ({ namespace: NS, key });

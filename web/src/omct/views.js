@@ -12,15 +12,16 @@ import { tcStack } from "../tcstack.js";
 import { eventPanel } from "../evpanel.js";
 import { anomalyPanel } from "../anompanel.js";
 import { stationKeeping } from "../manoeuvre.js";
+import { fleetOverview } from "../fleet.js";
 
 const MAKERS = {
   commander, log: logview, sensor: sensorView, attitude: attitude3d, orbit: orbit3d,
   groundtrack: (ctx, body) => groundTrack(ctx, body), tcstack: tcStack, events: eventPanel,
-  anomalies: anomalyPanel, manoeuvre: stationKeeping,
+  anomalies: anomalyPanel, manoeuvre: stationKeeping, fleet: fleetOverview,
 };
 const ICONS = { commander: "icon-terminal", log: "icon-list-view", tcstack: "icon-list-view", events: "icon-timeline",
   anomalies: "icon-alert-triangle", groundtrack: "icon-image", orbit: "icon-object", attitude: "icon-object",
-  sensor: "icon-image", manoeuvre: "icon-plot-resource" };
+  sensor: "icon-image", manoeuvre: "icon-plot-resource", fleet: "icon-list-view" };
 
 export function installViews(openmct, ctx) {
   for (const [kind, title] of Object.entries(VIEW_KINDS)) {
