@@ -53,7 +53,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (good == NULL) {
         for (int i = 0; i < 30; i++)
             sim_core_tick(s->core, &s->log);
-        if (snap_encode(s, &s->ops->anom, &good, &good_len, err, sizeof(err)) != 0)
+        if (snap_encode(s, ops_anom(s), &good, &good_len, err, sizeof(err)) != 0)
             abort();
     }
     if (size < 1)
@@ -83,12 +83,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* What a refusal must leave exactly as it was. */
     unsigned char *b;
     size_t blen;
-    if (snap_encode(s, &s->ops->anom, &b, &blen, err, sizeof(err)) != 0)
+    if (snap_encode(s, ops_anom(s), &b, &blen, err, sizeof(err)) != 0)
         abort();
-    int rc = snap_apply(s, &s->ops->anom, file, len, "fuzz", err, sizeof(err));
+    int rc = snap_apply(s, ops_anom(s), file, len, "fuzz", err, sizeof(err));
     unsigned char *a;
     size_t alen;
-    if (snap_encode(s, &s->ops->anom, &a, &alen, err, sizeof(err)) != 0)
+    if (snap_encode(s, ops_anom(s), &a, &alen, err, sizeof(err)) != 0)
         abort();
     if (rc != 0 && (alen != blen || memcmp(a, b, blen) != 0))
         abort(); /* a refused restore changed the simulation */
@@ -103,7 +103,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (int i = 0; i < 30; i++)
             sim_core_tick(s->core, &s->log);
     }
-    if (snap_apply(s, &s->ops->anom, good, good_len, "good", err, sizeof(err)) != 0) {
+    if (snap_apply(s, ops_anom(s), good, good_len, "good", err, sizeof(err)) != 0) {
         fprintf(stderr, "the good snapshot no longer restores: %s\n", err);
         abort();
     }
