@@ -63,7 +63,10 @@ void sim_destroy(struct sim *s)
 {
     sim_workers_stop(s);
     evlog_close(&s->log);
-    sim_fleet_free(s->fleet, s->nfleet);
+    if (s->fleet != NULL)
+        sim_fleet_free(s->fleet, s->nfleet);
+    else /* a core a test set by hand */
+        sim_core_free(s->core);
     s->fleet = NULL;
     s->nfleet = 0;
     s->core = NULL;
