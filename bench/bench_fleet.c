@@ -1,8 +1,9 @@
 /* Fleet benchmark (issue 17). For fleets of N copies of the default scenario's spacecraft (each
  * its own seed): (a) as fast as possible, the fleet tick on the worker pool: CPU per spacecraft
- * per tick and simulated spacecraft-seconds per wall second; (b) at 1x for SECONDS, the real sim
- * thread paced at 100 Hz, first with one spacecraft, then with the fleet, in the same run:
- * late ticks, lateness p99 and max, and the process's CPU load (sim thread and workers).
+ * per tick and simulated spacecraft-seconds per wall second; (b) at 1x for SECONDS, one
+ * spacecraft and the fleet paced at 100 Hz at the same time, each on its own simulation thread:
+ * late ticks, lateness p99 and max of each, and the CPU load (the fleet's: the process's CPU less
+ * the single spacecraft's simulation thread).
  *
  * usage: bench_fleet [SECONDS] [N...]   (default 20 s, N = 10 100 1000)
  * BENCH_WORKERS=W sets the worker threads (default: one per further processor). */
@@ -88,33 +89,49 @@ struct paced {
     double cpu_pct;
 };
 
-static struct paced paced(struct sim *s, int seconds)
+/* Both simulations paced at 1x at the same time, each on its own simulation thread, so that
+ * every stall of the machine (this VM stops for up to ~100 ms now and then, and other programs
+ * share its two cores) falls on both: the single spacecraft is the baseline the fleet is judged
+ * against. */
+static void paced_both(struct sim *one, struct sim *fleet, int seconds, struct paced *ra,
+                       struct paced *rb)
 {
     char err[300];
-    s->speed = 1.0;
-    s->rt_priority = getenv("ARTSS_NO_RT") != NULL ? 0 : 20;
-    pthread_t th;
-    pthread_create(&th, NULL, sim_thread_main, s);
-    sim_lock(s);
-    sim_start(s, NULL, err, sizeof(err));
-    sim_unlock(s);
+    struct sim *s2[2] = {one, fleet};
+    pthread_t th[2];
+    for (int i = 0; i < 2; i++) {
+        s2[i]->speed = 1.0;
+        s2[i]->rt_priority = getenv("ARTSS_NO_RT") != NULL ? 0 : 20;
+        pthread_create(&th[i], NULL, sim_thread_main, s2[i]);
+    }
+    for (int i = 0; i < 2; i++) {
+        sim_lock(s2[i]);
+        sim_start(s2[i], NULL, err, sizeof(err));
+        sim_unlock(s2[i]);
+    }
     int64_t w0 = rth_now_ns(), c0 = cpu_ns();
     struct timespec ts = {.tv_sec = seconds, .tv_nsec = 0};
     nanosleep(&ts, NULL);
-    sim_lock(s);
-    atomic_store(&s->stop, true);
-    pthread_cond_signal(&s->wake);
-    struct paced r = {.h = s->health};
-    r.cpu_pct = 100.0 * (double)(cpu_ns() - c0) / (double)(rth_now_ns() - w0);
-    sim_unlock(s);
-    pthread_join(th, NULL);
-    return r;
+    struct paced *r[2] = {ra, rb};
+    double wall = (double)(rth_now_ns() - w0);
+    double all = (double)(cpu_ns() - c0);
+    for (int i = 0; i < 2; i++) {
+        sim_lock(s2[i]);
+        atomic_store(&s2[i]->stop, true);
+        pthread_cond_signal(&s2[i]->wake);
+        r[i]->h = s2[i]->health;
+        sim_unlock(s2[i]);
+        pthread_join(th[i], NULL);
+    }
+    /* The process's CPU is both simulations; the single spacecraft's own thread is its share. */
+    ra->cpu_pct = ra->h.load_pct; /* its sim thread's share of its period, last second */
+    rb->cpu_pct = 100.0 * all / wall - ra->h.load_pct;
 }
 
 static void report(const char *what, int n, const struct paced *p)
 {
     printf("  1x, %s (%d): late %llu of %llu, slips %llu, lateness p50 %.0f us p99 %.0f us "
-           "max %.1f ms, CPU %.2f %% of one core (process)\n",
+           "max %.1f ms, CPU %.2f %% of one core\n",
            what, n, (unsigned long long)p->h.late, (unsigned long long)p->h.paced,
            (unsigned long long)p->h.slips, (double)rth_percentile_ns(&p->h, 50) / 1e3,
            (double)rth_percentile_ns(&p->h, 99) / 1e3, (double)p->h.max_late_ns / 1e6, p->cpu_pct);
@@ -149,13 +166,13 @@ int main(int argc, char **argv)
         free(s);
         if (seconds <= 0)
             continue;
-        /* The baseline and the fleet, one after the other in this run, both from the epoch. */
+        /* The baseline and the fleet at the same time, both from the epoch. */
         one = build(1);
-        struct paced a = paced(one, seconds);
+        s = build(n);
+        struct paced a, b;
+        paced_both(one, s, seconds, &a, &b);
         sim_destroy(one);
         free(one);
-        s = build(n);
-        struct paced b = paced(s, seconds);
         report("one spacecraft", 1, &a);
         report("fleet", n, &b);
         /* 100 ticks a second at 1x: the process's CPU share, per spacecraft and tick. */
