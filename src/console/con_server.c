@@ -186,7 +186,7 @@ int con_api_callback(struct lws *wsi, enum lws_callback_reasons reason, void *us
     case LWS_CALLBACK_HTTP_BODY:
         if (h->blen + len >= sizeof(h->body))
             h->too_big = true;
-        else {
+        else if (len > 0) { /* an empty body comes as (NULL, 0): no memcpy from NULL (UBSan) */
             memcpy(h->body + h->blen, in, len);
             h->blen += len;
         }
