@@ -215,6 +215,82 @@ commands:
     description: "Stop a ground EHT firing"
     target: cps
     handler: eht_stop
+  # --- launch and early orbit phase (docs/leop.md): AKM and spin-phase sensors -------------
+  - mnemonic: AKM_ARM
+    opcode: 0x0160
+    description: "AKM arm (ARMED) or safe (SAFE: also cancels a timed fire)"
+    target: akm
+    handler: arm
+    data: {states: [{raw: 0, state: 'SAFE'}, {raw: 1, state: 'ARMED'}]}
+    critical: true
+    arm_window_s: 60
+    verify: {param: AKM_STATE, expect: data}
+  - mnemonic: AKM_APOGEE
+    opcode: 0x0161
+    description: "Authorise AKM firing from this apogee pass on (1 = the first after injection)"
+    target: akm
+    handler: apogee
+    data: {range: [1, 99], poly: [0, 1]}
+    verify: {param: AKM_APOGEE_AUTH, expect: data}
+  - mnemonic: AKM_FIRE
+    opcode: 0x0162
+    description: "AKM ignition now (refused and logged before the authorised apogee pass)"
+    target: akm
+    handler: fire
+    critical: true
+    arm_window_s: 60
+    verify: {param: AKM_STATE, expect: BURNING}
+  - mnemonic: AKM_FIRE_TIME
+    opcode: 0x0163
+    description: "AKM ignition at this simulation time [s from the epoch]; 0 cancels"
+    target: akm
+    handler: fire_time
+    data: {range: [0, 4000000000], poly: [0, 1]}
+    critical: true
+    arm_window_s: 60
+  - mnemonic: ACE_PREC_PHASE
+    opcode: 0x0171
+    description: "Precession pulse centre after the sun pulse [deg of spin]"
+    target: toc
+    handler: prec_phase
+    data: {range: [0, 360], poly: [0, 0.01]}
+    verify: {param: TOC_PHASE, expect: data}
+  - mnemonic: ACE_PREC_WIDTH
+    opcode: 0x0172
+    description: "Precession pulse width [ms]"
+    target: toc
+    handler: prec_width
+    data: {range: [10, 500], poly: [0, 1]}
+    verify: {param: TOC_WIDTH, expect: data}
+  - mnemonic: ACE_PREC_COUNT
+    opcode: 0x0173
+    description: "Number of precession pulses (one per spin)"
+    target: toc
+    handler: prec_count
+    data: {range: [1, 2000], poly: [0, 1]}
+  - mnemonic: ACE_PREC_REA
+    opcode: 0x0174
+    description: "REA (1-12) that gives the precession pulses"
+    target: toc
+    handler: prec_rea
+    data: {range: [1, 12], poly: [0, 1]}
+    verify: {param: TOC_REA, expect: data}
+  - mnemonic: ACE_PREC_START
+    opcode: 0x0175
+    description: "Start (START) or stop (STOP) the sun-synchronous precession"
+    target: toc
+    handler: prec_start
+    data: {states: [{raw: 0, state: 'STOP'}, {raw: 1, state: 'START'}]}
+    critical: true
+    arm_window_s: 60
+    verify: {param: TOC_MODE, expect: data}
+  - mnemonic: SSA_SELECT
+    opcode: 0x0170
+    description: "Select the sun sensor head (A or B)"
+    target: ssa
+    handler: select
+    data: {states: [{raw: 0, state: 'A'}, {raw: 1, state: 'B'}]}
+    verify: {param: SSA_HEAD, expect: data}
   # --- EPS, thermal, TC&R, payload (opcodes 0x0200-0x02FF) ----------------------------------
   - mnemonic: EPS_SA_DEPLOY
     opcode: 0x0200
