@@ -68,7 +68,7 @@ static void camp_tick(struct sim *s)
         struct ctl_out o;
         ctl_out_init(&o);
         char err[300];
-        if (anom_inject(&s->ops->anom, s, in->name, in->kv, in->nkv, "campaign", &o, err,
+        if (anom_inject(ops_anom(s), s, in->name, in->kv, in->nkv, "campaign", &o, err,
                         sizeof(err)) != 0 &&
             x->inj_err[0] == '\0')
             snprintf(x->inj_err, sizeof(x->inj_err), "anomaly set %s: inject %s at t=%.3f s: %s",
@@ -272,7 +272,7 @@ int camp_run_one(const struct camp *c, const struct camp_run *r, const char *dat
         snprintf(runs, sizeof(runs), "%s/runs", out_dir);
         snprintf(name, sizeof(name), "%s.snap", r->id);
         sim_lock(s);
-        if (snap_save(s, &s->ops->anom, runs, name, err, sizeof(err)) != 0)
+        if (snap_save(s, ops_anom(s), runs, name, err, sizeof(err)) != 0)
             fprintf(stderr, "artss campaign: %s: snapshot: %s\n", r->id, err);
         sim_unlock(s);
     }

@@ -237,15 +237,19 @@ static const struct cl_verbspec grammar[] = {
     {
         .word = "save",
         .verb = CL_SAVE,
-        .synopsis = "save FILE",
+        .synopsis = "save FILE [--fleet]",
         .summary = "save the whole simulation state to a snapshot file",
         .help = "Writes the whole simulation state (model states with their random "
                 "generators, the data pool with forced telemetry, simulation time and "
                 "counters, TM/TC service state, active anomalies) to FILE, atomically: a crash "
                 "leaves the old file or the new one, never half a file. The file names its "
-                "format version, spacecraft and a layout fingerprint and carries a checksum.",
+                "format version, spacecraft and a layout fingerprint and carries a checksum. "
+                "In a fleet it saves the addressed spacecraft; --fleet saves every spacecraft "
+                "of the fleet in one file, which 'restore' takes back whole.",
         .args = {{"FILE", CL_K_FILE, 0, 0, 0}},
         .nargs = 1,
+        .opts = {{"fleet", CL_K_WORD, NULL, 0, 0}},
+        .nopts = 1,
         .instructor = true,
     },
     {
@@ -281,6 +285,19 @@ static const struct cl_verbspec grammar[] = {
         .opts = {{"file", CL_K_FILE, "FILE", 0, 0}, {"profile", CL_K_WORD, "NAME", 0, 0}},
         .nopts = 2,
         .instructor = true,
+    },
+    {
+        .word = "sc",
+        .verb = CL_SC,
+        .synopsis = "sc [NAME]",
+        .summary = "choose the spacecraft of a fleet this connection's commands address",
+        .help = "With NAME, makes spacecraft NAME of the fleet the current one for this "
+                "connection: later commands without a spacecraft prefix act on it. Without "
+                "NAME, lists the fleet ('sc NAME spacecraft TYPE' lines, the current one marked "
+                "'current'). One command can also address a spacecraft itself: a line prefix "
+                "'NAME: command ...', or pool names written NAME:ENTRY (see docs/fleet.md).",
+        .args = {{"NAME", CL_K_WORD, CL_OPTIONAL, 0, 0}},
+        .nargs = 1,
     },
 };
 
