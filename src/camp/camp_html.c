@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "camp/camp_report.h"
+#include "util/xmlesc.h"
 
 #define HIST_BINS 20
 
@@ -18,16 +19,16 @@ static void matrix(FILE *f, const struct camp *c, const struct camp_all *a)
     fprintf(f, "<h2>Runs</h2>\n<table><tr><th>scenario</th><th>procedure</th>");
     for (int an = 0; an < c->nanom; an++) {
         fprintf(f, "<th>");
-        camp_xml_escape(f, c->anom[an].name);
+        xml_escape(f, c->anom[an].name);
         fprintf(f, "</th>");
     }
     fprintf(f, "</tr>\n");
     for (int sc = 0; sc < c->nscen; sc++) {
         for (int p = 0; p < c->nproc; p++) {
             fprintf(f, "<tr><td>");
-            camp_xml_escape(f, c->scen_name[sc]);
+            xml_escape(f, c->scen_name[sc]);
             fprintf(f, "</td><td>");
-            camp_xml_escape(f, c->proc[p].name);
+            xml_escape(f, c->proc[p].name);
             fprintf(f, "</td>");
             for (int an = 0; an < c->nanom; an++) {
                 fprintf(f, "<td>");
@@ -37,16 +38,16 @@ static void matrix(FILE *f, const struct camp *c, const struct camp_all *a)
                     const char *st = camp_status_name(r->status);
                     if (r->status != CAMP_PASS) {
                         fprintf(f, "<a href=\"runs/");
-                        camp_xml_escape(f, r->id);
+                        xml_escape(f, r->id);
                         fprintf(f, ".out\">");
                     }
                     fprintf(f, "<span class=\"c\" style=\"background:%s\" title=\"",
                             colour[r->status]);
-                    camp_xml_escape(f, r->id);
+                    xml_escape(f, r->id);
                     fprintf(f, ": %s", st);
                     if (r->error[0] != '\0') {
                         fprintf(f, ": ");
-                        camp_xml_escape(f, r->error);
+                        xml_escape(f, r->error);
                     }
                     fprintf(f, "\"></span>");
                     if (r->status != CAMP_PASS)
@@ -69,9 +70,9 @@ static void histogram(FILE *f, const struct camp *c, const struct camp_all *a, i
     struct camp_stats s;
     camp_stats_of(a, v, &s);
     fprintf(f, "<h3>");
-    camp_xml_escape(f, c->coll[v].name);
+    xml_escape(f, c->coll[v].name);
     fprintf(f, " (");
-    camp_xml_escape(f, c->coll[v].pool);
+    xml_escape(f, c->coll[v].pool);
     fprintf(f, ")</h3>\n");
     if (s.n == 0) {
         fprintf(f, "<p>no valid value in any run</p>\n");
@@ -114,12 +115,12 @@ int camp_html_write(const struct camp *c, const struct camp_all *a, const char *
         return -1;
     }
     fprintf(f, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Campaign ");
-    camp_xml_escape(f, c->name);
+    xml_escape(f, c->name);
     fprintf(f, "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
                "collapse}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left}"
                ".c{display:inline-block;width:12px;height:12px;margin:1px}</style></head>\n"
                "<body><h1>Campaign ");
-    camp_xml_escape(f, c->name);
+    xml_escape(f, c->name);
     fprintf(f,
             "</h1>\n<p>%ld runs: %ld passed (%.1f %%), %ld failed, %ld errors, %ld crashed, "
             "%ld timed out. Campaign seed %llu, scenario seeds %llu to %llu.</p>\n",

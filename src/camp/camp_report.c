@@ -1,5 +1,6 @@
 /* JUnit, CSV and summary reports of a campaign (camp_report.h). */
 #include "camp/camp_report.h"
+#include "util/xmlesc.h"
 
 #include <errno.h>
 #include <math.h>
@@ -65,29 +66,6 @@ void camp_stats_of(const struct camp_all *a, int v, struct camp_stats *s)
     free(x);
 }
 
-void camp_xml_escape(FILE *f, const char *s)
-{
-    for (; *s != '\0'; s++) {
-        switch (*s) {
-        case '<':
-            fputs("&lt;", f);
-            break;
-        case '>':
-            fputs("&gt;", f);
-            break;
-        case '&':
-            fputs("&amp;", f);
-            break;
-        case '"':
-            fputs("&quot;", f);
-            break;
-        default:
-            if ((unsigned char)*s >= 0x20 || *s == '\t')
-                fputc(*s, f);
-        }
-    }
-}
-
 static FILE *open_out(const char *dir, const char *name, char *path, size_t len, char *err,
                       size_t errlen)
 {
@@ -115,7 +93,7 @@ static int write_junit(const struct camp *c, const struct camp_all *a, const cha
     if (f == NULL)
         return -1;
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"");
-    camp_xml_escape(f, c->name);
+    xml_escape(f, c->name);
     fprintf(f, "\">\n");
     for (long i = 0; i < a->n; i++) {
         const struct camp_result *r = &a->r[i];
@@ -126,33 +104,33 @@ static int write_junit(const struct camp *c, const struct camp_all *a, const cha
         bool broken = r->status == CAMP_ERROR || r->status == CAMP_CRASH ||
                       r->status == CAMP_TIMEOUT || (r->status == CAMP_FAIL && r->error[0] != 0);
         fprintf(f, "  <testsuite name=\"");
-        camp_xml_escape(f, r->id);
+        xml_escape(f, r->id);
         fprintf(f, "\" tests=\"%d\" failures=\"%d\" errors=\"%d\" time=\"%.3f\">\n",
                 r->nchecks + broken, fails, broken, r->wall_s);
         if (broken) {
             fprintf(f, "    <testcase classname=\"");
-            camp_xml_escape(f, r->id);
+            xml_escape(f, r->id);
             fprintf(f, "\" name=\"run\" time=\"%.3f\">\n      <error type=\"%s\" message=\"",
                     r->wall_s, camp_status_name(r->status));
-            camp_xml_escape(f, r->error);
+            xml_escape(f, r->error);
             fprintf(f, "\">log: runs/");
-            camp_xml_escape(f, r->id);
+            xml_escape(f, r->id);
             fprintf(f, ".out</error>\n    </testcase>\n");
         }
         for (int k = 0; k < r->nchecks; k++) {
             fprintf(f, "    <testcase classname=\"");
-            camp_xml_escape(f, r->id);
+            xml_escape(f, r->id);
             fprintf(f, "\" name=\"");
-            camp_xml_escape(f, r->checks[k].name);
+            xml_escape(f, r->checks[k].name);
             fprintf(f, "\" time=\"0\"");
             if (r->checks[k].pass) {
                 fprintf(f, "/>\n");
                 continue;
             }
             fprintf(f, ">\n      <failure message=\"");
-            camp_xml_escape(f, r->checks[k].detail);
+            xml_escape(f, r->checks[k].detail);
             fprintf(f, "\">");
-            camp_xml_escape(f, r->checks[k].detail);
+            xml_escape(f, r->checks[k].detail);
             fprintf(f, "</failure>\n    </testcase>\n");
         }
         fprintf(f, "  </testsuite>\n");

@@ -32,6 +32,5 @@ int camp_report_write(const struct camp *c, const struct camp_all *a, const char
                       char *err, size_t errlen);
 int camp_html_write(const struct camp *c, const struct camp_all *a, const char *path, char *err,
                     size_t errlen);
-void camp_xml_escape(FILE *f, const char *s);
 
 #endif

@@ -12,29 +12,7 @@
 #include "kernel/sim.h"
 #include "ops/batch.h"
 #include "ops/ops.h"
-
-static void xml_escape(FILE *f, const char *s)
-{
-    for (; *s != '\0'; s++) {
-        switch (*s) {
-        case '<':
-            fputs("&lt;", f);
-            break;
-        case '>':
-            fputs("&gt;", f);
-            break;
-        case '&':
-            fputs("&amp;", f);
-            break;
-        case '"':
-            fputs("&quot;", f);
-            break;
-        default:
-            if ((unsigned char)*s >= 0x20 || *s == '\t')
-                fputc(*s, f);
-        }
-    }
-}
+#include "util/xmlesc.h"
 
 /* Is line L a test case of the report: every wait and expectation, and a command that failed. */
 static bool is_case(const struct evf_line *l)

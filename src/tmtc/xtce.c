@@ -10,37 +10,16 @@
 #include "tmtc/ccsds.h"
 #include "tmtc/tc.h"
 #include "tmtc/tm.h"
+#include "util/xmlesc.h"
 
 #define NS "xtce:"
-
-static void esc(FILE *o, const char *s)
-{
-    for (; *s != '\0'; s++) {
-        switch (*s) {
-        case '&':
-            fputs("&amp;", o);
-            break;
-        case '<':
-            fputs("&lt;", o);
-            break;
-        case '>':
-            fputs("&gt;", o);
-            break;
-        case '"':
-            fputs("&quot;", o);
-            break;
-        default:
-            fputc(*s, o);
-        }
-    }
-}
 
 static void unitset(FILE *o, const char *unit, const char *ind)
 {
     if (unit[0] == '\0')
         return;
     fprintf(o, "%s<" NS "UnitSet><" NS "Unit>", ind);
-    esc(o, unit);
+    xml_escape(o, unit);
     fprintf(o, "</" NS "Unit></" NS "UnitSet>\n");
 }
 
@@ -367,7 +346,7 @@ static void telemetry(FILE *o, const struct tmdb *tm, int pus_apid)
         fprintf(o, "    <" NS "Parameter name=\"%s\" parameterTypeRef=\"%s_T\"", p->name, p->name);
         if (p->desc[0] != '\0') {
             fprintf(o, " shortDescription=\"");
-            esc(o, p->desc);
+            xml_escape(o, p->desc);
             fprintf(o, "\"");
         }
         fprintf(o, "/>\n");
@@ -563,7 +542,7 @@ static void command(FILE *o, const struct tmdb *tm, const struct tcdb *tc, const
     fprintf(o, "    <" NS "MetaCommand name=\"%s\"", c->mnemonic);
     if (c->desc[0] != '\0') {
         fprintf(o, " shortDescription=\"");
-        esc(o, c->desc);
+        xml_escape(o, c->desc);
         fprintf(o, "\"");
     }
     char vb[128];
