@@ -5,41 +5,20 @@ the same telemetry byte for byte; runs restored from snapshots taken in the spin
 orbit and in the middle of the AKM burn continue exactly as the uninterrupted ones; an AKM fire before the authorised apogee is
 accepted by the telecommand chain but not executed by the motor, and logged."""
 import os
-import shutil
 import sqlite3
 import sys
-import tempfile
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
-from artss_harness import run_batch  # noqa: E402
+from artss_harness import ScratchCase, run_batch  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../..")
 SCENARIO = os.path.join(ROOT, "data/scenarios/leop.yaml")
 NOMINAL = os.path.join(ROOT, "procedures/leop/nominal.evt")
 
 
-class LeopSystem(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.mkdtemp(prefix="artss-leop-")
-
-    def tearDown(self):
-        shutil.rmtree(self.dir, ignore_errors=True)
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def write(self, name, text):
-        with open(self.path(name), "w") as f:
-            f.write(text)
-        return self.path(name)
-
-    def tm(self, db, after_ns=-1):
-        con = sqlite3.connect(db)
-        rows = [bytes(r[0]) for r in
-                con.execute("SELECT data FROM tm WHERE t_ns > ? ORDER BY seq", (after_ns,))]
-        con.close()
-        return rows
+class LeopSystem(ScratchCase):
+    prefix = "artss-leop-"
 
     def test_nominal_passes_twice_identically(self):
         dbs = []

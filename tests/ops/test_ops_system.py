@@ -4,16 +4,14 @@ determinism of two runs and of a run restored from a snapshot (TM packets compar
 byte), CSV export, and event files over the control port."""
 import os
 import re
-import shutil
 import sqlite3
 import sys
-import tempfile
 import time
 import unittest
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
-from artss_harness import Artss, run_batch  # noqa: E402
+from artss_harness import Artss, ScratchCase, run_batch  # noqa: E402
 
 PROC = """# Procedure: two no-op telecommands and the verification counters.
 +1 tc TC_NOOP
@@ -25,27 +23,8 @@ T+10 expect SIM.TIME >= 10 and FDM.ALT > 35000
 """
 
 
-class OpsSystem(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.mkdtemp(prefix="artss-ops-")
-
-    def tearDown(self):
-        shutil.rmtree(self.dir, ignore_errors=True)
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def write(self, name, text):
-        with open(self.path(name), "w") as f:
-            f.write(text)
-        return self.path(name)
-
-    def tm(self, db, after_ns=-1):
-        con = sqlite3.connect(db)
-        rows = [bytes(r[0]) for r in
-                con.execute("SELECT data FROM tm WHERE t_ns > ? ORDER BY seq", (after_ns,))]
-        con.close()
-        return rows
+class OpsSystem(ScratchCase):
+    prefix = "artss-ops-"
 
     def test_procedure_passes(self):
         ev = self.write("proc.evt", PROC)

@@ -2,10 +2,13 @@
 or an operator's artss-cli would. Shared by the system tests."""
 import os
 import re
+import shutil
 import socket
+import sqlite3
 import subprocess
 import tempfile
 import time
+import unittest
 
 BUILD = os.environ.get("ARTSS_BUILD", os.path.join(os.path.dirname(__file__), "../../build"))
 ARTSS = os.environ.get("ARTSS_BIN", os.path.join(BUILD, "artss"))
@@ -194,3 +197,30 @@ def run_batch(*args, timeout=120):
     CompletedProcess (returncode 0 all checks held, 1 one failed, 2 could not start)."""
     return subprocess.run([ARTSS, "run", "--data-dir", DATA] + list(args), capture_output=True,
                           text=True, timeout=timeout)
+
+
+class ScratchCase(unittest.TestCase):
+    """A test case with a scratch directory of its own, removed afterwards, and the TM packets
+    of a recording read back in order."""
+    prefix = "artss-test-"
+
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix=self.prefix)
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def write(self, name, text):
+        with open(self.path(name), "w") as f:
+            f.write(text)
+        return self.path(name)
+
+    def tm(self, db, after_ns=-1):
+        con = sqlite3.connect(db)
+        rows = [bytes(r[0]) for r in
+                con.execute("SELECT data FROM tm WHERE t_ns > ? ORDER BY seq", (after_ns,))]
+        con.close()
+        return rows
