@@ -1,6 +1,7 @@
 /* One campaign run (camp_run.h). */
 #include "camp/camp_run.h"
 
+#include <inttypes.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -21,7 +22,7 @@ struct camp_sim {
     const struct camp *c;
     const struct camp_anomset *anom;
     int next_inj;
-    char inj_err[400];
+    char inj_err[512]; /* the size of camp_result.error, which it is copied to */
     pool_id id[CAMP_MAX_LIST];
     double val[CAMP_MAX_LIST];
     bool have[CAMP_MAX_LIST];
@@ -67,12 +68,13 @@ static void camp_tick(struct sim *s)
         const struct camp_inject *in = &x->anom->inj[x->next_inj++];
         struct ctl_out o;
         ctl_out_init(&o);
-        char err[300];
+        char err[256];
         if (anom_inject(ops_anom(s), s, in->name, in->kv, in->nkv, "campaign", &o, err,
                         sizeof(err)) != 0 &&
             x->inj_err[0] == '\0')
-            snprintf(x->inj_err, sizeof(x->inj_err), "anomaly set %s: inject %s at t=%.3f s: %s",
-                     x->anom->name, in->name, NS_TO_S(s->core->t_ns), err);
+            snprintf(x->inj_err, sizeof(x->inj_err),
+                     "anomaly set %s: inject %s at t=%" PRId64 " s: %s", x->anom->name, in->name,
+                     s->core->t_ns / 1000000000, err);
         ctl_out_free(&o);
     }
     ops_tick(s);
