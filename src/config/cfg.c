@@ -96,6 +96,15 @@ static const cyaml_schema_field_t network_fields[] = {
                            console, 1, 64),
     CYAML_FIELD_END};
 
+static const cyaml_schema_field_t shared_port_fields[] = {
+    CYAML_FIELD_STRING_PTR("name", CYAML_FLAG_POINTER, struct cfg_shared_port, name, 1,
+                           CFG_SCNAME_MAX - 1),
+    CYAML_FIELD_STRING_PTR("tm", CYAML_FLAG_POINTER, struct cfg_shared_port, tm, 1, 80),
+    CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER, struct cfg_shared_port, tc, 1, 80),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t shared_port_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct cfg_shared_port, shared_port_fields)};
+
 /* A mapping field holding one registry model's section, placed in an array of pointers. */
 static cyaml_schema_field_t section_field(const char *key, size_t index, size_t size,
                                           const cyaml_schema_field_t *fields)
@@ -142,7 +151,7 @@ static int build_scenario_schema(struct cfg *c)
                                struct cfg_scenario_doc, link, 1, 32),
     };
     size_t nfixed = sizeof(fixed) / sizeof(fixed[0]);
-    c->scen_fields = calloc(nfixed + 3, sizeof(cyaml_schema_field_t));
+    c->scen_fields = calloc(nfixed + 4, sizeof(cyaml_schema_field_t));
     if (c->scen_fields == NULL)
         return -1;
     memcpy(c->scen_fields, fixed, sizeof(fixed));
@@ -169,6 +178,12 @@ static int build_scenario_schema(struct cfg *c)
                                struct cfg_fleet_member, tm, 1, 80),
         CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                                struct cfg_fleet_member, tc, 1, 80),
+        CYAML_FIELD_STRING_PTR("shared_port", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                               struct cfg_fleet_member, shared_port, 1, CFG_SCNAME_MAX - 1),
+        CYAML_FIELD_UINT_PTR("spacecraft_id", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                             struct cfg_fleet_member, scid),
+        CYAML_FIELD_UINT_PTR("apid_offset", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                             struct cfg_fleet_member, apid_offset),
     };
     size_t nm = sizeof(mfixed) / sizeof(mfixed[0]);
     c->member_fields = calloc(nm + 2, sizeof(cyaml_schema_field_t));
@@ -192,6 +207,17 @@ static int build_scenario_schema(struct cfg *c)
     fl->value.sequence.entry = &c->member_entry;
     fl->value.sequence.min = 1;
     fl->value.sequence.max = CFG_FLEET_MAX;
+    cyaml_schema_field_t *sp = &c->scen_fields[nfixed + 2];
+    sp->key = "shared_ports";
+    sp->data_offset = (uint32_t)offsetof(struct cfg_scenario_doc, shared_ports);
+    sp->count_offset = (uint32_t)offsetof(struct cfg_scenario_doc, shared_ports_count);
+    sp->count_size = sizeof(unsigned);
+    sp->value.type = CYAML_SEQUENCE;
+    sp->value.flags = (enum cyaml_flag)(CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL);
+    sp->value.data_size = sizeof(struct cfg_shared_port);
+    sp->value.sequence.entry = &shared_port_entry;
+    sp->value.sequence.min = 1;
+    sp->value.sequence.max = CFG_FLEET_MAX;
 
     c->scen_top.type = CYAML_MAPPING;
     c->scen_top.flags = CYAML_FLAG_POINTER;
@@ -420,6 +446,35 @@ static void note_overrides(const struct cfg_overrides *ov, char *err, size_t err
         snprintf(err + n, errlen - n, ")");
 }
 
+static const struct cfg_shared_port *find_shared(const struct cfg_scenario_doc *s, const char *name)
+{
+    for (unsigned i = 0; i < s->shared_ports_count; i++)
+        if (strcmp(s->shared_ports[i].name, name) == 0)
+            return &s->shared_ports[i];
+    return NULL;
+}
+
+/* The TM and TC addresses of a fleet member or shared port (KP: its key path), when given. */
+static int check_ports(const char *p, const char *kp, const char *tm, const char *tc, char *err,
+                       size_t errlen)
+{
+    const char *ports[2] = {tm, tc};
+    for (int q = 0; q < 2; q++) {
+        char host[64], why[200], key[80];
+        uint16_t port;
+        bool udp;
+        if (ports[q] == NULL)
+            continue;
+        snprintf(key, sizeof(key), "%s.%s", kp, q == 0 ? "tm" : "tc");
+        if (cfg_parse_link_addr(ports[q], &udp, host, sizeof(host), &port) != 0)
+            return yl_fail(err, errlen, p, key, "expected [tcp:|udp:]HOST:PORT, got '%s'",
+                           ports[q]);
+        if (cfg_check_host(host, why, sizeof(why)) != 0)
+            return yl_fail(err, errlen, p, key, "%s", why);
+    }
+    return 0;
+}
+
 /* Checks the `fleet:` list and makes member K the spacecraft this cfg describes: its settings are
  * swapped into the scenario document (swapped, not copied, so each libcyaml pointer is still
  * freed once). */
@@ -450,20 +505,40 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
         for (unsigned j = 0; j < i; j++)
             if (strcmp(s->fleet[j].name, m->name) == 0)
                 return yl_fail(err, errlen, p, kp, "'%s' names fleet[%u] already", m->name, j);
-        const char *ports[2] = {m->tm, m->tc};
-        for (int q = 0; q < 2; q++) {
-            char host[64], why[200];
-            uint16_t port;
-            bool udp;
-            if (ports[q] == NULL)
-                continue;
-            snprintf(kp, sizeof(kp), "fleet[%u].%s", i, q == 0 ? "tm" : "tc");
-            if (cfg_parse_link_addr(ports[q], &udp, host, sizeof(host), &port) != 0)
-                return yl_fail(err, errlen, p, kp, "expected [tcp:|udp:]HOST:PORT, got '%s'",
-                               ports[q]);
-            if (cfg_check_host(host, why, sizeof(why)) != 0)
-                return yl_fail(err, errlen, p, kp, "%s", why);
+        snprintf(kp, sizeof(kp), "fleet[%u]", i);
+        if (check_ports(p, kp, m->tm, m->tc, err, errlen) != 0)
+            return -1;
+        if (m->shared_port != NULL) {
+            snprintf(kp, sizeof(kp), "fleet[%u].shared_port", i);
+            if (m->tm != NULL || m->tc != NULL)
+                return yl_fail(err, errlen, p, kp,
+                               "a spacecraft has either its own tm/tc ports or a shared port");
+            if (find_shared(s, m->shared_port) == NULL)
+                return yl_fail(err, errlen, p, kp,
+                               "no entry '%s' in shared_ports:", m->shared_port);
         }
+        if (m->scid != NULL && *m->scid > 1023) {
+            snprintf(kp, sizeof(kp), "fleet[%u].spacecraft_id", i);
+            return yl_fail(err, errlen, p, kp, "%llu: a spacecraft id is 0 to 1023 (10 bits)",
+                           (unsigned long long)*m->scid);
+        }
+        if (m->apid_offset != NULL && *m->apid_offset > 2046) {
+            snprintf(kp, sizeof(kp), "fleet[%u].apid_offset", i);
+            return yl_fail(err, errlen, p, kp, "%llu: an APID is 0 to 2046",
+                           (unsigned long long)*m->apid_offset);
+        }
+    }
+    for (unsigned i = 0; i < s->shared_ports_count; i++) {
+        const struct cfg_shared_port *sp = &s->shared_ports[i];
+        char kp[64];
+        snprintf(kp, sizeof(kp), "shared_ports[%u].name", i);
+        for (unsigned j = 0; j < i; j++)
+            if (strcmp(s->shared_ports[j].name, sp->name) == 0)
+                return yl_fail(err, errlen, p, kp, "'%s' names shared_ports[%u] already", sp->name,
+                               j);
+        snprintf(kp, sizeof(kp), "shared_ports[%u]", i);
+        if (check_ports(p, kp, sp->tm, sp->tc, err, errlen) != 0)
+            return -1;
     }
     if (k < 0 || (unsigned)k >= s->fleet_count) {
         snprintf(err, errlen, "%s: the fleet has %u spacecraft, no #%d", p, s->fleet_count, k);
@@ -483,6 +558,15 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
         s->seed = *m->seed;
     c->tm = m->tm;
     c->tc = m->tc;
+    if (m->shared_port != NULL) {
+        const struct cfg_shared_port *sp = find_shared(s, m->shared_port);
+        c->shared_port = sp->name;
+        c->tm = sp->tm;
+        c->tc = sp->tc;
+    }
+    c->has_scid = m->scid != NULL;
+    c->scid = m->scid != NULL ? (uint16_t)*m->scid : 0;
+    c->apid_offset = m->apid_offset != NULL ? (uint16_t)*m->apid_offset : 0;
     if (m->initial != NULL) {
         if (s->initial == NULL) {
             s->initial = m->initial;

@@ -26,12 +26,22 @@ struct cfg_network {
  * from the scenario around it; an `initial` section it gives replaces the scenario's whole section
  * of that model. */
 struct cfg_fleet_member {
-    char *name;       /* how commands address it (`sc NAME`, `NAME:FDM.ALT`) */
-    char *spacecraft; /* NULL: the scenario's */
-    uint64_t *seed;   /* NULL: the scenario's */
-    char *link;       /* NULL: the scenario's */
-    char *tm, *tc;    /* its own TTC ports; NULL: no TTC link (the first member: the scenario's) */
-    void **initial;   /* NULL, or one pointer per registry model as in the scenario */
+    char *name;        /* how commands address it (`sc NAME`, `NAME:FDM.ALT`) */
+    char *spacecraft;  /* NULL: the scenario's */
+    uint64_t *seed;    /* NULL: the scenario's */
+    char *link;        /* NULL: the scenario's */
+    char *tm, *tc;     /* its own TTC ports; NULL: no TTC link (the first member: the scenario's) */
+    char *shared_port; /* the name of a `shared_ports:` entry it uses instead of tm/tc; NULL */
+    uint64_t *scid;    /* `spacecraft_id`: replaces the link profile's; NULL: the profile's */
+    uint64_t *apid_offset; /* added to every APID the spacecraft uses (TM and TC); NULL: 0 */
+    void **initial;        /* NULL, or one pointer per registry model as in the scenario */
+};
+
+/* One entry of a scenario's `shared_ports:` list: a TM and a TC port that several spacecraft of
+ * the fleet share, told apart by spacecraft id (frames) or APID (packets): docs/fleet.md. */
+struct cfg_shared_port {
+    char *name;
+    char *tm, *tc;
 };
 
 /* Layouts libcyaml loads into (pointer members are owned by libcyaml and freed with cyaml_free). */
@@ -49,6 +59,8 @@ struct cfg_scenario_doc {
     void **initial; /* one pointer per registry model: its initial conditions, or NULL */
     struct cfg_fleet_member *fleet; /* NULL: one spacecraft, as the fields above say */
     unsigned fleet_count;
+    struct cfg_shared_port *shared_ports; /* NULL: none */
+    unsigned shared_ports_count;
 };
 
 struct cfg_spacecraft_doc {
@@ -70,6 +82,10 @@ struct cfg {
     int member;                   /* which `fleet:` entry this spacecraft is; 0 without a fleet */
     char sc_name[CFG_SCNAME_MAX]; /* the member's name; the spacecraft's without a fleet */
     const char *tm, *tc;          /* the member's own TTC ports (NULL: the scenario's network) */
+    const char *shared_port;      /* the name of the shared port it uses; NULL: none */
+    bool has_scid;                /* the member sets its spacecraft id (scid) */
+    uint16_t scid;
+    uint16_t apid_offset;         /* added to each of its APIDs (0: as the databases say) */
     bool member_sc;               /* the member names its own spacecraft data */
     bool enabled[CFG_MAX_MODELS]; /* by registry index */
     /* Schemas built for this load; kept because cyaml_free needs them. */

@@ -29,6 +29,62 @@ static struct ttc_client **table(struct ttc_server *t, bool tm, int *n)
     return tm ? t->tm_clients : t->tc_clients;
 }
 
+/* Spacecraft J of those the link serves. */
+static struct sim_core *member(const struct ttc_server *t, int j)
+{
+    return sim_sc(t->sim, t->scs[j]);
+}
+
+/* Room in the command queues: the least of the spacecraft served, so that a stream whose next
+ * telecommand is for any of them is never refused for want of room (lock held). */
+static int port_room(const struct ttc_server *t)
+{
+    int room = TMS_QUEUE;
+    for (int j = 0; j < t->nsc; j++) {
+        const struct tms *tms = member(t, j)->tms;
+        int r = tms != NULL ? tms_queue_room(tms) : TMS_QUEUE;
+        room = r < room ? r : room;
+    }
+    return room;
+}
+
+/* The spacecraft a telecommand packet of APID (packet profile) or a TC frame of spacecraft id
+ * SCID (ccsds) is for, or -1. */
+static int by_id(const struct ttc_server *t, bool framed, unsigned id)
+{
+    for (int j = 0; j < t->nsc; j++) {
+        const struct tms *tms = member(t, j)->tms;
+        if (tms != NULL && (framed ? tms->link.prof.scid : tms->tcdb->apid) == id)
+            return j;
+    }
+    return -1;
+}
+
+static void refuse_unknown(struct ttc_server *t, const char *peer, bool framed, unsigned id)
+{
+    struct sim *s = t->sim;
+    t->unknown++;
+    evlog_add(&s->log, sim_sc(s, t->sc)->t_ns, EV_WARNING, "ttc", peer,
+              "telecommand %s for %s %u (0x%03X): no spacecraft on this port has it; refused",
+              framed ? "CLTU" : "packet", framed ? "spacecraft id" : "APID", id, id);
+}
+
+/* The spacecraft a CLTU's information is for: the spacecraft id of its first TC frame on a shared
+ * port (a CLTU too short to hold one goes to the first, which rejects it), or NULL. */
+static struct sim_core *cltu_target(struct ttc_server *t, const uint8_t *info, size_t n,
+                                    const char *peer)
+{
+    if (t->nsc == 1 || n < 2)
+        return member(t, 0);
+    unsigned scid = ccsds_get16(info) & 0x3FFu;
+    int j = by_id(t, true, scid);
+    if (j < 0) {
+        refuse_unknown(t, peer, true, scid);
+        return NULL;
+    }
+    return member(t, j);
+}
+
 /* Input that arrived but never made a whole packet or CLTU. */
 static size_t partial_octets(const struct ttc_client *c)
 {
@@ -86,15 +142,27 @@ static void hold(struct ttc_client *c, bool on)
            &c->conn.h);
 }
 
-/* Packet profile: synchronise on packets and submit them. Lock held. */
-static size_t take_packets(struct ttc_client *c, struct tms *tms, struct sim_core *core,
-                           bool running)
+/* A well-framed telecommand packet (a telecommand's length and a correct CRC). */
+static bool whole_tc(const uint8_t *b, size_t len)
 {
-    struct sim *s = c->srv->sim;
+    struct ccsds_hdr h;
+    ccsds_hdr_get(b, &h);
+    size_t total = ccsds_total_len(&h);
+    return total == len && total == (h.sec_hdr ? TC_PKT_LEN : TC_PKT_LEN_NOSEC) &&
+           ccsds_crc16(b, total - 2, 0xFFFF) == ccsds_get16(b + total - 2);
+}
+
+/* Packet profile: synchronise on packets and submit each to the spacecraft of its APID. Lock
+ * held. */
+static size_t take_packets(struct ttc_client *c, bool running)
+{
+    struct ttc_server *t = c->srv;
+    struct sim *s = t->sim;
+    struct sim_core *first = member(t, 0);
     size_t off = 0, len = 0;
     uint64_t skipped0 = c->ps.skipped;
     while (!c->held) {
-        if (tms_queue_room(tms) == 0) {
+        if (port_room(t) == 0) {
             hold(c, true);
             break;
         }
@@ -108,17 +176,30 @@ static size_t take_packets(struct ttc_client *c, struct tms *tms, struct sim_cor
             continue;
         }
         if (hunting)
-            evlog_add(&s->log, core->t_ns, EV_INFO, "ttc", c->conn.peer,
+            evlog_add(&s->log, first->t_ns, EV_INFO, "ttc", c->conn.peer,
                       "telecommand stream back in step after %llu skipped octets",
                       (unsigned long long)hunted);
         struct tc_cmd cmd;
         c->packets++;
-        enum tc_reject r =
-            tms_submit(tms, core, running, c->in + off, len, c->conn.peer, &s->log, &cmd);
+        struct sim_core *core = first;
+        enum tc_reject r = TC_REJ_LENGTH;
+        if (t->nsc > 1) {
+            struct ccsds_hdr h;
+            ccsds_hdr_get(c->in + off, &h);
+            int j = by_id(t, false, h.apid);
+            core = j >= 0 ? member(t, j) : NULL;
+            if (core == NULL && whole_tc(c->in + off, len)) {
+                refuse_unknown(t, c->conn.peer, false, h.apid);
+                off += len;
+                continue;
+            }
+        }
+        if (core != NULL)
+            r = tms_submit(core->tms, core, running, c->in + off, len, c->conn.peer, &s->log, &cmd);
         if (r == TC_REJ_SHORT || r == TC_REJ_LENGTH || r == TC_REJ_LONG || r == TC_REJ_CRC) {
             /* The framing was wrong: the next packet may start anywhere inside this one. */
             lk_pktsync_lost(&c->ps);
-            evlog_add(&s->log, core->t_ns, EV_WARNING, "ttc", c->conn.peer,
+            evlog_add(&s->log, first->t_ns, EV_WARNING, "ttc", c->conn.peer,
                       "telecommand stream out of step (%s): looking for the next valid packet",
                       tc_reject_name(r));
             off += 1;
@@ -126,34 +207,40 @@ static size_t take_packets(struct ttc_client *c, struct tms *tms, struct sim_cor
             off += len;
         }
     }
-    if (c->ps.skipped > skipped0)
-        tms_link_skipped(tms, core, c->ps.skipped - skipped0);
+    if (c->ps.skipped > skipped0) /* before any spacecraft id: the port's first counts them */
+        tms_link_skipped(first->tms, first, c->ps.skipped - skipped0);
     return off;
 }
 
-/* ccsds profile: receive CLTUs and submit their frames. Lock held. */
-static size_t take_cltus(struct ttc_client *c, struct tms *tms, struct sim_core *core, bool running)
+/* ccsds profile: receive CLTUs and submit their frames to the spacecraft they are for. Lock
+ * held. */
+static size_t take_cltus(struct ttc_client *c, bool running)
 {
-    struct sim *s = c->srv->sim;
+    struct ttc_server *t = c->srv;
+    struct sim *s = t->sim;
+    struct sim_core *first = member(t, 0);
     size_t off = 0;
     uint64_t skipped0 = c->rx.skipped;
     while (off < c->inlen && !c->held) {
-        if (tms_queue_room(tms) == 0) {
+        if (port_room(t) == 0) {
             hold(c, true);
             break;
         }
         enum lk_cltu_ev ev;
-        off += lk_cltu_rx_feed(&c->rx, &c->srv->prof, c->in + off, c->inlen - off, &ev);
+        off += lk_cltu_rx_feed(&c->rx, &t->prof, c->in + off, c->inlen - off, &ev);
         if (ev == LK_CLTU_DONE) {
             c->cltus++;
-            tms_submit_cltu(tms, core, running, c->rx.info, c->rx.ninfo, c->conn.peer, &s->log);
+            struct sim_core *core = cltu_target(t, c->rx.info, c->rx.ninfo, c->conn.peer);
+            if (core != NULL)
+                tms_submit_cltu(core->tms, core, running, c->rx.info, c->rx.ninfo, c->conn.peer,
+                                &s->log);
         } else if (ev != LK_CLTU_MORE) {
-            c->cltus++;
-            tms_link_cltu_lost(tms, core, (int)ev, c->conn.peer, &s->log);
+            c->cltus++; /* no frame, so no spacecraft id: the port's first counts it */
+            tms_link_cltu_lost(first->tms, first, (int)ev, c->conn.peer, &s->log);
         }
     }
     if (c->rx.skipped > skipped0)
-        tms_link_skipped(tms, core, c->rx.skipped - skipped0);
+        tms_link_skipped(first->tms, first, c->rx.skipped - skipped0);
     return off;
 }
 
@@ -161,11 +248,11 @@ static void tc_take(struct ttc_client *c)
 {
     struct sim *s = c->srv->sim;
     sim_lock(s);
-    struct tms *tms = sim_sc(s, c->srv->sc)->tms;
+    struct tms *tms = member(c->srv, 0)->tms;
     size_t off = c->inlen;
     if (tms != NULL)
-        off = c->srv->framed ? take_cltus(c, tms, sim_sc(s, c->srv->sc), s->state == SIM_RUNNING)
-                             : take_packets(c, tms, sim_sc(s, c->srv->sc), s->state == SIM_RUNNING);
+        off = c->srv->framed ? take_cltus(c, s->state == SIM_RUNNING)
+                             : take_packets(c, s->state == SIM_RUNNING);
     sim_unlock(s);
     memmove(c->in, c->in + off, c->inlen - off);
     c->inlen -= off;
@@ -248,8 +335,10 @@ static void accept_event(void *ctx, uint32_t events)
     } else {
         struct sim *s = t->sim;
         sim_lock(s);
-        lk_pktsync_init(&c->ps,
-                        sim_sc(s, t->sc)->tms != NULL ? sim_sc(s, t->sc)->tms->tcdb->apid : 0);
+        lk_pktsync_init(&c->ps, member(t, 0)->tms != NULL ? member(t, 0)->tms->tcdb->apid : 0);
+        for (int j = 1; j < t->nsc; j++)
+            if (member(t, j)->tms != NULL)
+                lk_pktsync_add(&c->ps, member(t, j)->tms->tcdb->apid);
         sim_unlock(s);
         lk_cltu_rx_init(&c->rx);
     }
@@ -274,23 +363,35 @@ static void udp_tc_event(void *ctx, uint32_t events)
     inet_ntop(AF_INET, &sa.sin_addr, ip, sizeof(ip));
     snprintf(peer, sizeof(peer), "udp %s:%u", ip, ntohs(sa.sin_port));
     sim_lock(s);
-    struct tms *tms = sim_sc(s, t->sc)->tms;
+    struct sim_core *first = member(t, 0);
+    struct tms *tms = first->tms;
     bool running = s->state == SIM_RUNNING;
     if (tms != NULL && !t->framed) {
         struct tc_cmd cmd;
-        tms_submit(tms, sim_sc(s, t->sc), running, buf, (size_t)n, peer, &s->log, &cmd);
+        struct sim_core *core = first;
+        if (t->nsc > 1 && n >= CCSDS_PRIMARY_LEN) {
+            struct ccsds_hdr h;
+            ccsds_hdr_get(buf, &h);
+            int j = by_id(t, false, h.apid);
+            core = j >= 0 ? member(t, j) : NULL;
+            if (core == NULL)
+                refuse_unknown(t, peer, false, h.apid);
+        }
+        if (core != NULL)
+            tms_submit(core->tms, core, running, buf, (size_t)n, peer, &s->log, &cmd);
     } else if (tms != NULL) {
         struct lk_cltu_rx *rx = &t->udp_rx;
         lk_cltu_rx_init(rx);
         enum lk_cltu_ev ev;
         size_t k = lk_cltu_rx_feed(rx, &t->prof, buf, (size_t)n, &ev);
-        if (ev == LK_CLTU_DONE)
-            tms_submit_cltu(tms, sim_sc(s, t->sc), running, rx->info, rx->ninfo, peer, &s->log);
-        else /* a datagram is one CLTU: one that does not end is lost */
-            tms_link_cltu_lost(tms, sim_sc(s, t->sc), ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev,
-                               peer, &s->log);
+        struct sim_core *core = NULL;
+        if (ev == LK_CLTU_DONE && (core = cltu_target(t, rx->info, rx->ninfo, peer)) != NULL)
+            tms_submit_cltu(core->tms, core, running, rx->info, rx->ninfo, peer, &s->log);
+        else if (ev != LK_CLTU_DONE) /* a datagram is one CLTU: one that does not end is lost */
+            tms_link_cltu_lost(tms, first, ev == LK_CLTU_MORE ? LK_CLTU_BCH : (int)ev, peer,
+                               &s->log);
         if (rx->skipped + ((size_t)n - k) > 0)
-            tms_link_skipped(tms, sim_sc(s, t->sc), rx->skipped + ((size_t)n - k));
+            tms_link_skipped(tms, first, rx->skipped + ((size_t)n - k));
     }
     sim_unlock(s);
 }
@@ -369,12 +470,27 @@ int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const c
 int ttc_open_sc(struct ttc_server *t, struct sim *sim, int sc, struct ioloop *loop,
                 const char *tm_addr, const char *tc_addr, char *err, unsigned errlen)
 {
+    return ttc_open_shared(t, sim, &sc, 1, loop, tm_addr, tc_addr, err, errlen);
+}
+
+int ttc_open_shared(struct ttc_server *t, struct sim *sim, const int *scs, int n,
+                    struct ioloop *loop, const char *tm_addr, const char *tc_addr, char *err,
+                    unsigned errlen)
+{
     memset(t, 0, sizeof(*t));
     t->sim = sim;
-    t->sc = sc;
+    t->sc = scs[0];
     t->loop = loop;
     t->tm.fd = t->tc.fd = -1;
     sb_init(&t->batch);
+    t->scs = malloc((size_t)n * sizeof(*t->scs));
+    t->last_seq = calloc((size_t)n, sizeof(*t->last_seq));
+    if (t->scs == NULL || t->last_seq == NULL) {
+        snprintf(err, errlen, "out of memory for a link of %d spacecraft", n);
+        return -1;
+    }
+    memcpy(t->scs, scs, (size_t)n * sizeof(*t->scs));
+    t->nsc = n;
     sim_lock(sim);
     lk_profile_default(&t->prof);
     if (sim_sc(sim, t->sc)->tms != NULL)
@@ -447,7 +563,7 @@ static void resume_held(struct ttc_server *t)
             continue;
         struct sim *s = t->sim;
         sim_lock(s);
-        bool room = sim_sc(s, t->sc)->tms == NULL || tms_queue_room(sim_sc(s, t->sc)->tms) > 0;
+        bool room = port_room(t) > 0;
         sim_unlock(s);
         if (room) {
             hold(c, false);
@@ -470,13 +586,16 @@ void ttc_poll(struct ttc_server *t)
     sim_lock(s);
     if (s->generation != t->generation) { /* init built a new instance: its units start at 1 */
         t->generation = s->generation;
-        t->last_seq = 0;
+        memset(t->last_seq, 0, (size_t)t->nsc * sizeof(*t->last_seq));
     }
-    struct tms *tms = sim_sc(s, t->sc)->tms;
-    if (tms != NULL)
-        t->last_seq = t->framed
-                          ? tms_read_frames(tms, t->last_seq, &t->ring_lost, collect, &t->batch)
-                          : tms_read(tms, t->last_seq, &t->ring_lost, collect, &t->batch);
+    /* A shared port: each spacecraft's new units in turn, whole, each with its own id. */
+    for (int j = 0; j < t->nsc; j++) {
+        const struct tms *tms = member(t, j)->tms;
+        uint64_t *seq = &t->last_seq[j];
+        if (tms != NULL)
+            *seq = t->framed ? tms_read_frames(tms, *seq, &t->ring_lost, collect, &t->batch)
+                             : tms_read(tms, *seq, &t->ring_lost, collect, &t->batch);
+    }
     sim_unlock(s);
     if (t->batch.len > 0)
         deliver(t, (const uint8_t *)t->batch.p, t->batch.len);
@@ -499,4 +618,8 @@ void ttc_close(struct ttc_server *t)
         }
     }
     sb_free(&t->batch);
+    free(t->scs);
+    free(t->last_seq);
+    t->scs = NULL;
+    t->last_seq = NULL;
 }

@@ -4,7 +4,8 @@
  * TM transfer frames behind the attached sync marker and CLTUs (profile `ccsds`). Telemetry
  * clients each get the same stream; a client that does not read loses its own units (counted,
  * logged). Telecommand input is never dropped: while the command queue of the next subsystem tick
- * is full, a TCP client's input is held back (TCP flow control) until there is room. Each port has
+ * is full, a TCP client's input is held back (TCP flow control) until there is room. A shared port
+ * serves several spacecraft of a fleet (ttc_open_shared). Each port has
  * its own client limit; a client beyond it gets a one-line refusal and is closed, and the log says
  * so. Runs on the I/O thread. docs/tmtc.md section 9, docs/link.md. */
 #ifndef ARTSS_TTC_H
@@ -55,16 +56,19 @@ struct ttc_listener {
 
 struct ttc_server {
     struct sim *sim;
-    int sc; /* the fleet index of the spacecraft this link serves (0: the first, or the only) */
+    int sc;   /* the fleet index of the spacecraft this link serves (0: the first, or the only) */
+    int nsc;  /* spacecraft served: 1, or every spacecraft of a shared port */
+    int *scs; /* their fleet indices, scs[0] == sc */
     struct ioloop *loop;
     struct ttc_listener tm, tc;
     bool framed; /* profile ccsds: frames out, CLTUs in */
     struct lk_profile prof;
     struct ttc_client *tm_clients[TTC_MAX_TM_CLIENTS];
     struct ttc_client *tc_clients[TTC_MAX_TC_CLIENTS];
-    uint64_t generation; /* of the core whose units last_seq counts */
-    uint64_t last_seq;
+    uint64_t generation; /* of the cores whose units last_seq counts */
+    uint64_t *last_seq;  /* per spacecraft served */
     uint64_t ring_lost, udp_errors;
+    uint64_t unknown; /* telecommands refused on a shared port: no spacecraft of it has their id */
     int64_t last_poll_ns;
     struct strbuf batch;      /* units collected under the lock: 2-octet length, then the unit */
     struct lk_cltu_rx udp_rx; /* a UDP datagram's CLTU */
@@ -77,6 +81,13 @@ int ttc_open(struct ttc_server *t, struct sim *sim, struct ioloop *loop, const c
 /* The same for spacecraft SC of a fleet (sim->fleet_min keeps init from removing it). */
 int ttc_open_sc(struct ttc_server *t, struct sim *sim, int sc, struct ioloop *loop,
                 const char *tm_addr, const char *tc_addr, char *err, unsigned errlen);
+/* The same for the N spacecraft SCS (fleet indices) of a shared port: their telemetry is
+ * multiplexed on the TM port, unit by unit, and each telecommand goes to the spacecraft whose
+ * spacecraft id (ccsds profile: the first TC frame of a CLTU) or APID (packet profile) it
+ * carries; one for none is refused and logged. sim_share_check has checked the spacecraft. */
+int ttc_open_shared(struct ttc_server *t, struct sim *sim, const int *scs, int n,
+                    struct ioloop *loop, const char *tm_addr, const char *tc_addr, char *err,
+                    unsigned errlen);
 /* Sends new telemetry to every client and resumes held telecommand input; call every loop
  * iteration. */
 void ttc_poll(struct ttc_server *t);

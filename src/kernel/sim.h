@@ -112,6 +112,9 @@ struct sim_core **sim_fleet_build(const char *data_dir, const char *scenario,
                                   const struct cfg_overrides *ov, struct evlog *log, int *n,
                                   char *err, size_t errlen);
 void sim_fleet_free(struct sim_core **fleet, int n);
+/* The spacecraft sharing a TTC port (cfg.shared_port) can be told apart on it and speak one link
+ * (sim_share.c). 0, or -1 with "file:line: field: reason". */
+int sim_share_check(struct sim_core **fleet, int n, char *err, size_t errlen);
 /* Spacecraft K of the fleet. A sim whose core a test set by hand (no fleet) is a fleet of one. */
 static inline struct sim_core *sim_sc(const struct sim *s, int k)
 {

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "config/yamlload.h"
 #include "kernel/rng.h"
 #include "kernel/sim_bind.h"
 #include "models/registry.h"
@@ -179,6 +180,21 @@ struct sim_core *sim_core_build(const char *data_dir, const char *scenario, stru
     return sim_core_build_at(data_dir, scenario, 0, NULL, log, err, errlen);
 }
 
+/* A fleet member's spacecraft id and APID offset (docs/fleet.md, shared ports). */
+static int identity(struct sim_core *c, char *err, size_t errlen)
+{
+    if (c->tms == NULL || (!c->cfg.has_scid && c->cfg.apid_offset == 0))
+        return 0;
+    char why[240];
+    if (tms_identity(c->tms, c->cfg.has_scid, c->cfg.scid, c->cfg.apid_offset, why, sizeof(why)) !=
+        0) {
+        char kp[48];
+        snprintf(kp, sizeof(kp), "fleet[%d].apid_offset", c->cfg.member);
+        return yl_fail(err, errlen, c->cfg.scenario_path, kp, "%s", why);
+    }
+    return 0;
+}
+
 struct sim_core *sim_core_build_at(const char *data_dir, const char *scenario, int member,
                                    const struct cfg_overrides *ov, struct evlog *log, char *err,
                                    size_t errlen)
@@ -201,7 +217,7 @@ struct sim_core *sim_core_build_at(const char *data_dir, const char *scenario, i
     pool_clear(&c->pool);
     if (instantiate_from_cfg(c, err, errlen) != 0 || prepare_models(c, err, errlen) != 0 ||
         tms_load(c->cfg.spacecraft_dir, c->cfg.scen->link, &c->tms, err, errlen) != 0 ||
-        setup_models(c, err, errlen) != 0 ||
+        identity(c, err, errlen) != 0 || setup_models(c, err, errlen) != 0 ||
         (c->tms != NULL && tms_bind(c->tms, c, err, errlen) != 0) ||
         reset_models(c, log, err, errlen) != 0)
         goto fail;

@@ -57,6 +57,10 @@ struct sim_core **sim_fleet_build(const char *data_dir, const char *scenario,
             return NULL;
         }
     }
+    if (sim_share_check(f, count, err, errlen) != 0) {
+        sim_fleet_free(f, count);
+        return NULL;
+    }
     *n = count;
     return f;
 }

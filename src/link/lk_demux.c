@@ -66,7 +66,13 @@ bool lk_demux_frame(struct lk_demux *d, const uint8_t *f, size_t n, uint64_t off
     const uint8_t *data;
     size_t dl;
     char what[120];
-    enum lk_tmf_err e = lk_tmf_parse(&d->p, f, n, &h, &data, &dl, &d->last_clcw);
+    uint32_t clcw = d->last_clcw;
+    enum lk_tmf_err e = lk_tmf_parse(&d->p, f, n, &h, &data, &dl, &clcw);
+    if (e == LK_TMF_SCID && d->shared) { /* checked after the FECF: a good frame */
+        d->other_frames++;
+        return true;
+    }
+    d->last_clcw = clcw;
     if (e != LK_TMF_OK) {
         d->bad_frames++;
         snprintf(what, sizeof(what), "bad TM frame: %s", lk_tmf_err_name(e));

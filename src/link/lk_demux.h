@@ -41,6 +41,10 @@ struct lk_demux {
     uint64_t frames, idle_frames, bad_frames, mc_missing, vc_missing, skipped, packets,
         dropped_packets;
     uint64_t rs_corrected, rs_failed; /* symbols corrected; codeblocks beyond the code */
+    /* A shared port (several spacecraft on one stream): a good frame of another spacecraft id
+     * is that spacecraft's master channel, skipped and counted, not a bad frame. */
+    bool shared;
+    uint64_t other_frames;
     struct lk_demux_vc vc[8];
 };
 

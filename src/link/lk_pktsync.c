@@ -9,11 +9,21 @@ void lk_pktsync_init(struct lk_pktsync *s, uint16_t apid)
     *s = (struct lk_pktsync){.apid = apid};
 }
 
+void lk_pktsync_add(struct lk_pktsync *s, uint16_t apid)
+{
+    s->more[(apid & 0x7FFu) >> 3] = (uint8_t)(s->more[(apid & 0x7FFu) >> 3] | (1u << (apid & 7u)));
+}
+
+static bool known(const struct lk_pktsync *s, uint16_t apid)
+{
+    return apid == s->apid || (s->more[(apid & 0x7FFu) >> 3] & (1u << (apid & 7u))) != 0;
+}
+
 /* A header that could start one of this spacecraft's telecommands. */
 static bool plausible(const struct lk_pktsync *s, const struct ccsds_hdr *h)
 {
     size_t total = ccsds_total_len(h);
-    return h->version == 0 && h->type == 1 && h->apid == s->apid && h->seq_flags == 3 &&
+    return h->version == 0 && h->type == 1 && known(s, h->apid) && h->seq_flags == 3 &&
            total == (h->sec_hdr ? TC_PKT_LEN : TC_PKT_LEN_NOSEC);
 }
 

@@ -1,8 +1,9 @@
 /* Finding telecommand packets in a byte stream (the packet profile's TC port): in step, each packet
  * is framed by its primary header's length field; once a packet proves the framing wrong (its
  * length or CRC does not check), the stream is out of step and the synchroniser hunts, one octet
- * at a time, for the next octets that form a whole valid packet of this spacecraft (plausible
- * header and a correct CRC), and is in step again from there. docs/tmtc.md section 9. */
+ * at a time, for the next octets that form a whole valid packet of this spacecraft, or of one
+ * sharing the port (plausible header and a correct CRC), and is in step again from there.
+ * docs/tmtc.md section 9. */
 #ifndef ARTSS_LK_PKTSYNC_H
 #define ARTSS_LK_PKTSYNC_H
 
@@ -11,7 +12,8 @@
 #include <stdint.h>
 
 struct lk_pktsync {
-    uint16_t apid; /* the spacecraft's TC APID */
+    uint16_t apid;     /* the spacecraft's TC APID */
+    uint8_t more[256]; /* further APIDs (bit set) of the spacecraft sharing the port */
     bool hunting;
     uint64_t skipped;      /* octets skipped while hunting, in total */
     uint64_t hunt_skipped; /* in the current hunt */
@@ -24,6 +26,9 @@ enum lk_ps_ev {
 };
 
 void lk_pktsync_init(struct lk_pktsync *s, uint16_t apid);
+/* A shared port: packets of APID are telecommands of another spacecraft on it, and as good a
+ * place to be in step again. */
+void lk_pktsync_add(struct lk_pktsync *s, uint16_t apid);
 /* Looks at the n octets at the head of the stream. */
 enum lk_ps_ev lk_pktsync_next(struct lk_pktsync *s, const uint8_t *b, size_t n, size_t *len);
 /* The packet just given was rejected for its framing (length or CRC): start hunting at its next

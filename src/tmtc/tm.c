@@ -13,6 +13,8 @@ int tm_fmt_init(struct tm_fmt *f, const struct tmdb *db, const struct pool *pool
                 size_t errlen)
 {
     f->db = db;
+    f->apid_frame = TM_APID_FRAME;
+    f->apid_dwell = TM_APID_DWELL;
     for (int i = 0; i < db->nparams; i++) {
         f->src[i] = pool_find(pool, db->p[i].source);
         if (f->src[i] < 0) {
@@ -112,7 +114,7 @@ size_t tm_build_frame_packet(const struct tm_fmt *f, struct tm_state *st, const 
                              struct ccsds_cuc t, uint8_t *out)
 {
     tm_build_minor(f, st, pool, out + TM_PKT_HDR_LEN);
-    return finish_packet(TM_APID_FRAME, &st->seq[0], t, TM_FRAME_WORDS, out);
+    return finish_packet(f->apid_frame, &st->seq[0], t, TM_FRAME_WORDS, out);
 }
 
 size_t tm_build_dwell(const struct tm_fmt *f, struct tm_state *st, const struct pool *pool,
@@ -129,7 +131,7 @@ size_t tm_build_dwell(const struct tm_fmt *f, struct tm_state *st, const struct 
         ccsds_put32(d + 4 + j * TM_DWELL_ENTRY, sample(f, st, pool, i));
     }
     st->dwell_sent++;
-    return finish_packet(TM_APID_DWELL, &st->seq[1], t, 2u + (size_t)st->ndwell * TM_DWELL_ENTRY,
+    return finish_packet(f->apid_dwell, &st->seq[1], t, 2u + (size_t)st->ndwell * TM_DWELL_ENTRY,
                          out);
 }
 

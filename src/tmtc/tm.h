@@ -57,6 +57,7 @@ struct tm_state {
 struct tm_fmt {
     const struct tmdb *db;
     pool_id src[TMDB_MAX_PARAMS];
+    uint16_t apid_frame, apid_dwell; /* TM_APID_FRAME, TM_APID_DWELL unless a fleet moves them */
 };
 
 /* A limit transition, for the event log. */

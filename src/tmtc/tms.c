@@ -67,6 +67,33 @@ int tms_load(const char *dir, const char *variant, struct tms **out, char *err, 
     return 0;
 }
 
+int tms_identity(struct tms *t, bool has_scid, uint16_t scid, uint16_t apid_offset, char *err,
+                 size_t errlen)
+{
+    unsigned top = t->tcdb->apid > TM_APID_DWELL ? t->tcdb->apid : TM_APID_DWELL;
+    if (top + apid_offset >= 0x7FF) {
+        snprintf(err, errlen,
+                 "apid_offset %u moves APID %u to %u: an APID is 0 to 2046 (2047 is the idle "
+                 "packet)",
+                 apid_offset, top, top + apid_offset);
+        return -1;
+    }
+    if (has_scid)
+        t->link.prof.scid = scid;
+    t->apid_offset = apid_offset;
+    t->tcdb->apid = (uint16_t)(t->tcdb->apid + apid_offset);
+    lk_pus_init(&t->pus, t->tcdb->apid);
+    return 0;
+}
+
+int tms_apids(const struct tms *t, uint16_t out[3])
+{
+    out[0] = (uint16_t)(TM_APID_FRAME + t->apid_offset);
+    out[1] = (uint16_t)(TM_APID_DWELL + t->apid_offset);
+    out[2] = t->tcdb->apid; /* telecommands, and PUS reports */
+    return out[2] == out[0] || out[2] == out[1] ? 2 : 3;
+}
+
 void tms_free(struct tms *t)
 {
     if (t == NULL)
@@ -135,6 +162,8 @@ int tms_bind(struct tms *t, const struct sim_core *c, char *err, size_t errlen)
         tcdb_check_handlers(t->tcdb, have_handler, (void *)c, err, errlen) != 0 ||
         tm_fmt_init(&t->fmt, t->tmdb, &c->pool, err, errlen) != 0)
         return -1;
+    t->fmt.apid_frame = (uint16_t)(TM_APID_FRAME + t->apid_offset);
+    t->fmt.apid_dwell = (uint16_t)(TM_APID_DWELL + t->apid_offset);
     const char *anom[4] = {"LINK.ANOM_TM_LOSS", "LINK.ANOM_TM_CORRUPT", "LINK.ANOM_TC_LOSS",
                            "LINK.ANOM_LOCKOUT"};
     for (int i = 0; i < 4; i++)
@@ -169,9 +198,9 @@ static void emit(struct tms *t, const uint8_t *p, size_t n)
     if (t->fring != NULL && n > 0) {
         unsigned apid = ccsds_get16(p) % 2048u;
         const struct lk_profile *pr = &t->link.prof;
-        unsigned vc = apid == TM_APID_DWELL ? pr->vc_dwell
-                      : apid == t->pus.apid ? pr->vc_pus
-                                            : pr->vc_hk;
+        unsigned vc = apid == t->fmt.apid_dwell ? pr->vc_dwell
+                      : apid == t->pus.apid     ? pr->vc_pus
+                                                : pr->vc_hk;
         lk_tm_put(&t->link.tm, &t->link.prof, vc, p, n, lk_link_clcw(&t->link), frame_out, t);
         t->put_this_tick[vc] = true;
     }

@@ -69,6 +69,7 @@ struct tms {
     uint64_t fseq_at_subtick;
     bool put_this_tick[LK_VC_N]; /* by VCID */
     double anom_taken[4];
+    uint16_t apid_offset; /* a fleet member's (tms_identity); constant after start-up */
 };
 
 /* Loads <spacecraft_dir>/tm.yaml, tc.yaml and the link profile (link.yaml, or link-VARIANT.yaml;
@@ -77,6 +78,14 @@ struct tms {
 int tms_load(const char *spacecraft_dir, const char *link_variant, struct tms **out, char *err,
              size_t errlen);
 void tms_free(struct tms *t);
+/* A fleet member's identity on the link, by which a shared TTC port tells it apart: its own
+ * spacecraft id in place of the link profile's (when has_scid), and an offset added to every APID
+ * it uses (TM minor frames, dwell, telecommands and PUS reports). Between tms_load and tms_bind.
+ * 0, or -1 when an APID would leave its 11 bits. */
+int tms_identity(struct tms *t, bool has_scid, uint16_t scid, uint16_t apid_offset, char *err,
+                 size_t errlen);
+/* The APIDs the spacecraft's packets carry, into out; returns how many (2 or 3). */
+int tms_apids(const struct tms *t, uint16_t out[3]);
 /* Declares the TM.* and TC.* pool entries (during model setup, before inputs are bound). */
 int tms_define(struct tms *t, struct model_setup *s);
 /* Checks the databases against the finished pool and the models' command handlers, binds. */

@@ -17,3 +17,7 @@ set_tests_properties(system_ccsds_ground PROPERTIES LABELS "system;link" ENVIRON
 add_test(NAME system_fleet COMMAND ${PYTHON3} -m unittest -v test_fleet
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_fleet PROPERTIES LABELS "system" ENVIRONMENT "${_env}" TIMEOUT 300)
+add_test(NAME system_fleet_shared COMMAND ${PYTHON3} -m unittest -v test_fleet_shared
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(system_fleet_shared PROPERTIES LABELS "system;link" ENVIRONMENT "${_env}"
+                     TIMEOUT 300)

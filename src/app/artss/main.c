@@ -303,12 +303,32 @@ static void banner_fleet(const struct sim *s, struct ttc_server *const *links)
         return;
     printf("  fleet          %d spacecraft, %d worker threads besides the simulation thread\n",
            s->nfleet, sim_workers_count(s));
-    for (int i = 1; i < s->nfleet; i++) {
+    for (int i = 0; i < s->nfleet; i++) {
         const struct ttc_server *t = links[i];
-        if (t != NULL)
-            printf("  sc %-12s tm %s:%u tc %s:%u\n", s->fleet[i]->cfg.sc_name, t->tm.host,
-                   t->tm.port, t->tc.host, t->tc.port);
+        for (int j = 0; t != NULL && j < t->nsc; j++) {
+            const struct sim_core *c = s->fleet[t->scs[j]];
+            if (t->scs[j] == 0) /* the first spacecraft's ports are the banner's TM and TC */
+                continue;
+            printf("  sc %-12s tm %s:%u tc %s:%u", c->cfg.sc_name, t->tm.host, t->tm.port,
+                   t->tc.host, t->tc.port);
+            if (c->cfg.shared_port != NULL)
+                printf("   shared port %s, %s %u", c->cfg.shared_port,
+                       t->framed ? "spacecraft id" : "TC APID",
+                       t->framed ? c->tms->link.prof.scid : c->tms->tcdb->apid);
+            printf("\n");
+        }
     }
+}
+
+/* The fleet indices of the spacecraft of shared port NAME, into a new array of *n. */
+static int *port_members(const struct sim *s, const char *name, int *n)
+{
+    int *scs = calloc((size_t)s->nfleet, sizeof(*scs));
+    *n = 0;
+    for (int k = 0; scs != NULL && k < s->nfleet; k++)
+        if (s->fleet[k]->cfg.shared_port != NULL && strcmp(s->fleet[k]->cfg.shared_port, name) == 0)
+            scs[(*n)++] = k;
+    return scs;
 }
 
 static void banner(const struct sim *s, const struct opts *o, const struct ctl_server *srv,
@@ -459,17 +479,27 @@ int main(int argc, char **argv)
     }
     for (int i = 0; i < s->nfleet; i++) {
         const struct sim_core *c = s->fleet[i];
-        if (c->tms == NULL || (i > 0 && (c->cfg.tm == NULL || c->cfg.tc == NULL)))
+        const char *sp = c->cfg.shared_port;
+        if (c->tms == NULL || (i > 0 && sp == NULL && (c->cfg.tm == NULL || c->cfg.tc == NULL)))
             continue;
+        /* A shared port opens once, with its first spacecraft, for all of them. */
+        int n = 1, *scs = &i;
+        if (sp != NULL && (scs = port_members(s, sp, &n)) != NULL && scs[0] != i) {
+            free(scs);
+            continue;
+        }
         links[i] = calloc(1, sizeof(*links[i]));
-        if (links[i] == NULL ||
-            ttc_open_sc(links[i], s, i, &loop, i == 0 ? endpoint(&o, c, 1) : c->cfg.tm,
-                        i == 0 ? endpoint(&o, c, 2) : c->cfg.tc, err, sizeof(err)) != 0) {
+        if (scs == NULL || links[i] == NULL ||
+            ttc_open_shared(links[i], s, scs, n, &loop, i == 0 ? endpoint(&o, c, 1) : c->cfg.tm,
+                            i == 0 ? endpoint(&o, c, 2) : c->cfg.tc, err, sizeof(err)) != 0) {
             fprintf(stderr, "artss: %s%s%s\n", i > 0 ? c->cfg.sc_name : "", i > 0 ? ": " : "",
-                    links[i] != NULL ? err : "out of memory");
+                    links[i] != NULL && scs != NULL ? err : "out of memory");
             return ARTSS_EXIT_TROUBLE;
         }
-        s->fleet_min = i + 1;
+        if (s->fleet_min < scs[n - 1] + 1)
+            s->fleet_min = scs[n - 1] + 1;
+        if (scs != &i)
+            free(scs);
     }
     struct ttc_server *ttc = links[0];
     s->nworkers_asked = o.workers;

@@ -19,6 +19,8 @@ void dump_init(struct dump *d, const struct tmdb *db, FILE *out)
     d->out = out;
     d->next_major_id = -1;
     d->pus_apid = -1;
+    d->apid_frame = TM_APID_FRAME;
+    d->apid_dwell = TM_APID_DWELL;
 }
 
 /* Could a packet start here? The checks are those a corrupted header is unlikely to pass. */
@@ -28,8 +30,26 @@ static bool plausible(const struct dump *d, const uint8_t *b, size_t *total)
     ccsds_hdr_get(b, &h);
     *total = ccsds_total_len(&h);
     return h.version == 0 && h.type == 0 && h.sec_hdr && h.seq_flags == 3 &&
-           (h.apid == TM_APID_FRAME || h.apid == TM_APID_DWELL || h.apid == d->pus_apid) &&
+           (h.apid == d->apid_frame || h.apid == d->apid_dwell || h.apid == d->pus_apid) &&
            *total >= TM_PKT_HDR_LEN + 2 && *total <= DUMP_BUF;
+}
+
+#define OTHER_MORE ((size_t)-1)
+
+/* On a shared port: a whole packet of another APID (telemetry, a correct CRC) is another
+ * spacecraft's. Returns its length; OTHER_MORE when its header says so but the rest has not come
+ * yet; 0 when it is not one. */
+static size_t other_packet(const struct dump *d, const uint8_t *b, size_t n)
+{
+    struct ccsds_hdr h;
+    ccsds_hdr_get(b, &h);
+    size_t total = ccsds_total_len(&h);
+    if (!d->shared || h.version != 0 || h.type != 0 || h.seq_flags != 3 || total < 9 ||
+        total > DUMP_BUF)
+        return 0;
+    if (total > n)
+        return OTHER_MORE;
+    return ccsds_crc16(b, total - 2, 0xFFFF) == ccsds_get16(b + total - 2) ? total : 0;
 }
 
 static void tai_text(struct ccsds_cuc t, char *buf, size_t n)
@@ -111,7 +131,7 @@ static void check_seq(struct dump *d, int k, uint16_t seq, uint64_t off)
         if (seq != want) {
             char m[128];
             snprintf(m, sizeof(m), "APID %d sequence count %u, expected %u (%u packets missing)",
-                     k ? TM_APID_DWELL : TM_APID_FRAME, seq, want,
+                     k ? d->apid_dwell : d->apid_frame, seq, want,
                      (unsigned)((seq - want) & CCSDS_SEQ_MASK));
             problem(d, "GAP", m, off);
             d->gaps++;
@@ -253,6 +273,14 @@ void dump_feed(struct dump *d, const uint8_t *data, size_t n)
         while (d->len - pos >= CCSDS_PRIMARY_LEN) {
             size_t total = 0;
             if (!plausible(d, d->buf + pos, &total)) {
+                size_t other = other_packet(d, d->buf + pos, d->len - pos);
+                if (other == OTHER_MORE)
+                    break; /* perhaps another spacecraft's packet, not complete yet */
+                if (other > 0) {
+                    d->other_pkts++;
+                    pos += other;
+                    continue;
+                }
                 if (!resync)
                     problem(d, "BAD", "no packet header here, resynchronising", d->offset + pos);
                 resync = true;
@@ -286,7 +314,7 @@ void dump_feed(struct dump *d, const uint8_t *data, size_t n)
             }
             resync = false;
             d->packets++;
-            int k = pk.h.apid == TM_APID_DWELL;
+            int k = pk.h.apid == d->apid_dwell;
             check_seq(d, k, pk.h.seq_count, d->offset + pos);
             if (k)
                 dwell_packet(d, &pk, d->offset + pos);
@@ -317,6 +345,9 @@ void dump_summary(const struct dump *d)
             (unsigned long long)d->dwell_pkts, (unsigned long long)d->majors,
             (unsigned long long)d->bad, (unsigned long long)d->gaps, (unsigned long long)d->missing,
             (unsigned long long)d->skipped_bytes);
+    if (d->shared)
+        fprintf(d->out, "other spacecraft on the port: %llu packets skipped\n",
+                (unsigned long long)d->other_pkts);
     if (d->pus_apid >= 0)
         fprintf(d->out, "PUS reports: %llu (APID %d; counted among the packets)\n",
                 (unsigned long long)d->pus_pkts, d->pus_apid);

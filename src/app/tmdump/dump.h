@@ -16,10 +16,12 @@
 struct dump {
     const struct tmdb *db;
     FILE *out;
-    bool major;   /* print whole major frames instead of every minor frame */
-    bool raw;     /* print raw counts beside engineering values */
-    bool quiet;   /* only problems and the summary */
-    int pus_apid; /* APID of the PUS reports (link profile pus), -1 none */
+    bool major;                      /* print whole major frames instead of every minor frame */
+    bool raw;                        /* print raw counts beside engineering values */
+    bool quiet;                      /* only problems and the summary */
+    int pus_apid;                    /* APID of the PUS reports (link profile pus), -1 none */
+    uint16_t apid_frame, apid_dwell; /* this spacecraft's (a fleet member's apid_offset added) */
+    bool shared; /* a shared port: well-formed packets of other APIDs are other spacecraft's */
     uint8_t buf[DUMP_BUF];
     size_t len;      /* bytes in buf */
     uint64_t offset; /* stream offset of buf[0] */
@@ -33,6 +35,7 @@ struct dump {
     double major_t;
     /* Counts for the summary. */
     uint64_t packets, frame_pkts, dwell_pkts, pus_pkts, bad, gaps, missing, skipped_bytes, majors;
+    uint64_t other_pkts; /* shared port: packets of other spacecraft, skipped */
 };
 
 void dump_init(struct dump *d, const struct tmdb *db, FILE *out);

@@ -33,6 +33,10 @@ static void usage(FILE *o)
           "  --udp H:P           receive telemetry datagrams on H:P (artss --tm udp:H:P)\n"
           "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
           "                      link.yaml); profile ccsds reads TM transfer frames\n"
+          "  --scid N            a shared port: decode the TM frames of spacecraft id N,\n"
+          "                      skip (and count) other spacecraft's (profile ccsds)\n"
+          "  --apid-offset N     a shared port: the spacecraft's APIDs are moved by N (its\n"
+          "                      fleet apid_offset); other spacecraft's packets are skipped\n"
           "  --db DIR            directory holding tm.yaml (and tc.yaml) (default\n"
           "                      DATA/spacecraft/NAME)\n"
           "  --spacecraft NAME   the spacecraft (default artss-geo)\n"
@@ -135,6 +139,8 @@ int main(int argc, char **argv)
         {"udp", required_argument, NULL, 'u'},
         {"link", required_argument, NULL, 'L'},
         {"db", required_argument, NULL, 'd'},
+        {"scid", required_argument, NULL, 'S'},
+        {"apid-offset", required_argument, NULL, 'A'},
         {"spacecraft", required_argument, NULL, 's'},
         {"data-dir", required_argument, NULL, 'D'},
         {"export-xtce", required_argument, NULL, 'x'},
@@ -150,7 +156,7 @@ int main(int argc, char **argv)
     const char *file = NULL, *connect_to = NULL, *dbdir = NULL, *sc = "artss-geo", *xtce = NULL;
     const char *data = NULL, *udp = NULL, *link = NULL;
     bool major = false, raw = false, quiet = false, list = false;
-    long count = -1;
+    long count = -1, scid = -1, apid_offset = -1;
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longs, NULL)) != -1) {
         char *end;
@@ -187,6 +193,17 @@ int main(int argc, char **argv)
                 return ARTSS_EXIT_TROUBLE;
             }
             break;
+        case 'S':
+        case 'A': {
+            long *v = ch == 'S' ? &scid : &apid_offset;
+            *v = strtol(optarg, &end, 0);
+            if (end == optarg || *end != '\0' || *v < 0 || *v > (ch == 'S' ? 1023 : 2046)) {
+                fprintf(stderr, "artss-tmdump: --%s: expected 0 to %d, got '%s'\n",
+                        ch == 'S' ? "scid" : "apid-offset", ch == 'S' ? 1023 : 2046, optarg);
+                return ARTSS_EXIT_TROUBLE;
+            }
+            break;
+        }
         case 'M':
             major = true;
             break;
@@ -286,11 +303,21 @@ int main(int argc, char **argv)
         }
         d->pus_apid = tc->apid; /* the reports come from the TC application process */
     }
+    if (apid_offset >= 0) {
+        d->shared = true;
+        d->apid_frame = (uint16_t)(d->apid_frame + apid_offset);
+        d->apid_dwell = (uint16_t)(d->apid_dwell + apid_offset);
+        if (d->pus_apid >= 0)
+            d->pus_apid += (int)apid_offset;
+    }
+    if (scid >= 0)
+        prof.scid = (uint16_t)scid;
     struct lk_demux *dm = NULL;
     if (prof.kind == LK_PROFILE_CCSDS) {
         if ((dm = malloc(sizeof(*dm))) == NULL)
             goto out;
         lk_demux_init(dm, &prof, on_packet, on_problem, d);
+        dm->shared = scid >= 0;
     }
     uint8_t chunk[4096];
     uint64_t total_read = 0;
@@ -332,6 +359,10 @@ int main(int argc, char **argv)
                (unsigned long long)dm->frames, (unsigned long long)dm->idle_frames,
                (unsigned long long)dm->bad_frames, (unsigned long long)dm->mc_missing,
                (unsigned long long)dm->skipped, (unsigned)dm->last_clcw);
+        if (dm->shared)
+            printf("other spacecraft on the port: %llu frames skipped (spacecraft id %u "
+                   "decoded)\n",
+                   (unsigned long long)dm->other_frames, (unsigned)dm->p.scid);
         if (dm->p.tm_rs_depth != 0) {
             /* Corrected symbols are the code doing its job; an uncorrectable codeblock is not. */
             d->bad += dm->rs_failed;

@@ -1,0 +1,80 @@
+# A fleet of four on two shared TTC ports for the system tests (docs/fleet.md, "Shared ports"): A
+# and B speak the ccsds link on port `frames` and are told apart by spacecraft id (0x2A from
+# link-ccsds.yaml, 0x2B given here); C and D speak the packet link on port `packets` and are told
+# apart by APID (D's are moved by 200). Port 0: a free port, printed in the banner.
+name: fleet-shared
+description: On station at 116 deg E in geostationary orbit, near the March 2027 equinox
+spacecraft: artss-geo
+epoch: 2027-03-15T00:00:00Z
+ut1_utc: 0.0          # UT1-UTC [s]
+seed: 1               # seeds every model's noise generator: same seed, same telemetry
+speed: "1"            # a factor from 0.1 to 100, or max
+autostart: true       # start running at once; false waits for `start`
+network:
+  control: 127.0.0.1:5100
+  tm: 127.0.0.1:5101
+  tc: 127.0.0.1:5102
+  console: 127.0.0.1:8080
+initial:
+  fdm:
+    orbit: geo                # geo (lon_deg), kepler (sma_km ecc inc_deg raan_deg aop_deg ta_deg),
+    lon_deg: 116.0            # or state (r_gcrs_km, v_gcrs_kms)
+    attitude: nadir           # nadir (rpy_deg offsets) or quaternion (q_gcrs2body)
+    rpy_deg: [0.0, 0.0, 0.0]
+    wheel_rpm: [5000.0, 0.0]
+  eps:
+    soc: 1.0                  # battery full
+    stowed: false             # solar array deployed (on station)
+    sada_hold: false          # solar array drive tracking the Sun
+  payload:
+    operational: true         # RX1 and all four TWTAs on at the top gain step
+    link:                     # serial link to the transponder's M&C port (docs/transponder-link.md)
+      enabled: false          # true: payload telemetry from the hardware (or artss-xpdsim)
+      device: /dev/ttyUSB0    # artss --xpd-device PATH overrides this and enables the link
+      baud: 9600
+      parity: none            # none | even | odd
+      stop_bits: 1
+shared_ports:
+  - name: frames
+    tm: 127.0.0.1:0
+    tc: 127.0.0.1:0
+  - name: packets
+    tm: 127.0.0.1:0
+    tc: 127.0.0.1:0
+fleet:
+  - name: A
+    link: ccsds
+    shared_port: frames
+  - name: B
+    seed: 2
+    link: ccsds
+    shared_port: frames
+    spacecraft_id: 0x2B
+    initial:
+      fdm:
+        orbit: geo
+        lon_deg: 19.2
+        attitude: nadir
+        rpy_deg: [0.0, 0.0, 0.0]
+        wheel_rpm: [5000.0, 0.0]
+  - name: C
+    seed: 3
+    shared_port: packets
+    initial:
+      fdm:
+        orbit: geo
+        lon_deg: -30.0
+        attitude: nadir
+        rpy_deg: [0.0, 0.0, 0.0]
+        wheel_rpm: [5000.0, 0.0]
+  - name: D
+    seed: 4
+    shared_port: packets
+    apid_offset: 200
+    initial:
+      fdm:
+        orbit: geo
+        lon_deg: 75.0
+        attitude: nadir
+        rpy_deg: [0.0, 0.0, 0.0]
+        wheel_rpm: [5000.0, 0.0]

@@ -1,0 +1,135 @@
+"""System tests of shared TTC ports (docs/fleet.md, "Shared ports"): four spacecraft of one artss
+on two shared ports, A and B speaking the ccsds link on one (told apart by spacecraft id), C and D
+the packet link on the other (told apart by APID). A ground station here sends each spacecraft its
+own telecommand on the shared TC port, and the project's ground decoder (artss-tmdump) reads each
+spacecraft's telemetry out of the shared TM stream and shows that each executed its own command
+and nobody else's. A telecommand for a spacecraft id or APID no spacecraft has is refused and
+logged, and the port goes on serving the others."""
+import os
+import re
+import socket
+import subprocess
+import time
+import unittest
+
+from artss_harness import Artss, BUILD, DATA
+from ccsds_ground import cltu, tc_frame
+from test_link import tc_packet
+
+SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "fleet_shared.yaml")
+TMDUMP = os.path.join(BUILD, "artss-tmdump")
+TC_APID = 16           # artss-geo's tc.yaml
+SCID = {"A": 0x2A, "B": 0x2B}  # link-ccsds.yaml's, and B's own spacecraft_id
+APID_OFFSET = {"C": 0, "D": 200}
+TC_ARM = 2  # harmless: arms a critical command (its data word, shown in TC_LAST_DATA) for 30 s
+
+
+class SharedPorts(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.sim = Artss("--speed", "4", scenario=SCENARIO)
+        cls.c = cls.sim.client()
+        cls.ports = {"A": (cls.sim.tm_port, cls.sim.tc_port)}
+        for line in cls.sim.banner:
+            m = re.search(r"sc (\w+)\s+tm 127\.0\.0\.1:(\d+) tc 127\.0\.0\.1:(\d+)", line)
+            if m:
+                cls.ports[m.group(1)] = (int(m.group(2)), int(m.group(3)))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.c.close()
+        cls.sim.stop()
+
+    def value(self, sc, name):
+        return float(self.c.ok("get %s:%s" % (sc, name)).lines[0].split()[1])
+
+    def wait(self, pred, what, timeout=20):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if pred():
+                return
+            time.sleep(0.05)
+        self.fail(what)
+
+    def send(self, port, data):
+        s = socket.create_connection(("127.0.0.1", port), timeout=10)
+        s.sendall(data)
+        time.sleep(0.05)
+        s.close()
+
+    @staticmethod
+    def frames_unit(scid, packet):
+        """A Type-BD TC frame (no FARM sequence to follow) of SCID in a CLTU."""
+        return cltu(tc_frame(scid, 0, 0, packet, bypass=True))
+
+    def tmdump(self, sc, count):
+        """artss-tmdump on the shared TM port of SC, decoding SC's telemetry only."""
+        args = [TMDUMP, "--connect", "127.0.0.1:%d" % self.ports[sc][0], "--count", str(count)]
+        if sc in SCID:
+            args += ["--link", "ccsds", "--scid", str(SCID[sc])]
+        else:
+            args += ["--apid-offset", str(APID_OFFSET[sc])]
+        return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                env=dict(os.environ, ARTSS_DATA_DIR=DATA))
+
+    def test_spacecraft_share_the_ports_they_are_given(self):
+        self.assertEqual(sorted(self.ports), ["A", "B", "C", "D"])
+        self.assertEqual(self.ports["A"], self.ports["B"])
+        self.assertEqual(self.ports["C"], self.ports["D"])
+        self.assertNotEqual(self.ports["A"], self.ports["C"])
+
+    def test_each_spacecraft_answers_its_own_telecommand(self):
+        before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABCD"}
+        data = {"A": 32, "B": 33, "C": 352, "D": 354}  # critical opcodes: what TC_ARM takes
+        for sc in "AB":
+            self.send(self.ports[sc][1],
+                      self.frames_unit(SCID[sc], tc_packet(TC_ARM, data[sc], TC_APID)))
+        for sc in "CD":
+            self.send(self.ports[sc][1],
+                      tc_packet(TC_ARM, data[sc], TC_APID + APID_OFFSET[sc]))
+        for sc in "ABCD":
+            self.wait(lambda: self.value(sc, "TC.ACC_COUNT") == before[sc] + 1,
+                      "%s never accepted its telecommand" % sc)
+        for sc in "ABCD":  # each exactly one: none took another's
+            self.assertEqual(self.value(sc, "TC.ACC_COUNT"), before[sc] + 1, sc)
+            self.assertEqual(self.value(sc, "TC.LAST_DATA"), data[sc], sc)
+        # The ground's view: each spacecraft's telemetry, out of the shared stream, shows its own
+        # command. Three packets: a minor frame among them whichever comes first.
+        dumps = {sc: self.tmdump(sc, 3) for sc in "ABCD"}
+        for sc, p in dumps.items():
+            out, err = p.communicate(timeout=60)
+            self.assertEqual(p.returncode, 0, sc + ": " + out + err)
+            self.assertIn(" 0 bad, 0 gaps", out, sc + ": " + out)
+            vals = re.findall(r"^\s+TC_LAST_DATA\s+(\d+)", out, re.M)
+            self.assertTrue(vals, sc + ": " + out)
+            self.assertEqual(set(vals), {str(data[sc])}, sc + ": " + out)
+            other = re.search(r"other spacecraft on the port: (\d+)", out)
+            self.assertIsNotNone(other, out)
+            self.assertGreater(int(other.group(1)), 0, sc + ": the other's units were there")
+
+    def test_a_telecommand_for_no_spacecraft_is_refused(self):
+        before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABCD"}
+        # Unknown id first, then a good one on the same connection: nothing stalls.
+        self.send(self.ports["A"][1],
+                  self.frames_unit(0x3FF, tc_packet(TC_ARM, 32, TC_APID)) +
+                  self.frames_unit(SCID["B"], tc_packet(TC_ARM, 373, TC_APID)))
+        self.send(self.ports["C"][1],
+                  tc_packet(TC_ARM, 32, 999) + tc_packet(TC_ARM, 512, TC_APID + APID_OFFSET["D"]))
+        self.wait(lambda: self.value("B", "TC.ACC_COUNT") == before["B"] + 1,
+                  "B's telecommand after the refused one was not executed")
+        self.wait(lambda: self.value("D", "TC.ACC_COUNT") == before["D"] + 1,
+                  "D's telecommand after the refused one was not executed")
+        self.assertEqual(self.value("B", "TC.LAST_DATA"), 373)
+        self.assertEqual(self.value("D", "TC.LAST_DATA"), 512)
+        log = "\n".join(self.c.ok("log --last 400 --severity warning").lines)
+        self.assertIn("telecommand CLTU for spacecraft id 1023 (0x3FF): no spacecraft on this "
+                      "port has it; refused", log)
+        self.assertIn("telecommand packet for APID 999 (0x3E7): no spacecraft on this port has "
+                      "it; refused", log)
+        for sc in "AC":  # the refused ones reached nobody
+            self.assertEqual(self.value(sc, "TC.ACC_COUNT"), before[sc], sc)
+        self.assertEqual(self.value("A", "TC.REJ_COUNT") + self.value("C", "TC.REJ_COUNT"), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
