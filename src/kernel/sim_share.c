@@ -71,8 +71,8 @@ static int check_port(struct sim_core **f, int n, int first, int *owner, char *e
                 snprintf(kp, sizeof(kp), "fleet[%d].spacecraft_id", k);
                 return yl_fail(err, errlen, path, kp,
                                "shared port %s: spacecraft id %u is %s's too (fleet[%d]): the "
-                               "spacecraft of one port need distinct spacecraft ids (%s, or "
-                               "this field)",
+                               "spacecraft of one port need distinct spacecraft ids (%s "
+                               "sets it; a fleet entry may give its own)",
                                port, pc->scid, f[*o]->cfg.sc_name, *o, prof_file(pc));
             }
             *o = k;
