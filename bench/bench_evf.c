@@ -36,7 +36,7 @@ static struct evf_prog *program(struct sim *s, const char *entry)
         fprintf(f, "expect %s > 1e30 within 100000\n", entry);
     fclose(f);
     char err[600];
-    struct evf_prog *p = evf_load_for("/", path, s->core, err, sizeof(err));
+    struct evf_prog *p = evf_load_for("/", path, s, err, sizeof(err));
     unlink(path);
     if (p == NULL) {
         fprintf(stderr, "bench_evf: %s\n", err);

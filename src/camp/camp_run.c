@@ -203,7 +203,7 @@ int camp_run_one(const struct camp *c, const struct camp_run *r, const char *dat
     attached = true;
     s->ops->until_ns = c->until_ns;
     s->tick_hook = camp_tick;
-    if ((prog = evf_load_for("/", c->proc[r->proc].path, s->core, res.error, sizeof(res.error))) ==
+    if ((prog = evf_load_for("/", c->proc[r->proc].path, s, res.error, sizeof(res.error))) ==
             NULL ||
         bind(x, res.error, sizeof(res.error)) != 0)
         goto out;
@@ -309,7 +309,7 @@ int camp_check(const struct camp *c, const char *data_dir, char *err, size_t err
             break;
         }
         for (int p = 0; p < c->nproc && rc == 0; p++) {
-            struct evf_prog *prog = evf_load_for("/", c->proc[p].path, x->s.core, why, sizeof(why));
+            struct evf_prog *prog = evf_load_for("/", c->proc[p].path, &x->s, why, sizeof(why));
             if (prog == NULL) {
                 snprintf(err, errlen, "%s: procedure %s: %s", c->path, c->proc[p].name, why);
                 rc = -1;

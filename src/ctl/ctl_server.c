@@ -86,15 +86,26 @@ static int reply_ok(struct ctl_client *c, struct ctl_out *o)
     return rc;
 }
 
+/* What a watch list holds for ARG of CMD: the entry, with the spacecraft it addresses (a prefix,
+ * or the connection's `sc`) in front of it. The caller found ARG in the pool, so it fits. */
+static void watch_name(const struct cl_cmd *cmd, const char *arg, char *out, size_t len)
+{
+    if (cmd->sc[0] != '\0')
+        snprintf(out, len, "%s:%.*s", cmd->sc, POOL_NAME_MAX - 1, arg);
+    else
+        snprintf(out, len, "%.*s", POOL_NAME_MAX - 1, arg);
+}
+
 static void watch_set(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_out *o)
 {
     for (int i = 0; i < cmd->nargs; i++) {
+        char name[sizeof(c->watch[0])];
+        watch_name(cmd, cmd->args[i], name, sizeof(name));
         bool have = false;
         for (int k = 0; k < c->nwatch; k++)
-            have |= strcmp(c->watch[k], cmd->args[i]) == 0;
-        /* The caller found each name in the pool, so it fits a pool name. */
+            have |= strcmp(c->watch[k], name) == 0;
         if (!have && c->nwatch < CTL_MAX_WATCH)
-            snprintf(c->watch[c->nwatch++], POOL_NAME_MAX, "%.*s", POOL_NAME_MAX - 1, cmd->args[i]);
+            memcpy(c->watch[c->nwatch++], name, sizeof(name));
     }
     const struct cl_opt *every = cl_get_opt(cmd, "every");
     c->watch_period_ns = (int64_t)((every != NULL ? every->num : 1.0) * 1e9);
@@ -111,13 +122,16 @@ static void unwatch(struct ctl_client *c, const struct cl_cmd *cmd, struct ctl_o
         return;
     }
     for (int i = 0; i < cmd->nargs; i++)
-        for (int k = 0; k < c->nwatch; k++)
-            if (strcmp(c->watch[k], cmd->args[i]) == 0) {
+        for (int k = 0; k < c->nwatch; k++) {
+            char name[sizeof(c->watch[0])];
+            watch_name(cmd, cmd->args[i], name, sizeof(name));
+            if (strcmp(c->watch[k], name) == 0) {
                 memmove(c->watch[k], c->watch[k + 1],
                         (size_t)(c->nwatch - k - 1) * sizeof(c->watch[0]));
                 c->nwatch--;
                 break;
             }
+        }
     ctl_out_line(o, "%d watches left", c->nwatch);
 }
 
@@ -187,14 +201,8 @@ static void handle_line(struct ctl_client *c, const char *line)
         return;
     }
     struct sim *s = c->srv->sim;
-    if (rc == 0 && cmd->sc[0] == '\0' && cmd->verb != CL_WATCH && cmd->verb != CL_UNWATCH &&
-        (cmd->verb != CL_SC || cmd->nargs == 0))
+    if (rc == 0 && cmd->sc[0] == '\0' && (cmd->verb != CL_SC || cmd->nargs == 0))
         memcpy(cmd->sc, c->sc, sizeof(cmd->sc));
-    if (rc == 0 && (cmd->verb == CL_WATCH || cmd->verb == CL_UNWATCH) && cmd->sc[0] != '\0') {
-        snprintf(err, sizeof(err), "%s: watches follow the fleet's first spacecraft only",
-                 cl_verb_word(cmd->verb));
-        rc = -1;
-    }
     if (rc == 0) {
         switch (cmd->verb) {
         case CL_SC:
@@ -214,8 +222,14 @@ static void handle_line(struct ctl_client *c, const char *line)
         case CL_WATCH:
         case CL_UNWATCH: {
             sim_lock(s);
+            int k = cmd->sc[0] != '\0' ? sim_fleet_find(s, cmd->sc) : 0;
+            if (k < 0 && cmd->verb == CL_WATCH) {
+                snprintf(err, sizeof(err), "watch: no spacecraft '%s' in the fleet (see 'sc')",
+                         cmd->sc);
+                rc = -1;
+            }
             for (int i = 0; i < cmd->nargs && rc == 0; i++)
-                if (cmd->verb == CL_WATCH && pool_find(&s->core->pool, cmd->args[i]) < 0) {
+                if (cmd->verb == CL_WATCH && pool_find(&sim_sc(s, k)->pool, cmd->args[i]) < 0) {
                     snprintf(err, sizeof(err), "watch: no pool entry '%s' (see 'list')",
                              cmd->args[i]);
                     rc = -1;
@@ -430,20 +444,28 @@ static void send_watches(struct ctl_server *srv)
         c->watch_next_ns += c->watch_period_ns;
         if (c->watch_next_ns < now)
             c->watch_next_ns = now + c->watch_period_ns;
-        char line[1100];
+        char line[4096];
         struct sim *s = srv->sim;
         sim_lock(s);
         int off = snprintf(line, sizeof(line), "watch ");
         simtime_format_utc(&s->core->epoch, s->core->t_ns, line + off, sizeof(line) - (size_t)off);
         for (int k = 0; k < c->nwatch; k++) {
             size_t used = strlen(line);
-            pool_id id = pool_find(&s->core->pool, c->watch[k]);
-            if (id < 0) /* gone after an init with another spacecraft */
+            /* NAME:ENTRY reads spacecraft NAME of the fleet; a plain ENTRY the first. */
+            char sc[CL_SC_MAX] = "";
+            const char *entry = c->watch[k], *colon = strchr(entry, ':');
+            if (colon != NULL) {
+                snprintf(sc, sizeof(sc), "%.*s", (int)(colon - entry), entry);
+                entry = colon + 1;
+            }
+            int f = sc[0] != '\0' ? sim_fleet_find(s, sc) : 0;
+            const struct pool *pool = f >= 0 ? &sim_sc(s, f)->pool : NULL;
+            pool_id id = pool != NULL ? pool_find(pool, entry) : -1;
+            if (id < 0) /* gone after an init with another spacecraft or fleet */
                 snprintf(line + used, sizeof(line) - used, " %s=?", c->watch[k]);
             else
                 snprintf(line + used, sizeof(line) - used, " %s=%.10g %s", c->watch[k],
-                         pool_reported(&s->core->pool, id),
-                         s->core->pool.e[id].unit[0] ? s->core->pool.e[id].unit : "-");
+                         pool_reported(pool, id), pool->e[id].unit[0] ? pool->e[id].unit : "-");
         }
         sim_unlock(s);
         client_async(c, line);

@@ -44,7 +44,7 @@ struct ctl_client {
     bool authed;  /* sent the right key */
     bool evicted; /* pending, and made room for a newer connection: closed at the next poll */
     int64_t accepted_ns, line_ns; /* CLOCK_MONOTONIC: connected, first byte of the open line */
-    char watch[CTL_MAX_WATCH][POOL_NAME_MAX];
+    char watch[CTL_MAX_WATCH][CL_SC_MAX + POOL_NAME_MAX]; /* ENTRY, or NAME:ENTRY in a fleet */
     int nwatch;
     int64_t watch_period_ns, watch_next_ns;
     char sc[CL_SC_MAX]; /* the current spacecraft of a fleet (`sc NAME`); "" = the first */

@@ -225,8 +225,7 @@ int batch_run(const struct batch_opts *o)
         goto out;
     }
     s->ops->until_ns = o->until_ns;
-    if (o->events != NULL &&
-        (prog = evf_load_for("/", o->events, s->core, err, sizeof(err))) == NULL) {
+    if (o->events != NULL && (prog = evf_load_for("/", o->events, s, err, sizeof(err))) == NULL) {
         fprintf(stderr, "artss run: %s\n", err);
         goto out;
     }

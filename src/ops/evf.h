@@ -27,8 +27,12 @@ struct cl_cmd;
 enum evf_cmp { EVF_LT, EVF_LE, EVF_GT, EVF_GE, EVF_EQ, EVF_NE };
 enum evf_node_kind { EVF_N_CMP, EVF_N_AND, EVF_N_OR, EVF_N_NOT };
 
+#define EVF_SC_FIRST   (-1) /* an entry without a prefix: the first spacecraft's pool */
+#define EVF_SC_UNBOUND (-2) /* NAME:ENTRY not yet looked up in the fleet (evf_bind_fleet) */
+
 struct evf_operand {
     pool_id id; /* >= 0: a pool entry (its reported engineering value); < 0: the number */
+    int sc;     /* whose pool id is in: EVF_SC_FIRST, or a fleet index (NAME:ENTRY) */
     double num;
 };
 
@@ -45,17 +49,23 @@ struct evf_cond {
     struct evf_node node[EVF_COND_NODES]; /* the root is node[n - 1] */
 };
 
-/* Parses TEXT against POOL. Returns 0, or -1 with the reason in why. */
-int evf_cond_parse(const char *text, const struct pool *pool, struct evf_cond *c, char *why,
-                   size_t whylen);
-bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool);
-/* The names and values of the entries C reads ("FDM.ROLL=0.012 TC.ACC_COUNT=2"), for reports.
+/* Parses TEXT against POOL (the first spacecraft's) and, for entries a spacecraft prefix names
+ * (NAME:ENTRY), the fleet of S; with S NULL those stay EVF_SC_UNBOUND (*prefixed says whether
+ * there are any; may be NULL). Returns 0, or -1 with the reason in why. */
+int evf_cond_parse(const char *text, const struct pool *pool, const struct sim *s,
+                   struct evf_cond *c, bool *prefixed, char *why, size_t whylen);
+/* Conditions read POOL for entries without a prefix, the fleet of S for NAME:ENTRY (S may be
+ * NULL when C has none). An unbound entry satisfies no comparison. */
+bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool, const struct sim *s);
+/* The names and values of the entries C reads ("FDM.ROLL=0.012 C3:TC.ACC_COUNT=2"), for reports.
  * evf_cond_values_max() is the longest that text can be for C: a buffer of that size never
  * cuts it. */
-void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *buf, size_t len);
+void evf_cond_values(const struct evf_cond *c, const struct pool *pool, const struct sim *s,
+                     char *buf, size_t len);
 size_t evf_cond_values_max(const struct evf_cond *c, const struct pool *pool);
 /* True when an entry C reads was written at or after T_NS (so the condition may have changed). */
-bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, int64_t t_ns);
+bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, const struct sim *s,
+                      int64_t t_ns);
 
 enum evf_kind { EVF_CMD, EVF_WAIT, EVF_EXPECT };
 enum evf_tag { EVF_NEXT, EVF_AFTER_PREV, EVF_FROM_START, EVF_ABS };
@@ -68,6 +78,7 @@ struct evf_line {
     int64_t tag_ns; /* the offset (AFTER_PREV, FROM_START) or the simulation time (ABS) */
     enum evf_kind kind;
     char *text;         /* the command, or the condition of a wait/expect */
+    char *cond_text;    /* a condition with spacecraft prefixes, for evf_bind_fleet; or NULL */
     int64_t timeout_ns; /* wait 'timeout' / expect 'within'; -1: none */
     struct evf_cond cond;
     /* Outcome. msg is allocated when the file is loaded for checks (as long as their report
@@ -96,9 +107,14 @@ struct evf_prog *evf_load(const char *root, const char *path, const struct pool 
  * exist (evf_check_command). 0, or -1 with "file:line: reason" in err. Only name look-ups: cheap
  * enough to run under the simulator lock after evf_load has read the files outside it. */
 int evf_check_prog(const struct evf_prog *p, const struct sim_core *core, char *err, size_t errlen);
-/* evf_load against CORE's pool and epoch, then evf_check_prog. */
-struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim_core *core,
-                              char *err, size_t errlen);
+/* Looks up the spacecraft prefixes of P's conditions (NAME:ENTRY) in the fleet of S: each NAME
+ * must be a spacecraft of it and ENTRY an entry of its pool. Lock held. 0, or -1 with
+ * "file:line: reason" in err. */
+int evf_bind_fleet(struct evf_prog *p, const struct sim *s, char *err, size_t errlen);
+/* evf_load against the first spacecraft's pool and epoch of S, then evf_check_prog and
+ * evf_bind_fleet. */
+struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim *s, char *err,
+                              size_t errlen);
 int evf_check_command(const struct sim_core *c, const struct cl_cmd *cmd, char *why, size_t len);
 void evf_free(struct evf_prog *p);
 

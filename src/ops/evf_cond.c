@@ -8,11 +8,14 @@
 #include <string.h>
 #include <strings.h>
 
+#include "kernel/sim.h"
 #include "ops/evf.h"
 
 struct cparse {
     const char *p;
     const struct pool *pool;
+    const struct sim *s; /* the fleet NAME:ENTRY is looked up in; NULL: not yet */
+    bool prefixed;
     struct evf_cond *c;
     char *why;
     size_t whylen;
@@ -36,7 +39,7 @@ static size_t read_word(struct cparse *cp, char *buf, size_t len)
 {
     size_t n = 0;
     const char *q = cp->p;
-    while (*q != '\0' && (isalnum((unsigned char)*q) || *q == '_' || *q == '.' ||
+    while (*q != '\0' && (isalnum((unsigned char)*q) || *q == '_' || *q == '.' || *q == ':' ||
                           ((*q == '+' || *q == '-') && (n == 0 || q[-1] == 'e' || q[-1] == 'E')))) {
         if (n + 1 < len)
             buf[n++] = *q;
@@ -54,24 +57,51 @@ static bool is_keyword(const char *w)
 static int operand(struct cparse *cp, struct evf_operand *o)
 {
     skip_ws(cp);
-    char w[POOL_NAME_MAX + 8];
+    char w[CFG_SCNAME_MAX + POOL_NAME_MAX + 8];
     size_t used = read_word(cp, w, sizeof(w));
     if (used == 0)
         return fail(cp, "expected a pool entry name or a number at '%s'", cp->p);
+    if (used >= sizeof(w) - 1)
+        return fail(cp, "expected a pool entry name or a number, got '%s...'", w);
     char *end;
     double v = strtod(w, &end);
     if (*end == '\0' && end != w) {
         if (!isfinite(v))
             return fail(cp, "'%s' is not a finite number", w);
         o->id = -1;
+        o->sc = EVF_SC_FIRST;
         o->num = v;
     } else {
-        if (used >= POOL_NAME_MAX || is_keyword(w))
+        const char *colon = strchr(w, ':'), *entry = colon != NULL ? colon + 1 : w;
+        if (strlen(entry) >= POOL_NAME_MAX || is_keyword(w) || *entry == '\0')
             return fail(cp, "expected a pool entry name or a number, got '%s'", w);
-        o->id = pool_find(cp->pool, w);
+        o->num = 0;
+        o->sc = EVF_SC_FIRST;
+        const struct pool *pool = cp->pool;
+        if (colon != NULL) { /* NAME:ENTRY, an entry of spacecraft NAME of the fleet */
+            cp->prefixed = true;
+            size_t n = (size_t)(colon - w);
+            for (size_t i = 0; i < n; i++)
+                if (!isalnum((unsigned char)w[i]) && w[i] != '_' && w[i] != '-')
+                    return fail(cp, "'%s': a spacecraft name is letters, digits, '_' and '-'", w);
+            if (n == 0 || n >= CFG_SCNAME_MAX)
+                return fail(cp, "'%s': expected NAME:ENTRY", w);
+            if (cp->s == NULL) {
+                o->sc = EVF_SC_UNBOUND;
+                o->id = -2;
+                cp->p += used;
+                return 0;
+            }
+            char name[CFG_SCNAME_MAX];
+            snprintf(name, sizeof(name), "%.*s", (int)n, w);
+            o->sc = sim_fleet_find(cp->s, name);
+            if (o->sc < 0)
+                return fail(cp, "no spacecraft '%s' in the fleet", name);
+            pool = &sim_sc(cp->s, o->sc)->pool;
+        }
+        o->id = pool_find(pool, entry);
         if (o->id < 0)
             return fail(cp, "no pool entry '%s'", w);
-        o->num = 0;
     }
     cp->p += used;
     return 0;
@@ -181,12 +211,14 @@ static int expr(struct cparse *cp)
     return binary(cp, true);
 }
 
-int evf_cond_parse(const char *text, const struct pool *pool, struct evf_cond *c, char *why,
-                   size_t whylen)
+int evf_cond_parse(const char *text, const struct pool *pool, const struct sim *s,
+                   struct evf_cond *c, bool *prefixed, char *why, size_t whylen)
 {
-    struct cparse cp = {.p = text, .pool = pool, .c = c, .why = why, .whylen = whylen};
+    struct cparse cp = {.p = text, .pool = pool, .s = s, .c = c, .why = why, .whylen = whylen};
     c->n = 0;
     int root = expr(&cp);
+    if (prefixed != NULL)
+        *prefixed = cp.prefixed;
     if (root < 0)
         return -1;
     skip_ws(&cp);
@@ -197,29 +229,50 @@ int evf_cond_parse(const char *text, const struct pool *pool, struct evf_cond *c
     return 0;
 }
 
-static double value(const struct evf_operand *o, const struct pool *pool)
+/* The pool operand O reads: POOL, or that of the spacecraft its prefix named. NULL: unbound. */
+static const struct pool *opool(const struct evf_operand *o, const struct pool *pool,
+                                const struct sim *s)
 {
-    return o->id >= 0 ? pool_reported(pool, o->id) : o->num;
+    if (o->sc == EVF_SC_FIRST)
+        return pool;
+    if (o->sc < 0 || s == NULL || o->sc >= sim_fleet_count(s))
+        return NULL;
+    return &sim_sc(s, o->sc)->pool;
 }
 
-static bool eval(const struct evf_cond *c, int i, const struct pool *pool)
+/* An operand that cannot be read now: an unbound or invalid entry (never written, or its source
+ * says so). It satisfies no comparison. */
+static bool unreadable(const struct evf_operand *o, const struct pool *pool, const struct sim *s)
+{
+    if (o->sc == EVF_SC_UNBOUND)
+        return true;
+    if (o->id < 0)
+        return false;
+    const struct pool *p = opool(o, pool, s);
+    return p == NULL || !p->e[o->id].valid;
+}
+
+static double value(const struct evf_operand *o, const struct pool *pool, const struct sim *s)
+{
+    return o->id >= 0 ? pool_reported(opool(o, pool, s), o->id) : o->num;
+}
+
+static bool eval(const struct evf_cond *c, int i, const struct pool *pool, const struct sim *s)
 {
     const struct evf_node *n = &c->node[i];
     switch (n->kind) {
     case EVF_N_AND:
-        return eval(c, n->a, pool) && eval(c, n->b, pool);
+        return eval(c, n->a, pool, s) && eval(c, n->b, pool, s);
     case EVF_N_OR:
-        return eval(c, n->a, pool) || eval(c, n->b, pool);
+        return eval(c, n->a, pool, s) || eval(c, n->b, pool, s);
     case EVF_N_NOT:
-        return !eval(c, n->a, pool);
+        return !eval(c, n->a, pool, s);
     case EVF_N_CMP:
         break;
     }
-    /* An entry that is invalid (never written, or its source says so) satisfies no comparison. */
-    if ((n->lhs.id >= 0 && !pool->e[n->lhs.id].valid) ||
-        (n->rhs.id >= 0 && !pool->e[n->rhs.id].valid))
+    if (unreadable(&n->lhs, pool, s) || unreadable(&n->rhs, pool, s))
         return false;
-    double l = value(&n->lhs, pool), r = value(&n->rhs, pool);
+    double l = value(&n->lhs, pool, s), r = value(&n->rhs, pool, s);
     switch (n->cmp) {
     case EVF_LT:
         return l < r;
@@ -237,12 +290,13 @@ static bool eval(const struct evf_cond *c, int i, const struct pool *pool)
     return false;
 }
 
-bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool)
+bool evf_cond_eval(const struct evf_cond *c, const struct pool *pool, const struct sim *s)
 {
-    return c->n > 0 && eval(c, c->n - 1, pool);
+    return c->n > 0 && eval(c, c->n - 1, pool, s);
 }
 
-void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *buf, size_t len)
+void evf_cond_values(const struct evf_cond *c, const struct pool *pool, const struct sim *s,
+                     char *buf, size_t len)
 {
     size_t off = 0;
     buf[0] = '\0';
@@ -251,12 +305,14 @@ void evf_cond_values(const struct evf_cond *c, const struct pool *pool, char *bu
         if (c->node[i].kind != EVF_N_CMP)
             continue;
         for (int k = 0; k < 2 && off < len; k++) {
-            if (ops[k]->id < 0)
+            const struct pool *p = opool(ops[k], pool, s);
+            if (ops[k]->id < 0 || p == NULL)
                 continue;
-            const struct pool_entry *e = &pool->e[ops[k]->id];
-            off +=
-                (size_t)snprintf(buf + off, len - off, "%s%s=%.10g%s", off > 0 ? " " : "", e->name,
-                                 pool_reported(pool, ops[k]->id), e->valid ? "" : "(invalid)");
+            const struct pool_entry *e = &p->e[ops[k]->id];
+            const char *sc = ops[k]->sc >= 0 ? sim_sc(s, ops[k]->sc)->cfg.sc_name : "";
+            off += (size_t)snprintf(buf + off, len - off, "%s%s%s%s=%.10g%s", off > 0 ? " " : "",
+                                    sc, sc[0] != '\0' ? ":" : "", e->name,
+                                    pool_reported(p, ops[k]->id), e->valid ? "" : "(invalid)");
         }
     }
 }
@@ -267,18 +323,28 @@ size_t evf_cond_values_max(const struct evf_cond *c, const struct pool *pool)
     for (int i = 0; i < c->n; i++) {
         const struct evf_operand *ops[2] = {&c->node[i].lhs, &c->node[i].rhs};
         for (int k = 0; k < 2 && c->node[i].kind == EVF_N_CMP; k++)
-            if (ops[k]->id >= 0) /* " NAME=" + %.10g (at most 17) + "(invalid)" */
+            if (ops[k]->sc != EVF_SC_FIRST) /* " SC:NAME=" + %.10g + "(invalid)" at most */
+                n += 1 + CFG_SCNAME_MAX + POOL_NAME_MAX + 1 + 17 + 9;
+            else if (ops[k]->id >= 0) /* " NAME=" + %.10g (at most 17) + "(invalid)" */
                 n += 1 + strlen(pool->e[ops[k]->id].name) + 1 + 17 + 9;
     }
     return n;
 }
 
-bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, int64_t t_ns)
+static bool written(const struct evf_operand *o, const struct pool *pool, const struct sim *s,
+                    int64_t t_ns)
+{
+    const struct pool *p = o->id >= 0 ? opool(o, pool, s) : NULL;
+    return p != NULL && p->e[o->id].t_ns >= t_ns;
+}
+
+bool evf_cond_touched(const struct evf_cond *c, const struct pool *pool, const struct sim *s,
+                      int64_t t_ns)
 {
     for (int i = 0; i < c->n; i++) {
         const struct evf_node *n = &c->node[i];
-        if (n->kind == EVF_N_CMP && ((n->lhs.id >= 0 && pool->e[n->lhs.id].t_ns >= t_ns) ||
-                                     (n->rhs.id >= 0 && pool->e[n->rhs.id].t_ns >= t_ns)))
+        if (n->kind == EVF_N_CMP &&
+            (written(&n->lhs, pool, s, t_ns) || written(&n->rhs, pool, s, t_ns)))
             return true;
     }
     return false;

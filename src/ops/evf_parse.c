@@ -200,8 +200,14 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
             return -1;
         }
         char cwhy[200];
-        if (evf_cond_parse(rest, ld->pool, &l.cond, cwhy, sizeof(cwhy)) != 0) {
+        bool prefixed = false;
+        if (evf_cond_parse(rest, ld->pool, NULL, &l.cond, &prefixed, cwhy, sizeof(cwhy)) != 0) {
             snprintf(why, whylen, "%s: %s", is_wait ? "wait until" : "expect", cwhy);
+            return -1;
+        }
+        /* NAME:ENTRY is looked up in the fleet once the simulator lock is held. */
+        if (prefixed && (l.cond_text = strdup(rest)) == NULL) {
+            snprintf(why, whylen, "out of memory");
             return -1;
         }
     } else {
@@ -236,6 +242,7 @@ static int parse_line(struct loader *ld, int file, int lineno, char *s, char *wh
     if (added != 0) {
         free(l.text);
         free(l.msg);
+        free(l.cond_text);
         if (added == -1)
             snprintf(why, whylen, "more than %d lines (with includes): split the procedure",
                      EVF_MAX_LINES);
@@ -354,11 +361,30 @@ int evf_check_prog(const struct evf_prog *p, const struct sim_core *core, char *
     return 0;
 }
 
-struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim_core *core,
-                              char *err, size_t errlen)
+int evf_bind_fleet(struct evf_prog *p, const struct sim *s, char *err, size_t errlen)
 {
+    for (int i = 0; i < p->n; i++) {
+        struct evf_line *l = &p->line[i];
+        if (l->cond_text == NULL)
+            continue;
+        char why[300];
+        if (evf_cond_parse(l->cond_text, &s->core->pool, s, &l->cond, NULL, why, sizeof(why)) !=
+            0) {
+            snprintf(err, errlen, "%s:%d: %s: %s", p->files[l->file], l->lineno,
+                     l->kind == EVF_WAIT ? "wait until" : "expect", why);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+struct evf_prog *evf_load_for(const char *root, const char *path, const struct sim *s, char *err,
+                              size_t errlen)
+{
+    const struct sim_core *core = s->core;
     struct evf_prog *p = evf_load(root, path, &core->pool, &core->epoch, err, errlen);
-    if (p != NULL && evf_check_prog(p, core, err, errlen) != 0) {
+    if (p != NULL &&
+        (evf_check_prog(p, core, err, errlen) != 0 || evf_bind_fleet(p, s, err, errlen) != 0)) {
         evf_free(p);
         return NULL;
     }
@@ -372,6 +398,7 @@ void evf_free(struct evf_prog *p)
     for (int i = 0; i < p->n; i++) {
         free(p->line[i].text);
         free(p->line[i].msg);
+        free(p->line[i].cond_text);
     }
     free(p->line);
     free(p);

@@ -54,9 +54,10 @@ static void result(struct evf_run *r, struct sim *s, struct evf_line *l, enum ev
 
 /* The values a check's condition reads, in the run's scratch buffer (sized at the start for the
  * longest any condition of the file can give: never cut). */
-static const char *values(struct evf_run *r, const struct evf_line *l, const struct pool *pool)
+static const char *values(struct evf_run *r, const struct sim *s, const struct evf_line *l,
+                          const struct pool *pool)
 {
-    evf_cond_values(&l->cond, pool, r->scratch, r->scratch_cap);
+    evf_cond_values(&l->cond, pool, s, r->scratch, r->scratch_cap);
     return r->scratch;
 }
 
@@ -121,11 +122,11 @@ static void check_pending(struct evf_run *r, struct sim *s)
     for (int i = 0; i < r->npending; i++) {
         struct evf_line *l = &r->prog->line[r->pending[i]];
         bool expired = t >= r->pending_deadline[i];
-        bool look = all || expired || evf_cond_touched(&l->cond, pool, r->pending_seen[i]);
-        if (look && evf_cond_eval(&l->cond, pool)) {
-            result(r, s, l, EVF_PASS, "%s", values(r, l, pool));
+        bool look = all || expired || evf_cond_touched(&l->cond, pool, s, r->pending_seen[i]);
+        if (look && evf_cond_eval(&l->cond, pool, s)) {
+            result(r, s, l, EVF_PASS, "%s", values(r, s, l, pool));
         } else if (expired) {
-            result(r, s, l, EVF_FAIL, "not met within the window: %s", values(r, l, pool));
+            result(r, s, l, EVF_FAIL, "not met within the window: %s", values(r, s, l, pool));
         } else {
             r->pending[k] = r->pending[i];
             r->pending_deadline[k] = r->pending_deadline[i];
@@ -143,10 +144,10 @@ static void evf_run_lines(struct evf_run *r, struct sim *s)
     while (r->next < r->prog->n) {
         struct evf_line *l = &r->prog->line[r->next];
         if (r->waiting) {
-            if (evf_cond_eval(&l->cond, &c->pool))
-                result(r, s, l, EVF_PASS, "%s", values(r, l, &c->pool));
+            if (evf_cond_eval(&l->cond, &c->pool, s))
+                result(r, s, l, EVF_PASS, "%s", values(r, s, l, &c->pool));
             else if (t >= r->wait_deadline)
-                result(r, s, l, EVF_FAIL, "timed out: %s", values(r, l, &c->pool));
+                result(r, s, l, EVF_FAIL, "timed out: %s", values(r, s, l, &c->pool));
             else
                 return;
             r->waiting = false;
@@ -165,16 +166,16 @@ static void evf_run_lines(struct evf_run *r, struct sim *s)
             t = c->t_ns; /* a restore may have moved simulation time */
             continue;
         }
-        bool now = evf_cond_eval(&l->cond, &c->pool);
+        bool now = evf_cond_eval(&l->cond, &c->pool, s);
         if (now) {
-            result(r, s, l, EVF_PASS, "%s", values(r, l, &c->pool));
+            result(r, s, l, EVF_PASS, "%s", values(r, s, l, &c->pool));
         } else if (l->kind == EVF_WAIT) {
             l->result = EVF_RUNNING;
             r->waiting = true;
             r->wait_deadline = l->timeout_ns >= 0 ? t + l->timeout_ns : INT64_MAX;
             return;
         } else if (l->timeout_ns <= 0) {
-            result(r, s, l, EVF_FAIL, "%s", values(r, l, &c->pool));
+            result(r, s, l, EVF_FAIL, "%s", values(r, s, l, &c->pool));
         } else if (r->npending == EVF_PENDING) {
             result(r, s, l, EVF_FAIL, "more than 64 expectations pending at once%s", "");
         } else {

@@ -109,7 +109,7 @@ static int event_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user, 
             return -1;
         }
         char why[800];
-        struct evf_prog *p = evf_load_for(s->files_dir, cmd->args[1], s->core, why, sizeof(why));
+        struct evf_prog *p = evf_load_for(s->files_dir, cmd->args[1], s, why, sizeof(why));
         if (p == NULL) {
             snprintf(err, errlen, "event load: %s", why);
             evlog_add(&s->log, s->core->t_ns, EV_ERROR, "event", user, "event file refused: %s",
@@ -430,7 +430,8 @@ static int event_load_unlocked(struct sim *s, const struct cl_cmd *cmd, const ch
         snprintf(err, errlen, "event load: expected the event FILE");
         rc = -1;
     } else if (p == NULL || gen != s->generation ||
-               evf_check_prog(p, s->core, why, sizeof(why)) != 0) {
+               evf_check_prog(p, s->core, why, sizeof(why)) != 0 ||
+               evf_bind_fleet(p, s, why, sizeof(why)) != 0) {
         if (p != NULL && gen != s->generation)
             snprintf(why, sizeof(why), "the simulation was initialised while it loaded");
         snprintf(err, errlen, "event load: %s", why);

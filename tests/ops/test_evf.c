@@ -56,10 +56,10 @@ static void test_conditions(void **st)
     struct evf_cond c;
     char why[200];
     /* Before the first step the entries are invalid: no comparison holds, not even != . */
-    assert_int_equal(evf_cond_parse("PROBE.LEVEL != 5", p, &c, why, sizeof(why)), 0);
-    assert_false(evf_cond_eval(&c, p));
+    assert_int_equal(evf_cond_parse("PROBE.LEVEL != 5", p, NULL, &c, NULL, why, sizeof(why)), 0);
+    assert_false(evf_cond_eval(&c, p, NULL));
     probe_ticks(s, 50); /* PROBE.LEVEL = 0.5, PROBE2.LEVEL = 0.5 (it runs every 50 ms) */
-    assert_true(evf_cond_eval(&c, p));
+    assert_true(evf_cond_eval(&c, p, NULL));
     struct {
         const char *text;
         bool want;
@@ -76,9 +76,9 @@ static void test_conditions(void **st)
         {"1e-3 < PROBE.LEVEL", true},
     };
     for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
-        if (evf_cond_parse(cases[i].text, p, &c, why, sizeof(why)) != 0)
+        if (evf_cond_parse(cases[i].text, p, NULL, &c, NULL, why, sizeof(why)) != 0)
             fail_msg("'%s': %s", cases[i].text, why);
-        if (evf_cond_eval(&c, p) != cases[i].want)
+        if (evf_cond_eval(&c, p, NULL) != cases[i].want)
             fail_msg("'%s' is %d, expected %d", cases[i].text, !cases[i].want, cases[i].want);
     }
     const char *bad[][2] = {
@@ -90,7 +90,7 @@ static void test_conditions(void **st)
         {"", "expected a pool entry name or a number"},
     };
     for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
-        assert_int_equal(evf_cond_parse(bad[i][0], p, &c, why, sizeof(why)), -1);
+        assert_int_equal(evf_cond_parse(bad[i][0], p, NULL, &c, NULL, why, sizeof(why)), -1);
         if (strstr(why, bad[i][1]) == NULL)
             fail_msg("'%s': got '%s', expected '%s'", bad[i][0], why, bad[i][1]);
     }

@@ -72,6 +72,80 @@ class Fleet(unittest.TestCase):
             self.c.ok("B: anomaly clear esa.loss_of_earth")
             os.unlink(path)
 
+    def test_event_conditions_read_the_spacecraft_they_name(self):
+        name = "fleet-cond-%d.evt" % os.getpid()
+        path = os.path.join(tempfile.gettempdir(), name)
+        with open(path, "w") as f:
+            f.write("T+0 C: anomaly inject esa.loss_of_earth\n"
+                    "wait until C:ESA.EARTH_PRESENT == 0 timeout 60\n"
+                    "expect A:ESA.EARTH_PRESENT == 1 and B:ESA.EARTH_PRESENT == 1\n"
+                    "expect B:FDM.LON > 19.1 and B:FDM.LON < 19.3\n"
+                    "expect C:FDM.LON < -29.9 and FDM.LON > 115.9\n"  # plain: the first
+                    "expect B:FDM.LON > 100\n"  # fails: B is at 19.2 deg E
+                    "T+0 C: anomaly clear esa.loss_of_earth\n")
+        try:
+            self.c.ok("event load %s" % name)
+            self.wait(lambda: any("FAILED: B:FDM.LON=" in l for l in
+                                  self.c.ok("log --last 60").lines),
+                      "the event file did not reach its last check")
+            log = self.c.ok("log --last 60").lines
+            passed = [l for l in log if "passed: " in l]
+            self.assertTrue(any("wait until C:ESA.EARTH_PRESENT == 0" in l and
+                                "C:ESA.EARTH_PRESENT=0" in l for l in passed), log)
+            self.assertTrue(any("A:ESA.EARTH_PRESENT=1 B:ESA.EARTH_PRESENT=1" in l
+                                for l in passed), log)
+            self.assertTrue(any("expect B:FDM.LON > 19.1" in l for l in passed), log)
+            self.assertTrue(any("C:FDM.LON=-30" in l and " FDM.LON=116" in l for l in passed),
+                            log)
+            failed = [l for l in log if "FAILED: " in l]
+            self.assertEqual(len(failed), 1, failed)
+            self.assertIn("expect B:FDM.LON > 100", failed[0])
+        finally:
+            self.c.cmd("C: anomaly clear esa.loss_of_earth")  # the file's last line did
+            os.unlink(path)
+
+    def test_an_event_file_naming_no_such_spacecraft_is_refused(self):
+        name = "fleet-bad-%d.evt" % os.getpid()
+        path = os.path.join(tempfile.gettempdir(), name)
+        with open(path, "w") as f:
+            f.write("T+0 status\nexpect Q:FDM.LON > 0\n")
+        try:
+            r = self.c.cmd("event load %s" % name)
+            self.assertFalse(r.ok)
+            self.assertIn("%s:2: expect: no spacecraft 'Q' in the fleet" % name, r.error)
+            with open(path, "w") as f:
+                f.write("wait until B:NO.SUCH > 0\n")
+            r = self.c.cmd("event load %s" % name)
+            self.assertFalse(r.ok)
+            self.assertIn(":1: wait until: no pool entry 'B:NO.SUCH'", r.error)
+        finally:
+            os.unlink(path)
+
+    def test_watches_follow_the_spacecraft_they_name(self):
+        w = self.sim.client()
+        try:
+            w.ok("watch B:FDM.LON --every 0.2")  # one command, one spacecraft
+            w.ok("watch C:FDM.LON")
+            w.ok("sc C")
+            w.ok("watch SIM.TIME")  # the connection's current spacecraft: C
+            r = w.cmd("watch Q:FDM.LON")
+            self.assertFalse(r.ok)
+            self.assertIn("no spacecraft 'Q'", r.error)
+            deadline = time.time() + 20
+            seen = None
+            while seen is None and time.time() < deadline:
+                w.ok("status")  # replies carry the asynchronous lines along
+                seen = next((l for l in w.asyncs if "C:SIM.TIME=" in l), None)
+                time.sleep(0.1)
+            self.assertIsNotNone(seen, w.asyncs)
+            lon = dict(re.findall(r" (\S+)=(\S+)", seen))
+            self.assertAlmostEqual(float(lon["B:FDM.LON"]), 19.2, places=2)
+            self.assertAlmostEqual(float(lon["C:FDM.LON"]), -30.0, places=2)
+            self.assertIn("3 watches left", w.ok("unwatch C:NOT.WATCHED").lines[0])
+            self.assertIn("2 watches left", w.ok("unwatch SIM.TIME").lines[0])
+        finally:
+            w.close()
+
     def test_the_recorder_records_the_spacecraft_it_is_started_for(self):
         db = os.path.join(tempfile.gettempdir(), "fleet-%d.db" % os.getpid())
         try:
