@@ -73,7 +73,8 @@ static int operand(struct cparse *cp, struct evf_operand *o)
         o->num = v;
     } else {
         const char *colon = strchr(w, ':'), *entry = colon != NULL ? colon + 1 : w;
-        if (strlen(entry) >= POOL_NAME_MAX || is_keyword(w) || *entry == '\0')
+        if (strlen(entry) >= POOL_NAME_MAX || is_keyword(w) || *entry == '\0' ||
+            strchr(entry, ':') != NULL)
             return fail(cp, "expected a pool entry name or a number, got '%s'", w);
         o->num = 0;
         o->sc = EVF_SC_FIRST;

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "ctl/cl.h"
 #include "ctl/ctl_exec.h"
@@ -18,6 +19,16 @@
 
 /* `init` builds a new core: what belonged to the old one (its event file, anomalies and
  * recording, whose pool ids no longer mean anything) ends here. */
+/* Stops the further recordings of a whole-fleet recording. */
+static void stop_more(struct ops *o)
+{
+    for (int i = 0; i < o->nmore; i++)
+        rec_stop(o->more[i]);
+    free(o->more);
+    o->more = NULL;
+    o->nmore = 0;
+}
+
 static void sync_generation(struct sim *s)
 {
     struct ops *o = s->ops;
@@ -32,6 +43,7 @@ static void sync_generation(struct sim *s)
     if (o->rec != NULL) {
         evlog_add(&s->log, s->core->t_ns, EV_WARNING, "rec", NULL,
                   "recording to %s stopped: the simulation was initialised", rec_path(o->rec));
+        stop_more(o);
         rec_stop(o->rec);
         o->rec = NULL;
     }
@@ -54,6 +66,8 @@ void ops_tick(struct sim *s)
     evf_tick(&o->evf, s);
     if (o->rec != NULL)
         rec_tick(o->rec, sim_sc(s, o->rec_sc));
+    for (int i = 0; i < o->nmore; i++) /* a whole fleet: spacecraft 1, 2 ... */
+        rec_tick(o->more[i], sim_sc(s, i + 1));
     if (o->batch && !atomic_load(&o->finished)) {
         bool evf_done = o->evf.prog == NULL || o->evf.done;
         if (o->until_ns >= 0 ? s->core->t_ns >= o->until_ns : evf_done)
@@ -90,6 +104,7 @@ void ops_detach(struct sim *s)
         rec_describe(o->rec, d, sizeof(d));
         evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", NULL, "recording ends: %s", d);
     }
+    stop_more(o);
     rec_stop(o->rec);
     evf_run_free(&o->evf);
     free(o->anom);
@@ -205,6 +220,86 @@ static int start_recording(struct sim *s, const char *path, const char *profile,
     return rc;
 }
 
+/* NAME with "-SC" before its extension: run.db -> run-C2.db (run -> run-C2). */
+static void sc_file(const char *name, const char *sc, char *out, size_t len)
+{
+    const char *dot = strrchr(name, '.'), *slash = strrchr(name, '/');
+    if (dot == NULL || (slash != NULL && dot < slash) || dot == name || dot[-1] == '/')
+        dot = name + strlen(name);
+    snprintf(out, len, "%.*s-%s%s", (int)(dot - name), name, sc, dot);
+}
+
+/* `record start` without a spacecraft in a fleet: every spacecraft into its own file, NAME with
+ * the spacecraft's name added, all started at this tick (and stopped together). Any that cannot
+ * start stops those already started and removes their files: nothing half-done. */
+static int record_fleet(struct sim *s, const struct cl_cmd *cmd, const char *name,
+                        const char *profile, const char *user, struct ctl_out *out, char *err,
+                        size_t errlen)
+{
+    struct ops *o = s->ops;
+    int n = sim_fleet_count(s);
+    if (n > OPS_REC_FLEET_MAX) {
+        snprintf(err, errlen,
+                 "record start: a fleet of %d: a whole-fleet recording takes at most %d "
+                 "spacecraft (one writer thread and file each); record spacecraft by name "
+                 "(NAME: record start ...)",
+                 n, OPS_REC_FLEET_MAX);
+        return -1;
+    }
+    char(*paths)[FCONF_PATH_MAX] = calloc((size_t)n, sizeof(*paths));
+    struct rec **recs = calloc((size_t)n, sizeof(*recs));
+    struct sim_core *was = s->core;
+    int rc = paths == NULL || recs == NULL ? -1 : 0;
+    if (rc != 0)
+        snprintf(err, errlen, "record start: out of memory");
+    for (int k = 0; k < n && rc == 0; k++) {
+        char file[CL_TOKEN_MAX + 80], why[600];
+        sc_file(name, sim_sc(s, k)->cfg.sc_name, file, sizeof(file));
+        if (fconf_path(s->files_dir, file, true, paths[k], sizeof(paths[k]), why, sizeof(why)) !=
+            0) {
+            snprintf(err, errlen, "record start: %s", why);
+            rc = -1;
+            break;
+        }
+        s->core = sim_sc(s, k); /* the profile and the pool of spacecraft k */
+        rc = start_recording(s, paths[k], profile, cmd->args + 1, cmd->nargs - 1, err, errlen);
+        if (rc == 0)
+            recs[k] = o->rec;
+        o->rec = NULL;
+        if (rc != 0 && k > 0) { /* name the spacecraft whose recording failed */
+            char e2[900];
+            snprintf(e2, sizeof(e2), "%s", err);
+            snprintf(err, errlen, "%s: %s", sim_sc(s, k)->cfg.sc_name, e2);
+        }
+    }
+    s->core = was;
+    if (rc != 0) {
+        for (int k = 0; recs != NULL && k < n; k++)
+            if (recs[k] != NULL) {
+                rec_stop(recs[k]);
+                unlink(paths[k]);
+            }
+        free(recs);
+        free(paths);
+        return -1;
+    }
+    o->rec = recs[0];
+    o->rec_sc = 0;
+    o->nmore = n - 1;
+    o->more = n > 1 ? recs : NULL;
+    if (n > 1)
+        memmove(recs, recs + 1, (size_t)(n - 1) * sizeof(*recs));
+    else
+        free(recs);
+    for (int k = 0; k < n; k++) {
+        evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording started: %s (%s)",
+                  paths[k], sim_sc(s, k)->cfg.sc_name);
+        ctl_out_line(out, "recording %s %s", sim_sc(s, k)->cfg.sc_name, paths[k]);
+    }
+    free(paths);
+    return 0;
+}
+
 static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
                       struct ctl_out *out, char *err, size_t errlen)
 {
@@ -221,6 +316,15 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
             return -1;
         }
         char d[1400];
+        /* Every spacecraft of a whole-fleet recording at the same tick. */
+        for (int i = 0; i < o->nmore; i++) {
+            rec_describe(o->more[i], d, sizeof(d));
+            rec_stop(o->more[i]);
+            o->more[i] = NULL;
+            evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", user, "recording stopped: %s", d);
+            ctl_out_line(out, "stopped %s", d);
+        }
+        stop_more(o);
         rec_describe(o->rec, d, sizeof(d));
         rec_stop(o->rec);
         o->rec = NULL;
@@ -256,6 +360,9 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
         snprintf(err, errlen, "record start: give PATTERNs or --profile, not both");
         return -1;
     }
+    if (cmd->sc[0] == '\0' && sim_fleet_count(s) > 1)
+        return record_fleet(s, cmd, name, prof != NULL ? prof->value : NULL, user, out, err,
+                            errlen);
     if (start_recording(s, path, prof != NULL ? prof->value : NULL, cmd->args + 1, cmd->nargs - 1,
                         err, errlen) != 0)
         return -1;
@@ -536,6 +643,10 @@ void ops_status(struct sim *s, struct ctl_out *out)
         char d[1400];
         rec_describe(o->rec, d, sizeof(d));
         ctl_out_line(out, "%s", d);
+        for (int i = 0; i < o->nmore; i++) {
+            rec_describe(o->more[i], d, sizeof(d));
+            ctl_out_line(out, "%s", d);
+        }
     } else {
         ctl_out_line(out, "recording off");
     }

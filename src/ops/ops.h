@@ -18,6 +18,8 @@ struct rec;
 struct cl_cmd;
 struct ctl_out;
 
+#define OPS_REC_FLEET_MAX 64 /* spacecraft of a whole-fleet recording (a writer thread each) */
+
 struct ops {
     uint64_t generation; /* of the core the state below belongs to */
     struct evf_run evf;
@@ -25,6 +27,10 @@ struct ops {
     struct anom_set *anom;
     struct rec *rec;
     int rec_sc; /* the fleet index of the spacecraft being recorded */
+    /* A whole-fleet recording (`record start` without a spacecraft, docs/fleet.md): rec records
+     * the first spacecraft, these the others, one file each, started and stopped together. */
+    struct rec **more;
+    int nmore;
     /* Batch runs (artss run): record without loss; stop at until_ns, or when the event file is
      * done when until_ns < 0. */
     bool batch;

@@ -5,11 +5,12 @@ import os
 import re
 import socket
 import sqlite3
+import subprocess
 import tempfile
 import time
 import unittest
 
-from artss_harness import Artss, DATA
+from artss_harness import Artss, BUILD, DATA
 from test_link import Ground, tc_packet
 
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "fleet3.yaml")
@@ -163,6 +164,62 @@ class Fleet(unittest.TestCase):
         finally:
             if os.path.exists(db):
                 os.unlink(db)
+
+    def test_record_start_without_a_spacecraft_records_the_whole_fleet(self):
+        tmp = tempfile.gettempdir()
+        base = "fleet-all-%d" % os.getpid()
+        dbs = {sc: os.path.join(tmp, "%s-%s.db" % (base, sc)) for sc in "ABC"}
+        lon = {"A": 116.0, "B": 19.2, "C": -30.0}
+        try:
+            # One of the files exists already: nothing starts, nothing is left behind.
+            open(dbs["C"], "w").close()
+            r = self.c.cmd("record start FDM.LON --file %s.db" % base)
+            self.assertFalse(r.ok)
+            self.assertIn("C: record: %s exists already" % dbs["C"], r.error)
+            self.assertFalse(os.path.exists(dbs["A"]) or os.path.exists(dbs["B"]))
+            self.assertEqual(self.c.ok("status").field("recording"), "off")
+            os.unlink(dbs["C"])
+            r = self.c.ok("record start FDM.LON TC.ACC_COUNT --file %s.db" % base)
+            self.assertEqual(r.lines, ["recording %s %s" % (sc, dbs[sc]) for sc in "ABC"])
+            st = self.c.ok("status").lines
+            self.assertEqual(len([l for l in st if l.startswith("recording ")]), 3, st)
+            time.sleep(1.5)
+            stop = self.c.ok("record stop").lines
+            self.assertEqual(len(stop), 3, stop)
+            self.assertEqual(self.c.ok("status").field("recording"), "off")
+            spans = {}
+            for sc, db in dbs.items():
+                con = sqlite3.connect(db)
+                rows = list(con.execute("SELECT t_ns, eng FROM sample WHERE name = 'FDM.LON' "
+                                        "ORDER BY t_ns"))
+                con.close()
+                self.assertGreater(len(rows), 2, sc)
+                for _, v in rows:  # each file holds its own spacecraft
+                    self.assertAlmostEqual(v, lon[sc], places=2, msg=sc)
+                spans[sc] = (rows[0][0], rows[-1][0])
+            # Started and stopped at the same ticks: every file covers the same span.
+            self.assertEqual(len(set(spans.values())), 1, spans)
+            # Each is an ordinary recording: artss export reads it.
+            p = subprocess.run([os.path.join(BUILD, "artss"), "export", dbs["B"], "--params",
+                                "FDM.LON", "--csv"], capture_output=True, text=True, timeout=60)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            lines = p.stdout.splitlines()
+            col = lines[0].split(",").index("FDM.LON")
+            vals = [float(l.split(",")[col]) for l in lines[1:] if l]
+            self.assertTrue(vals and all(abs(v - 19.2) < 0.01 for v in vals), p.stdout[:300])
+            # A prefix records one spacecraft, as before.
+            one = os.path.join(tmp, "%s-one.db" % base)
+            self.c.ok("B: record start FDM.LON --file %s" % one)
+            self.assertEqual(len([l for l in self.c.ok("status").lines
+                                  if l.startswith("recording ")]), 1)
+            self.c.ok("record stop")
+            os.unlink(one)
+        finally:
+            self.c.cmd("record stop")
+            for db in dbs.values():
+                for f in (db, db + "-wal", db + "-shm"):
+                    if os.path.exists(f):
+                        os.unlink(f)
 
     def test_a_telecommand_reaches_only_its_spacecraft(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABC"}

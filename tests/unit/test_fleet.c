@@ -12,6 +12,7 @@
 #include "ctl/cl.h"
 #include "ctl/ctl_exec.h"
 #include "kernel/sim.h"
+#include "ops/evf.h"
 #include "ops/ops.h"
 #include "util/fconf.h"
 
@@ -237,13 +238,49 @@ static void test_prefix_parse(void **state)
     assert_string_equal(cmd.args[0], "a:b.snap");
 }
 
+/* A condition's NAME:ENTRY reads spacecraft NAME's pool: unbound (and never true) until looked
+ * up in the fleet, then against the pool of the spacecraft it names, whoever else has the entry. */
+static void test_prefixed_conditions(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(0);
+    struct evf_cond c;
+    char why[300];
+    bool prefixed = false;
+    const struct pool *first = &s->core->pool;
+    /* C1 and A2 have their own longitudes (fleet.yaml: 116 deg E and 75 deg E). */
+    const char *text = "A2:FDM.LON > 74 and A2:FDM.LON < 76 and FDM.LON > 115";
+    for (int t = 0; t < 30; t++) /* the FDM's outputs, written at its first steps */
+        sim_fleet_tick(s);
+    assert_int_equal(evf_cond_parse(text, first, NULL, &c, &prefixed, why, sizeof(why)), 0);
+    assert_true(prefixed);
+    assert_false(evf_cond_eval(&c, first, s)); /* unbound: no comparison holds */
+    assert_int_equal(evf_cond_parse(text, first, s, &c, &prefixed, why, sizeof(why)), 0);
+    assert_true(evf_cond_eval(&c, first, s));
+    char vals[400];
+    evf_cond_values(&c, first, s, vals, sizeof(vals));
+    assert_non_null(strstr(vals, "A2:FDM.LON=75"));
+    assert_true(strlen(vals) < evf_cond_values_max(&c, first));
+    /* The same entry of the first spacecraft does not satisfy it. */
+    assert_int_equal(
+        evf_cond_parse("C1:FDM.LON > 74 and C1:FDM.LON < 76", first, s, &c, NULL, why, sizeof(why)),
+        0);
+    assert_false(evf_cond_eval(&c, first, s));
+    assert_int_equal(evf_cond_parse("Q9:FDM.LON > 0", first, s, &c, NULL, why, sizeof(why)), -1);
+    assert_non_null(strstr(why, "no spacecraft 'Q9'"));
+    assert_int_equal(evf_cond_parse("A2:NO.SUCH > 0", first, s, &c, NULL, why, sizeof(why)), -1);
+    assert_int_equal(evf_cond_parse("A:2:FDM.LON > 0", first, NULL, &c, NULL, why, sizeof(why)),
+                     -1);
+    sim_destroy(s);
+    free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_fleet_equals_solo),
-        cmocka_unit_test(test_anomaly_on_one),
-        cmocka_unit_test(test_fleet_save_restore),
-        cmocka_unit_test(test_prefix_parse),
+        cmocka_unit_test(test_fleet_equals_solo),   cmocka_unit_test(test_anomaly_on_one),
+        cmocka_unit_test(test_fleet_save_restore),  cmocka_unit_test(test_prefix_parse),
+        cmocka_unit_test(test_prefixed_conditions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
