@@ -61,9 +61,10 @@ static void fleet_lines(struct sim *s, struct ctl_out *o)
         const struct sim_core *c = sim_sc(s, i);
         int32_t forced = pool_forced_count(&c->pool);
         int anomalies = s->ops != NULL ? s->ops->anom[c->cfg.member].n : 0;
-        ctl_out_line(o, "sc %s spacecraft %s ticks %lld forced %d anomalies %d alarms %d%s",
+        ctl_out_line(o, "sc %s spacecraft %s ticks %lld forced %d anomalies %d alarms %d%s%s%s",
                      c->cfg.sc_name, c->cfg.sc->name, (long long)c->tick, forced, anomalies,
-                     alarms(c), c == s->core ? " current" : "");
+                     alarms(c), c == s->core ? " current" : "", c->halted ? " halted " : "",
+                     c->halted ? c->models[c->halt_model].def->name : "");
     }
 }
 

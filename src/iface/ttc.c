@@ -42,7 +42,9 @@ static int port_room(const struct ttc_server *t)
     int room = TMS_QUEUE;
     for (int j = 0; j < t->nsc; j++) {
         const struct tms *tms = member(t, j)->tms;
-        int r = tms != NULL ? tms_queue_room(tms) : TMS_QUEUE;
+        /* A halted spacecraft executes nothing: its queue must not hold up the others. */
+        int r =
+            tms != NULL && (t->nsc == 1 || !member(t, j)->halted) ? tms_queue_room(tms) : TMS_QUEUE;
         room = r < room ? r : room;
     }
     return room;

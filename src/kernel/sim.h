@@ -55,7 +55,14 @@ struct sim_core {
     struct sim_kernel_io kio;
     int64_t tick; /* ticks run since the epoch */
     int64_t t_ns; /* = tick * MODEL_TICK_NS */
+    /* A model's state failed its check (sim_core_tick): the spacecraft's models and TM/TC no
+     * longer run, its clock keeps the fleet's time. A restore of a good state clears it. */
+    bool halted;
+    int halt_model; /* the model whose state failed, when halted */
 };
+
+/* Every model's state is checked (model_def.state_ok) once per this many ticks (1 s). */
+#define SIM_HEALTH_TICKS 100
 
 enum sim_state { SIM_READY, SIM_RUNNING, SIM_PAUSED };
 
@@ -140,7 +147,10 @@ int sim_workers_count(const struct sim *s);
 struct sim_core *sim_core_from_defs(const struct model_def *const *defs, int n, const char *epoch,
                                     uint64_t seed, struct evlog *log, char *err, size_t errlen);
 
-/* Advances the core by one base tick and runs every model that is due, in registry order. */
+/* Advances the core by one base tick and runs every model that is due, in registry order. Once a
+ * simulated second it checks every model's state: one that is no longer a state the model can run
+ * from (a number gone NaN or infinite, a mode out of range) halts this spacecraft only, with an
+ * error in the log; a halted core only advances its clock. */
 void sim_core_tick(struct sim_core *c, struct evlog *log);
 
 int sim_init(struct sim *s, const char *data_dir, const char *scenario, const char *log_path,

@@ -267,6 +267,27 @@ void sim_core_free(struct sim_core *c)
     free(c);
 }
 
+/* A model whose state went bad would spread NaN through the pool into telemetry and the other
+ * models: this spacecraft stops, said once in the log, and nothing else of the fleet is touched
+ * (the cores share nothing). The check only reads, so a healthy run stays bit-identical. */
+static void health(struct sim_core *c, struct evlog *log)
+{
+    for (int i = 0; i < c->nmodels; i++) {
+        const struct sim_model *m = &c->models[i];
+        char why[200];
+        if (m->def->state_ok == NULL ||
+            m->def->state_ok(m->state, m->params, why, sizeof(why)) == 0)
+            continue;
+        c->halted = true;
+        c->halt_model = i;
+        evlog_add(log, c->t_ns, EV_ERROR, "kernel", NULL,
+                  "spacecraft %s halted: model %s: %s; its models and telemetry stop, the rest of "
+                  "the fleet runs on (restore or init to resume)",
+                  c->cfg.sc_name[0] != '\0' ? c->cfg.sc_name : "(unnamed)", m->def->name, why);
+        return;
+    }
+}
+
 void sim_core_tick(struct sim_core *c, struct evlog *log)
 {
     c->tick++;
@@ -277,6 +298,8 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
         pool_put(&c->pool, c->kio.time_s, NS_TO_S(c->t_ns), c->t_ns);
         pool_put(&c->pool, c->kio.ticks, (double)c->tick, c->t_ns);
     }
+    if (c->halted)
+        return;
     for (int i = 0; i < c->nmodels; i++) {
         struct sim_model *m = &c->models[i];
         if (c->tick % m->period_ticks != 0)
@@ -285,6 +308,9 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
         m->def->step(m->state, m->params, m->io, &ctx);
         m->runs++;
     }
-    if (c->tms != NULL)
+    /* Before the TM/TC service: a state found bad is not formatted into telemetry. */
+    if (c->tick % SIM_HEALTH_TICKS == 0)
+        health(c, log);
+    if (c->tms != NULL && !c->halted)
         tms_tick(c->tms, c, log);
 }

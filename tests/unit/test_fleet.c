@@ -14,6 +14,7 @@
 #include "kernel/sim.h"
 #include "ops/evf.h"
 #include "ops/ops.h"
+#include "tmtc/tms.h"
 #include "util/fconf.h"
 
 #define TICKS 450 /* 4.5 s: every rate runs (10 ms, 250 ms, 2 s EPS and TM frames) */
@@ -123,6 +124,57 @@ static void test_anomaly_on_one(void **state)
     }
     assert_int_not_equal(run_line(s, "Z9: get FDM.LON"), 0); /* no such spacecraft */
     ops_detach(s);
+    sim_destroy(s);
+    free(s);
+}
+
+/* One spacecraft's model error halts that spacecraft only: its FDM's state is made NaN here (the
+ * fault), and the kernel's own check finds it within a simulated second, logs it, stops that
+ * spacecraft's models and telemetry, and keeps its clock with the fleet's; every other spacecraft
+ * runs on bit-identical to its solo run. */
+static void test_model_fault_halts_one(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(1);
+    for (int t = 0; t < 150; t++)
+        sim_fleet_tick(s);
+    struct sim_core *bad = s->fleet[3];
+    int fdm = -1;
+    for (int i = 0; i < bad->nmodels; i++)
+        if (strcmp(bad->models[i].def->name, "fdm") == 0)
+            fdm = i;
+    assert_true(fdm >= 0);
+    memset(bad->models[fdm].state, 0xFF, bad->models[fdm].def->state_size); /* NaN, all of it */
+    uint64_t seen = evlog_last_seq(&s->log);
+    for (int t = 150; t < 250; t++)
+        sim_fleet_tick(s);
+    assert_true(bad->halted);
+    assert_int_equal(bad->halt_model, fdm); /* the first model, and the one that failed */
+    for (int k = 0; k < s->nfleet; k++)
+        assert_true(k == 3 || !s->fleet[k]->halted);
+    /* Said once, with the spacecraft and the model. */
+    struct ev_entry ev[64];
+    int n = evlog_since(&s->log, seen, ev, 64), said = 0;
+    for (int i = 0; i < n; i++)
+        if (strstr(ev[i].text, "spacecraft C4 halted: model fdm: ") != NULL)
+            said++;
+    assert_int_equal(said, 1);
+    /* Halted: its models and telemetry stop, its clock goes on with the fleet's. */
+    pool_id lon = pool_find(&bad->pool, "FDM.LON");
+    struct pool_entry before = bad->pool.e[lon];
+    uint64_t frames = bad->tms->next_seq;
+    for (int t = 250; t < TICKS; t++)
+        sim_fleet_tick(s);
+    assert_int_equal(bad->tick, s->fleet[0]->tick);
+    assert_int_equal(bad->pool.e[lon].t_ns, before.t_ns);
+    assert_int_equal(bad->tms->next_seq, frames);
+    for (int k = 0; k < s->nfleet; k++) {
+        if (k == 3)
+            continue;
+        struct sim_core *c = solo(s, k, TICKS);
+        assert_true(same_run(s->fleet[k], c));
+        sim_core_free(c);
+    }
     sim_destroy(s);
     free(s);
 }
@@ -278,9 +330,9 @@ static void test_prefixed_conditions(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_fleet_equals_solo),   cmocka_unit_test(test_anomaly_on_one),
-        cmocka_unit_test(test_fleet_save_restore),  cmocka_unit_test(test_prefix_parse),
-        cmocka_unit_test(test_prefixed_conditions),
+        cmocka_unit_test(test_fleet_equals_solo),     cmocka_unit_test(test_anomaly_on_one),
+        cmocka_unit_test(test_model_fault_halts_one), cmocka_unit_test(test_fleet_save_restore),
+        cmocka_unit_test(test_prefix_parse),          cmocka_unit_test(test_prefixed_conditions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
