@@ -18,6 +18,7 @@ from test_link import tc_packet
 
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "fleet_shared.yaml")
 TMDUMP = os.path.join(BUILD, "artss-tmdump")
+TCSEND = os.path.join(BUILD, "artss-tcsend")
 TC_APID = 16           # artss-geo's tc.yaml
 SCID = {"A": 0x2A, "B": 0x2B}  # link-ccsds.yaml's, and B's own spacecraft_id
 APID_OFFSET = {"C": 0, "D": 200}
@@ -106,6 +107,22 @@ class SharedPorts(unittest.TestCase):
             other = re.search(r"other spacecraft on the port: (\d+)", out)
             self.assertIsNotNone(other, out)
             self.assertGreater(int(other.group(1)), 0, sc + ": the other's units were there")
+
+    def test_artss_tcsend_addresses_one_spacecraft_of_a_shared_port(self):
+        before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABCD"}
+        sends = {"B": ["--link", "ccsds", "--scid", str(SCID["B"]), "TC_ARM", "EPS_RECOND"],
+                 "D": ["--apid-offset", str(APID_OFFSET["D"]), "TC_ARM", "EPS_SA_DEPLOY"]}
+        for sc, args in sends.items():
+            p = subprocess.run([TCSEND, "--to", "127.0.0.1:%d" % self.ports[sc][1]] + args,
+                               capture_output=True, text=True, timeout=60,
+                               env=dict(os.environ, ARTSS_DATA_DIR=DATA))
+            self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.wait(lambda: self.value("B", "TC.ACC_COUNT") == before["B"] + 1, "B: nothing")
+        self.wait(lambda: self.value("D", "TC.ACC_COUNT") == before["D"] + 1, "D: nothing")
+        self.assertEqual(self.value("B", "TC.LAST_DATA"), 515)
+        self.assertEqual(self.value("D", "TC.LAST_DATA"), 512)
+        for sc in "AC":
+            self.assertEqual(self.value(sc, "TC.ACC_COUNT"), before[sc], sc)
 
     def test_a_telecommand_for_no_spacecraft_is_refused(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABCD"}

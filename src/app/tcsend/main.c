@@ -33,6 +33,9 @@ static void usage(FILE *o)
           "  --to [tcp:|udp:]HOST:PORT  where to send (default 127.0.0.1:5102)\n"
           "  --link VARIANT      link profile link-VARIANT.yaml (default: the spacecraft's\n"
           "                      link.yaml)\n"
+          "  --scid N            spacecraft id N in the TC frame, in place of the link\n"
+          "                      profile's (a shared port: a fleet member's spacecraft_id)\n"
+          "  --apid-offset N     APID moved by N (a shared port: a member's apid_offset)\n"
           "  --hex               print the packet as hex instead of sending it\n"
           "  --seq N             packet sequence count, 0 to 16383 (default 0)\n"
           "  --db DIR            directory holding tc.yaml (default DATA/spacecraft/NAME)\n"
@@ -138,6 +141,8 @@ int main(int argc, char **argv)
         {"to", required_argument, NULL, 't'},
         {"link", required_argument, NULL, 'L'},
         {"hex", no_argument, NULL, 'x'},
+        {"scid", required_argument, NULL, 'S'},
+        {"apid-offset", required_argument, NULL, 'A'},
         {"seq", required_argument, NULL, 's'},
         {"db", required_argument, NULL, 'd'},
         {"spacecraft", required_argument, NULL, 'c'},
@@ -150,7 +155,7 @@ int main(int argc, char **argv)
     const char *to = "127.0.0.1:5102", *dbdir = NULL, *sc = "artss-geo", *data = NULL;
     const char *link = NULL;
     bool hex = false, list = false;
-    long seq = 0;
+    long seq = 0, scid = -1, apid_offset = 0;
     int ch;
     /* '+': options stop at MNEMONIC, so that a negative VALUE is not taken for one. */
     while ((ch = getopt_long(argc, argv, "+h", longs, NULL)) != -1) {
@@ -172,6 +177,17 @@ int main(int argc, char **argv)
                 return ARTSS_EXIT_TROUBLE;
             }
             break;
+        case 'S':
+        case 'A': {
+            long *v = ch == 'S' ? &scid : &apid_offset, top = ch == 'S' ? 1023 : 2046;
+            *v = strtol(optarg, &end, 0);
+            if (end == optarg || *end != '\0' || *v < 0 || *v > top) {
+                fprintf(stderr, "artss-tcsend: --%s: expected 0 to %ld, got '%s'\n",
+                        ch == 'S' ? "scid" : "apid-offset", top, optarg);
+                return ARTSS_EXIT_TROUBLE;
+            }
+            break;
+        }
         case 'd':
             dbdir = optarg;
             break;
@@ -225,6 +241,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "artss-tcsend: %s\n", err);
         goto out;
     }
+    if (db->apid + apid_offset > 2046) {
+        fprintf(stderr, "artss-tcsend: --apid-offset %ld moves APID %u past 2046\n", apid_offset,
+                db->apid);
+        goto out;
+    }
+    db->apid = (uint16_t)(db->apid + apid_offset);
+    if (scid >= 0)
+        prof.scid = (uint16_t)scid;
     if (list) {
         for (int i = 0; i < db->ncmds; i++)
             printf("%-16s 0x%04X %s%s\n", db->c[i].mnemonic, db->c[i].opcode,
