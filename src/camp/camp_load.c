@@ -49,7 +49,7 @@ struct y_doc {
     uint64_t seed;
     struct y_seeds *seeds;
     char *until;
-    double timeout;
+    double *timeout; /* absent: the default; 0 is refused, not taken for absent */
     char **scenarios;
     unsigned scenarios_count;
     char **procedures;
@@ -120,7 +120,8 @@ static const cyaml_schema_field_t doc_fields[] = {
                             seeds_fields),
     CYAML_FIELD_STRING_PTR("until", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc, until,
                            1, 31),
-    CYAML_FIELD_FLOAT("timeout", CYAML_FLAG_OPTIONAL, struct y_doc, timeout),
+    CYAML_FIELD_FLOAT_PTR("timeout", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_doc,
+                          timeout),
     CYAML_FIELD_SEQUENCE("scenarios", CYAML_FLAG_POINTER, struct y_doc, scenarios, &str_schema, 1,
                          CAMP_MAX_LIST),
     CYAML_FIELD_SEQUENCE("procedures", CYAML_FLAG_POINTER, struct y_doc, procedures, &str_schema, 1,
@@ -300,10 +301,10 @@ static int convert(struct camp *c, const struct y_doc *y, char *err, size_t errl
     if (y->until != NULL && evf_parse_duration(y->until, &c->until_ns) != 0)
         return yl_fail(err, errlen, c->path, "until",
                        "'%s': expected seconds or [HH:]MM:SS of simulation time", y->until);
-    c->timeout_s = y->timeout > 0 ? y->timeout : 600;
-    if (!isfinite(y->timeout) || y->timeout < 0)
+    c->timeout_s = y->timeout != NULL ? *y->timeout : 600;
+    if (!isfinite(c->timeout_s) || c->timeout_s <= 0)
         return yl_fail(err, errlen, c->path, "timeout", "%g: expected wall-clock seconds above 0",
-                       y->timeout);
+                       c->timeout_s);
     char dir[CFG_PATH_MAX];
     snprintf(dir, sizeof(dir), "%s", c->path);
     const char *folder = dirname(dir);

@@ -165,6 +165,13 @@ static void bad_campaigns(void **st)
     fclose(f);
     assert_int_equal(camp_load(&c, "test_camp_bad.yaml", err, sizeof(err)), -1);
     assert_non_null(strstr(err, "test_camp_bad.yaml:4: sedes:"));
+    /* 0 s is no budget at all: refused, not taken for the default. */
+    f = fopen("test_camp_bad.yaml", "w");
+    fputs("name: u\nscenarios: [default]\nprocedures: [a.evt]\ntimeout: 0\n", f);
+    fclose(f);
+    assert_int_equal(camp_load(&c, "test_camp_bad.yaml", err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "timeout"));
+    assert_non_null(strstr(err, "above 0"));
 }
 
 /* An override replaces the value in place: the loaded configuration holds it, and a value the
