@@ -122,6 +122,18 @@ class OpsSystem(ScratchCase):
                              capture_output=True, text=True)
         self.assertEqual(bad.returncode, 2)  # nothing exported (docs/cli.md)
         self.assertIn("FDM.NOPE is not in recording", bad.stderr)
+        # A refused export to a file leaves nothing behind, and an earlier export stays whole.
+        out_csv = self.path("e.csv")
+        self.assertEqual(subprocess.run([ARTSS, "export", db, "--params", "FDM.NOPE", "--csv",
+                                         "-o", out_csv], capture_output=True).returncode, 2)
+        self.assertEqual(os.listdir(os.path.dirname(out_csv)).count("e.csv"), 0)
+        subprocess.run([ARTSS, "export", db, "--params", "FDM.ROLL", "--csv", "-o", out_csv],
+                       check=True)
+        good = open(out_csv).read()
+        self.assertEqual(subprocess.run([ARTSS, "export", db, "--params", "FDM.NOPE", "--csv",
+                                         "-o", out_csv], capture_output=True).returncode, 2)
+        self.assertEqual(open(out_csv).read(), good)
+        self.assertEqual([f for f in os.listdir(os.path.dirname(out_csv)) if "partial" in f], [])
 
     def test_event_file_over_control_port(self):
         a = Artss("--speed", "max", "--paused")

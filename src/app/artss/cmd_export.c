@@ -1,10 +1,13 @@
 /* `artss export`: the spacecraft's telemetry and telecommand databases as one XTCE 1.2 document,
  * for a ground system (e.g. Yamcs) to import; a recording's entries as CSV, its TM as a packet
  * file or pcapng. */
+#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "config/cfg.h"
 #include "config/paths.h"
@@ -16,6 +19,14 @@
 #include "link/lk_profile.h"
 #include "util/exitcode.h"
 #include "tmtc/xtce.h"
+
+/* umask() can only be read by setting it; set it straight back. */
+static mode_t current_umask(void)
+{
+    mode_t m = umask(0);
+    umask(m);
+    return m;
+}
 
 static void usage(FILE *f)
 {
@@ -179,10 +190,22 @@ static int export_recording(int argc, char **argv)
                         "       artss export FILE --ccsds|--pcapng [--from T] [--to T] -o OUT\n");
         return ARTSS_EXIT_TROUBLE;
     }
+    /* The export goes to a temporary file beside OUT, renamed over it only once complete: a
+     * refused export leaves no empty file behind and never clobbers an earlier good one. */
     FILE *out = stdout;
-    if (out_path != NULL && (out = fopen(out_path, "wb")) == NULL) {
-        fprintf(stderr, "artss export: cannot write %s\n", out_path);
-        return ARTSS_EXIT_TROUBLE;
+    char tmp[4096] = "";
+    if (out_path != NULL) {
+        int fd = -1;
+        if ((size_t)snprintf(tmp, sizeof(tmp), "%s.partial-XXXXXX", out_path) >= sizeof(tmp) ||
+            (fd = mkstemp(tmp)) < 0 || fchmod(fd, 0666 & ~current_umask()) != 0 ||
+            (out = fdopen(fd, "wb")) == NULL) {
+            fprintf(stderr, "artss export: cannot write %s: %s\n", out_path, strerror(errno));
+            if (fd >= 0) {
+                close(fd);
+                unlink(tmp);
+            }
+            return ARTSS_EXIT_TROUBLE;
+        }
     }
     char err[600];
     long n = 0;
@@ -193,7 +216,13 @@ static int export_recording(int argc, char **argv)
         snprintf(err, sizeof(err), "cannot write %s", out_path);
         rc = -1;
     }
+    if (rc == 0 && out_path != NULL && rename(tmp, out_path) != 0) {
+        snprintf(err, sizeof(err), "cannot write %s: %s", out_path, strerror(errno));
+        rc = -1;
+    }
     if (rc != 0) { /* nothing exported: the recording, or an entry in it, is not there */
+        if (out_path != NULL)
+            unlink(tmp);
         fprintf(stderr, "artss export: %s\n", err);
         return ARTSS_EXIT_TROUBLE;
     }
