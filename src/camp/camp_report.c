@@ -2,6 +2,7 @@
 #include "camp/camp_report.h"
 #include "util/xmlesc.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -199,21 +200,20 @@ static void summary(const struct camp *c, const struct camp_all *a, FILE *f)
             c->name, a->n, a->count[CAMP_PASS], a->count[CAMP_FAIL], a->count[CAMP_ERROR],
             a->count[CAMP_CRASH], a->count[CAMP_TIMEOUT],
             a->n > 0 ? 100.0 * (double)a->count[CAMP_PASS] / (double)a->n : 0.0);
-    for (int p = 0; p < c->nproc; p++) {
-        for (int an = 0; an < c->nanom; an++) {
-            long n = 0, ok = 0;
-            for (long i = 0; i < a->n; i++) {
-                struct camp_run run;
-                camp_run_at(c, i, &run);
-                if (run.proc == p && run.anom == an) {
-                    n++;
-                    ok += a->r[i].status == CAMP_PASS;
-                }
-            }
-            fprintf(f, "  %-24s x %-20s %ld/%ld passed (%.1f %%)\n", c->proc[p].name,
-                    c->anom[an].name, ok, n, n > 0 ? 100.0 * (double)ok / (double)n : 0.0);
-        }
+    /* One pass over the runs fills the procedure x anomaly-set matrix (64 x 64 at most). */
+    static_assert(CAMP_MAX_LIST <= 64, "the pass matrix below is sized for 64 x 64");
+    long n[64][64] = {{0}}, ok[64][64] = {{0}};
+    for (long i = 0; i < a->n; i++) {
+        struct camp_run run;
+        camp_run_at(c, i, &run);
+        n[run.proc][run.anom]++;
+        ok[run.proc][run.anom] += a->r[i].status == CAMP_PASS;
     }
+    for (int p = 0; p < c->nproc; p++)
+        for (int an = 0; an < c->nanom; an++)
+            fprintf(f, "  %-24s x %-20s %ld/%ld passed (%.1f %%)\n", c->proc[p].name,
+                    c->anom[an].name, ok[p][an], n[p][an],
+                    n[p][an] > 0 ? 100.0 * (double)ok[p][an] / (double)n[p][an] : 0.0);
     for (int v = 0; v < c->ncoll; v++) {
         struct camp_stats s;
         camp_stats_of(a, v, &s);
