@@ -25,8 +25,10 @@ static const struct cl_verbspec grammar[] = {
         .help = "Loads SCENARIO (a scenario name from data/scenarios/ or a file path; the "
                 "scenario given on the artss command line when left out), builds the "
                 "spacecraft, its models and the data pool, and sets simulation time to the "
-                "scenario epoch. The simulation stays paused until 'start'. Any forced "
-                "telemetry and watches are dropped.",
+                "scenario epoch. The simulation stays paused until 'start'. Forced telemetry "
+                "is dropped; watches stay. Without SCENARIO, the --set overrides "
+                "of the artss command line apply again; a scenario named explicitly loads "
+                "as its files say.",
         .args = {{"SCENARIO", CL_K_FILE, CL_OPTIONAL, 0, 0}},
         .nargs = 1,
         .instructor = true,

@@ -313,8 +313,12 @@ int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct c
         snprintf(scenario, sizeof(scenario), "%s", cmd->args[0]);
     int pre = snprintf(err, errlen, "init: ");
     int n = 0;
+    /* `init` alone resets to the start configuration, --set included; a scenario named
+     * explicitly loads as its files say. */
+    const struct cfg_overrides *ov =
+        cmd->nargs == 0 && strcmp(scenario, s->start_scenario) == 0 ? &s->start_ov : NULL;
     struct sim_core **fresh =
-        sim_fleet_build(s->data_dir, scenario, NULL, &s->log, &n, err + pre, errlen - (size_t)pre);
+        sim_fleet_build(s->data_dir, scenario, ov, &s->log, &n, err + pre, errlen - (size_t)pre);
     if (fresh == NULL)
         return -1;
     sim_lock(s);

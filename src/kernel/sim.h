@@ -76,6 +76,10 @@ struct sim {
     int nworkers_asked;          /* threads besides the sim thread; -1 = one per further core */
     uint64_t generation;         /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
+    /* The command line's scenario and its --set overrides: `init` of that scenario applies them
+     * again, so a reset gives the configuration the simulator was started with. */
+    char start_scenario[CFG_PATH_MAX + 32]; /* as cfg.scenario_path */
+    struct cfg_overrides start_ov;
     /* The file directory: what save, restore, event load and record may name (util/fconf.h).
      * The working directory at start unless --files says otherwise. */
     char files_dir[CFG_PATH_MAX];

@@ -37,6 +37,8 @@ int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
 {
     memset(s, 0, sizeof(*s));
     snprintf(s->data_dir, sizeof(s->data_dir), "%s", data_dir);
+    if (ov != NULL)
+        s->start_ov = *ov;
     if (fconf_root(".", s->files_dir, sizeof(s->files_dir), err, errlen) != 0)
         return -1;
     if (evlog_init(&s->log, log_path, err, errlen) != 0)
@@ -48,6 +50,7 @@ int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
         return -1;
     }
     s->core = s->fleet[0];
+    snprintf(s->start_scenario, sizeof(s->start_scenario), "%s", s->core->cfg.scenario_path);
     s->log.epoch = &s->core->epoch;
     pthread_mutex_init(&s->mu, NULL);
     pthread_condattr_t ca;

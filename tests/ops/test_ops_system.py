@@ -135,6 +135,34 @@ class OpsSystem(ScratchCase):
         self.assertEqual(open(out_csv).read(), good)
         self.assertEqual([f for f in os.listdir(os.path.dirname(out_csv)) if "partial" in f], [])
 
+    def test_init_keeps_command_line_overrides(self):
+        # `init` alone resets to the configuration artss was started with, --set included; the
+        # default scenario's own value (a full battery) would show if the override were dropped.
+        # EPS.BATT.SOC is first computed by the EPS's first step (every 2 s), so each check runs
+        # the simulation at 100x until it is valid; the state of charge moves by well under 0.01
+        # in those seconds (tolerance).
+        a = Artss("--set", "scenario:initial.eps.soc=0.5", "--paused")
+        try:
+            c = a.client()
+
+            def soc_after_a_few_ticks():
+                c.ok("speed 100")
+                c.ok("start")
+                deadline = time.time() + 30
+                while not c.ok("get EPS.BATT.SOC").lines[0].endswith(" valid"):
+                    self.assertLess(time.time(), deadline, "EPS.BATT.SOC never became valid")
+                    time.sleep(0.02)
+                c.ok("pause")
+                return c.value("EPS.BATT.SOC")
+
+            self.assertAlmostEqual(soc_after_a_few_ticks(), 0.5, delta=0.01)
+            c.ok("init")
+            self.assertAlmostEqual(soc_after_a_few_ticks(), 0.5, delta=0.01)
+            c.ok("init default")  # named explicitly: the scenario as its file says
+            self.assertAlmostEqual(soc_after_a_few_ticks(), 1.0, delta=0.01)
+        finally:
+            a.stop()
+
     def test_event_file_over_control_port(self):
         a = Artss("--speed", "max", "--paused")
         try:
