@@ -70,18 +70,46 @@ static struct sim *build(int n)
     return s;
 }
 
+static int cmp_i64(const void *a, const void *b)
+{
+    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* As fast as possible. Besides the rate, the spread of the fleet tick's wall time: at 1x a tick
+ * must end within its 10 ms period, and the ticks on which every spacecraft runs its 250 ms and
+ * 2 s models at once are the long ones. */
 static void fast(struct sim *s, int n)
 {
     int ticks = n >= 1000 ? 1000 : n >= 100 ? 3000 : 6000;
+    int64_t *dt = malloc((size_t)ticks * sizeof(*dt));
+    double slow_sum[2] = {0, 0}; /* ticks with the 250 ms models, with the 2 s ones */
+    int slow_n[2] = {0, 0};
     int64_t w0 = rth_now_ns(), c0 = cpu_ns();
-    for (int t = 0; t < ticks; t++)
+    for (int t = 0; t < ticks; t++) {
+        int64_t a = rth_now_ns();
         sim_fleet_tick(s);
+        dt[t] = rth_now_ns() - a;
+        int64_t k = sim_sc(s, 0)->tick;
+        int kind = k % 200 == 0 ? 1 : k % 25 == 0 ? 0 : -1;
+        if (kind >= 0) {
+            slow_sum[kind] += (double)dt[t];
+            slow_n[kind]++;
+        }
+    }
     double wall = (double)(rth_now_ns() - w0) * 1e-9, cpu = (double)(cpu_ns() - c0) * 1e-9;
     double sc_ticks = (double)ticks * n;
     printf("  max speed: %d spacecraft, %d workers: %.0f spacecraft-s per wall s, "
            "%.2f us CPU per spacecraft per tick (%.0f us CPU per spacecraft-second)\n",
            n, sim_workers_count(s), sc_ticks * 0.01 / wall, cpu / sc_ticks * 1e6,
            cpu / (sc_ticks * 0.01) * 1e6);
+    qsort(dt, (size_t)ticks, sizeof(*dt), cmp_i64);
+    printf("  fleet tick wall time: p50 %.0f us, p99 %.0f us, max %.0f us; mean of the ticks "
+           "with the 250 ms models %.0f us, with the 2 s models %.0f us\n",
+           (double)dt[ticks / 2] / 1e3, (double)dt[ticks * 99 / 100] / 1e3,
+           (double)dt[ticks - 1] / 1e3, slow_n[0] ? slow_sum[0] / slow_n[0] / 1e3 : 0.0,
+           slow_n[1] ? slow_sum[1] / slow_n[1] / 1e3 : 0.0);
+    free(dt);
 }
 
 struct paced {
