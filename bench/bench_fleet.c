@@ -6,7 +6,9 @@
  * the single spacecraft's simulation thread).
  *
  * usage: bench_fleet [SECONDS] [N...]   (default 20 s, N = 10 100 1000)
- * BENCH_WORKERS=W sets the worker threads (default: one per further processor). */
+ * BENCH_WORKERS=W sets the worker threads (default: one per further processor); BENCH_ALIGNED=1
+ * gives every spacecraft schedule phase 0 (all 2 s work in one tick) instead of the default
+ * spread (docs/fleet.md), for an A/B of the two. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,7 +44,8 @@ static int write_scenario(int n, char *path, size_t len)
     if (n > 1) {
         fputs("fleet:\n", out);
         for (int i = 0; i < n; i++)
-            fprintf(out, "  - name: S%d\n    seed: %d\n", i, i + 1);
+            fprintf(out, "  - name: S%d\n    seed: %d\n%s", i, i + 1,
+                    getenv("BENCH_ALIGNED") != NULL ? "    phase_ms: 0\n" : "");
     }
     fclose(out);
     return 0;

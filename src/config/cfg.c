@@ -169,6 +169,8 @@ static int build_scenario_schema(struct cfg *c)
                                struct cfg_fleet_member, tm, 1, 80),
         CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                                struct cfg_fleet_member, tc, 1, 80),
+        CYAML_FIELD_UINT_PTR("phase_ms", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                             struct cfg_fleet_member, phase_ms),
     };
     size_t nm = sizeof(mfixed) / sizeof(mfixed[0]);
     c->member_fields = calloc(nm + 2, sizeof(cyaml_schema_field_t));
@@ -450,6 +452,11 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
         for (unsigned j = 0; j < i; j++)
             if (strcmp(s->fleet[j].name, m->name) == 0)
                 return yl_fail(err, errlen, p, kp, "'%s' names fleet[%u] already", m->name, j);
+        snprintf(kp, sizeof(kp), "fleet[%u].phase_ms", i);
+        if (m->phase_ms != NULL && (*m->phase_ms % 10 != 0 || *m->phase_ms >= 60000))
+            return yl_fail(err, errlen, p, kp,
+                           "%llu: expected a whole number of 10 ms ticks from 0 to 59990",
+                           (unsigned long long)*m->phase_ms);
         const char *ports[2] = {m->tm, m->tc};
         for (int q = 0; q < 2; q++) {
             char host[64], why[200];
@@ -481,6 +488,9 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
     }
     if (m->seed != NULL)
         s->seed = *m->seed;
+    /* Each member runs its slower models and TM frames on its own ticks, so that a large fleet
+     * does not do all its 2 s work in one tick (docs/fleet.md). */
+    c->phase_ms = m->phase_ms != NULL ? (int64_t)*m->phase_ms : (int64_t)(k % 200) * 10;
     c->tm = m->tm;
     c->tc = m->tc;
     if (m->initial != NULL) {

@@ -31,7 +31,8 @@ struct cfg_fleet_member {
     uint64_t *seed;   /* NULL: the scenario's */
     char *link;       /* NULL: the scenario's */
     char *tm, *tc;    /* its own TTC ports; NULL: no TTC link (the first member: the scenario's) */
-    void **initial;   /* NULL, or one pointer per registry model as in the scenario */
+    uint64_t *phase_ms; /* its schedule phase; NULL: 10 ms times its place in the list */
+    void **initial;     /* NULL, or one pointer per registry model as in the scenario */
 };
 
 /* Layouts libcyaml loads into (pointer members are owned by libcyaml and freed with cyaml_free). */
@@ -70,6 +71,7 @@ struct cfg {
     int member;                   /* which `fleet:` entry this spacecraft is; 0 without a fleet */
     char sc_name[CFG_SCNAME_MAX]; /* the member's name; the spacecraft's without a fleet */
     const char *tm, *tc;          /* the member's own TTC ports (NULL: the scenario's network) */
+    int64_t phase_ms;             /* schedule phase (kernel/sim.h: sim_core_due) */
     bool member_sc;               /* the member names its own spacecraft data */
     bool enabled[CFG_MAX_MODELS]; /* by registry index */
     /* Schemas built for this load; kept because cyaml_free needs them. */

@@ -53,9 +53,18 @@ struct sim_core {
     unsigned char *state_arena;
     size_t state_bytes;
     struct sim_kernel_io kio;
-    int64_t tick; /* ticks run since the epoch */
-    int64_t t_ns; /* = tick * MODEL_TICK_NS */
+    int64_t tick;  /* ticks run since the epoch */
+    int64_t t_ns;  /* = tick * MODEL_TICK_NS */
+    int64_t phase; /* schedule phase in ticks, from cfg.phase_ms */
 };
+
+/* Whether work of period PERIOD ticks (a model's step, a TM frame) falls on this tick. A fleet
+ * member's phase shifts its whole schedule, so its models keep their order and their periods
+ * relative to each other: it runs as it would alone with the same configuration. */
+static inline bool sim_core_due(const struct sim_core *c, int64_t period)
+{
+    return (c->tick + c->phase) % period == 0;
+}
 
 enum sim_state { SIM_READY, SIM_RUNNING, SIM_PAUSED };
 

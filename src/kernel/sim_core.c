@@ -192,6 +192,7 @@ struct sim_core *sim_core_build_at(const char *data_dir, const char *scenario, i
         free(c);
         return NULL;
     }
+    c->phase = c->cfg.phase_ms * 1000000LL / MODEL_TICK_NS;
     char why[200];
     if (simtime_parse_utc(c->cfg.scen->epoch, c->cfg.scen->ut1_utc, &c->epoch, why, sizeof(why)) !=
         0) {
@@ -263,7 +264,7 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
     }
     for (int i = 0; i < c->nmodels; i++) {
         struct sim_model *m = &c->models[i];
-        if (c->tick % m->period_ticks != 0)
+        if (!sim_core_due(c, m->period_ticks))
             continue;
         struct model_ctx ctx = ctx_for(c, m, log);
         m->def->step(m->state, m->params, m->io, &ctx);

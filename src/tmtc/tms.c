@@ -296,7 +296,7 @@ static void link_tick(struct tms *t, const struct sim_core *c)
             t->put_this_tick[vc] = false;
         }
     int64_t idle_ticks = (int64_t)t->link.prof.idle_ms * 1000000LL / MODEL_TICK_NS;
-    if (c->tick % idle_ticks == 0) {
+    if (sim_core_due(c, idle_ticks)) {
         if (t->link.tm.frames + t->link.tm.idle_frames == t->fseq_at_subtick)
             lk_tm_idle(&t->link.tm, &t->link.prof, lk_link_clcw(&t->link), frame_out, t);
         t->fseq_at_subtick = t->link.tm.frames + t->link.tm.idle_frames;
@@ -416,13 +416,13 @@ static void pus_model_events(struct tms *t, struct sim_core *c, struct evlog *lo
 
 void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
 {
-    if (c->tick % TICKS_PER_SUBSYSTEM == 0 && t->nqueue > 0) {
+    if (sim_core_due(c, TICKS_PER_SUBSYSTEM) && t->nqueue > 0) {
         for (int i = 0; i < t->nqueue; i++)
             execute(t, c, &t->queue[i], t->queue_user[i], log);
         t->nqueue = 0;
     }
     uint8_t pkt[TMS_PKT_MAX];
-    if (c->tick % TICKS_PER_FRAME == 0) {
+    if (sim_core_due(c, TICKS_PER_FRAME)) {
         tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
         tm_publish(&t->tm, &c->pool, &t->tmi, c->t_ns);
         link_publish(t, &c->pool, c->t_ns);
@@ -440,7 +440,7 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
         if (t->link.prof.pus)
             pus_model_events(t, c, log);
     }
-    if (c->tick % TICKS_PER_DWELL == 0) {
+    if (sim_core_due(c, TICKS_PER_DWELL)) {
         size_t n = tm_build_dwell(&t->fmt, &t->tm, &c->pool, now_cuc(t, c), pkt);
         if (n > 0)
             emit(t, pkt, n);

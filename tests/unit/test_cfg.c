@@ -78,14 +78,16 @@ static void test_fleet_members(void **st)
     (void)st;
     put(DIR "/scenarios/fleet.yaml", "name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\n"
                                      "seed: 5\nfleet:\n  - name: A\n  - name: B\n    seed: 7\n"
-                                     "    tm: 127.0.0.1:7001\n    tc: 127.0.0.1:7002\n");
+                                     "    tm: 127.0.0.1:7001\n    tc: 127.0.0.1:7002\n"
+                                     "  - name: C\n    phase_ms: 1230\n");
     struct cfg c;
     char err[800];
-    assert_int_equal(cfg_fleet_size(DIR, "fleet", err, sizeof(err)), 2);
+    assert_int_equal(cfg_fleet_size(DIR, "fleet", err, sizeof(err)), 3);
     assert_int_equal(cfg_load_member(&c, DIR, "fleet", 0, err, sizeof(err)), 0);
     assert_string_equal(c.sc_name, "A");
     assert_int_equal(c.scen->seed, 5);
     assert_null(c.tm);
+    assert_int_equal(c.phase_ms, 0); /* by default 10 ms times the place in the list */
     cfg_free(&c);
     assert_int_equal(cfg_load_member(&c, DIR, "fleet", 1, err, sizeof(err)), 0);
     assert_string_equal(c.sc_name, "B");
@@ -93,9 +95,13 @@ static void test_fleet_members(void **st)
     assert_int_equal(c.scen->seed, 7);
     assert_string_equal(c.tm, "127.0.0.1:7001");
     assert_string_equal(c.tc, "127.0.0.1:7002");
+    assert_int_equal(c.phase_ms, 10);
     cfg_free(&c);
-    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 2, err, sizeof(err)), -1);
-    assert_non_null(strstr(err, "no #2"));
+    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 2, err, sizeof(err)), 0);
+    assert_int_equal(c.phase_ms, 1230); /* as given */
+    cfg_free(&c);
+    assert_int_equal(cfg_load_member(&c, DIR, "fleet", 3, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "no #3"));
     /* Without a fleet: one spacecraft, named after the scenario. */
     put(DIR "/scenarios/one.yaml", good_scenario);
     assert_int_equal(cfg_fleet_size(DIR, "one", err, sizeof(err)), 1);
@@ -150,6 +156,12 @@ static void test_bad_scenarios(void **st)
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
          "    spacecraft: nowhere\n",
          {"bad.yaml:6:", "fleet[0].spacecraft", "no spacecraft 'nowhere'"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    phase_ms: 15\n",
+         {"bad.yaml:6:", "fleet[0].phase_ms", "whole number of 10 ms ticks"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    phase_ms: 60000\n",
+         {"bad.yaml:6:", "fleet[0].phase_ms", "0 to 59990"}},
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet: []\n",
          {"bad.yaml:4:", "Insufficient entries", NULL}},
         {"", {"bad.yaml:1:", "empty", NULL}},

@@ -98,6 +98,27 @@ static int run_line(struct sim *s, const char *line)
     return rc;
 }
 
+/* Member K's schedule is shifted by its phase (10 ms times K by default): its 2 s models and TM
+ * frames run K ticks before the first member's, so a large fleet spreads that work over the
+ * 200 ticks of 2 s instead of doing it all in one. */
+static void test_phases_spread_the_slow_work(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(0);
+    pool_id soc[8];
+    for (int k = 0; k < s->nfleet; k++) {
+        assert_int_equal(s->fleet[k]->phase, k);
+        soc[k] = pool_find(&s->fleet[k]->pool, "EPS.BATT.SOC");
+        assert_true(soc[k] >= 0);
+    }
+    for (int t = 0; t < 250; t++)
+        sim_fleet_tick(s);
+    for (int k = 0; k < s->nfleet; k++) /* the EPS's last step: tick 200 - K */
+        assert_int_equal(s->fleet[k]->pool.e[soc[k]].t_ns, (200 - k) * MODEL_TICK_NS);
+    sim_destroy(s);
+    free(s);
+}
+
 static void test_anomaly_on_one(void **state)
 {
     (void)state;
@@ -241,6 +262,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fleet_equals_solo),
+        cmocka_unit_test(test_phases_spread_the_slow_work),
         cmocka_unit_test(test_anomaly_on_one),
         cmocka_unit_test(test_fleet_save_restore),
         cmocka_unit_test(test_prefix_parse),
