@@ -184,6 +184,8 @@ static int build_scenario_schema(struct cfg *c)
                              struct cfg_fleet_member, scid),
         CYAML_FIELD_UINT_PTR("apid_offset", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                              struct cfg_fleet_member, apid_offset),
+        CYAML_FIELD_UINT_PTR("phase_ms", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                             struct cfg_fleet_member, phase_ms),
     };
     size_t nm = sizeof(mfixed) / sizeof(mfixed[0]);
     c->member_fields = calloc(nm + 2, sizeof(cyaml_schema_field_t));
@@ -505,6 +507,11 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
         for (unsigned j = 0; j < i; j++)
             if (strcmp(s->fleet[j].name, m->name) == 0)
                 return yl_fail(err, errlen, p, kp, "'%s' names fleet[%u] already", m->name, j);
+        snprintf(kp, sizeof(kp), "fleet[%u].phase_ms", i);
+        if (m->phase_ms != NULL && (*m->phase_ms % 10 != 0 || *m->phase_ms >= 60000))
+            return yl_fail(err, errlen, p, kp,
+                           "%llu: expected a whole number of 10 ms ticks from 0 to 59990",
+                           (unsigned long long)*m->phase_ms);
         snprintf(kp, sizeof(kp), "fleet[%u]", i);
         if (check_ports(p, kp, m->tm, m->tc, err, errlen) != 0)
             return -1;
@@ -556,6 +563,9 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
     }
     if (m->seed != NULL)
         s->seed = *m->seed;
+    /* Each member runs its slower models and TM frames on its own ticks, so that a large fleet
+     * does not do all its 2 s work in one tick (docs/fleet.md). */
+    c->phase_ms = m->phase_ms != NULL ? (int64_t)*m->phase_ms : (int64_t)(k % 200) * 10;
     c->tm = m->tm;
     c->tc = m->tc;
     if (m->shared_port != NULL) {

@@ -34,6 +34,7 @@ struct cfg_fleet_member {
     char *shared_port; /* the name of a `shared_ports:` entry it uses instead of tm/tc; NULL */
     uint64_t *scid;    /* `spacecraft_id`: replaces the link profile's; NULL: the profile's */
     uint64_t *apid_offset; /* added to every APID the spacecraft uses (TM and TC); NULL: 0 */
+    uint64_t *phase_ms;    /* its schedule phase; NULL: 10 ms times its place in the list */
     void **initial;        /* NULL, or one pointer per registry model as in the scenario */
 };
 
@@ -86,6 +87,7 @@ struct cfg {
     bool has_scid;                /* the member sets its spacecraft id (scid) */
     uint16_t scid;
     uint16_t apid_offset;         /* added to each of its APIDs (0: as the databases say) */
+    int64_t phase_ms;             /* schedule phase (kernel/sim.h: sim_core_due) */
     bool member_sc;               /* the member names its own spacecraft data */
     bool enabled[CFG_MAX_MODELS]; /* by registry index */
     /* Schemas built for this load; kept because cyaml_free needs them. */

@@ -53,8 +53,9 @@ struct sim_core {
     unsigned char *state_arena;
     size_t state_bytes;
     struct sim_kernel_io kio;
-    int64_t tick; /* ticks run since the epoch */
-    int64_t t_ns; /* = tick * MODEL_TICK_NS */
+    int64_t tick;  /* ticks run since the epoch */
+    int64_t t_ns;  /* = tick * MODEL_TICK_NS */
+    int64_t phase; /* schedule phase in ticks, from cfg.phase_ms */
     /* A model's state failed its check (sim_core_tick): the spacecraft's models and TM/TC no
      * longer run, its clock keeps the fleet's time. A restore of a good state clears it. */
     bool halted;
@@ -63,6 +64,14 @@ struct sim_core {
 
 /* Every model's state is checked (model_def.state_ok) once per this many ticks (1 s). */
 #define SIM_HEALTH_TICKS 100
+
+/* Whether work of period PERIOD ticks (a model's step, a TM frame) falls on this tick. A fleet
+ * member's phase shifts its whole schedule, so its models keep their order and their periods
+ * relative to each other: it runs as it would alone with the same configuration. */
+static inline bool sim_core_due(const struct sim_core *c, int64_t period)
+{
+    return (c->tick + c->phase) % period == 0;
+}
 
 enum sim_state { SIM_READY, SIM_RUNNING, SIM_PAUSED };
 
@@ -83,6 +92,10 @@ struct sim {
     int nworkers_asked;          /* threads besides the sim thread; -1 = one per further core */
     uint64_t generation;         /* incremented each time init replaces the core */
     char data_dir[CFG_PATH_MAX];
+    /* The command line's scenario and its --set overrides: `init` of that scenario applies them
+     * again, so a reset gives the configuration the simulator was started with. */
+    char start_scenario[CFG_PATH_MAX + 32]; /* as cfg.scenario_path */
+    struct cfg_overrides start_ov;
     /* The file directory: what save, restore, event load and record may name (util/fconf.h).
      * The working directory at start unless --files says otherwise. */
     char files_dir[CFG_PATH_MAX];

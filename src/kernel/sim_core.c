@@ -208,6 +208,7 @@ struct sim_core *sim_core_build_at(const char *data_dir, const char *scenario, i
         free(c);
         return NULL;
     }
+    c->phase = c->cfg.phase_ms * 1000000LL / MODEL_TICK_NS;
     char why[200];
     if (simtime_parse_utc(c->cfg.scen->epoch, c->cfg.scen->ut1_utc, &c->epoch, why, sizeof(why)) !=
         0) {
@@ -302,14 +303,14 @@ void sim_core_tick(struct sim_core *c, struct evlog *log)
         return;
     for (int i = 0; i < c->nmodels; i++) {
         struct sim_model *m = &c->models[i];
-        if (c->tick % m->period_ticks != 0)
+        if (!sim_core_due(c, m->period_ticks))
             continue;
         struct model_ctx ctx = ctx_for(c, m, log);
         m->def->step(m->state, m->params, m->io, &ctx);
         m->runs++;
     }
     /* Before the TM/TC service: a state found bad is not formatted into telemetry. */
-    if (c->tick % SIM_HEALTH_TICKS == 0)
+    if (sim_core_due(c, SIM_HEALTH_TICKS)) /* spread over the ticks in a fleet, as the models */
         health(c, log);
     if (c->tms != NULL && !c->halted)
         tms_tick(c->tms, c, log);

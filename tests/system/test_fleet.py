@@ -79,7 +79,10 @@ class Fleet(unittest.TestCase):
         with open(path, "w") as f:
             f.write("T+0 C: anomaly inject esa.loss_of_earth\n"
                     "wait until C:ESA.EARTH_PRESENT == 0 timeout 60\n"
-                    "expect A:ESA.EARTH_PRESENT == 1 and B:ESA.EARTH_PRESENT == 1\n"
+                    # B may still be reacquiring the Earth after another test's anomaly.
+                    "wait until B:ESA.EARTH_PRESENT == 1 timeout 200\n"
+                    "expect A:ESA.EARTH_PRESENT == 1 and B:ESA.EARTH_PRESENT == 1 and "
+                    "C:ESA.EARTH_PRESENT == 0\n"
                     "expect B:FDM.LON > 19.1 and B:FDM.LON < 19.3\n"
                     "expect C:FDM.LON < -29.9 and FDM.LON > 115.9\n"  # plain: the first
                     "expect B:FDM.LON > 100\n"  # fails: B is at 19.2 deg E
@@ -87,14 +90,14 @@ class Fleet(unittest.TestCase):
         try:
             self.c.ok("event load %s" % name)
             self.wait(lambda: any("FAILED: B:FDM.LON=" in l for l in
-                                  self.c.ok("log --last 60").lines),
-                      "the event file did not reach its last check")
-            log = self.c.ok("log --last 60").lines
+                                  self.c.ok("log --last 200").lines),
+                      "the event file did not reach its last check", timeout=90)
+            log = self.c.ok("log --last 200").lines
             passed = [l for l in log if "passed: " in l]
             self.assertTrue(any("wait until C:ESA.EARTH_PRESENT == 0" in l and
                                 "C:ESA.EARTH_PRESENT=0" in l for l in passed), log)
-            self.assertTrue(any("A:ESA.EARTH_PRESENT=1 B:ESA.EARTH_PRESENT=1" in l
-                                for l in passed), log)
+            self.assertTrue(any("A:ESA.EARTH_PRESENT=1 B:ESA.EARTH_PRESENT=1 "
+                                "C:ESA.EARTH_PRESENT=0" in l for l in passed), log)
             self.assertTrue(any("expect B:FDM.LON > 19.1" in l for l in passed), log)
             self.assertTrue(any("C:FDM.LON=-30" in l and " FDM.LON=116" in l for l in passed),
                             log)
