@@ -111,7 +111,8 @@ static const struct cl_verbspec grammar[] = {
                 "time (default 1, from 0.1 to 3600) the server sends one asynchronous line "
                 "'* watch <utc> NAME=<value> <unit> ...' with all watched entries. A new "
                 "--every applies to the whole list. Watches end with 'unwatch' or when the "
-                "connection closes.",
+                "connection closes. In a fleet, NAME:ENTRY (or 'sc NAME' first) watches "
+                "spacecraft NAME's entry.",
         .args = {{"NAME", CL_K_NAME, CL_REPEAT, 0, 0}},
         .nargs = 1,
         .opts = {{"every", CL_K_NUMBER, "SECONDS", 0.1, 3600}},
@@ -280,7 +281,9 @@ static const struct cl_verbspec grammar[] = {
                 "dropped: when the writer falls behind, the simulation waits for it. A kill -9 "
                 "loses nothing that 'artss recover FILE' cannot bring back. 'record stop' ends "
                 "the recording. 'artss export FILE' turns a recording into CSV, a CCSDS packet "
-                "file or pcapng; 'artss replay FILE' serves its telemetry again.",
+                "file or pcapng; 'artss replay FILE' serves its telemetry again. In a fleet, "
+                "'NAME: record start' records spacecraft NAME; without a spacecraft, every "
+                "spacecraft is recorded, each into FILE with '-NAME' before its extension.",
         .args = {{"start|stop", CL_K_WORD, 0, 0, 0},
                  {"PATTERN", CL_K_PATTERN, CL_OPTIONAL | CL_REPEAT, 0, 0}},
         .nargs = 2,
