@@ -73,6 +73,16 @@ class SharedPorts(unittest.TestCase):
         return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                 env=dict(os.environ, ARTSS_DATA_DIR=DATA))
 
+    def test_check_lists_each_spacecraft_with_its_id_on_the_port(self):
+        p = subprocess.run([os.path.join(BUILD, "artss"), "--data-dir", DATA, "--scenario",
+                            SCENARIO, "--check"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for want in ("sc B            spacecraft artss-geo, seed 2, shared port frames, "
+                     "spacecraft id 43",
+                     "sc D            spacecraft artss-geo, seed 4, shared port packets, "
+                     "TC APID 216"):
+            self.assertIn(want, p.stdout)
+
     def test_spacecraft_share_the_ports_they_are_given(self):
         self.assertEqual(sorted(self.ports), ["A", "B", "C", "D"])
         self.assertEqual(self.ports["A"], self.ports["B"])

@@ -381,9 +381,18 @@ static int check_only(const struct sim *s)
                (long long)(c->models[i].def->period_ns / 1000000));
     if (s->nfleet > 1) {
         printf("  fleet of %d:\n", s->nfleet);
-        for (int i = 0; i < s->nfleet; i++)
-            printf("    sc %-12s spacecraft %s, seed %llu\n", s->fleet[i]->cfg.sc_name,
-                   s->fleet[i]->cfg.sc->name, (unsigned long long)s->fleet[i]->cfg.scen->seed);
+        for (int i = 0; i < s->nfleet; i++) {
+            const struct sim_core *m = s->fleet[i];
+            printf("    sc %-12s spacecraft %s, seed %llu", m->cfg.sc_name, m->cfg.sc->name,
+                   (unsigned long long)m->cfg.scen->seed);
+            if (m->cfg.shared_port != NULL && m->tms != NULL) { /* checked: sim_share_check */
+                bool framed = m->tms->link.prof.kind == LK_PROFILE_CCSDS;
+                printf(", shared port %s, %s %u", m->cfg.shared_port,
+                       framed ? "spacecraft id" : "TC APID",
+                       framed ? m->tms->link.prof.scid : m->tms->tcdb->apid);
+            }
+            printf("\n");
+        }
     }
     return 0;
 }
