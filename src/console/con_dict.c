@@ -2,7 +2,8 @@
  * per page on request ("dict ID"): the spacecraft, every pool entry with its unit, every TM
  * parameter (mnemonic, pool source, unit, description, raw range, state names, limits, whether
  * its engineering value is a whole number) and every telecommand of the TC database (data word
- * as states or a range, criticality and ARM window, verification). Formatted under the lock
+ * as states or a range, criticality and ARM window, verification). "dict ID SC" gives fleet member
+ * SC's (each member may fly other spacecraft data); without SC the first's. Formatted under the lock
  * (the databases belong to the core, which `init` may replace); it takes about a millisecond. */
 #include <string.h>
 
@@ -114,15 +115,25 @@ static void tc_def_json(struct strbuf *b, const struct tc_def *c)
     sb_add(b, "}}", 2);
 }
 
-void con_dict_send(struct con_ws *w, long id)
+void con_dict_send(struct con_ws *w, long id, const char *sc)
 {
     struct sim *s = w->srv->sim;
     struct strbuf b;
+    sim_lock(s);
+    int k = sc[0] != '\0' ? sim_fleet_find(s, sc) : 0;
+    if (k < 0) {
+        sim_unlock(s);
+        char err[120];
+        snprintf(err, sizeof(err), "dict: no spacecraft '%.40s' in the fleet", sc);
+        con_ws_error(w, "dict", id, err);
+        return;
+    }
     con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"dict\",\"id\":%ld,\"ok\":true,\"spacecraft\":", id);
-    sim_lock(s);
-    const struct sim_core *c = s->core;
+    const struct sim_core *c = sim_sc(s, k);
     con_json_str(&b, c->cfg.sc->name);
+    sb_add(&b, ",\"sc\":", 6);
+    con_json_str(&b, c->cfg.sc_name);
     sb_printf(&b, ",\"gen\":%llu,\"pool\":[", (unsigned long long)s->generation);
     for (int i = 0; i < c->pool.count; i++) {
         sb_add(&b, i ? ",[" : "[", i ? 2 : 1);
@@ -155,7 +166,7 @@ void con_dict_send(struct con_ws *w, long id)
 bool con_ext_request(struct con_ws *w, const char *verb, long id, char *rest)
 {
     if (strcmp(verb, "dict") == 0)
-        con_dict_send(w, id);
+        con_dict_send(w, id, rest != NULL ? rest : "");
     else if (strcmp(verb, "hist") == 0)
         con_hist_request(w, id, rest);
     else if (strcmp(verb, "recs") == 0)

@@ -5,7 +5,8 @@
  * Intervals that reach before the ring are read from SQLite recordings: the one being written, or a
  * recording file of the file directory (artss --files) named by the client. Recordings are read
  * only through their documented schema (docs/operations.md): samples through the one-row-per-sample
- * view (rec_sql below), the listing from the block bounds. */
+ * view (rec_sql below), the listing from the block bounds. In a fleet each of the first
+ * CON_SNAP_ALWAYS spacecraft has its own ring (about 7 MB each for the default spacecraft). */
 #include <dirent.h>
 #include <math.h>
 #include <sqlite3.h>
@@ -18,7 +19,7 @@
 #include "ops/rec.h"
 #include "util/fconf.h"
 
-struct con_hist {
+struct con_ring {
     int width;    /* pool entries per row; 0 = empty ring */
     uint64_t gen; /* the core the rows belong to */
     int head, n;  /* oldest row, rows held */
@@ -26,6 +27,10 @@ struct con_hist {
     int64_t *sim_ns;
     float *v; /* CON_HIST_SAMPLES x width engineering values, NaN = invalid */
     double last_sim_s;
+};
+
+struct con_hist {
+    struct con_ring ring[CON_SNAP_ALWAYS]; /* one per spacecraft of the fleet's first ones */
     lws_sorted_usec_list_t sul;
     struct con_server *srv;
 };
@@ -36,42 +41,53 @@ static const char rec_sql[] = "SELECT t_ns, eng, valid FROM sample WHERE name = 
                               "block_t1 >= ?2 AND block_t0 <= ?3 AND t_ns >= ?2 AND "
                               "t_ns <= ?3 ORDER BY t_ns";
 
-static void hist_reset(struct con_hist *h, int width, uint64_t gen)
+static void hist_reset(struct con_ring *h, int width, uint64_t gen)
 {
     free(h->v);
     h->v = width > 0 ? malloc((size_t)CON_HIST_SAMPLES * (size_t)width * sizeof(float)) : NULL;
-    h->width = h->v != NULL ? width : 0;
+    if (width > 0 && h->t_ms == NULL)
+        h->t_ms = malloc(CON_HIST_SAMPLES * sizeof(*h->t_ms));
+    if (width > 0 && h->sim_ns == NULL)
+        h->sim_ns = malloc(CON_HIST_SAMPLES * sizeof(*h->sim_ns));
+    h->width = h->v != NULL && h->t_ms != NULL && h->sim_ns != NULL ? width : 0;
     h->gen = gen;
     h->head = h->n = 0;
     h->last_sim_s = -1;
 }
 
-/* One row from the shared snapshot when simulation time moved since the last one. */
+/* One row of spacecraft K from the shared snapshot when simulation time moved since the last. */
+static void ring_sample(struct con_ring *h, const struct con_snap *sn, int k)
+{
+    const struct con_snap_sc *sc = k < sn->nsc ? &sn->sc[k] : NULL;
+    int count = sc != NULL ? sc->count : 0;
+    /* A new core (init) or time going back (restore): the rows no longer describe this
+     * run, and the ring must stay in time order for the look-ups below. */
+    if (sn->gen != h->gen || count != h->width || sn->sim_s < h->last_sim_s)
+        hist_reset(h, count, sn->gen);
+    if (h->width > 0 && sn->sim_s != h->last_sim_s) {
+        int row = (h->head + h->n) % CON_HIST_SAMPLES;
+        if (h->n == CON_HIST_SAMPLES)
+            h->head = (h->head + 1) % CON_HIST_SAMPLES;
+        else
+            h->n++;
+        h->t_ms[row] = sn->utc_ms;
+        h->sim_ns[row] = (int64_t)llround(sn->sim_s * 1e9);
+        float *v = h->v + (size_t)row * (size_t)h->width;
+        for (int i = 0; i < h->width; i++)
+            v[i] = sc->e[i].valid ? (float)sc->e[i].eng : NAN;
+        h->last_sim_s = sn->sim_s;
+    }
+}
+
 static void hist_sample(lws_sorted_usec_list_t *sul)
 {
     struct con_hist *h = lws_container_of(sul, struct con_hist, sul);
     struct con_server *srv = h->srv;
     con_snap_refresh(srv, false);
     const struct con_snap *sn = srv->snap;
-    if (sn->taken_ns != 0) {
-        /* A new core (init) or time going back (restore): the rows no longer describe this
-         * run, and the ring must stay in time order for the look-ups below. */
-        if (sn->gen != h->gen || sn->count != h->width || sn->sim_s < h->last_sim_s)
-            hist_reset(h, sn->count, sn->gen);
-        if (h->width > 0 && sn->sim_s != h->last_sim_s) {
-            int row = (h->head + h->n) % CON_HIST_SAMPLES;
-            if (h->n == CON_HIST_SAMPLES)
-                h->head = (h->head + 1) % CON_HIST_SAMPLES;
-            else
-                h->n++;
-            h->t_ms[row] = sn->utc_ms;
-            h->sim_ns[row] = (int64_t)llround(sn->sim_s * 1e9);
-            float *v = h->v + (size_t)row * (size_t)h->width;
-            for (int i = 0; i < h->width; i++)
-                v[i] = sn->e[i].valid ? (float)sn->e[i].eng : NAN;
-            h->last_sim_s = sn->sim_s;
-        }
-    }
+    if (sn->taken_ns != 0)
+        for (int k = 0; k < CON_SNAP_ALWAYS; k++)
+            ring_sample(&h->ring[k], sn, k);
     lws_sul_schedule(srv->ctx, 0, &h->sul, hist_sample, CON_HIST_US);
 }
 
@@ -80,14 +96,9 @@ struct con_hist *con_hist_start(struct con_server *srv)
     struct con_hist *h = calloc(1, sizeof(*h));
     if (h == NULL)
         return NULL;
-    h->t_ms = calloc(CON_HIST_SAMPLES, sizeof(*h->t_ms));
-    h->sim_ns = calloc(CON_HIST_SAMPLES, sizeof(*h->sim_ns));
-    if (h->t_ms == NULL || h->sim_ns == NULL) {
-        con_hist_free(h);
-        return NULL;
-    }
     h->srv = srv;
-    h->last_sim_s = -1;
+    for (int k = 0; k < CON_SNAP_ALWAYS; k++)
+        h->ring[k].last_sim_s = -1;
     lws_sul_schedule(srv->ctx, 0, &h->sul, hist_sample, CON_HIST_US);
     return h;
 }
@@ -96,7 +107,8 @@ void con_hist_free(struct con_hist *h)
 {
     if (h == NULL)
         return;
-    free(h->t_ms), free(h->sim_ns), free(h->v);
+    for (int k = 0; k < CON_SNAP_ALWAYS; k++)
+        free(h->ring[k].t_ms), free(h->ring[k].sim_ns), free(h->ring[k].v);
     free(h);
 }
 
@@ -182,10 +194,10 @@ static int rec_epoch_ms(const char *file, double *ms, char *err, size_t errlen)
  * thinned evenly, and for MAX 1 the newest one. */
 void con_hist_request(struct con_ws *w, long id, const char *args)
 {
-    char name[POOL_NAME_MAX], file[256] = "";
+    char name[CON_SUB_NAME_MAX], file[256] = "";
     double t0, t1;
     int max = 0;
-    if (sscanf(args, "%47s %lf %lf %d %255s", name, &t0, &t1, &max, file) < 4 || max < 1 ||
+    if (sscanf(args, "%79s %lf %lf %d %255s", name, &t0, &t1, &max, file) < 4 || max < 1 ||
         max > 20000 || !(t1 >= t0)) {
         con_ws_error(w, "hist", id, "hist: expected ID NAME START_MS END_MS MAX(1..20000) [FILE]");
         return;
@@ -195,7 +207,6 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
         return;
     }
     struct con_server *srv = w->srv;
-    struct con_hist *h = srv->hist;
     struct strbuf b;
     con_ws_msg_new(&b);
     sb_printf(&b, "{\"t\":\"hist\",\"id\":%ld,\"ok\":true,\"name\":", id);
@@ -205,28 +216,35 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
     char err[400] = "", recfile[CON_PATH_MAX] = "";
     struct sim *s = srv->sim;
     sim_lock(s);
-    pool_id pid = pool_find(&s->core->pool, name);
+    const char *entry;
+    int sck = con_sc_name(s, name, &entry); /* ENTRY or SC:ENTRY */
+    pool_id pid = sck >= 0 ? pool_find(&sim_sc(s, sck)->pool, entry) : -1;
     struct simtime_epoch ep = s->core->epoch;
-    if (file[0] == '\0' && s->ops != NULL && s->ops->rec != NULL)
+    /* The running recording holds the spacecraft it was started for (ops.rec_sc) only. */
+    if (file[0] == '\0' && s->ops != NULL && s->ops->rec != NULL && s->ops->rec_sc == sck)
         snprintf(recfile, sizeof(recfile), "%s", rec_path(s->ops->rec));
     sim_unlock(s);
+    if (sck < 0)
+        snprintf(err, sizeof(err), "hist: no spacecraft named in '%s'", name);
+    const struct con_ring *h =
+        sck >= 0 && sck < CON_SNAP_ALWAYS ? &srv->hist->ring[sck] : NULL;
     double epoch_ms = con_utc_ms(&ep, 0);
     char path[FCONF_PATH_MAX];
     if (file[0] != '\0') {
         /* Only regular files of the file directory, like every file a client names. */
         if (fconf_path(s->files_dir, file, false, path, sizeof(path), err, sizeof(err)) == 0 &&
             rec_epoch_ms(path, &epoch_ms, err, sizeof(err)) == 0)
-            rec_read(path, name, (int64_t)((t0 - epoch_ms) * 1e6), (int64_t)((t1 - epoch_ms) * 1e6),
+            rec_read(path, entry, (int64_t)((t0 - epoch_ms) * 1e6), (int64_t)((t1 - epoch_ms) * 1e6),
                      epoch_ms, max, &out, err, sizeof(err));
     } else {
         /* The part before the ring's oldest row comes from the running recording. */
-        double ring_t0 = h->n > 0 ? h->t_ms[h->head] : INFINITY;
+        double ring_t0 = h != NULL && h->n > 0 ? h->t_ms[h->head] : INFINITY;
         if (t0 < ring_t0 && recfile[0] != '\0')
-            rec_read(recfile, name, (int64_t)((t0 - epoch_ms) * 1e6),
+            rec_read(recfile, entry, (int64_t)((t0 - epoch_ms) * 1e6),
                      (int64_t)((fmin(t1, ring_t0 - 1) - epoch_ms) * 1e6), epoch_ms, max / 2 + 1,
                      &out, err, sizeof(err));
         int first = -1, cnt = 0;
-        for (int i = 0; pid >= 0 && pid < h->width && i < h->n; i++) {
+        for (int i = 0; h != NULL && pid >= 0 && pid < h->width && i < h->n; i++) {
             double t = h->t_ms[(h->head + i) % CON_HIST_SAMPLES];
             if (t >= t0 && t <= t1) {
                 if (first < 0)

@@ -26,24 +26,36 @@
 #define CON_OBJ_MAX      (256 * 1024)   /* one stored Open MCT object (con_store.c) */
 #define CON_HIST_SAMPLES 6000           /* rows of the history ring: 20 min at 5 Hz (con_hist.c) */
 #define CON_HIST_US      200000
+#define CON_SUB_NAME_MAX (CL_SC_MAX + POOL_NAME_MAX) /* SC:ENTRY, con_sc_name */
 
 /* One copy of every pool value, shared by all clients: whatever the number of clients, the
- * console takes the simulator lock for it at most once per CON_SNAP_NS. */
-#define CON_SNAP_NS (150LL * 1000000LL)
+ * console takes the simulator lock for it at most once per CON_SNAP_NS. In a fleet it holds each
+ * spacecraft's pool: always for the first CON_SNAP_ALWAYS (their history ring needs them), and
+ * for a further one while some client's subscription names it (within CON_SNAP_WANT_NS), so a
+ * fleet of a thousand costs what the spacecraft on screen cost. */
+#define CON_SNAP_NS      (150LL * 1000000LL)
+#define CON_SNAP_ALWAYS  8
+#define CON_SNAP_WANT_NS (2000LL * 1000000LL)
 struct con_snap_entry {
     double eng;
     int64_t raw;
     bool valid, raw_valid, forced;
 };
+struct con_snap_sc {
+    int count, cap;    /* entries copied (0: not copied this time), entries allocated */
+    int64_t wanted_ns; /* CLOCK_MONOTONIC of the last live update that read it */
+    struct con_snap_entry *e;
+};
 struct con_snap {
     int64_t taken_ns; /* CLOCK_MONOTONIC; 0 = never */
     uint64_t gen;
-    int count;
     double sim_s, speed;
     double utc_ms; /* simulation time as UTC, ms since 1970 */
     char utc[48], state[16];
-    struct con_snap_entry e[POOL_CAPACITY];
+    int nsc; /* spacecraft of the fleet */
+    struct con_snap_sc *sc;
 };
+void con_snap_free(struct con_snap *sn);
 
 struct con_server {
     struct sim *sim;
@@ -83,14 +95,20 @@ struct con_ws {
     uint64_t dropped;
     uint64_t ev_seq;
     int nsub;
-    char (*sub)[POOL_NAME_MAX];
+    char (*sub)[CON_SUB_NAME_MAX]; /* as the client wrote it: ENTRY or SC:ENTRY */
+    int *sub_sc;                   /* the fleet index it names, -1 for none */
     pool_id *sub_id;
     int *sub_tm;                /* index of the TM parameter whose source it is, -1 for none */
     struct tm_limits *sub_lim;  /* its limits, copied at subscription */
     struct tm_param *sub_param; /* the whole TM parameter, for its raw counts */
     uint64_t sub_gen;
     long sub_seq; /* the client's id of its current subscription, echoed in every live update */
+    char sc[CL_SC_MAX]; /* the connection's current spacecraft (`sc NAME`); "" = the first */
 };
+
+/* A pool name a client may give: ENTRY (the first spacecraft's) or SC:ENTRY (a fleet member's).
+ * con_sc_name splits it: the fleet index (-1 when SC names none) and ENTRY. Lock held. */
+int con_sc_name(const struct sim *s, const char *name, const char **entry);
 
 int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *user, void *in,
                     size_t len);
@@ -114,7 +132,7 @@ void con_snap_refresh(struct con_server *srv, bool may_wait);
 
 /* Requests of the Open MCT console (con_dict.c, con_hist.c, con_store.c). */
 bool con_ext_request(struct con_ws *w, const char *verb, long id, char *rest);
-void con_dict_send(struct con_ws *w, long id);
+void con_dict_send(struct con_ws *w, long id, const char *sc);
 struct con_hist *con_hist_start(struct con_server *srv);
 void con_hist_free(struct con_hist *h);
 void con_hist_request(struct con_ws *w, long id, const char *args);

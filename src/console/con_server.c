@@ -264,7 +264,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     }
     if (cfg_parse_addr(cfg->addr, c->host, sizeof(c->host), &c->port) != 0) {
         snprintf(err, errlen, "console address '%s': expected HOST:PORT", cfg->addr);
-        free(c->snap);
+        con_snap_free(c->snap);
         free(c);
         return NULL;
     }
@@ -277,7 +277,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     c->page_missing = stat(c->web_dir, &st) != 0 || !S_ISDIR(st.st_mode);
     if (mkdir(c->state_dir, 0700) != 0 && errno != EEXIST) {
         snprintf(err, errlen, "console: cannot create %s: %s", c->state_dir, strerror(errno));
-        free(c->snap);
+        con_snap_free(c->snap);
         free(c);
         return NULL;
     }
@@ -322,7 +322,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
     if (c->ctx == NULL) {
         snprintf(err, errlen, "console: cannot listen on %s:%u (in use, or a bad address)", c->host,
                  c->port);
-        free(c->snap);
+        con_snap_free(c->snap);
         free(c);
         return NULL;
     }
@@ -335,7 +335,7 @@ struct con_server *con_server_start(struct sim *s, const struct con_config *cfg,
         lws_context_destroy(c->ctx);
         con_hist_free(c->hist);
         snprintf(err, errlen, "console: cannot start its thread");
-        free(c->snap);
+        con_snap_free(c->snap);
         free(c);
         return NULL;
     }
@@ -371,6 +371,6 @@ void con_server_stop(struct con_server *c)
     pthread_join(c->th, NULL);
     lws_context_destroy(c->ctx);
     con_hist_free(c->hist);
-    free(c->snap);
+    con_snap_free(c->snap);
     free(c);
 }

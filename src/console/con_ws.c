@@ -111,6 +111,17 @@ static void send_hello(struct con_ws *w)
     }
     char sc[64];
     snprintf(sc, sizeof(sc), "%s", s->core->cfg.sc->name);
+    /* The fleet: each member's name and spacecraft data, for the console's selection. */
+    struct strbuf fl;
+    sb_init(&fl);
+    for (int k = 0; k < sim_fleet_count(s); k++) {
+        const struct sim_core *c = sim_sc(s, k);
+        sb_add(&fl, k ? ",{\"name\":" : "{\"name\":", k ? 9 : 8);
+        con_json_str(&fl, c->cfg.sc_name);
+        sb_add(&fl, ",\"spacecraft\":", 14);
+        con_json_str(&fl, c->cfg.sc->name);
+        sb_add(&fl, "}", 1);
+    }
     sim_unlock(s);
     for (int i = 0; nu != NULL && i < n; i++) {
         sb_add(&b, i ? ",[" : "[", i ? 2 : 1);
@@ -122,24 +133,50 @@ static void send_hello(struct con_ws *w)
     free(nu);
     sb_add(&b, "],\"spacecraft\":", 15);
     con_json_str(&b, sc);
-    sb_add(&b, "}", 1);
+    sb_add(&b, ",\"fleet\":[", 10);
+    if (fl.len > 0)
+        sb_add(&b, fl.p, fl.len);
+    if (fl.oom)
+        b.oom = true;
+    sb_free(&fl);
+    sb_add(&b, "]}", 2);
     con_ws_push(w, &b, false);
 }
 
 /* Finds the pool ids and TM limits of the subscription (again after an init). Lock held. */
+int con_sc_name(const struct sim *s, const char *name, const char **entry)
+{
+    const char *colon = strchr(name, ':');
+    *entry = name;
+    if (colon == NULL)
+        return 0;
+    char sc[CL_SC_MAX];
+    size_t n = (size_t)(colon - name);
+    if (n == 0 || n >= sizeof(sc))
+        return -1;
+    memcpy(sc, name, n);
+    sc[n] = '\0';
+    *entry = colon + 1;
+    return sim_fleet_find(s, sc);
+}
+
 static void resolve(struct con_ws *w)
 {
     struct sim *s = w->srv->sim;
-    const struct tmdb *db = s->core->tms != NULL ? s->core->tms->tmdb : NULL;
     for (int i = 0; i < w->nsub; i++) {
-        w->sub_id[i] = pool_find(&s->core->pool, w->sub[i]);
+        const char *entry;
+        int k = con_sc_name(s, w->sub[i], &entry);
+        const struct sim_core *c = k >= 0 ? sim_sc(s, k) : NULL;
+        const struct tmdb *db = c != NULL && c->tms != NULL ? c->tms->tmdb : NULL;
+        w->sub_sc[i] = k;
+        w->sub_id[i] = c != NULL ? pool_find(&c->pool, entry) : -1;
         w->sub_tm[i] = -1;
         memset(&w->sub_lim[i], 0, sizeof(w->sub_lim[i]));
-        for (int k = 0; db != NULL && k < db->nparams && w->sub_tm[i] < 0; k++)
-            if (strcmp(db->p[k].source, w->sub[i]) == 0) {
-                w->sub_tm[i] = k;
-                w->sub_lim[i] = db->p[k].lim;
-                w->sub_param[i] = db->p[k];
+        for (int k2 = 0; db != NULL && k2 < db->nparams && w->sub_tm[i] < 0; k2++)
+            if (strcmp(db->p[k2].source, entry) == 0) {
+                w->sub_tm[i] = k2;
+                w->sub_lim[i] = db->p[k2].lim;
+                w->sub_param[i] = db->p[k2];
             }
     }
     w->sub_gen = s->generation;
@@ -162,12 +199,36 @@ void con_snap_refresh(struct con_server *srv, bool may_wait)
         sim_lock(s);
     }
     srv->snap_misses = 0;
-    const struct pool *p = &s->core->pool;
-    sn->count = p->count;
-    for (int i = 0; i < p->count; i++) {
-        const struct pool_entry *e = &p->e[i];
-        sn->e[i] =
-            (struct con_snap_entry){pool_reported(p, i), e->raw, e->valid, e->raw_valid, e->forced};
+    int nsc = sim_fleet_count(s);
+    if (nsc != sn->nsc) { /* init built a fleet of another size */
+        struct con_snap_sc *sc = calloc((size_t)nsc, sizeof(*sc));
+        if (sc != NULL) {
+            for (int k = 0; k < sn->nsc; k++)
+                free(sn->sc[k].e);
+            free(sn->sc);
+            sn->sc = sc;
+            sn->nsc = nsc;
+        }
+    }
+    for (int k = 0; k < sn->nsc; k++) {
+        struct con_snap_sc *d = &sn->sc[k];
+        const struct pool *p = &sim_sc(s, k)->pool;
+        d->count = 0;
+        if (k >= CON_SNAP_ALWAYS && now - d->wanted_ns > CON_SNAP_WANT_NS)
+            continue;
+        if (d->cap < p->count) {
+            struct con_snap_entry *e = realloc(d->e, (size_t)p->count * sizeof(*e));
+            if (e == NULL)
+                continue;
+            d->e = e;
+            d->cap = p->count;
+        }
+        d->count = p->count;
+        for (int i = 0; i < p->count; i++) {
+            const struct pool_entry *e = &p->e[i];
+            d->e[i] = (struct con_snap_entry){pool_reported(p, i), e->raw, e->valid, e->raw_valid,
+                                              e->forced};
+        }
     }
     sn->sim_s = (double)s->core->t_ns * 1e-9;
     sn->speed = s->speed;
@@ -177,6 +238,16 @@ void con_snap_refresh(struct con_server *srv, bool may_wait)
     snprintf(sn->state, sizeof(sn->state), "%s", sim_state_name(s->state));
     sim_unlock(s);
     sn->taken_ns = now;
+}
+
+void con_snap_free(struct con_snap *sn)
+{
+    if (sn == NULL)
+        return;
+    for (int k = 0; k < sn->nsc; k++)
+        free(sn->sc[k].e);
+    free(sn->sc);
+    free(sn);
 }
 
 static int lim_state(const struct tm_limits *l, double v)
@@ -199,6 +270,11 @@ static void send_live(struct con_ws *w)
     struct ev_entry *evs = malloc(64 * sizeof(*evs));
     if (evs == NULL)
         return;
+    /* The spacecraft this client reads stay in the snapshot (those beyond CON_SNAP_ALWAYS). */
+    int64_t now = con_now_ns();
+    for (int i = 0; i < w->nsub; i++)
+        if (w->sub_sc[i] >= CON_SNAP_ALWAYS && w->sub_sc[i] < srv->snap->nsc)
+            srv->snap->sc[w->sub_sc[i]].wanted_ns = now;
     con_snap_refresh(srv, true);
     const struct con_snap *sn = srv->snap;
     if (w->sub_gen != sn->gen) { /* a new core: names may have moved (rare) */
@@ -228,11 +304,12 @@ static void send_live(struct con_ws *w)
         if (i)
             sb_add(&b, ",", 1);
         pool_id id = w->sub_id[i];
-        if (id < 0 || id >= sn->count) {
+        int k = w->sub_sc[i];
+        if (k < 0 || k >= sn->nsc || id < 0 || id >= sn->sc[k].count) {
             sb_add(&b, "null", 4);
             continue;
         }
-        const struct con_snap_entry *v = &sn->e[id];
+        const struct con_snap_entry *v = &sn->sc[k].e[id];
         sb_add(&b, "[", 1);
         con_json_num(&b, v->eng);
         /* The raw count is the parameter's bits as the TM formatter would put this value into
@@ -279,8 +356,8 @@ static void do_sub(struct con_ws *w, char *args)
         w->sub_seq = strtol(args, &args, 10);
     for (char *save = NULL, *t = strtok_r(args, " ", &save); t != NULL && w->nsub < CON_MAX_SUB;
          t = strtok_r(NULL, " ", &save))
-        if (strlen(t) < POOL_NAME_MAX)
-            snprintf(w->sub[w->nsub++], POOL_NAME_MAX, "%s", t);
+        if (strlen(t) < CON_SUB_NAME_MAX)
+            snprintf(w->sub[w->nsub++], CON_SUB_NAME_MAX, "%s", t);
     const struct tm_limits *lim = w->sub_lim; /* filled by resolve() below */
     char(*mnem)[64] = calloc((size_t)w->nsub + 1, sizeof(*mnem));
     char(*unit)[POOL_UNIT_MAX] = calloc((size_t)w->nsub + 1, sizeof(*unit));
@@ -293,10 +370,11 @@ static void do_sub(struct con_ws *w, char *args)
     sim_lock(s);
     resolve(w);
     for (int i = 0; i < w->nsub; i++) {
-        if (w->sub_tm[i] >= 0)
-            snprintf(mnem[i], sizeof(mnem[i]), "%s", s->core->tms->tmdb->p[w->sub_tm[i]].name);
-        if (w->sub_id[i] >= 0)
-            memcpy(unit[i], s->core->pool.e[w->sub_id[i]].unit, POOL_UNIT_MAX);
+        const struct sim_core *c = w->sub_sc[i] >= 0 ? sim_sc(s, w->sub_sc[i]) : NULL;
+        if (c != NULL && w->sub_tm[i] >= 0)
+            snprintf(mnem[i], sizeof(mnem[i]), "%s", c->tms->tmdb->p[w->sub_tm[i]].name);
+        if (c != NULL && w->sub_id[i] >= 0)
+            memcpy(unit[i], c->pool.e[w->sub_id[i]].unit, POOL_UNIT_MAX);
     }
     sim_unlock(s);
     struct strbuf b;
@@ -358,6 +436,9 @@ static void do_check(struct con_ws *w, long id, const char *line)
         sb_add(&b, ",\"verb\":", 8);
         con_json_str(&b, cl_verb_word(cmd->verb));
         sb_printf(&b, ",\"instructor\":%s", v != NULL && v->instructor ? "true" : "false");
+        /* The spacecraft the line names itself (a NAME: prefix); "" = the connection's. */
+        sb_add(&b, ",\"sc\":", 6);
+        con_json_str(&b, cmd->sc);
     }
     sb_add(&b, "}", 1);
     free(cmd);
@@ -383,6 +464,11 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
             rc = -1;
         }
     }
+    /* A command that names no spacecraft goes to the connection's current one (`sc NAME`), as on
+     * the control port; the console also writes the spacecraft its views show into every line. */
+    if (rc == 0 && cmd->sc[0] == '\0' && cmd->verb != CL_WATCH && cmd->verb != CL_UNWATCH &&
+        (cmd->verb != CL_SC || cmd->nargs == 0))
+        memcpy(cmd->sc, w->sc, sizeof(cmd->sc));
     if (rc == 0) {
         con_log(w->srv, EV_INFO, w->user, "command: %.170s", line);
         switch (cmd->verb) {
@@ -402,15 +488,10 @@ static void do_cmd(struct con_ws *w, long id, const char *line)
                      cl_verb_word(cmd->verb));
             rc = -1;
             break;
-        case CL_SC:
-            if (cmd->nargs > 0) { /* the views show the first spacecraft: keep commands with them */
-                snprintf(err, sizeof(err),
-                         "sc: the console's views show the fleet's first spacecraft; address "
-                         "another one command by command ('NAME: command', NAME:ENTRY)");
-                rc = -1;
-            } else {
-                rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
-            }
+        case CL_SC: /* the console's spacecraft selection sends it (web/src/select.js) */
+            rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
+            if (rc == 0 && cmd->nargs > 0)
+                snprintf(w->sc, sizeof(w->sc), "%.31s", cmd->args[0]);
             break;
         default:
             rc = ctl_run(s, cmd, w->user, &o, err, sizeof(err));
@@ -493,11 +574,12 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     lws_get_peer_simple(wsi, w->peer, sizeof(w->peer));
     w->in = malloc(CON_IN_MAX + 1);
     w->sub = calloc(CON_MAX_SUB, sizeof(*w->sub));
+    w->sub_sc = calloc(CON_MAX_SUB, sizeof(*w->sub_sc));
     w->sub_id = calloc(CON_MAX_SUB, sizeof(*w->sub_id));
     w->sub_tm = calloc(CON_MAX_SUB, sizeof(*w->sub_tm));
     w->sub_lim = calloc(CON_MAX_SUB, sizeof(*w->sub_lim));
     w->sub_param = calloc(CON_MAX_SUB, sizeof(*w->sub_param));
-    if (w->in == NULL || w->sub == NULL || w->sub_id == NULL || w->sub_tm == NULL ||
+    if (w->in == NULL || w->sub == NULL || w->sub_sc == NULL || w->sub_id == NULL || w->sub_tm == NULL ||
         w->sub_lim == NULL || w->sub_param == NULL)
         return -1;
     /* The new window starts with the recent history of the log. */
@@ -527,6 +609,7 @@ static void ws_close(struct con_ws *w)
         sb_free(&w->q[(w->qhead + i) % CON_QUEUE]);
     free(w->in), free(w->sub), free(w->sub_id), free(w->sub_tm), free(w->sub_lim);
     free(w->sub_param);
+    free(w->sub_sc);
     w->in = NULL;
     w->srv = NULL;
 }
