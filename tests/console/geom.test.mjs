@@ -37,3 +37,23 @@ test("the osculating orbit through r and v is the Keplerian ellipse", () => {
   assert.ok(geo.every((r) => Math.abs(r - A_GEO) < 1e-6));
   assert.equal(osculatingOrbit([A_GEO, 0, 0], [0, 10, 0]), null, "an escape orbit has no ellipse");
 });
+
+test("the apsides of the osculating orbit: a (1 - e), a (1 + e), on opposite sides", async () => {
+  const { apsides } = await import("../../web/src/geom.js");
+  // The LEOP transfer orbit of data/scenarios/leop.yaml: 200 x 35786 km altitude, a = 24371.137 km.
+  const a = 24371.137, e = 0.730085, rp = a * (1 - e), vp = Math.sqrt((MU * (1 + e)) / rp);
+  const c = Math.cos(0.122), s = Math.sin(0.122); // 7 deg inclination
+  const o = apsides([rp, 0, 0], [0, vp * c, vp * s]);
+  // Closed forms; 1e-6 km allows the rounding of the energy and eccentricity vector in doubles.
+  assert.ok(Math.abs(o.a - a) < 1e-6 && Math.abs(o.ecc - e) < 1e-9, JSON.stringify(o));
+  assert.ok(Math.abs(o.rp - a * (1 - e)) < 1e-6 && Math.abs(o.ra - a * (1 + e)) < 1e-6);
+  // The scenario's altitudes, 200 and 35786 km, to the 0.012 km that e rounded to six decimals
+  // allows (a * 5e-7).
+  assert.ok(Math.abs(o.rp - 6378.137 - 200) < 0.013 && Math.abs(o.ra - 6378.137 - 35786) < 0.013);
+  assert.ok(Math.abs(o.peri[0] - rp) < 1e-6 && Math.abs(o.apo[0] + o.ra) < 1e-6 && Math.abs(o.apo[1]) < 1e-6);
+  // The same orbit seen from apogee gives the same apsides.
+  const va = Math.sqrt((MU * (1 - e)) / o.ra);
+  const o2 = apsides([-o.ra, 0, 0], [0, -va * c, -va * s]);
+  assert.ok(Math.abs(o2.rp - o.rp) < 1e-6 && Math.abs(o2.peri[0] - rp) < 1e-6);
+  assert.equal(apsides([A_GEO, 0, 0], [0, 10, 0]), null);
+});

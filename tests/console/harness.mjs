@@ -2,7 +2,7 @@
 // in a temporary directory), speaks its control port, and launches Debian's chromium headless
 // through playwright-core. Nothing here is downloaded: the browser is /usr/bin/chromium.
 import { spawn, execFileSync } from "node:child_process";
-import { mkdtempSync, readFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { createConnection } from "node:net";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -15,10 +15,10 @@ export function addUser(file, name, role, password) {
     { input: password + "\n" });
 }
 
-export async function startArtss(dir, users, consolePort = 0) {
+export async function startArtss(dir, users, consolePort = 0, extra = []) {
   const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
     "--console", "127.0.0.1:" + consolePort, "--users", users, "--log", join(dir, "artss.log"),
-    "--control-key", join(dir, "control.key")],
+    "--control-key", join(dir, "control.key"), ...extra],
   { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   const ports = await new Promise((resolve, reject) => {
@@ -110,4 +110,14 @@ export async function browse(page, keys, query = "") {
     const sc = window.__artssConsole.objs.sc;
     location.hash = "#/browse/" + ["root", ...k].map((x) => `artss:${sc}~${x}`).join("/") + q;
   }, [keys, query]);
+}
+
+// A copy of a scenario of data/scenarios in DIR with every fixed TTC port of its fleet members
+// replaced by port 0 (a free one), so the test never collides with another artss on this machine.
+export function scenarioCopy(dir, name) {
+  const data = process.env.ARTSS_DATA_DIR || resolve("data");
+  const text = readFileSync(join(data, "scenarios", name + ".yaml"), "utf8").replace(/127\.0\.0\.1:5\d{3}/g, "127.0.0.1:0");
+  const path = join(dir, name + ".yaml");
+  writeFileSync(path, text);
+  return path;
 }

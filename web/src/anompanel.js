@@ -33,7 +33,7 @@ export function anomalyPanel(ctx, body) {
     }
   };
   const refreshActive = async () => {
-    const r = await ctx.conn.cmd("status").catch(() => null);
+    const r = await ctx.cmd("status").catch(() => null);
     if (!r || !r.ok) return;
     active.innerHTML = "";
     for (const l of r.lines.filter((x) => x.startsWith("anomaly "))) {
@@ -48,7 +48,7 @@ export function anomalyPanel(ctx, body) {
     if (!active.children.length) active.innerHTML = "<tr><td>none</td></tr>";
   };
   const run = async (line) => {
-    const r = await ctx.conn.cmd(line).catch((e) => ({ ok: false, error: e.message }));
+    const r = await ctx.cmd(line).catch((e) => ({ ok: false, error: e.message }));
     desc.textContent = r.ok ? r.lines.join(" ") : r.error;
     refreshActive();
   };
@@ -57,13 +57,14 @@ export function anomalyPanel(ctx, body) {
     run(["anomaly inject", sel.value, ...ps].join(" "));
   };
   sel.onchange = form;
-  ctx.conn.cmd("anomaly list").then((r) => {
+  ctx.cmd("anomaly list").then((r) => {
     if (!r.ok) { desc.textContent = r.error; return; }
     list = r.lines.map(parse);
     sel.innerHTML = list.map((a) => `<option>${a.name}</option>`).join("");
     form();
   }).catch(() => {});
   refreshActive();
+  if (ctx.sc) body.insertAdjacentHTML("afterbegin", `<div class="tools">anomalies of <span class="sc-to">${ctx.sc}</span></div>`);
   let timer = null;
   return {
     names: () => [],

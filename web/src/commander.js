@@ -2,6 +2,11 @@
 // parser (a "check" request runs cl_parse), so the browser never carries a second grammar.
 // Above it, the simulator controls as buttons that follow the simulator's state (an instructor's:
 // hidden for operators), asking for confirmation before what cannot be undone.
+//
+// In a fleet every line goes to the spacecraft the views show (select.js), written into the line
+// ("C2: tc TC_NOOP") and named beside the input; "sc NAME" chooses another spacecraft for the
+// whole page, and a line that names a spacecraft other than the selected one is not sent.
+import { scLine } from "./select.js";
 const CONTROLS = [
   // [label, command line, enabled in these states, confirmation text or null]
   ["Init", "init", ["ready", "running", "paused"], "Initialise the simulation? The spacecraft state is rebuilt from the scenario and everything since the epoch is lost."],
@@ -17,9 +22,18 @@ export function commander(ctx, body) {
     <div class="cmd-line"><input data-testid="cmd-input" list="cmd-words" spellcheck="false"
       placeholder="command, e.g. status, get FDM.ROLL, tc TC_NOOP (Enter sends, Up/Down history)">
     <button data-testid="cmd-send">Send</button></div>
+    <div class="cmd-to" data-testid="cmd-to"></div>
     <div class="cmd-check" data-testid="cmd-check"></div>`;
   const out = body.querySelector(".cmd-out"), input = body.querySelector("input"),
-    check = body.querySelector(".cmd-check");
+    check = body.querySelector(".cmd-check"), to = body.querySelector(".cmd-to");
+  const showTo = () => {
+    to.innerHTML = ctx.sc ? `commands go to <span class="sc-to" data-testid="cmd-sc">${ctx.sc}</span> (the spacecraft every view shows; <code>sc NAME</code> or the bar chooses another)` : "";
+  };
+  showTo();
+  const offSelect = ctx.onSelect ? ctx.onSelect(showTo) : () => {};
+  // Why LINE (checked as C) may not go to the selected spacecraft, or null.
+  const otherSc = (c) => (ctx.sc && c.sc && c.sc !== ctx.sc
+    ? `this line addresses ${c.sc}, but the views show ${ctx.sc}: choose ${c.sc} first (sc ${c.sc})` : null);
   const history = JSON.parse(localStorage.getItem("artss.history") || "[]");
   let hpos = history.length, timer = null, seq = 0;
   const print = (cls, text) => {
@@ -36,10 +50,11 @@ export function commander(ctx, body) {
     try {
       const r = await ctx.conn.check(line);
       if (my !== seq) return;
-      check.className = "cmd-check " + (r.ok ? "ok" : "bad");
-      check.textContent = r.ok
-        ? (r.verb ? `syntax ok: ${r.verb}` + (r.instructor ? " (instructor command)" : "") : "comment")
-        : r.error;
+      const other = r.ok ? otherSc(r) : null;
+      check.className = "cmd-check " + (r.ok && !other ? "ok" : "bad");
+      check.textContent = other || (r.ok
+        ? (r.verb ? `syntax ok: ${r.verb}` + (r.instructor ? " (instructor command)" : "") + (ctx.sc ? ` to ${ctx.sc}` : "") : "comment")
+        : r.error);
     } catch (e) { check.textContent = e.message; }
   };
   const send = async () => {
@@ -55,7 +70,15 @@ export function commander(ctx, body) {
     try {
       const c = await ctx.conn.check(line);
       if (!c.ok) { print("err", "not sent: " + c.error); return; }
-      const r = await ctx.conn.cmd(line);
+      const pick = ctx.sc ? scLine(line) : null;
+      if (pick) { // the page's selection: every view follows
+        await ctx.select(pick);
+        print("", `sc ${pick}: every view shows ${pick}, and commands go to it`);
+        return;
+      }
+      if (otherSc(c)) { print("err", "not sent: " + otherSc(c)); return; }
+      // A line that already names the selected spacecraft goes as it is.
+      const r = await (c.sc ? ctx.conn.cmd(line) : ctx.cmd(line));
       if (r.ok) print("", r.lines.length ? r.lines.join("\n") : "ok");
       else print("err", "error: " + r.error);
     } catch (e) { print("err", e.message); }
@@ -105,6 +128,6 @@ export function commander(ctx, body) {
       const sv = live.speed === 0 ? "max" : String(live.speed);
       if (bar.speed && document.activeElement !== bar.speed && SPEEDS.includes(sv)) bar.speed.value = sv;
     },
-    destroy() {},
+    destroy() { offSelect(); },
   };
 }

@@ -5,6 +5,11 @@
 // and is read against that subscription's names, kept until a newer one has been answered. An
 // update already on its way when the list changes is therefore never read against the new
 // names (the defect of the first console, where one update in fifty showed a wrong value).
+//
+// In a fleet every name goes to the server with its spacecraft ("C2:FDM.ROLL"): a name without
+// one is the selected spacecraft's (prefix), so the views ask for FDM.ROLL and read the
+// spacecraft the console shows; a new selection is a new subscription, and values are kept
+// under their qualified names, so none is ever read as another spacecraft's.
 const BACKOFF_MS = [500, 1000, 2000, 4000, 8000, 15000];
 
 export class Conn {
@@ -14,7 +19,9 @@ export class Conn {
     this.pending = new Map();
     this.nextId = 1;
     this.ws = null;
-    this.names = [];          // the newest subscription
+    this.names = [];          // the newest subscription, qualified
+    this.asked = [];          // the names the displays asked for, as they gave them
+    this.prefix = "";         // "C2:" in a fleet: the selected spacecraft of names without one
     this.subSeq = 0;
     // id -> names, for updates of subscriptions not yet superseded; 0 is the empty list a new
     // connection has until its first "sub" arrives.
@@ -96,12 +103,21 @@ export class Conn {
     this.subs.set(this.subSeq, this.names);
     this.send(`sub ${this.subSeq} ${this.names.join(" ")}`);
   }
+  // NAME as the server reads it: with the selected spacecraft unless it names one itself.
+  q(name) { return this.prefix && !name.includes(":") ? this.prefix + name : name; }
+  setPrefix(prefix) {
+    if (prefix === this.prefix) return;
+    this.prefix = prefix;
+    this.subscribe(this.asked);
+  }
   subscribe(names) {
-    const uniq = [...new Set(names)].filter((n) => /^[A-Z][A-Z0-9_.]*$/.test(n)).slice(0, 256);
+    this.asked = names;
+    const uniq = [...new Set(names.map((n) => this.q(n)))]
+      .filter((n) => /^([A-Za-z0-9_-]+:)?[A-Z][A-Z0-9_.]*$/.test(n)).slice(0, 256);
     if (uniq.join(" ") === this.names.join(" ")) return;
     this.names = uniq;
     this.sendSub();
   }
-  value(name) { return this.values.get(name); }
-  num(name) { const v = this.values.get(name); return v ? v.eng : NaN; }
+  value(name) { return this.values.get(this.q(name)); }
+  num(name) { const v = this.values.get(this.q(name)); return v ? v.eng : NaN; }
 }

@@ -7,6 +7,8 @@ import { SimClock, Watch, telemetryProvider } from "./omct/telemetry.js";
 import { PUB_NS, loadStores, publishedProvider, userProvider } from "./omct/persist.js";
 import { faultSystem } from "./omct/faults.js";
 import { installViews } from "./omct/views.js";
+import { initialSc, installSelection } from "./select.js";
+import { installPhase } from "./leop.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -28,8 +30,8 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   ctx.watch = new Watch(conn);
   const opened = new Promise((r) => conn.on("open", r));
   const firstLive = new Promise((r) => conn.on("live", r));
+  const hello = new Promise((r) => conn.on("hello", r));
   conn.on("hello", (m) => {
-    $("st-sc").textContent = "spacecraft " + m.spacecraft;
     let cw = $("cmd-words");
     if (!cw) { cw = document.createElement("datalist"); cw.id = "cmd-words"; document.body.append(cw); }
     cw.innerHTML = "";
@@ -72,10 +74,14 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   };
   conn.open();
   await opened;
-  const [dict, recs, stores] = await Promise.all([conn.request("dict"), conn.request("recs"), loadStores(conn), firstLive,
+  // In a fleet the page shows one spacecraft (select.js): its dictionary builds the tree.
+  const { fleet } = await hello;
+  const sc = initialSc(fleet);
+  const [dict, recs, stores] = await Promise.all([conn.request("dict", sc || ""), conn.request("recs"), loadStores(conn), firstLive,
     loadScript("openmct/openmct.js")]);
   const objs = new ArtssObjects(dict, recs.recs);
   ctx.objs = objs;
+  installSelection(ctx, fleet, sc);
   window.__artssConsole = ctx; // for the browser tests
   const openmct = window.openmct;
   window.__artssOpenmct = openmct;
@@ -121,8 +127,16 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
       { label: "Cancel", callback: () => { d.dismiss(); resolve(false); } }] });
   });
   ctx.note = (text) => openmct.notifications.info(text);
-  faultSystem(openmct, ctx);
+  ctx.faults = faultSystem(openmct, ctx);
   installViews(openmct, ctx);
+  installPhase(ctx);
+  // Builds every display on screen again (a new spacecraft selection): Open MCT shows the tree's
+  // root for a moment and then the same object, whose views subscribe and ask history anew.
+  ctx.remount = () => {
+    const h = location.hash;
+    location.hash = "#/browse/" + `${NS}:${objs.root.key}`;
+    setTimeout(() => { location.hash = h; }, 60);
+  };
   if (who.role === "instructor") {
     $("publish").hidden = false;
     $("publish").onclick = async () => {

@@ -19,3 +19,18 @@ export function centralAngleDeg(lat1, lon1, lat2, lon2) {
 
 // Longitude drift in degrees per day: the difference of the mean motion from the Earth's rate.
 export function driftDegPerDay(smaKm) { return (Math.sqrt(MU / smaKm ** 3) - WE) * 86400 / D2R; }
+
+// The apsides of the osculating orbit through r (km) and v (km/s): semi-major axis, eccentricity,
+// perigee and apogee radii (a (1 - e), a (1 + e)) and their points (along the eccentricity
+// vector e = (v x h) / mu - r / |r|). null for an orbit that does not close.
+export function apsides(r, v) {
+  const cross = (p, q) => [p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]];
+  const norm = (p) => Math.hypot(p[0], p[1], p[2]);
+  const rn = norm(r), en = (v[0] ** 2 + v[1] ** 2 + v[2] ** 2) / 2 - MU / rn;
+  if (!(en < 0)) return null;
+  const a = -MU / (2 * en), h = cross(r, v), vh = cross(v, h);
+  const e = [0, 1, 2].map((i) => vh[i] / MU - r[i] / rn), ecc = norm(e);
+  const u = ecc > 1e-9 ? e.map((x) => x / ecc) : r.map((x) => x / rn);
+  const rp = a * (1 - ecc), ra = a * (1 + ecc);
+  return { a, ecc, rp, ra, peri: u.map((x) => x * rp), apo: u.map((x) => -x * ra) };
+}

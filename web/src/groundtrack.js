@@ -3,11 +3,14 @@
 // sub-satellite trajectory and the current position, and each ground station with its
 // visibility circle: the sub-satellite points from which the station sees the satellite above
 // its minimum elevation, for the satellite's current orbit radius. No map tiles are fetched.
+// In a fleet: the selected spacecraft's track and circles as above, in the selection's colour,
+// and every other spacecraft's sub-satellite point with its name.
 import { feature } from "topojson-client";
 import land110 from "world-atlas/land-110m.json";
 import { subsolar } from "./astro.js";
 import ground from "./ground.json";
 import { centralAngleDeg, visibilityAngleDeg } from "./geom.js";
+import { FLEET_LIVE_MAX } from "./fleet.js";
 
 const land = feature(land110, land110.objects.land);
 const NAMES = ["FDM.LON", "FDM.LAT", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
@@ -33,6 +36,7 @@ export function groundTrack(ctx, el) {
   el.append(cv);
   const track = [];
   let last = null;
+  const others = (ctx.fleet || []).slice(0, FLEET_LIVE_MAX).map((f) => f.name).filter((n) => n !== ctx.sc);
   const resize = () => {
     // The whole map in the view: 2:1, as large as the view's width and height allow.
     const w = Math.max(200, Math.min(el.clientWidth - 4, 2 * (el.clientHeight - 4)));
@@ -103,17 +107,34 @@ export function groundTrack(ctx, el) {
       else if (i) g.lineTo(X(lo), Y(la)); else g.moveTo(X(lo), Y(la));
     });
     g.stroke();
+    // The rest of the fleet: a point and a name each (co-located ones stacked by their names).
+    let shown = 0;
+    const near = new Map();
+    g.font = "11px sans-serif";
+    for (const name of others) {
+      const lo = ctx.conn.num(`${name}:FDM.LON`), la = ctx.conn.num(`${name}:FDM.LAT`);
+      if (!isFinite(lo) || !isFinite(la)) continue;
+      shown++;
+      const cell = `${Math.round(X(lo) / 40)},${Math.round(Y(la) / 12)}`, k = near.get(cell) || 0;
+      near.set(cell, k + 1);
+      g.fillStyle = "#ddd"; g.beginPath(); g.arc(X(lo), Y(la), 3.5, 0, 7); g.fill();
+      g.fillText(name, X(lo) + 6, Y(la) + 14 + 12 * k);
+    }
     if (track.length) {
-      const [lo, la] = track[track.length - 1];
-      g.fillStyle = "#fff"; g.beginPath(); g.arc(X(lo), Y(la), 5, 0, 7); g.fill();
-      g.fillStyle = "#fff"; g.font = "12px sans-serif";
-      g.fillText(`lon ${lo.toFixed(2)}  lat ${la.toFixed(2)}`, 8, cv.height - 8);
+      const [lo, la] = track[track.length - 1], col = ctx.sc ? "#e0a030" : "#fff";
+      g.fillStyle = col; g.beginPath(); g.arc(X(lo), Y(la), ctx.sc ? 6 : 5, 0, 7); g.fill();
+      g.font = "12px sans-serif";
+      if (ctx.sc) { g.font = "bold 12px sans-serif"; g.fillText(ctx.sc, X(lo) + 7, Y(la) - 6); g.font = "12px sans-serif"; }
+      g.fillStyle = "#fff";
+      g.fillText(`${ctx.sc ? ctx.sc + ": " : ""}lon ${lo.toFixed(2)}  lat ${la.toFixed(2)}`, 8, cv.height - 8);
+      shown++;
     }
     cv.dataset.points = String(track.length);
+    cv.dataset.spacecraft = String(shown);
   };
   resize();
   return {
-    names: () => NAMES,
+    names: () => [...NAMES, ...others.flatMap((m) => [`${m}:FDM.LON`, `${m}:FDM.LAT`])],
     update() {
       const n = (k) => ctx.conn.num(k);
       const lon = n("FDM.LON"), lat = n("FDM.LAT");

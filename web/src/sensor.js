@@ -4,6 +4,7 @@
 // the Earth's disk where the attitude puts it, and roll, pitch and yaw.
 import fov from "./sensor_fov.json";
 import { qrot, qconj, moonDir, julianDate } from "./astro.js";
+import { phaseNames, sensorTransfer } from "./leop.js";
 
 const d2r = Math.PI / 180, RE = 6378.137;
 const NAMES = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z",
@@ -15,10 +16,10 @@ export function sensorView(ctx, body, st) {
   st.mode ||= "auto";
   body.innerHTML = `<div class="tools">mode <select data-testid="sensor-mode"><option value="auto">automatic</option>
     <option value="transfer">transfer orbit</option><option value="station">on station</option></select>
-    <span class="which"></span></div><canvas data-testid="sensor-canvas"></canvas>`;
+    <span class="which" data-testid="sensor-which"></span></div><canvas data-testid="sensor-canvas"></canvas>`;
   const cv = body.querySelector("canvas"), sel = body.querySelector("select"), which = body.querySelector(".which");
   sel.value = st.mode;
-  sel.onchange = () => { st.mode = sel.value; ctx.saveLayout(); };
+  sel.onchange = () => { st.mode = sel.value; ctx.saveLayout?.(); };
   let utc = "";
   const resize = () => { cv.width = Math.max(300, body.clientWidth - 12); cv.height = Math.max(200, body.clientHeight - 40); };
   resize();
@@ -78,7 +79,7 @@ export function sensorView(ctx, body, st) {
     g.fillText(`earth sensor field of view (${half} deg half-angle) along +Z`, 8, H - 8);
   };
   return {
-    names: () => NAMES,
+    names: () => [...NAMES, ...phaseNames(ctx)],
     update(live) {
       utc = live.utc;
       const n = (x) => ctx.conn.num(x);
@@ -95,8 +96,15 @@ export function sensorView(ctx, body, st) {
         const m = moonDir(jd).map((x) => x * 384400 - 0), rel = [m[0] - r[0], m[1] - r[1], m[2] - r[2]];
         s.moon = qrot(qconj(q), norm(rel));
       }
-      const transfer = st.mode === "transfer" || (st.mode === "auto" && (n("FDM.ECC") > 0.05 || n("FDM.SMA") < 40000));
-      which.textContent = transfer ? "transfer orbit: sun and horizon sensors" : "on station: earth sensor";
+      // Automatic: from the ACE's transfer-orbit telemetry (the rules of leop.json: a transfer-
+      // orbit control mode, the transfer or burn-out mass set, stowed arrays); a spacecraft
+      // without it is judged by its orbit.
+      const leop = sensorTransfer(ctx);
+      const auto = leop ?? (n("FDM.ECC") > 0.05 || n("FDM.SMA") < 40000);
+      const transfer = st.mode === "transfer" || (st.mode === "auto" && auto);
+      which.textContent = (ctx.sc ? ctx.sc + ": " : "") + (transfer ? "transfer orbit: sun and horizon sensors" : "on station: earth sensor") +
+        (st.mode === "auto" ? (leop === null ? " (automatic, from the orbit)" : " (automatic, from the ACE transfer-orbit telemetry)") : " (forced)");
+      which.dataset.mode = transfer ? "transfer" : "station";
       const g = cv.getContext("2d");
       g.fillStyle = "#05080c"; g.fillRect(0, 0, cv.width, cv.height);
       (transfer ? sky : station)(g, s);

@@ -9,7 +9,7 @@ export function tcStack(ctx, body) {
   body.innerHTML = `<div class="tools"><select data-testid="tc-select">${tcs.map((c) =>
     `<option value="${c.name}">${c.name}${c.critical ? " (critical)" : ""}</option>`).join("")}</select>
     <span class="tc-arg" data-testid="tc-arg"></span><button data-testid="tc-add">Add to stack</button>
-    <button data-testid="tc-send-all">Send stack</button></div>
+    <button data-testid="tc-send-all">Send stack</button>${ctx.sc ? ` to <span class="sc-to" data-testid="tc-sc">${ctx.sc}</span>` : ""}</div>
     <div class="tc-desc" data-testid="tc-desc"></div>
     <table class="tm tc-stack" data-testid="tc-stack"><thead><tr><th>#</th><th>command</th><th>data</th>
     <th>status</th><th></th></tr></thead><tbody></tbody></table>`;
@@ -70,7 +70,7 @@ export function tcStack(ctx, body) {
   };
   const set = (e, state, status) => { e.state = state; e.status = status; show(e); };
   const tc = async (line) => {
-    const r = await ctx.conn.cmd(line);
+    const r = await ctx.cmd(line); // to the selected spacecraft (select.js)
     if (!r.ok) throw new Error(r.error);
     return r.lines.join(" ");
   };

@@ -2,13 +2,35 @@
 // antennas) with its body axes, turned by the simulated GCRS->body quaternion inside fixed GCRS
 // axes. Orbit: the Earth lit from the Sun's direction, the orbit traced so far, the satellite and
 // the Sun line. Scene axes are GCRS, with three.js's "up" set to +Z.
+//
+// In a fleet the orbit view shows every spacecraft (up to FLEET_LIVE_MAX), each labelled, the
+// selected one larger and in the selection's colour with its trail and osculating orbit. In an
+// eccentric (transfer) orbit it marks perigee and apogee with their altitudes and every apogee
+// pass (AKM.APOGEE_COUNT, else the true anomaly crossing 180 deg). The attitude view shows a
+// spinning spacecraft's angular momentum (fixed in inertial space when no torque acts), its spin
+// axis (the body rate) and the path of the body pitch axis around the momentum (the nutation
+// cone), and turns the body between updates with its measured rate.
 import * as THREE from "three";
+import { apsides } from "./geom.js";
+import { FLEET_LIVE_MAX } from "./fleet.js";
 
 const RE = 6378.137;
 const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "FDM.YAW",
   "FDM.NADIR_B_X", "FDM.NADIR_B_Y", "FDM.NADIR_B_Z", "FDM.SUN_B_X", "FDM.SUN_B_Y", "FDM.SUN_B_Z"];
 const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z",
-  "FDM.V_ECI_X", "FDM.V_ECI_Y", "FDM.V_ECI_Z"];
+  "FDM.V_ECI_X", "FDM.V_ECI_Y", "FDM.V_ECI_Z", "FDM.TA", "AKM.APOGEE_COUNT", "AKM.APOGEE_AUTH"];
+const SPIN = ["FDM.W_B_X", "FDM.W_B_Y", "FDM.W_B_Z", "FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z", "FDM.SPIN_RATE", "FDM.NUTATION"];
+const SEL_COLOUR = 0xe0a030;
+
+// A text label as a sprite (size in scene units); the anchor shifted by dy label heights.
+function label(text, colour, height, dy = 0) {
+  const c = document.createElement("canvas"); c.width = 256; c.height = 48;
+  const x = c.getContext("2d"); x.fillStyle = colour; x.font = "bold 30px sans-serif"; x.fillText(text, 4, 36);
+  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false }));
+  s.scale.set(height * 256 / 48, height, 1);
+  s.center.set(-0.05, -0.4 - dy);
+  return s;
+}
 const MU = 398600.4418; // km^3/s^2, EGM96
 
 // The osculating orbit through position r (km) and velocity v (km/s): N points of the
@@ -90,7 +112,8 @@ function setup(body, testid, camPos) {
 
 export function attitude3d(ctx, body) {
   const v = setup(body, "att-canvas", [6, -8, 4]);
-  if (!v) return { names: () => ATT, update() {}, destroy() {} };
+  const names = () => [...ATT, ...SPIN.filter((n) => ctx.objs.point(n))];
+  if (!v) return { names, update() {}, destroy() {} };
   const { renderer, scene, cam } = v;
   scene.add(new THREE.AmbientLight(0xffffff, 0.6));
   const sunl = new THREE.DirectionalLight(0xffffff, 1.2); sunl.position.set(5, -3, 8); scene.add(sunl);
@@ -114,32 +137,75 @@ export function attitude3d(ctx, body) {
   const sunDir = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 4.2, 0xffd700, 0.4, 0.2);
   sat.add(nadir, sunDir);
   scene.add(sat);
+  // Spin: the angular momentum (magenta, inertial), the spin axis (orange, the body rate, turned
+  // with the body) and the last positions of the body pitch axis' tip (the nutation cone).
+  const hArrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 5.2, 0xff40ff, 0.45, 0.22);
+  const wArrow = new THREE.ArrowHelper(new THREE.Vector3(0, 1, 0), new THREE.Vector3(), 4.6, 0xff9a30, 0.4, 0.2);
+  hArrow.visible = wArrow.visible = false;
+  scene.add(hArrow, wArrow);
+  const CONE = 400, conePos = new Float32Array(CONE * 3);
+  const coneGeo = new THREE.BufferGeometry(); coneGeo.setAttribute("position", new THREE.BufferAttribute(conePos, 3)); coneGeo.setDrawRange(0, 0);
+  scene.add(new THREE.Line(coneGeo, new THREE.LineBasicMaterial({ color: 0x40ff40, transparent: true, opacity: 0.6 })));
+  let nCone = 0, spin = null, raf = 0;
+  const canvasEl = renderer.domElement;
   const info = document.createElement("div");
   info.style.cssText = "position:absolute;left:8px;top:6px;font:12px ui-monospace,monospace;color:#dde;pointer-events:none";
   v.host.append(info);
   const draw = () => renderer.render(scene, cam);
   draw();
+  // Between updates the body turns with its measured rate (q' = q (x) exp(w dt / 2), w in body
+  // axes), in simulation time at the simulator's speed, so a 50 rpm spin is seen spinning.
+  const animate = () => {
+    raf = 0;
+    if (!spin) return;
+    const dt = Math.min(1, (performance.now() - spin.wall) / 1000) * spin.rate;
+    sat.quaternion.copy(spin.q).multiply(new THREE.Quaternion().setFromAxisAngle(spin.axis, spin.w * dt));
+    draw();
+    raf = requestAnimationFrame(animate);
+  };
   return {
-    names: () => ATT,
-    update() {
+    names,
+    update(live) {
       const q = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3"].map((n) => ctx.conn.num(n));
       if (q.every(isFinite)) sat.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
+      const w = ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.W_B_${a}`)), hb = ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.H_B_${a}`));
+      const wn = Math.hypot(...w), spinning = w.every(isFinite) && wn > 6; // above 1 rpm (6 deg/s)
+      hArrow.visible = wArrow.visible = spinning;
+      canvasEl.dataset.spinning = spinning ? "1" : "0";
+      if (spinning && hb.every(isFinite) && q.every(isFinite)) {
+        const H = new THREE.Vector3(...hb).normalize().applyQuaternion(sat.quaternion);
+        hArrow.setDirection(H);
+        wArrow.setDirection(new THREE.Vector3(...w).normalize().applyQuaternion(sat.quaternion));
+        const tip = new THREE.Vector3(0, 3, 0).applyQuaternion(sat.quaternion);
+        if (nCone === CONE) { conePos.copyWithin(0, 3); nCone--; }
+        conePos.set([tip.x, tip.y, tip.z], nCone * 3); nCone++;
+        coneGeo.setDrawRange(0, nCone); coneGeo.attributes.position.needsUpdate = true;
+        // Simulation seconds per wall second: the speed asked (at "max" the rate is unknown,
+        // and the body is drawn as sampled).
+        const rate = live && live.state === "running" && live.speed > 0 ? live.speed : 0;
+        spin = rate > 0 ? { q: sat.quaternion.clone(), axis: new THREE.Vector3(...w).normalize(), w: (wn * Math.PI) / 180, rate, wall: performance.now() } : null;
+        if (spin && !raf) raf = requestAnimationFrame(animate);
+      } else { spin = null; nCone = 0; coneGeo.setDrawRange(0, 0); }
+      canvasEl.dataset.cone = String(nCone);
       const vec = (p) => ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.${p}_B_${a}`));
       const nb = vec("NADIR"), sb = vec("SUN");
       if (nb.every(isFinite) && Math.hypot(...nb) > 0) nadir.setDirection(new THREE.Vector3(...nb).normalize());
       if (sb.every(isFinite) && Math.hypot(...sb) > 0) sunDir.setDirection(new THREE.Vector3(...sb).normalize());
       const f = (n) => ctx.conn.num(n).toFixed(3);
-      info.textContent = `q ${q.map((x) => x.toFixed(4)).join(" ")}\nroll ${f("FDM.ROLL")} pitch ${f("FDM.PITCH")} yaw ${f("FDM.YAW")} deg\nnadir (cyan) and Sun (yellow) in body axes`;
+      const spinText = spinning ? `\nspin ${ctx.conn.num("FDM.SPIN_RATE").toFixed(2)} rpm, nutation ${ctx.conn.num("FDM.NUTATION").toFixed(3)} deg\nmomentum (magenta), spin axis (orange), pitch-axis path (green)` : "";
+      info.textContent = (ctx.sc ? ctx.sc + "  " : "") + `q ${q.map((x) => x.toFixed(4)).join(" ")}\nroll ${f("FDM.ROLL")} pitch ${f("FDM.PITCH")} yaw ${f("FDM.YAW")} deg\nnadir (cyan) and Sun (yellow) in body axes` + spinText;
       info.style.whiteSpace = "pre";
       draw();
     },
-    destroy() { renderer.dispose(); },
+    destroy() { spin = null; if (raf) cancelAnimationFrame(raf); renderer.dispose(); },
   };
 }
 
 export function orbit3d(ctx, body) {
   const v = setup(body, "orbit-canvas", [45000, -70000, 35000]);
-  if (!v) return { names: () => ORB, update() {}, destroy() {} };
+  const others = (ctx.fleet || []).slice(0, FLEET_LIVE_MAX).map((f) => f.name).filter((n) => n !== ctx.sc);
+  const names = () => [...ORB, ...others.flatMap((m) => ["X", "Y", "Z"].map((a) => `${m}:FDM.R_ECI_${a}`))];
+  if (!v) return { names, update() {}, destroy() {} };
   const { renderer, scene, cam } = v;
   scene.add(new THREE.AmbientLight(0xffffff, 0.08));
   const sunl = new THREE.DirectionalLight(0xffffff, 1.6); scene.add(sunl);
@@ -151,21 +217,61 @@ export function orbit3d(ctx, body) {
   const N = 5000, pos = new Float32Array(N * 3);
   const trailGeo = new THREE.BufferGeometry(); trailGeo.setAttribute("position", new THREE.BufferAttribute(pos, 3)); trailGeo.setDrawRange(0, 0);
   scene.add(new THREE.Line(trailGeo, new THREE.LineBasicMaterial({ color: 0xff5050 })));
-  const sat = new THREE.Mesh(new THREE.SphereGeometry(900, 16, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+  const fleet = ctx.sc != null;
+  const sat = new THREE.Mesh(new THREE.SphereGeometry(fleet ? 1300 : 900, 16, 8), new THREE.MeshBasicMaterial({ color: fleet ? SEL_COLOUR : 0xffffff }));
   scene.add(sat);
+  // The other spacecraft of the fleet: a smaller white sphere and a label each. Labels are
+  // stacked (co-located spacecraft are a few km apart, one point at this scale).
+  const satLabel = fleet ? label(ctx.sc + " (selected)", "#e0a030", 2600) : null;
+  if (satLabel) sat.add(satLabel);
+  const mates = others.map((name, i) => {
+    const m = new THREE.Mesh(new THREE.SphereGeometry(700, 12, 6), new THREE.MeshBasicMaterial({ color: 0xdddddd }));
+    m.add(label(name, "#dddddd", 2000, i + 1.3));
+    m.visible = false;
+    scene.add(m);
+    return { name, m };
+  });
+  // Transfer orbit: perigee and apogee marks with their altitudes, and each apogee pass.
+  const apoMark = new THREE.Mesh(new THREE.SphereGeometry(500, 10, 6), new THREE.MeshBasicMaterial({ color: 0xff9a30 }));
+  const periMark = new THREE.Mesh(new THREE.SphereGeometry(400, 10, 6), new THREE.MeshBasicMaterial({ color: 0x7fc8ff }));
+  apoMark.visible = periMark.visible = false;
+  scene.add(apoMark, periMark);
+  let apoLabel = null, periLabel = null, lastApsides = null, lastCount = null, lastTa = null;
+  const passes = [];
+  const info = document.createElement("div");
+  info.style.cssText = "position:absolute;left:8px;top:6px;font:12px ui-monospace,monospace;color:#dde;pointer-events:none;white-space:pre";
+  v.host.append(info);
+  const canvasEl = renderer.domElement;
+  const markPass = (n) => {
+    if (!lastApsides) return;
+    const m = new THREE.Mesh(new THREE.SphereGeometry(650, 10, 6), new THREE.MeshBasicMaterial({ color: 0xff5030 }));
+    m.position.set(...lastApsides.apo);
+    m.add(label("A" + n, "#ff8060", 2200, passes.length % 3));
+    scene.add(m);
+    passes.push(n);
+    canvasEl.dataset.apogeePasses = String(passes.length);
+  };
   const sunArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), RE * 4, 0xffd700, RE * 0.5, RE * 0.25);
   scene.add(sunArrow);
   // The whole orbit at once (dim): the osculating ellipse, redrawn every 20 updates.
-  const ellGeo = new THREE.BufferGeometry();
-  scene.add(new THREE.Line(ellGeo, new THREE.LineBasicMaterial({ color: 0x7fc8ff, transparent: true, opacity: 0.45 })));
+  const ellGeo = new THREE.BufferGeometry(), ellMat = new THREE.LineBasicMaterial({ color: 0x7fc8ff, transparent: true, opacity: 0.45 });
+  scene.add(new THREE.Line(ellGeo, ellMat));
   let sinceEllipse = 1e9;
   let n = 0, lastR = null, framed = 0;
   const draw = () => renderer.render(scene, cam);
   draw();
   return {
-    names: () => ORB,
+    names,
     update() {
       const r = ORB.slice(0, 3).map((k) => ctx.conn.num(k)), s = ORB.slice(3, 6).map((k) => ctx.conn.num(k));
+      let shown = r.every(isFinite) ? 1 : 0;
+      for (const { name, m } of mates) {
+        const p = ["X", "Y", "Z"].map((a) => ctx.conn.num(`${name}:FDM.R_ECI_${a}`));
+        m.visible = p.every(isFinite);
+        if (m.visible) { m.position.set(...p); shown++; }
+      }
+      canvasEl.dataset.spacecraft = String(shown);
+      canvasEl.dataset.names = [ctx.sc || "", ...mates.filter((x) => x.m.visible).map((x) => x.name)].join(" ").trim();
       if (r.every(isFinite)) {
         // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
         // the radius changes by a tenth (a transfer orbit), not on every update (user's zoom).
@@ -182,7 +288,36 @@ export function orbit3d(ctx, body) {
       if (r.every(isFinite) && vel.every(isFinite) && ++sinceEllipse > 20) {
         const pts = osculatingOrbit(r, vel);
         if (pts) { ellGeo.setFromPoints(pts); sinceEllipse = 0; }
+        const ap = apsides(r, vel);
+        lastApsides = ap;
+        const transfer = ap && ap.ecc > 0.05;
+        apoMark.visible = periMark.visible = !!transfer;
+        ellMat.opacity = transfer ? 0.9 : 0.45;
+        canvasEl.dataset.transfer = transfer ? "1" : "0";
+        if (transfer) {
+          apoMark.position.set(...ap.apo); periMark.position.set(...ap.peri);
+          if (apoLabel) apoMark.remove(apoLabel);
+          if (periLabel) periMark.remove(periLabel);
+          apoLabel = label(`apogee ${Math.round(ap.ra - RE)} km`, "#ff9a30", 2200);
+          periLabel = label(`perigee ${Math.round(ap.rp - RE)} km`, "#7fc8ff", 2200);
+          apoMark.add(apoLabel); periMark.add(periLabel);
+        }
       }
+      // Apogee passes: the AKM's counter where the spacecraft has one, else the true anomaly
+      // crossing 180 deg between two updates.
+      const count = ctx.conn.num("AKM.APOGEE_COUNT"), ta = ctx.conn.num("FDM.TA");
+      if (isFinite(count)) {
+        if (lastCount !== null && count > lastCount) markPass(count);
+        lastCount = count;
+      } else if (isFinite(ta)) {
+        if (lastTa !== null && lastTa < 180 && ta >= 180 && ta - lastTa < 180) markPass(passes.length + 1);
+        lastTa = ta;
+      }
+      if (lastApsides && lastApsides.ecc > 0.05) {
+        const auth = ctx.conn.num("AKM.APOGEE_AUTH");
+        info.textContent = `${ctx.sc ? ctx.sc + ": " : ""}transfer orbit ${Math.round(lastApsides.rp - RE)} x ${Math.round(lastApsides.ra - RE)} km, e ${lastApsides.ecc.toFixed(4)}` +
+          `\napogee passes ${isFinite(count) ? count : passes.length}` + (isFinite(auth) && auth > 0 ? `, AKM allowed from pass ${auth}` : "");
+      } else info.textContent = ctx.sc ? `${ctx.sc} (orange) and ${mates.length} more of the fleet` : "";
       if (s.every(isFinite)) { const d = new THREE.Vector3(...s).normalize(); sunArrow.setDirection(d); sunl.position.copy(d.multiplyScalar(1e5)); }
       draw();
     },

@@ -44,8 +44,13 @@ export function makeDesks(objs, k) {
   const ins = layout(objs, k("desk", "instructor"), "Instructor desk", dl, [
     [view("commander"), 0, 0, 55, 40], [view("events"), 55, 0, 55, 40], [view("anomalies"), 110, 0, 48, 40],
     [view("log"), 0, 40, 78, 40], [FAULTS, 78, 40, 80, 40]]);
+  // A fleet (docs/fleet.md): the overview to choose a spacecraft from, the whole fleet in orbit
+  // and on the map, and the commander for the selected one.
+  const fleet = layout(objs, k("desk", "fleet"), "Fleet desk", dl, [
+    [view("fleet"), 0, 0, 80, 40], [view("orbit"), 80, 0, 78, 40],
+    [view("groundtrack"), 0, 40, 80, 40], [view("commander"), 80, 40, 78, 40]]);
   // Every ARTSS view at once: an overview for a wall screen, and the console's load test.
   const kinds = ["commander", "tcstack", "log", "events", "anomalies", "sensor", "attitude", "orbit", "groundtrack", "manoeuvre"];
   const all = layout(objs, k("desk", "all"), "All views", dl, kinds.map((kind, i) => [view(kind), (i % 5) * 31.6 | 0, i < 5 ? 0 : 40, 31, 40]));
-  return [objs.folder(k("desks"), "Desks", [ops, fd, ins, all], root)];
+  return [objs.folder(k("desks"), "Desks", [ops, fd, ins, fleet, all], root)];
 }

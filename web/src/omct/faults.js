@@ -52,13 +52,14 @@ export function faultSystem(openmct, ctx) {
     const now = Date.now();
     for (const f of faults.values()) if (f.shelved && f.shelvedUntil && f.shelvedUntil < now) { f.shelved = false; notify(f); }
     for (const name of limited) {
-      const v = conn.value(name), p = objs.point(name);
-      if (!v || !m.names.includes(name)) continue;
-      const key = "lim:" + name;
+      const v = conn.value(name), p = objs.point(name), qn = conn.q(name);
+      if (!v || !m.names.includes(qn)) continue;
+      // Keyed and named by spacecraft in a fleet: an alarm says whose it is.
+      const key = "lim:" + qn, who = ctx.sc ? ctx.sc + " " : "";
       if (v.valid && v.lim > 0) {
         const l = v.lim === 2 ? p.hard : p.soft;
-        raise(key, { name: `${p.tm} ${v.eng < l[0] ? "low" : "high"}`, severity: SEV[v.lim],
-          shortDescription: `${name} = ${v.eng.toPrecision(6)} ${p.unit} outside ${v.lim === 2 ? "hard" : "soft"} limits [${l[0]}, ${l[1]}]`,
+        raise(key, { name: `${who}${p.tm} ${v.eng < l[0] ? "low" : "high"}`, severity: SEV[v.lim],
+          shortDescription: `${qn} = ${v.eng.toPrecision(6)} ${p.unit} outside ${v.lim === 2 ? "hard" : "soft"} limits [${l[0]}, ${l[1]}]`,
           range: `[${l[0]}, ${l[1]}]` }, v.eng);
       } else {
         const f = faults.get(key);
@@ -108,5 +109,16 @@ export function faultSystem(openmct, ctx) {
       return Promise.resolve(true);
     },
   });
-  return { faults, refreshCount };
+  // A new spacecraft selection: the other spacecraft's limit alarms are no longer evaluated here
+  // (the fleet overview counts every spacecraft's); they stay listed until acknowledged.
+  const unwatch = (prefix) => {
+    for (const f of [...faults.values()]) {
+      if (!f.id.startsWith("lim:") || f.id.startsWith("lim:" + prefix) || !f.active) continue;
+      f.active = false;
+      f.currentValueInfo = { value: f.currentValueInfo.value, rangeCondition: "not watched: another spacecraft is selected", monitoringResult: "UNKNOWN" };
+      if (f.acknowledged) faults.delete(f.id);
+      notify(f);
+    }
+  };
+  return { faults, refreshCount, unwatch };
 }

@@ -46,7 +46,7 @@ export function telemetryProvider(ctx) {
     lastUtc = m.utc_ms;
     for (const [name, fns] of realtime) {
       const v = conn.value(name);
-      if (!v || !v.valid || !m.names.includes(name)) continue;
+      if (!v || !v.valid || !m.names.includes(conn.q(name))) continue;
       const datum = { id: name, utc: m.utc_ms, value: v.eng, raw: v.raw, lim: v.lim, forced: v.forced };
       for (const fn of fns) fn(datum);
     }
@@ -74,7 +74,9 @@ export function telemetryProvider(ctx) {
       const start = Math.floor(options.start ?? 0), end = Math.ceil(options.end ?? Date.now());
       // "latest" (tables) asks for one point: the newest of the interval.
       const max = options.strategy === "latest" || options.size === 1 ? 1 : 4000;
-      const r = await conn.request("hist", `${name} ${start} ${end} ${max}${file ? " " + file : ""}`);
+      // A recording's own file holds one spacecraft's names as they are; the live ring is asked
+      // for the selected spacecraft's.
+      const r = await conn.request("hist", `${file ? name : conn.q(name)} ${start} ${end} ${max}${file ? " " + file : ""}`);
       return r.pts.map(([utc, value]) => ({ id: name, utc, value }));
     },
     supportsLimits: (o) => o.identifier.namespace === NS && o.type === "artss.telemetry" && !!objs.point(o.artss.name)?.tm,

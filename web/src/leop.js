@@ -1,0 +1,89 @@
+// The LEOP phase at a glance: which step of the launch and early orbit phase the selected
+// spacecraft is in (injection, precession, AKM burn, post-burn, deployment, normal mode), with
+// the telemetry it is judged from, in the ARTSS bar. The rules are display data (leop.json) over
+// telemetry the simulator publishes; modes show by their TM database state names, so a
+// transfer-orbit mode added to the TM database shows by its name without a change here.
+import rules from "./leop.json";
+
+// The state name of pool entry NAME's current value (its TM parameter's states), else null.
+function stateName(ctx, name, eng) {
+  const p = ctx.objs.point(name);
+  const st = p && p.states && p.states.find(([raw]) => raw === Math.round(eng));
+  return st ? st[1] : null;
+}
+
+// The value of NAME as a condition sees it: {eng, state} while valid, else null.
+function reading(ctx, name) {
+  const v = ctx.conn.value(name);
+  if (!v || !v.valid || !isFinite(v.eng)) return null;
+  return { eng: v.eng, state: stateName(ctx, name, v.eng) };
+}
+
+const holds = (r, want) => {
+  if (!r) return false;
+  const is = (x) => (typeof x === "number" ? Math.round(r.eng) === x : r.state === x);
+  return Array.isArray(want) ? want.some(is) : !want.not.some(is);
+};
+
+// Every condition of WHEN holds (an entry the spacecraft does not have never holds).
+export const matches = (ctx, when) => Object.entries(when).every(([name, want]) => holds(reading(ctx, name), want));
+
+// The pool entries the rules read, of those the spacecraft has.
+export function phaseNames(ctx) {
+  const all = new Set([...rules.facts.map((f) => f.name), ...rules.sensor_transfer.flatMap((w) => Object.keys(w)),
+    ...rules.phases.flatMap((p) => Object.keys(p.when))]);
+  return [...all].filter((n) => ctx.objs.point(n));
+}
+
+// True: the sensor view shows the transfer-orbit sensors; null: no LEOP telemetry to judge by.
+export function sensorTransfer(ctx) {
+  const known = rules.sensor_transfer.filter((w) => Object.keys(w).every((n) => ctx.objs.point(n)));
+  if (!known.length || !known.some((w) => Object.keys(w).some((n) => reading(ctx, n)))) return null;
+  return known.some((w) => matches(ctx, w));
+}
+
+const fill = (ctx, text) => text.replace(/\{([A-Z0-9_.]+)\}/g, (_, n) => {
+  const r = reading(ctx, n);
+  return r ? r.state ?? String(Math.round(r.eng)) : "?";
+});
+
+// The phase now: {phase, step, hide} of the first rule that holds, or null.
+export function currentPhase(ctx) {
+  const rule = rules.phases.find((p) => matches(ctx, p.when));
+  return rule ? { phase: fill(ctx, rule.phase), step: rule.step ?? -1, hide: !!rule.hide } : null;
+}
+
+export function facts(ctx) {
+  const out = [];
+  for (const f of rules.facts) {
+    const r = reading(ctx, f.name);
+    if (!r) continue;
+    const text = f.states ? f.states[String(Math.round(r.eng))] ?? String(r.eng)
+      : r.state ?? (f.digits !== undefined ? r.eng.toFixed(f.digits) : String(Math.round(r.eng)));
+    out.push(`${f.label} ${text}${f.unit ? " " + f.unit : ""}`);
+  }
+  return out;
+}
+
+export function installPhase(ctx) {
+  const names = phaseNames(ctx);
+  const el = document.getElementById("st-phase");
+  if (!names.length || !el) return;
+  ctx.watch.add(names); // always watched, whatever is on screen
+  ctx.conn.on("live", () => {
+    const p = currentPhase(ctx);
+    el.hidden = !p || p.hide;
+    if (el.hidden) return;
+    el.innerHTML = `<span class="leop-steps"></span> <b data-testid="leop-phase"></b>`;
+    const steps = el.querySelector(".leop-steps");
+    rules.steps.forEach((s, i) => {
+      const b = document.createElement("span");
+      b.className = "leop-step" + (i === p.step ? " now" : i < p.step ? " done" : "");
+      b.textContent = s;
+      steps.append(b);
+    });
+    el.querySelector("b").textContent = p.phase;
+    el.title = facts(ctx).join("\n");
+    el.dataset.step = String(p.step);
+  });
+}
