@@ -19,15 +19,19 @@ const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "F
   "FDM.NADIR_B_X", "FDM.NADIR_B_Y", "FDM.NADIR_B_Z", "FDM.SUN_B_X", "FDM.SUN_B_Y", "FDM.SUN_B_Z"];
 const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z",
   "FDM.V_ECI_X", "FDM.V_ECI_Y", "FDM.V_ECI_Z", "FDM.TA", "AKM.APOGEE_COUNT", "AKM.APOGEE_AUTH"];
-const SPIN = ["FDM.W_B_X", "FDM.W_B_Y", "FDM.W_B_Z", "FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z", "FDM.SPIN_RATE", "FDM.NUTATION"];
+const SPIN = ["EPS.SA.DEPLOYED", "FDM.W_B_X", "FDM.W_B_Y", "FDM.W_B_Z", "FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z", "FDM.SPIN_RATE", "FDM.NUTATION"];
 const SEL_COLOUR = 0xe0a030;
+const NUT_GAIN = 10;
 
 // A text label as a sprite (size in scene units); the anchor shifted by dy label heights.
 function label(text, colour, height, dy = 0) {
-  const c = document.createElement("canvas"); c.width = 256; c.height = 48;
-  const x = c.getContext("2d"); x.fillStyle = colour; x.font = "bold 30px sans-serif"; x.fillText(text, 4, 36);
+  const c = document.createElement("canvas"), font = "bold 30px sans-serif";
+  let x = c.getContext("2d");
+  x.font = font;
+  c.width = Math.ceil(x.measureText(text).width) + 8; c.height = 48;
+  x = c.getContext("2d"); x.fillStyle = colour; x.font = font; x.fillText(text, 4, 36);
   const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false }));
-  s.scale.set(height * 256 / 48, height, 1);
+  s.scale.set(height * c.width / 48, height, 1);
   s.center.set(-0.05, -0.4 - dy);
   return s;
 }
@@ -121,10 +125,14 @@ export function attitude3d(ctx, body) {
   const sat = new THREE.Group();
   const gold = new THREE.MeshLambertMaterial({ color: 0xc8a040 }), panel = new THREE.MeshLambertMaterial({ color: 0x1f3f8f, side: THREE.DoubleSide });
   sat.add(new THREE.Mesh(new THREE.BoxGeometry(1.6, 1.6, 1.6), gold));
+  const wings = [];
   for (const s of [1, -1]) { // solar arrays along +-Y (north/south faces), yoke and wing
     const yoke = new THREE.Mesh(new THREE.CylinderGeometry(0.04, 0.04, 0.8), new THREE.MeshLambertMaterial({ color: 0x999999 }));
     yoke.position.set(0, s * 1.2, 0); sat.add(yoke);
     const wing = new THREE.Mesh(new THREE.BoxGeometry(1.2, 3.2, 0.04), panel); wing.position.set(0, s * 3.2, 0); sat.add(wing);
+    // Stowed (EPS.SA.DEPLOYED, transfer orbit): the wing folded against its face.
+    const folded = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.12, 1.5), panel); folded.position.set(0, s * 0.86, 0); sat.add(folded);
+    wings.push([yoke, wing, folded]);
   }
   for (const [x, r] of [[0.45, 0.55], [-0.45, 0.45]]) { // two reflectors on the Earth face (+Z)
     const dish = new THREE.Mesh(new THREE.SphereGeometry(r, 24, 8, 0, Math.PI * 2, 0, 0.9), new THREE.MeshLambertMaterial({ color: 0xeeeeee, side: THREE.DoubleSide }));
@@ -168,6 +176,8 @@ export function attitude3d(ctx, body) {
     update(live) {
       const q = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3"].map((n) => ctx.conn.num(n));
       if (q.every(isFinite)) sat.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
+      const dep = ctx.conn.value("EPS.SA.DEPLOYED"), stowed = !!(dep && dep.valid && dep.eng === 0);
+      for (const [yoke, wing, folded] of wings) { yoke.visible = wing.visible = !stowed; folded.visible = stowed; }
       const w = ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.W_B_${a}`)), hb = ["X", "Y", "Z"].map((a) => ctx.conn.num(`FDM.H_B_${a}`));
       const wn = Math.hypot(...w), spinning = w.every(isFinite) && wn > 6; // above 1 rpm (6 deg/s)
       hArrow.visible = wArrow.visible = spinning;
@@ -176,7 +186,10 @@ export function attitude3d(ctx, body) {
         const H = new THREE.Vector3(...hb).normalize().applyQuaternion(sat.quaternion);
         hArrow.setDirection(H);
         wArrow.setDirection(new THREE.Vector3(...w).normalize().applyQuaternion(sat.quaternion));
-        const tip = new THREE.Vector3(0, 3, 0).applyQuaternion(sat.quaternion);
+        // The pitch axis' tip, its angle from the momentum drawn NUT_GAIN times larger so that a
+        // nutation of a degree or two shows as a cone (the text gives the true angle).
+        const pitch = new THREE.Vector3(0, 1, 0).applyQuaternion(sat.quaternion), along = H.clone().multiplyScalar(pitch.dot(H));
+        const tip = along.add(pitch.sub(along).multiplyScalar(NUT_GAIN)).normalize().multiplyScalar(3.4);
         if (nCone === CONE) { conePos.copyWithin(0, 3); nCone--; }
         conePos.set([tip.x, tip.y, tip.z], nCone * 3); nCone++;
         coneGeo.setDrawRange(0, nCone); coneGeo.attributes.position.needsUpdate = true;
@@ -192,7 +205,7 @@ export function attitude3d(ctx, body) {
       if (nb.every(isFinite) && Math.hypot(...nb) > 0) nadir.setDirection(new THREE.Vector3(...nb).normalize());
       if (sb.every(isFinite) && Math.hypot(...sb) > 0) sunDir.setDirection(new THREE.Vector3(...sb).normalize());
       const f = (n) => ctx.conn.num(n).toFixed(3);
-      const spinText = spinning ? `\nspin ${ctx.conn.num("FDM.SPIN_RATE").toFixed(2)} rpm, nutation ${ctx.conn.num("FDM.NUTATION").toFixed(3)} deg\nmomentum (magenta), spin axis (orange), pitch-axis path (green)` : "";
+      const spinText = spinning ? `\nspin ${ctx.conn.num("FDM.SPIN_RATE").toFixed(2)} rpm, nutation ${ctx.conn.num("FDM.NUTATION").toFixed(3)} deg\nmomentum (magenta), spin axis (orange), pitch-axis path (green, angle x${NUT_GAIN})` : "";
       info.textContent = (ctx.sc ? ctx.sc + "  " : "") + `q ${q.map((x) => x.toFixed(4)).join(" ")}\nroll ${f("FDM.ROLL")} pitch ${f("FDM.PITCH")} yaw ${f("FDM.YAW")} deg\nnadir (cyan) and Sun (yellow) in body axes` + spinText;
       info.style.whiteSpace = "pre";
       draw();
@@ -246,7 +259,6 @@ export function orbit3d(ctx, body) {
     if (!lastApsides) return;
     const m = new THREE.Mesh(new THREE.SphereGeometry(650, 10, 6), new THREE.MeshBasicMaterial({ color: 0xff5030 }));
     m.position.set(...lastApsides.apo);
-    m.add(label("A" + n, "#ff8060", 2200, passes.length % 3));
     scene.add(m);
     passes.push(n);
     canvasEl.dataset.apogeePasses = String(passes.length);
@@ -275,16 +287,22 @@ export function orbit3d(ctx, body) {
       if (r.every(isFinite)) {
         // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
         // the radius changes by a tenth (a transfer orbit), not on every update (user's zoom).
-        const rad = Math.hypot(...r);
+        // A transfer orbit is framed on its apogee, not on where the spacecraft is now.
+        const vNow = ORB.slice(6, 9).map((k) => ctx.conn.num(k)), apNow = vNow.every(isFinite) ? apsides(r, vNow) : null;
+        const rad = apNow && apNow.ecc > 0.05 ? apNow.ra : Math.hypot(...r);
         if (!framed || Math.abs(rad - framed) > 0.1 * framed) { cam.position.setLength(2.4 * rad); framed = rad; }
         sat.position.set(...r);
-        if (!lastR || Math.hypot(r[0] - lastR[0], r[1] - lastR[1], r[2] - lastR[2]) > 50) {
+        const step = lastR ? Math.hypot(r[0] - lastR[0], r[1] - lastR[1], r[2] - lastR[2]) : 0;
+        // A jump of more than 3000 km between two updates (high speed) would draw a chord across
+        // the orbit: the trail starts again there (the osculating orbit shows the whole path).
+        if (step > 3000) { n = 0; trailGeo.setDrawRange(0, 0); }
+        if (!lastR || step > 50) {
           if (n === N) { pos.copyWithin(0, 3); n--; }
           pos.set(r, n * 3); n++;
           trailGeo.setDrawRange(0, n); trailGeo.attributes.position.needsUpdate = true; lastR = r;
         }
       }
-      const vel = ORB.slice(6).map((k) => ctx.conn.num(k));
+      const vel = ORB.slice(6, 9).map((k) => ctx.conn.num(k));
       if (r.every(isFinite) && vel.every(isFinite) && ++sinceEllipse > 20) {
         const pts = osculatingOrbit(r, vel);
         if (pts) { ellGeo.setFromPoints(pts); sinceEllipse = 0; }
@@ -298,7 +316,7 @@ export function orbit3d(ctx, body) {
           apoMark.position.set(...ap.apo); periMark.position.set(...ap.peri);
           if (apoLabel) apoMark.remove(apoLabel);
           if (periLabel) periMark.remove(periLabel);
-          apoLabel = label(`apogee ${Math.round(ap.ra - RE)} km`, "#ff9a30", 2200);
+          apoLabel = label(`apogee ${Math.round(ap.ra - RE)} km` + (passes.length ? `, passes ${passes[0]}-${passes[passes.length - 1]} (red)` : ""), "#ff9a30", 2200);
           periLabel = label(`perigee ${Math.round(ap.rp - RE)} km`, "#7fc8ff", 2200);
           apoMark.add(apoLabel); periMark.add(periLabel);
         }
