@@ -93,15 +93,16 @@ export async function login(page, url, user, password) {
   await page.click("#login-submit");
 }
 
-// Types a command into the (first) commander view and waits for its reply's text.
+// Types a command into the (first) commander view and waits for its reply's text (the view may
+// be built again meanwhile, a new spacecraft selection: it shows the page's whole transcript).
 export async function command(page, line) {
   const view = page.locator("[data-testid=view-commander]").first();
   const out = view.locator("[data-testid=cmd-out]");
   const before = await out.locator("div").count();
   await view.locator("[data-testid=cmd-input]").fill(line);
   await view.locator("[data-testid=cmd-input]").press("Enter");
-  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]").children.length >= n + 2, [before], { timeout: 90000 });
-  return out.locator("div").last().textContent();
+  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]")?.children.length >= n + 2, [before], { timeout: 90000 });
+  return page.locator("[data-testid=view-commander] [data-testid=cmd-out] div").last().textContent();
 }
 
 // Goes to an object of the ARTSS tree by its path of keys below the spacecraft's root.

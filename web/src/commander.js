@@ -36,7 +36,7 @@ export function commander(ctx, body) {
     ? `this line addresses ${c.sc}, but the views show ${ctx.sc}: choose ${c.sc} first (sc ${c.sc})` : null);
   const history = JSON.parse(localStorage.getItem("artss.history") || "[]");
   let hpos = history.length, timer = null, seq = 0;
-  const print = (cls, text) => {
+  const addLine = (cls, text) => {
     const d = document.createElement("div");
     d.className = cls;
     d.textContent = text;
@@ -44,6 +44,16 @@ export function commander(ctx, body) {
     while (out.childElementCount > 500) out.firstChild.remove();
     out.scrollTop = out.scrollHeight;
   };
+  // Every commander of the page prints into one transcript, so a reply that arrives after the
+  // view was built again (a new spacecraft selection, a desk change) is still seen.
+  const tr = ctx.transcript || [];
+  const print = (cls, text) => {
+    tr.push([cls, text]);
+    if (tr.length > 500) tr.shift();
+    for (const v of ctx.views) if (v.printed) v.printed(cls, text);
+  };
+  const printed = (cls, text) => addLine(cls, text);
+  for (const [cls, text] of tr) addLine(cls, text);
   const showCheck = async () => {
     const line = input.value, my = ++seq;
     if (!line.trim()) { check.textContent = ""; return; }
@@ -116,10 +126,14 @@ export function commander(ctx, body) {
     buttons.push([sp, ["ready", "running", "paused"]]);
     bar.speed = sp;
   } else bar.textContent = "operator: simulator controls are the instructor's";
-  print("", `logged in as ${ctx.user} (${ctx.role}); 'help' lists the commands`);
+  if (!tr.length) { // the page's first commander (not yet among ctx.views)
+    tr.push(["", `logged in as ${ctx.user} (${ctx.role}); 'help' lists the commands`]);
+    addLine(...tr[0]);
+  }
   let lastState = null;
-  return {
+  const self = {
     names: () => [],
+    printed,
     update(live) {
       if (live.state !== lastState) {
         lastState = live.state;
@@ -130,4 +144,5 @@ export function commander(ctx, body) {
     },
     destroy() { offSelect(); },
   };
+  return self;
 }

@@ -26,7 +26,8 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   $("st-user").textContent = `${who.user} (${who.role})`;
   const conn = new Conn((cls, text) => { const c = $("st-conn"); c.className = "conn " + cls; c.textContent = text; });
   window.__artssConn = conn; // for the browser tests (statistics, reconnection)
-  const ctx = { conn, user: who.user, role: who.role, events: [], views: new Set(), lastLive: null, clock: new SimClock() };
+  const ctx = { conn, user: who.user, role: who.role, events: [], views: new Set(), lastLive: null, clock: new SimClock(),
+    transcript: [] }; // the commander's lines, kept for every commander of the page (a desk change, a new selection)
   ctx.watch = new Watch(conn);
   const opened = new Promise((r) => conn.on("open", r));
   const firstLive = new Promise((r) => conn.on("live", r));
@@ -133,9 +134,10 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   // Builds every display on screen again (a new spacecraft selection): Open MCT shows the tree's
   // root for a moment and then the same object, whose views subscribe and ask history anew.
   ctx.remount = () => {
-    const h = location.hash;
-    location.hash = "#/browse/" + `${NS}:${objs.root.key}`;
-    setTimeout(() => { location.hash = h; }, 60);
+    const h = location.hash, there = "#/browse/" + `${NS}:${objs.root.key}`;
+    location.hash = there;
+    // Back, unless the user (or a test) went elsewhere meanwhile.
+    setTimeout(() => { if (location.hash === there) location.hash = h; }, 60);
   };
   if (who.role === "instructor") {
     $("publish").hidden = false;
