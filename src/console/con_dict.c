@@ -3,8 +3,9 @@
  * parameter (mnemonic, pool source, unit, description, raw range, state names, limits, whether
  * its engineering value is a whole number) and every telecommand of the TC database (data word
  * as states or a range, criticality and ARM window, verification). "dict ID SC" gives fleet member
- * SC's (each member may fly other spacecraft data); without SC the first's. Formatted under the lock
- * (the databases belong to the core, which `init` may replace); it takes about a millisecond. */
+ * SC's (each member may fly other spacecraft data); without SC the first's. Formatted under the
+ * lock (the databases belong to the core, which `init` may replace); it takes about a millisecond.
+ */
 #include <string.h>
 
 #include "console/con_internal.h"

@@ -226,16 +226,15 @@ void con_hist_request(struct con_ws *w, long id, const char *args)
     sim_unlock(s);
     if (sck < 0)
         snprintf(err, sizeof(err), "hist: no spacecraft named in '%s'", name);
-    const struct con_ring *h =
-        sck >= 0 && sck < CON_SNAP_ALWAYS ? &srv->hist->ring[sck] : NULL;
+    const struct con_ring *h = sck >= 0 && sck < CON_SNAP_ALWAYS ? &srv->hist->ring[sck] : NULL;
     double epoch_ms = con_utc_ms(&ep, 0);
     char path[FCONF_PATH_MAX];
     if (file[0] != '\0') {
         /* Only regular files of the file directory, like every file a client names. */
         if (fconf_path(s->files_dir, file, false, path, sizeof(path), err, sizeof(err)) == 0 &&
             rec_epoch_ms(path, &epoch_ms, err, sizeof(err)) == 0)
-            rec_read(path, entry, (int64_t)((t0 - epoch_ms) * 1e6), (int64_t)((t1 - epoch_ms) * 1e6),
-                     epoch_ms, max, &out, err, sizeof(err));
+            rec_read(path, entry, (int64_t)((t0 - epoch_ms) * 1e6),
+                     (int64_t)((t1 - epoch_ms) * 1e6), epoch_ms, max, &out, err, sizeof(err));
     } else {
         /* The part before the ring's oldest row comes from the running recording. */
         double ring_t0 = h != NULL && h->n > 0 ? h->t_ms[h->head] : INFINITY;

@@ -579,8 +579,8 @@ static int ws_open(struct con_ws *w, struct lws *wsi)
     w->sub_tm = calloc(CON_MAX_SUB, sizeof(*w->sub_tm));
     w->sub_lim = calloc(CON_MAX_SUB, sizeof(*w->sub_lim));
     w->sub_param = calloc(CON_MAX_SUB, sizeof(*w->sub_param));
-    if (w->in == NULL || w->sub == NULL || w->sub_sc == NULL || w->sub_id == NULL || w->sub_tm == NULL ||
-        w->sub_lim == NULL || w->sub_param == NULL)
+    if (w->in == NULL || w->sub == NULL || w->sub_sc == NULL || w->sub_id == NULL ||
+        w->sub_tm == NULL || w->sub_lim == NULL || w->sub_param == NULL)
         return -1;
     /* The new window starts with the recent history of the log. */
     uint64_t last = evlog_last_seq(&srv->sim->log);

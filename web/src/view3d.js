@@ -23,14 +23,16 @@ const SPIN = ["EPS.SA.DEPLOYED", "FDM.W_B_X", "FDM.W_B_Y", "FDM.W_B_Z", "FDM.H_B
 const SEL_COLOUR = 0xe0a030;
 const NUT_GAIN = 10;
 
-// A text label as a sprite (size in scene units); the anchor shifted by dy label heights.
-function label(text, colour, height, dy = 0) {
+// A text label as a sprite of a constant size on screen (not shrinking with distance: a far
+// spacecraft is still named), the anchor shifted by dy label heights.
+function label(text, colour, big = false, dy = 0) {
+  const height = big ? 0.036 : 0.03; // of the view's height, about 14 and 12 px in a 400 px view
   const c = document.createElement("canvas"), font = "bold 30px sans-serif";
   let x = c.getContext("2d");
   x.font = font;
   c.width = Math.ceil(x.measureText(text).width) + 8; c.height = 48;
   x = c.getContext("2d"); x.fillStyle = colour; x.font = font; x.fillText(text, 4, 36);
-  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false }));
+  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false, sizeAttenuation: false }));
   s.scale.set(height * c.width / 48, height, 1);
   s.center.set(-0.05, -0.4 - dy);
   return s;
@@ -235,11 +237,11 @@ export function orbit3d(ctx, body) {
   scene.add(sat);
   // The other spacecraft of the fleet: a smaller white sphere and a label each. Labels are
   // stacked (co-located spacecraft are a few km apart, one point at this scale).
-  const satLabel = fleet ? label(ctx.sc + " (selected)", "#e0a030", 2600) : null;
+  const satLabel = fleet ? label(ctx.sc + " (selected)", "#e0a030", true) : null;
   if (satLabel) sat.add(satLabel);
   const mates = others.map((name, i) => {
     const m = new THREE.Mesh(new THREE.SphereGeometry(700, 12, 6), new THREE.MeshBasicMaterial({ color: 0xdddddd }));
-    m.add(label(name, "#dddddd", 2000, i + 1.3));
+    m.add(label(name, "#dddddd", false, i + 1.3));
     m.visible = false;
     scene.add(m);
     return { name, m };
@@ -316,8 +318,8 @@ export function orbit3d(ctx, body) {
           apoMark.position.set(...ap.apo); periMark.position.set(...ap.peri);
           if (apoLabel) apoMark.remove(apoLabel);
           if (periLabel) periMark.remove(periLabel);
-          apoLabel = label(`apogee ${Math.round(ap.ra - RE)} km` + (passes.length ? `, passes ${passes[0]}-${passes[passes.length - 1]} (red)` : ""), "#ff9a30", 2200);
-          periLabel = label(`perigee ${Math.round(ap.rp - RE)} km`, "#7fc8ff", 2200);
+          apoLabel = label(`apogee ${Math.round(ap.ra - RE)} km` + (passes.length ? `, passes ${passes[0]}-${passes[passes.length - 1]} (red)` : ""), "#ff9a30", true);
+          periLabel = label(`perigee ${Math.round(ap.rp - RE)} km`, "#7fc8ff", true);
           apoMark.add(apoLabel); periMark.add(periLabel);
         }
       }
