@@ -22,6 +22,7 @@ const ORB = ["FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.
 const SPIN = ["EPS.SA.DEPLOYED", "FDM.W_B_X", "FDM.W_B_Y", "FDM.W_B_Z", "FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z", "FDM.SPIN_RATE", "FDM.NUTATION"];
 const SEL_COLOUR = 0xe0a030;
 const NUT_GAIN = 10;
+const LABEL_NEAR_KM = 2000;
 
 // A text label as a sprite of a constant size on screen (not shrinking with distance: a far
 // spacecraft is still named), the anchor shifted by dy label heights.
@@ -235,16 +236,18 @@ export function orbit3d(ctx, body) {
   const fleet = ctx.sc != null;
   const sat = new THREE.Mesh(new THREE.SphereGeometry(fleet ? 1300 : 900, 16, 8), new THREE.MeshBasicMaterial({ color: fleet ? SEL_COLOUR : 0xffffff }));
   scene.add(sat);
-  // The other spacecraft of the fleet: a smaller white sphere and a label each. Labels are
-  // stacked (co-located spacecraft are a few km apart, one point at this scale).
+  // The other spacecraft of the fleet: a smaller white sphere and a label each. The labels of
+  // spacecraft within LABEL_NEAR_KM of each other (co-located: a few km apart, one point at
+  // this scale) are stacked.
   const satLabel = fleet ? label(ctx.sc + " (selected)", "#e0a030", true) : null;
   if (satLabel) sat.add(satLabel);
-  const mates = others.map((name, i) => {
+  const mates = others.map((name) => {
     const m = new THREE.Mesh(new THREE.SphereGeometry(700, 12, 6), new THREE.MeshBasicMaterial({ color: 0xdddddd }));
-    m.add(label(name, "#dddddd", false, i + 1.3));
+    const tag = label(name, "#dddddd", false);
+    m.add(tag);
     m.visible = false;
     scene.add(m);
-    return { name, m };
+    return { name, m, tag };
   });
   // Transfer orbit: perigee and apogee marks with their altitudes, and each apogee pass.
   const apoMark = new THREE.Mesh(new THREE.SphereGeometry(500, 10, 6), new THREE.MeshBasicMaterial({ color: 0xff9a30 }));
@@ -285,6 +288,13 @@ export function orbit3d(ctx, body) {
         if (m.visible) { m.position.set(...p); shown++; }
       }
       canvasEl.dataset.spacecraft = String(shown);
+      const placed = r.every(isFinite) ? [sat.position] : [];
+      for (const { m, tag } of mates) {
+        if (!m.visible) continue;
+        const k = placed.filter((p) => p.distanceTo(m.position) < LABEL_NEAR_KM).length;
+        tag.center.y = -0.4 - 1.2 * k;
+        placed.push(m.position);
+      }
       canvasEl.dataset.names = [ctx.sc || "", ...mates.filter((x) => x.m.visible).map((x) => x.name)].join(" ").trim();
       if (r.every(isFinite)) {
         // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
