@@ -87,8 +87,8 @@ export function commander(ctx, body) {
         return;
       }
       if (otherSc(c)) { print("err", "not sent: " + otherSc(c)); return; }
-      // A line that already names the selected spacecraft goes as it is.
-      const r = await (c.sc ? ctx.conn.cmd(line) : ctx.cmd(line));
+      // A line that already names the selected spacecraft goes as it is, and so does a comment.
+      const r = await (c.sc || !c.verb ? ctx.conn.cmd(line) : ctx.cmd(line));
       if (r.ok) print("", r.lines.length ? r.lines.join("\n") : "ok");
       else print("err", "error: " + r.error);
     } catch (e) { print("err", e.message); }
