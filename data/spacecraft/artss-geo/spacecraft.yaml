@@ -168,7 +168,10 @@ toc:                          # ACE transfer-orbit control (docs/leop.md)
 cps:
   timer_s: 11.0
   sync_mask_input: TOC.REA_MASK # REAs the transfer-orbit control pulses, every 10 ms
-  thrusters:                  # 1-12 REA (10 N, Isp 220 s), 13-16 EHT (0.4 N, Isp 300 s)
+  # 1-16 REA (10 N, Isp 220 s), 17-20 EHT (0.4 N, Isp 300 s). REAs 13-16 are the spin-control
+  # couples of the transfer orbit: tangential on the +-x faces at the centre of mass height, so a
+  # pair gives 20 N m about pitch (the spin axis) and no net force (docs/leop.md).
+  thrusters:
     - {position_m: [0.0, 0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 1 +roll
     - {position_m: [0.0, -0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 2 -roll
     - {position_m: [-0.3, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 3 +yaw
@@ -181,10 +184,14 @@ cps:
     - {position_m: [0.0, -0.32, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220} # 10 -roll B
     - {position_m: [-0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220} # 11 +yaw B
     - {position_m: [0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 12 -yaw B
-    - {position_m: [0.26, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300}  # 13 north
-    - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 14 south
-    - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 15 north
-    - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 16 south
+    - {position_m: [1.0, 0.0, 0.0], direction: [0, 0, -1], thrust_n: 10.0, isp_s: 220}  # 13 +pitch (spin up)
+    - {position_m: [-1.0, 0.0, 0.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 14 +pitch (spin up)
+    - {position_m: [1.0, 0.0, 0.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 15 -pitch (spin down)
+    - {position_m: [-1.0, 0.0, 0.0], direction: [0, 0, -1], thrust_n: 10.0, isp_s: 220} # 16 -pitch (spin down)
+    - {position_m: [0.26, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300}  # 17 north
+    - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 18 south
+    - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 19 north
+    - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 20 south
 akm:                          # a STAR-37-class solid motor (docs/leop.md)
   # Thrust-time profile from ignition (linear between points): ignition rise, a progressive
   # then regressive grain, tail-off. Total impulse 3.124 MN s: 1091 kg of grain at Isp 292 s.

@@ -110,7 +110,7 @@ commands:
     data: {range: [64, 8192], poly: [0, 1]}
   - mnemonic: ACE_EHT_PAIR
     opcode: 0x0114
-    description: "EHT pair for N/S burns: 1 odd (13/15), 2 even (14/16)"
+    description: "EHT pair for N/S burns: 1 odd (17/19), 2 even (18/20)"
     target: ace
     handler: eht_pair
     data: {range: [1, 2], poly: [0, 1]}
@@ -177,16 +177,16 @@ commands:
     handler: pivot_zero1
   - mnemonic: REA_FIRE
     opcode: 0x0140
-    description: "Manual steady-state firing of one REA (1-12); sets the 11 s timer"
+    description: "Manual steady-state firing of one REA (1-16); sets the 11 s timer"
     target: cps
     handler: rea_fire
-    data: {range: [1, 12], poly: [0, 1]}
+    data: {range: [1, 16], poly: [0, 1]}
   - mnemonic: REA_STOP
     opcode: 0x0141
     description: "Stop a manual REA firing (0 = all)"
     target: cps
     handler: rea_stop
-    data: {range: [0, 12], poly: [0, 1]}
+    data: {range: [0, 16], poly: [0, 1]}
   - mnemonic: REA_TIMER_START
     opcode: 0x0142
     description: "Start (reset) the eleven-second timer"
@@ -194,7 +194,7 @@ commands:
     handler: timer_start
   - mnemonic: ECA_ENABLE
     opcode: 0x0150
-    description: "EHT control assembly: enable pair 1 odd (13/15) or 2 even (14/16)"
+    description: "EHT control assembly: enable pair 1 odd (17/19) or 2 even (18/20)"
     target: cps
     handler: eca_enable
     data: {range: [1, 2], poly: [0, 1]}
@@ -270,10 +270,10 @@ commands:
     data: {range: [1, 2000], poly: [0, 1]}
   - mnemonic: ACE_PREC_REA
     opcode: 0x0174
-    description: "REA (1-12) that gives the precession pulses"
+    description: "REA (1-16) that gives the precession pulses"
     target: toc
     handler: prec_rea
-    data: {range: [1, 12], poly: [0, 1]}
+    data: {range: [1, 16], poly: [0, 1]}
     verify: {param: TOC_REA, expect: data}
   - mnemonic: ACE_PREC_START
     opcode: 0x0175

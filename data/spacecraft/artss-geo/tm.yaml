@@ -443,7 +443,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_ECA_ODD
-    description: "EHT odd pair (13/15) enabled"
+    description: "EHT odd pair (17/19) enabled"
     source: CPS.ECA_ODD
     word: 76
     bit: 4
@@ -451,7 +451,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_ECA_EVEN
-    description: "EHT even pair (14/16) enabled"
+    description: "EHT even pair (18/20) enabled"
     source: CPS.ECA_EVEN
     word: 76
     bit: 5
@@ -511,7 +511,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_EHT_MASK
-    description: "EHTs firing (bit 0 = EHT 13 .. bit 3 = EHT 16)"
+    description: "EHTs firing (bit 0 = EHT 17 .. bit 3 = EHT 20)"
     source: CPS.EHT_MASK
     word: 84
     bits: 8

@@ -389,7 +389,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         break;
     case 4:
         if (v != 1.0 && v != 2.0)
-            AOCS_WHY("EHT pair %g: 1 odd (13/15), 2 even (14/16)", v);
+            AOCS_WHY("EHT pair %g: 1 odd (17/19), 2 even (18/20)", v);
         st->eht_pair = (int)v;
         break;
     case 5:

@@ -20,7 +20,7 @@ extern const struct model_def akm_model;
 /* ACE modes (ACE.MODE). */
 enum ace_mode { ACE_MODE_NORMAL = 0, ACE_MODE_SK_NS = 1, ACE_MODE_SK_EW = 2 };
 
-#define CPS_MAX_THRUSTERS 16
-#define CPS_NUM_REA       12
+#define CPS_MAX_THRUSTERS 20
+#define CPS_NUM_REA       16 /* 1-12 attitude and orbit, 13-16 spin control; EHTs follow */
 
 #endif

@@ -1,6 +1,7 @@
-/* Combined propulsion system (paper IV.1.D): twelve rocket engine assemblies (REA 1-12, pulse
- * and steady-state) and four electrothermal hydrazine thrusters (EHT 13-16, steady state only,
- * fired in odd 13/15 or even 14/16 pairs after the EHT control assembly has enabled the pair).
+/* Combined propulsion system (paper IV.1.D): sixteen rocket engine assemblies (REA 1-12 for
+ * attitude and orbit, 13-16 the transfer-orbit spin-control couples; pulse and steady-state) and
+ * four electrothermal hydrazine thrusters (EHT 17-20, steady state only, fired in odd 17/19 or
+ * even 18/20 pairs after the EHT control assembly has enabled the pair).
  * Forces and torques come from the torque-force table built at start-up from each thruster's
  * position and direction. Ground-commanded REA firings run under the eleven-second timer (set by
  * a manual firing or TIMER_START; ACE firings are not limited by it). Runs every 10 ms tick so
@@ -150,7 +151,7 @@ static void eht_reject(struct cps_state *st, const struct model_ctx *ctx, int pa
     st->rejects += 1.0;
     evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "cps", NULL,
               "EHT %s pair fired by %s but not enabled by the ECA: no thrust",
-              pair == 1 ? "odd (13/15)" : "even (14/16)", who);
+              pair == 1 ? "odd (17/19)" : "even (18/20)", who);
 }
 
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
@@ -197,7 +198,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     unsigned eht = 0;
     for (int pair = 1; pair <= 2; pair++)
         if ((ace_pair == pair || st->eht_gnd == pair) && st->eca[pair - 1])
-            eht |= pair == 1 ? 0x5u : 0xAu; /* odd: 13, 15; even: 14, 16 */
+            eht |= pair == 1 ? 0x5u : 0xAu; /* odd: 17, 19; even: 18, 20 */
     double f[3] = {0, 0, 0}, t[3] = {0, 0, 0}, mdot = 0.0;
     unsigned all = mask | (eht << CPS_NUM_REA);
     for (unsigned i = 0; i < p->n_thrusters; i++)
@@ -253,7 +254,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     case 4:
     case 5:
         if (v != 1 && v != 2)
-            AOCS_WHY("EHT pair %d: 1 odd (13/15), 2 even (14/16)", v);
+            AOCS_WHY("EHT pair %d: 1 odd (17/19), 2 even (18/20)", v);
         if (cmd->handler == 3) {
             if (st->eca_fail[v - 1])
                 evlog_add(ctx->log, ctx->t_ns, EV_INFO, "cps", NULL, "ECA enable received");
@@ -276,7 +277,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     return 0;
 }
 
-static const struct model_anomaly_param rea_arg[] = {{"rea", "1..12", 1, 1, 12}};
+static const struct model_anomaly_param rea_arg[] = {{"rea", "1..16", 1, 1, CPS_NUM_REA}};
 static const struct model_anomaly_param pair_arg[] = {{"pair", "1 odd, 2 even", 1, 1, 2}};
 static const struct model_anomaly cps_anomalies[] = {
     {"rea_stuck_open", "REA valve stuck open: fires continuously", rea_arg, 1},
@@ -295,7 +296,7 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     case 0:
     case 1: {
         if (a < 1 || a > CPS_NUM_REA)
-            AOCS_WHY("REA %d: 1..12", a);
+            AOCS_WHY("REA %d: 1..%d", a, CPS_NUM_REA);
         unsigned *m = index == 0 ? &st->stuck_open : &st->failed_closed;
         /* clearing without arguments clears every REA of that failure */
         *m = inject ? (*m | (1u << (a - 1))) : (args ? (*m & ~(1u << (a - 1))) : 0u);
