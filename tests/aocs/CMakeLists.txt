@@ -11,3 +11,5 @@ set_tests_properties(system_aocs PROPERTIES LABELS "system;aocs" TIMEOUT 300 ENV
                      "ARTSS_BUILD=${CMAKE_BINARY_DIR};ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data;ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>")
 artss_unit_test(test_aocs_leop test_aocs_leop.c LABELS aocs)
 target_compile_definitions(test_aocs_leop PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+artss_unit_test(test_aocs_spinctl test_aocs_spinctl.c LABELS aocs)
+target_compile_definitions(test_aocs_spinctl PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -165,6 +165,10 @@ toc:                          # ACE transfer-orbit control (docs/leop.md)
   max_count: 2000
   min_period_s: 0.5           # 120 rpm
   max_period_s: 20.0          # 3 rpm
+  spin_up_reas: [13, 14]      # +pitch couple (cps.thrusters): spin up
+  spin_down_reas: [15, 16]    # -pitch couple: spin down
+  spin_width_ms: 500.0        # one pulse every other spin: 0.1 rpm at 20 N m on ~1000 kg m^2
+  spin_deadband_rpm: 0.05     # no manoeuvre for less than half a pulse
 cps:
   timer_s: 11.0
   sync_mask_input: TOC.REA_MASK # REAs the transfer-orbit control pulses, every 10 ms

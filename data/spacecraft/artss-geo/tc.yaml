@@ -284,6 +284,28 @@ commands:
     critical: true
     arm_window_s: 60
     verify: {param: TOC_MODE, expect: data}
+  - mnemonic: ACE_SPIN_RATE
+    opcode: 0x0176
+    description: "Target spin rate of the spin-rate control [rpm]"
+    target: toc
+    handler: spin_rate
+    data: {range: [3, 120], poly: [0, 0.01]}
+    verify: {param: TOC_SPIN_TARGET, expect: data}
+  - mnemonic: ACE_SPIN_REA
+    opcode: 0x0177
+    description: "Spin couple thrusters: PAIR (both), FIRST or SECOND (13/15 or 14/16 alone)"
+    target: toc
+    handler: spin_sel
+    data: {states: [{raw: 0, state: 'PAIR'}, {raw: 1, state: 'FIRST'}, {raw: 2, state: 'SECOND'}]}
+    verify: {param: TOC_SPIN_REA, expect: data}
+  - mnemonic: ACE_SPIN_START
+    opcode: 0x0178
+    description: "Start (START) or stop (STOP) the spin-rate control to the target rate"
+    target: toc
+    handler: spin_start
+    data: {states: [{raw: 0, state: 'STOP'}, {raw: 1, state: 'START'}]}
+    critical: true
+    arm_window_s: 60
   - mnemonic: SSA_SELECT
     opcode: 0x0170
     description: "Select the sun sensor head (A or B)"

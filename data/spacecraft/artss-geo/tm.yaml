@@ -480,7 +480,11 @@ parameters:
     word: 77
     bits: 8
     type: unsigned
-    calibration: {poly: [0, 1]}
+    calibration:
+      states:
+        - {raw: 0, state: NORMAL}
+        - {raw: 1, state: SK_NS}
+        - {raw: 2, state: SK_EW}
   - name: ACE_CAL_STATE
     description: "RMA calibration: 0 idle, 1 running, 2 done"
     source: ACE.CAL_STATE
@@ -1478,6 +1482,7 @@ parameters:
       states:
         - {raw: 0, state: IDLE}
         - {raw: 1, state: PRECESSION}
+        - {raw: 2, state: SPIN_RATE}
   - name: TOC_REA
     description: "REA of the precession pulses"
     source: TOC.REA
@@ -1515,3 +1520,31 @@ parameters:
     type: unsigned
     unit: ms
     calibration: {poly: [0, 1]}
+  # --- LEOP spin-rate control (docs/leop.md), words 105-109 -----------------------------------
+  - name: TOC_SPIN_TARGET
+    description: "Target of the spin-rate control (0.01 rpm per count)"
+    source: TOC.SPIN_TARGET
+    word: 105
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.01]}
+  - name: TOC_SPIN_REA
+    description: "Spin couple thrusters in use"
+    source: TOC.SPIN_SEL
+    word: 107
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: PAIR}
+        - {raw: 1, state: FIRST}
+        - {raw: 2, state: SECOND}
+  - name: TOC_SPIN_MEAS
+    description: "Spin rate the spin-rate control measured last (SSA period; 0.01 rpm per count)"
+    source: TOC.SPIN_MEAS
+    word: 108
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.01]}
