@@ -10,11 +10,11 @@
 #include "models/fdm/fdm_params.h"
 #include "models/fdm/fdm_vec.h"
 
-#define REA_N    10.0 /* cps.thrusters[12..15].thrust_n */
-#define LEVER_M  1.0  /* their distance from the pitch axis (position_m x = +-1) */
-#define UP_MASK  (3u << 12)
-#define DN_MASK  (3u << 14)
-#define TICK_S   0.01
+#define REA_N   10.0 /* cps.thrusters[12..15].thrust_n */
+#define LEVER_M 1.0  /* their distance from the pitch axis (position_m x = +-1) */
+#define UP_MASK (3u << 12)
+#define DN_MASK (3u << 14)
+#define TICK_S  0.01
 
 static void start(struct aocs_t *t, const char *scenario)
 {
@@ -158,8 +158,8 @@ static void test_despin(void **s)
     printf("despin: %.4f -> %.4f rpm in %.0f pulses, REA 15/16 on %.2f/%.2f s; impulse gives "
            "%.4f rpm (I %.1f), step %.4f rpm, momentum turned %.4f deg, %.3f kg of hydrazine, "
            "%.0f s, SSA spread %.4f rpm\n",
-           r.w0, r.w1, pulses, r.on_s[2], r.on_s[3], want, inertia, step, r.hdir_deg,
-           r.m0 - r.m1, NS_TO_S(t.c->t_ns), spread);
+           r.w0, r.w1, pulses, r.on_s[2], r.on_s[3], want, inertia, step, r.hdir_deg, r.m0 - r.m1,
+           NS_TO_S(t.c->t_ns), spread);
     assert_true(r.on_s[0] == 0.0 && r.on_s[1] == 0.0);
     assert_near(r.w1 - r.w0, want, 0.005 * fabs(want));
     /* At 5 rpm the spread is 12x smaller than at 60 (the modulation is a fraction of the rate). */
@@ -182,8 +182,8 @@ static void test_single_rea_and_refusals(void **s)
     struct run r;
     spin_to(&t, 52.0, 2, &r, 900.0);
     double want = dw_impulse_rpm(&r, inertia);
-    printf("REA 14 alone: %.4f -> %.4f rpm (SSA %.4f), on %.2f s, impulse gives %.4f rpm\n",
-           r.w0, r.w1, at_get(&t, "TOC.SPIN_MEAS"), r.on_s[1], want);
+    printf("REA 14 alone: %.4f -> %.4f rpm (SSA %.4f), on %.2f s, impulse gives %.4f rpm\n", r.w0,
+           r.w1, at_get(&t, "TOC.SPIN_MEAS"), r.on_s[1], want);
     assert_true(r.on_s[0] == 0.0 && r.on_s[1] > 0.0);
     assert_near(r.w1 - r.w0, want, 0.005 * want);
     assert_near(r.w1, 52.0, 0.5 * 0.5 * REA_N * LEVER_M / inertia / AOCS_RPM_T + spread);

@@ -28,10 +28,10 @@
 #define SPIN_REAS 2 /* thrusters of one spin couple */
 
 struct toc_params {
-    double max_width_ms; /* longest pulse allowed */
-    unsigned max_count;  /* most pulses one manoeuvre may command */
-    double min_period_s; /* spin periods accepted from the SSA ... */
-    double max_period_s; /* ... (outside: no valid sun pulse) */
+    double max_width_ms;                /* longest pulse allowed */
+    unsigned max_count;                 /* most pulses one manoeuvre may command */
+    double min_period_s;                /* spin periods accepted from the SSA ... */
+    double max_period_s;                /* ... (outside: no valid sun pulse) */
     unsigned spin_up_reas[SPIN_REAS];   /* couple with a torque along +spin axis */
     unsigned spin_down_reas[SPIN_REAS]; /* and along -spin axis */
     double spin_width_ms;               /* spin-control pulse (at most 0.4 of a spin) */
@@ -57,13 +57,13 @@ struct toc_state {
     int spin_delay_ticks; /* ticks before the pulse starts */
     /* spin-rate control */
     double spin_target_rpm;
-    int spin_sel, spin_dir;  /* selection; +1 spin up, -1 down */
-    double spin_seen_tp;     /* the sun pulse last acted on */
-    int spin_skip;           /* sun pulses to let pass (the period holds a pulse) */
-    int spin_ticks;          /* ticks of the pulse still to fire */
-    double spin_before_rpm;  /* clean rate before the last pulse (0: none yet) */
-    double spin_step_rpm;    /* rate change the last pulse gave */
-    double spin_meas_rpm;    /* last clean rate from the SSA */
+    int spin_sel, spin_dir; /* selection; +1 spin up, -1 down */
+    double spin_seen_tp;    /* the sun pulse last acted on */
+    int spin_skip;          /* sun pulses to let pass (the period holds a pulse) */
+    int spin_ticks;         /* ticks of the pulse still to fire */
+    double spin_before_rpm; /* clean rate before the last pulse (0: none yet) */
+    double spin_step_rpm;   /* rate change the last pulse gave */
+    double spin_meas_rpm;   /* last clean rate from the SSA */
 };
 
 static const cyaml_schema_value_t u_entry = {CYAML_VALUE_UINT(CYAML_FLAG_DEFAULT, unsigned)};
@@ -72,8 +72,8 @@ static const cyaml_schema_field_t toc_fields[] = {
     CYAML_FIELD_UINT("max_count", CYAML_FLAG_DEFAULT, struct toc_params, max_count),
     CYAML_FIELD_FLOAT("min_period_s", CYAML_FLAG_DEFAULT, struct toc_params, min_period_s),
     CYAML_FIELD_FLOAT("max_period_s", CYAML_FLAG_DEFAULT, struct toc_params, max_period_s),
-    CYAML_FIELD_SEQUENCE_FIXED("spin_up_reas", CYAML_FLAG_DEFAULT, struct toc_params,
-                               spin_up_reas, &u_entry, SPIN_REAS),
+    CYAML_FIELD_SEQUENCE_FIXED("spin_up_reas", CYAML_FLAG_DEFAULT, struct toc_params, spin_up_reas,
+                               &u_entry, SPIN_REAS),
     CYAML_FIELD_SEQUENCE_FIXED("spin_down_reas", CYAML_FLAG_DEFAULT, struct toc_params,
                                spin_down_reas, &u_entry, SPIN_REAS),
     CYAML_FIELD_FLOAT("spin_width_ms", CYAML_FLAG_DEFAULT, struct toc_params, spin_width_ms),
@@ -154,8 +154,8 @@ static unsigned spin_mask(const struct toc_params *p, const struct toc_state *st
 }
 
 /* Spin-rate control, one 10 ms tick: returns the REAs to fire. */
-static unsigned spin_step(struct toc_state *st, const struct toc_params *p,
-                          const struct toc_io *io, const struct model_ctx *ctx)
+static unsigned spin_step(struct toc_state *st, const struct toc_params *p, const struct toc_io *io,
+                          const struct model_ctx *ctx)
 {
     const struct pool *pool = ctx->pool;
     double tp = pool_get(pool, io->pulse_t), per = pool_get(pool, io->period);
@@ -185,8 +185,7 @@ static unsigned spin_step(struct toc_state *st, const struct toc_params *p,
              * within 0.9 of the spin, before the next sun pulse. */
             double width = fmin(p->spin_width_ms * 1e-3, 0.4 * per);
             st->spin_ticks = (int)lround(width / NS_TO_S(ctx->dt_ns));
-            st->spin_delay_ticks =
-                st->done % 2 ? (int)lround(0.5 * per / NS_TO_S(ctx->dt_ns)) : 0;
+            st->spin_delay_ticks = st->done % 2 ? (int)lround(0.5 * per / NS_TO_S(ctx->dt_ns)) : 0;
             st->spin_before_rpm = w;
             st->spin_skip = 1;
             st->done++;
@@ -216,8 +215,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             st->mode = TOC_IDLE;
             st->spin_ticks = st->spin_delay_ticks = 0;
             evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "toc", NULL,
-                      "spin-rate control suspended after %d pulses: no valid sun pulse",
-                      st->done);
+                      "spin-rate control suspended after %d pulses: no valid sun pulse", st->done);
         } else {
             mask = spin_step(st, p, io, ctx);
         }
@@ -268,11 +266,18 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->spin_meas, st->spin_meas_rpm, ctx->t_ns);
 }
 
-enum { CMD_PHASE, CMD_WIDTH, CMD_COUNT, CMD_REA, CMD_START, CMD_SPIN_RATE, CMD_SPIN_SEL,
-       CMD_SPIN_START };
-static const char *const toc_commands[] = {"prec_phase", "prec_width", "prec_count",
-                                           "prec_rea",   "prec_start", "spin_rate",
-                                           "spin_sel",   "spin_start"};
+enum {
+    CMD_PHASE,
+    CMD_WIDTH,
+    CMD_COUNT,
+    CMD_REA,
+    CMD_START,
+    CMD_SPIN_RATE,
+    CMD_SPIN_SEL,
+    CMD_SPIN_START
+};
+static const char *const toc_commands[] = {"prec_phase", "prec_width", "prec_count", "prec_rea",
+                                           "prec_start", "spin_rate",  "spin_sel",   "spin_start"};
 
 static int command(void *sv, const void *pv, const void *iov, const struct model_cmd *cmd,
                    const struct model_ctx *ctx, char *why, size_t whylen)
@@ -382,8 +387,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
 static int state_ok(const void *state, const void *params, char *why, size_t whylen)
 {
     const struct toc_state *st = state;
-    MC_REQUIRE(MC_IN(st->mode, TOC_IDLE, TOC_SPIN) && MC_IN(st->firing, 0, 1) &&
-                   st->rea >= 1 && st->rea <= CPS_NUM_REA && st->count >= 0 && st->left >= 0 &&
+    MC_REQUIRE(MC_IN(st->mode, TOC_IDLE, TOC_SPIN) && MC_IN(st->firing, 0, 1) && st->rea >= 1 &&
+                   st->rea <= CPS_NUM_REA && st->count >= 0 && st->left >= 0 &&
                    st->left <= st->count && st->done >= 0,
                "mode, REA or counts out of range");
     MC_REQUIRE(MC_FINITE(st->phase_deg) && MC_FINITE(st->width_s) && MC_FINITE(st->fired_tp) &&
