@@ -159,12 +159,13 @@ mwa:
   max_rpm: 6500.0
   pivot_limit_deg: 2.3
   pivot_rate_dps: 0.01
+  spinup_rate_rpm_s: 5.0      # spin-up mode (dual-spin turn): 0 to 5000 rpm in 1000 s, 0.05 N m
   power_on: [1, 0]
 toc:                          # ACE transfer-orbit control (docs/leop.md)
   max_width_ms: 500.0
   max_count: 2000
   min_period_s: 0.5           # 120 rpm
-  max_period_s: 20.0          # 3 rpm
+  max_period_s: 150.0         # 0.4 rpm (the despin before the dual-spin turn)
   spin_up_reas: [13, 14]      # +pitch couple (cps.thrusters): spin up
   spin_down_reas: [15, 16]    # -pitch couple: spin down
   spin_width_ms: 500.0        # one pulse every other spin: 0.1 rpm at 20 N m on ~1000 kg m^2

@@ -175,6 +175,13 @@ commands:
     description: "Drive the MWA1 pivot to zero"
     target: mwa
     handler: pivot_zero1
+  - mnemonic: MWA1_SPINUP
+    opcode: 0x0136
+    description: "MWA1 spin-up mode: ramp the speed demand to this target [rpm] (dual-spin turn)"
+    target: mwa
+    handler: spinup1
+    data: {range: [-6500, 6500], poly: [-6500, 1]}
+    verify: {param: MWA1_SOURCE, expect: SPINUP}
   - mnemonic: REA_FIRE
     opcode: 0x0140
     description: "Manual steady-state firing of one REA (1-16); sets the 11 s timer"
@@ -289,7 +296,7 @@ commands:
     description: "Target spin rate of the spin-rate control [rpm]"
     target: toc
     handler: spin_rate
-    data: {range: [3, 120], poly: [0, 0.01]}
+    data: {range: [0.4, 120], poly: [0, 0.01]}
     verify: {param: TOC_SPIN_TARGET, expect: data}
   - mnemonic: ACE_SPIN_REA
     opcode: 0x0177

@@ -1548,3 +1548,38 @@ parameters:
     type: unsigned
     unit: rpm
     calibration: {poly: [0, 0.01]}
+  - name: MWA1_SOURCE
+    description: "MWA1 speed demand from the ACE, the ground, or the spin-up ramp"
+    source: MWA.MWA1_SOURCE
+    word: 110
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: ACE}
+        - {raw: 1, state: GROUND}
+        - {raw: 2, state: SPINUP}
+  - name: MWA1_DEMAND
+    description: "MWA1 speed demand in use"
+    source: MWA.MWA1_DEMAND
+    word: 111
+    bits: 16
+    type: signed
+    unit: rpm
+    calibration: {poly: [0, 1]}
+  - name: FDM_H_NORMAL
+    description: "Truth: angle of the angular momentum from the orbit normal (0.001 deg)"
+    source: FDM.H_NORMAL
+    word: 113
+    bits: 32
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: FDM_WHEEL_NORMAL
+    description: "Truth: angle of MWA1's momentum direction (positive speed) from the orbit normal"
+    source: FDM.WHEEL_NORMAL
+    word: 235
+    bits: 32
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.001]}

@@ -4,8 +4,11 @@
  * feedback into the motor whose impedance Z falls with speed (eq. 10), back-EMF, viscous and
  * Coulomb friction (eqs. 7, 8). The net torque goes to the FDM's wheel dynamics. The pivot tilts
  * the wheel about roll at pivot_rate_dps to its commanded angle, electrically limited to
- * +-pivot_limit_deg; static trim. Runs at 250 ms: the closed speed loop's time constant is
- * ~2.3 s (docs/models/aocs.md), so holding the torque for 250 ms changes it by < 11 %. */
+ * +-pivot_limit_deg; static trim. Spin-up mode (the LEOP dual-spin turn, docs/leop.md): the
+ * ground demand ramps from the wheel's speed to a target at spinup_rate_rpm_s, so the wheel
+ * takes up momentum slowly enough for the body to follow. Runs at 250 ms: the closed speed loop's
+ * time constant is ~2.3 s (docs/models/aocs.md), so holding the torque for 250 ms changes it by <
+ * 11 %. */
 #include "kernel/model_check.h"
 #include <string.h>
 
@@ -20,6 +23,7 @@ struct mwa_params {
     double f_v, t_coulomb;
     double max_rpm;
     double pivot_limit_deg, pivot_rate_dps;
+    double spinup_rate_rpm_s; /* ramp of the spin-up mode */
     unsigned power_on[NW];
     unsigned n_power_on;
 };
@@ -35,6 +39,8 @@ struct mwa_state {
     double pivot_deg[NW], pivot_target_deg[NW];
     int failed[NW], pivot_stuck[NW];
     double friction_factor[NW];
+    int ramp[NW]; /* spin-up mode: the ground demand ramps to ramp_target_rpm */
+    double ramp_target_rpm[NW];
 };
 
 static const cyaml_schema_value_t u_entry = {CYAML_VALUE_UINT(CYAML_FLAG_DEFAULT, unsigned)};
@@ -56,6 +62,7 @@ static const cyaml_schema_field_t mwa_fields[] = {
     F(max_rpm),
     F(pivot_limit_deg),
     F(pivot_rate_dps),
+    F(spinup_rate_rpm_s),
     CYAML_FIELD_SEQUENCE_COUNT("power_on", CYAML_FLAG_DEFAULT, struct mwa_params, power_on,
                                n_power_on, &u_entry, NW, NW),
     CYAML_FIELD_END};
@@ -80,6 +87,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("max_rpm", "must be 100..20000 rpm");
     if (!aocs_range(p->pivot_limit_deg, 0.0, 10.0) || !aocs_range(p->pivot_rate_dps, 1e-4, 10.0))
         AOCS_BAD("pivot_limit_deg", "pivot_limit_deg 0..10, pivot_rate_dps 1e-4..10");
+    if (!aocs_range(p->spinup_rate_rpm_s, 0.01, 1000.0))
+        AOCS_BAD("spinup_rate_rpm_s", "must be 0.01..1000 rpm/s");
     return 0;
 }
 
@@ -151,6 +160,16 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     double dt = NS_TO_S(ctx->dt_ns);
     double ace = pool_get(pool, io->ace_demand);
     for (int k = 0; k < NW; k++) {
+        if (st->ramp[k]) {
+            double d = st->ramp_target_rpm[k] - st->gnd_demand_rpm[k],
+                   mx = p->spinup_rate_rpm_s * dt;
+            st->gnd_demand_rpm[k] += aocs_clamp(d, -mx, mx);
+            if (fabs(d) <= mx) {
+                st->ramp[k] = 0;
+                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "mwa", NULL,
+                          "MWA%d spin-up: demand at %.0f rpm", k + 1, st->ramp_target_rpm[k]);
+            }
+        }
         double wd_rpm = st->ground[k] ? st->gnd_demand_rpm[k] : ace;
         double cur;
         double tq = wheel_torque(p, st, k, pool_get(pool, io->speed[k]) * AOCS_RPM,
@@ -164,22 +183,22 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         pool_put(pool, io->demand[k], st->on[k] ? wd_rpm : 0.0, ctx->t_ns);
         pool_put(pool, io->current[k], cur, ctx->t_ns);
         pool_put(pool, io->on[k], st->on[k], ctx->t_ns);
-        pool_put(pool, io->source[k], st->ground[k], ctx->t_ns);
+        pool_put(pool, io->source[k], st->ramp[k] ? 2 : st->ground[k], ctx->t_ns);
     }
 }
 
 /* Handler index = 2 * function + wheel. */
-static const char *const mwa_commands[] = {"power1",      "power2",     "speed_gnd1", "speed_gnd2",
-                                           "speed_ace1",  "speed_ace2", "pivot1",     "pivot2",
-                                           "pivot_zero1", "pivot_zero2"};
+static const char *const mwa_commands[] = {"power1",      "power2",      "speed_gnd1", "speed_gnd2",
+                                           "speed_ace1",  "speed_ace2",  "pivot1",     "pivot2",
+                                           "pivot_zero1", "pivot_zero2", "spinup1",    "spinup2"};
 
 static int command(void *sv, const void *pv, const void *iov, const struct model_cmd *cmd,
                    const struct model_ctx *ctx, char *why, size_t whylen)
 {
     struct mwa_state *st = sv;
     const struct mwa_params *p = pv;
-    (void)iov;
-    if (cmd->handler < 0 || cmd->handler >= 10)
+    const struct mwa_io *io = iov;
+    if (cmd->handler < 0 || cmd->handler >= 12)
         AOCS_WHY("mwa has no handler %d", cmd->handler);
     int k = cmd->handler % 2;
     double v = cmd->value;
@@ -191,10 +210,12 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         if (!aocs_range(v, -p->max_rpm, p->max_rpm))
             AOCS_WHY("speed %g rpm beyond +-%g", v, p->max_rpm);
         st->ground[k] = 1;
+        st->ramp[k] = 0;
         st->gnd_demand_rpm[k] = v;
         break;
     case 2:
         st->ground[k] = 0;
+        st->ramp[k] = 0;
         break;
     case 3:
         if (fabs(v) > p->pivot_limit_deg)
@@ -203,8 +224,21 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
                       p->pivot_limit_deg);
         st->pivot_target_deg[k] = aocs_clamp(v, -p->pivot_limit_deg, p->pivot_limit_deg);
         break;
-    default:
+    case 4:
         st->pivot_target_deg[k] = 0.0;
+        break;
+    default:
+        if (!aocs_range(v, -p->max_rpm, p->max_rpm))
+            AOCS_WHY("speed %g rpm beyond +-%g", v, p->max_rpm);
+        if (!st->on[k])
+            AOCS_WHY("MWA%d is off", k + 1);
+        st->ground[k] = 1;
+        st->ramp[k] = 1;
+        st->ramp_target_rpm[k] = v;
+        st->gnd_demand_rpm[k] = pool_get(ctx->pool, io->speed[k]);
+        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "mwa", NULL,
+                  "MWA%d spin-up: %.0f to %.0f rpm at %g rpm/s", k + 1, st->gnd_demand_rpm[k], v,
+                  p->spinup_rate_rpm_s);
         break;
     }
     return 0;
@@ -262,10 +296,11 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
 {
     const struct mwa_state *st = state;
     MC_REQUIRE(MC_IN(st->on, 0, 1) && MC_IN(st->ground, 0, 1) && MC_IN(st->failed, 0, 1) &&
-                   MC_IN(st->pivot_stuck, 0, 1),
+                   MC_IN(st->pivot_stuck, 0, 1) && MC_IN(st->ramp, 0, 1),
                "wheel flags out of range");
     MC_REQUIRE(MC_FINITE(st->gnd_demand_rpm) && MC_FINITE(st->pivot_deg) &&
-                   MC_FINITE(st->pivot_target_deg) && MC_FINITE(st->friction_factor),
+                   MC_FINITE(st->pivot_target_deg) && MC_FINITE(st->friction_factor) &&
+                   MC_FINITE(st->ramp_target_rpm),
                "wheel state not finite");
     (void)params;
     return 0;
@@ -285,7 +320,7 @@ const struct model_def mwa_model = {
     .reset = reset,
     .step = step,
     .commands = mwa_commands,
-    .ncommands = 10,
+    .ncommands = 12,
     .command = command,
     .anomalies = mwa_anomalies,
     .nanomalies = 3,

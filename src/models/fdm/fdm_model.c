@@ -94,6 +94,8 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->mass_set, "FDM.MASS_SET", "");
     rc |= model_out(s, &io->nutation, "FDM.NUTATION", "deg");
     rc |= model_out(s, &io->spin_rpm, "FDM.SPIN_RATE", "rpm");
+    rc |= model_out(s, &io->h_normal, "FDM.H_NORMAL", "deg");
+    rc |= model_out(s, &io->wheel_normal, "FDM.WHEEL_NORMAL", "deg");
     if (p->akm_mass_flow_input[0])
         rc |= model_in(s, &io->akm_mdot_in, p->akm_mass_flow_input);
     if (p->burnout_input[0])
@@ -301,6 +303,17 @@ static void write_outputs(struct fdm_state *st, const struct fdm_params *p, cons
      * axis; spin rate: the body rate about the momentum. */
     pool_put(pool, io->nutation, hn > 0.0 ? acos(fmin(1.0, fabs(h[1]) / hn)) / DEG : 0.0, t_ns);
     pool_put(pool, io->spin_rpm, hn > 0.0 ? v3_dot(st->att.w_b, h) / hn / RPM : 0.0, t_ns);
+    /* LEOP truth: the angles of the angular momentum and of MWA1's momentum direction (its spin
+     * axis, positive speed) from the orbit normal, for the reorientation and the dual-spin turn. */
+    double on[3], hi[3], wi[3];
+    v3_cross(r, v, on);
+    m3t_mul_v(a, h, hi);
+    m3t_mul_v(a, st->geom.axis_b[0], wi);
+    double onn = v3_norm(on);
+    pool_put(pool, io->h_normal,
+             hn > 0.0 ? acos(fmax(-1.0, fmin(1.0, v3_dot(hi, on) / (hn * onn)))) / DEG : 0.0, t_ns);
+    pool_put(pool, io->wheel_normal,
+             acos(fmax(-1.0, fmin(1.0, v3_dot(wi, on) / (v3_norm(wi) * onn)))) / DEG, t_ns);
 }
 
 /* Geostationary radius with the J2 correction (n^2 = GM/r^3 (1 + 3/2 J2 (R/r)^2)). */

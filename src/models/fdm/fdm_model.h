@@ -17,7 +17,7 @@ struct fdm_io {
         q[4], roll, pitch, yaw, w_b[3], mwa_speed[FDM_MAX_WHEELS], h_total, mass;
     pool_id sun_gcrs[3], nadir_b[3], h_b[3], propellant, pivot[FDM_MAX_WHEELS], eclipse,
         sun_aspect[3];
-    pool_id akm_prop, mass_set, nutation, spin_rpm;
+    pool_id akm_prop, mass_set, nutation, spin_rpm, h_normal, wheel_normal;
     /* inputs (-1: none) */
     pool_id torque_in[FDM_MAX_INPUTS][3], force_in[FDM_MAX_INPUTS][3], dipole_in[FDM_MAX_INPUTS][3],
         mdot_in[FDM_MAX_INPUTS];

@@ -1,0 +1,25 @@
+# Test scenario: the LEOP spacecraft after AKM burn-out (mass set `burnout`, case separated) in a
+# near-synchronous orbit at 116 deg E, spinning at 0.5 rpm about pitch along the orbit normal:
+# the start of the dual-spin turn (tests/aocs/test_aocs_dst.c).
+name: dst_geo
+description: Before the dual-spin turn, 0.5 rpm about pitch along the orbit normal, June 2027
+spacecraft: artss-geo
+epoch: 2027-06-11T09:00:00Z
+ut1_utc: 0.0
+seed: 5
+speed: max
+autostart: false
+initial:
+  fdm:
+    orbit: geo
+    lon_deg: 116.0
+    attitude: spin_radec
+    spin_axis: [0.0, 1.0, 0.0]
+    spin_radec_deg: [301.2, 89.75] # the orbit normal (GCRS)
+    spin_rpm: 0.5
+    wheel_rpm: [0.0, 0.0]
+    mass_set: burnout
+    akm_propellant_kg: 0.0
+  eps:
+    soc: 1.0
+    stowed: true
