@@ -126,6 +126,10 @@ ace:
   cal_window_s: 8.0
   nutation_period_s: 180.5    # 2 pi / 0.034806 rad/s (docs/models/fdm.md)
   default_interval_s: 256
+  acq_confirm_s: 2.0          # Earth acquisition (LEOP, docs/leop.md): ESA valid this long
+  acq_timeout_s: 10800.0      # no Earth in 3 h: failure reported (two turns at the 0.05 deg/s scan)
+  capture_deg: 0.2            # pitch capture: within 0.2 deg ...
+  capture_s: 120.0            # ... for 2 minutes, then normal mode
 ssa:                          # transfer orbit: spin about the pitch axis (y)
   spin_axis: [0.0, 1.0, 0.0]
   ref_axis: [1.0, 0.0, 0.0]

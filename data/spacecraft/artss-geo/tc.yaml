@@ -92,10 +92,10 @@ commands:
     data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
   - mnemonic: ACE_MODE
     opcode: 0x0111
-    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W, 3 Earth acquisition"
     target: ace
     handler: mode
-    data: {range: [0, 2], poly: [0, 1]}
+    data: {range: [0, 3], poly: [0, 1]}
     verify: {param: ACE_MODE, expect: data}
   - mnemonic: ACE_CAL_START
     opcode: 0x0112

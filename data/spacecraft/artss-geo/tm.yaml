@@ -475,7 +475,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: ACE_MODE
-    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    description: "ACE mode: normal, stationkeeping N/S or E/W, Earth acquisition, pitch capture"
     source: ACE.MODE
     word: 77
     bits: 8
@@ -485,6 +485,8 @@ parameters:
         - {raw: 0, state: NORMAL}
         - {raw: 1, state: SK_NS}
         - {raw: 2, state: SK_EW}
+        - {raw: 3, state: EARTH_ACQ}
+        - {raw: 4, state: PITCH_CAPTURE}
   - name: ACE_CAL_STATE
     description: "RMA calibration: 0 idle, 1 running, 2 done"
     source: ACE.CAL_STATE
@@ -1583,3 +1585,24 @@ parameters:
     type: unsigned
     unit: deg
     calibration: {poly: [0, 0.001]}
+  - name: ACE_ACQ_STATE
+    description: "Earth acquisition and pitch capture"
+    source: ACE.ACQ_STATE
+    word: 239
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NONE}
+        - {raw: 1, state: SEARCHING}
+        - {raw: 2, state: CAPTURING}
+        - {raw: 3, state: DONE}
+        - {raw: 4, state: FAILED}
+  - name: ACE_ACQ_TIME
+    description: "Time since the Earth acquisition was commanded"
+    source: ACE.ACQ_TIME
+    word: 240
+    bits: 16
+    type: unsigned
+    unit: s
+    calibration: {poly: [0, 1]}

@@ -7,6 +7,10 @@
  * Stationkeeping N/S and E/W: auxiliary active control with REA pulses on roll and yaw from the
  * RMA estimates (bias calibrated and ESA-updated as the paper gives), pitch still from the ESA
  * through the wheel; an N/S burn fires the enabled EHT pair through the CPS.
+ * Earth acquisition and pitch capture (the end of the LEOP, docs/leop.md): the wheel demand held
+ * while the body turns slowly about pitch until the ESA sees the Earth; then the pitch loop
+ * alone captures it, and once the pitch stays within capture_deg for capture_s the ACE hands
+ * over to normal mode by itself. No Earth within acq_timeout_s is reported (the search goes on).
  * Outputs are actuator commands; the actuators act on them on their next step. */
 #include "kernel/model_check.h"
 #include <string.h>
@@ -34,14 +38,20 @@ struct ace_params {
     unsigned n_rp, n_rn, n_yp, n_yn;
     double cal_window_s; /* 8 s */
     double nutation_period_s;
-    unsigned default_interval_s; /* ESA update of the roll gyro, at ACE switch-on */
+    unsigned default_interval_s;   /* ESA update of the roll gyro, at ACE switch-on */
+    double acq_confirm_s;          /* Earth seen this long: acquired */
+    double acq_timeout_s;          /* no Earth for this long: acquisition failure reported */
+    double capture_deg, capture_s; /* pitch within capture_deg for capture_s: normal mode */
 };
 
 struct ace_io {
     pool_id esa_roll, esa_pitch, esa_valid, esa_pitch_valid, rma_rate[2], rma_ready[2], wheel_speed;
     pool_id on, mode, wheel_demand, ryt_cmd, rea_on[CPS_NUM_REA], eht_cmd, roll_est, yaw_est,
-        bias[2], cal_state, interval, esa_avg, burn_left, pitch_int;
+        bias[2], cal_state, interval, esa_avg, burn_left, pitch_int, acq_state, acq_time;
 };
+
+/* ACE.ACQ_STATE */
+enum { ACQ_NONE = 0, ACQ_SEARCHING = 1, ACQ_CAPTURING = 2, ACQ_DONE = 3, ACQ_FAILED = 4 };
 
 enum { CAL_IDLE = 0, CAL_RUNNING = 1, CAL_DONE = 2 };
 
@@ -64,6 +74,8 @@ struct ace_state {
     double sk_int[2];  /* integral of the roll and yaw estimates [rad s] */
     int eht_pair;      /* 1 odd, 2 even */
     double burn_left_s;
+    int acq;                                  /* ACQ_* */
+    double acq_t_s, acq_seen_s, capture_in_s; /* time searching, Earth seen, pitch captured */
 };
 
 static const cyaml_schema_value_t u_entry = {CYAML_VALUE_UINT(CYAML_FLAG_DEFAULT, unsigned)};
@@ -93,6 +105,10 @@ static const cyaml_schema_field_t ace_fields[] = {
                       nutation_period_s),
     CYAML_FIELD_UINT("default_interval_s", CYAML_FLAG_DEFAULT, struct ace_params,
                      default_interval_s),
+    CYAML_FIELD_FLOAT("acq_confirm_s", CYAML_FLAG_DEFAULT, struct ace_params, acq_confirm_s),
+    CYAML_FIELD_FLOAT("acq_timeout_s", CYAML_FLAG_DEFAULT, struct ace_params, acq_timeout_s),
+    CYAML_FIELD_FLOAT("capture_deg", CYAML_FLAG_DEFAULT, struct ace_params, capture_deg),
+    CYAML_FIELD_FLOAT("capture_s", CYAML_FLAG_DEFAULT, struct ace_params, capture_s),
     CYAML_FIELD_END};
 
 static int valid_interval(unsigned s)
@@ -126,6 +142,10 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("cal_window_s", "cal_window_s 0.25..60 s, nutation_period_s 1..3600 s");
     if (!valid_interval(p->default_interval_s))
         AOCS_BAD("default_interval_s", "must be 64, 128, 256 or 8192 s");
+    if (!aocs_range(p->acq_confirm_s, 0.0, 600.0) || !aocs_range(p->acq_timeout_s, 1.0, 1e6))
+        AOCS_BAD("acq_timeout_s", "acq_confirm_s 0..600 s, acq_timeout_s 1..1e6 s");
+    if (!aocs_range(p->capture_deg, 0.001, 2.5) || !aocs_range(p->capture_s, 0.0, 3600.0))
+        AOCS_BAD("capture_deg", "capture_deg 0.001..2.5 deg, capture_s 0..3600 s");
     return 0;
 }
 
@@ -161,6 +181,8 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->esa_avg, "ACE.ESA_ROLL_AVG", "deg");
     rc |= model_out(s, &io->burn_left, "ACE.BURN_LEFT", "s");
     rc |= model_out(s, &io->pitch_int, "ACE.PITCH_INT", "deg s");
+    rc |= model_out(s, &io->acq_state, "ACE.ACQ_STATE", "");
+    rc |= model_out(s, &io->acq_time, "ACE.ACQ_TIME", "s");
     return rc ? -1 : 0;
 }
 
@@ -246,6 +268,51 @@ static void rea_axis(struct ace_state *st, const struct ace_params *p, int k, do
         on[sel[i] - 1] = fmax(on[sel[i] - 1], t_on);
 }
 
+/* Earth acquisition and pitch capture, one 250 ms step after the pitch loop. */
+static void acquire(struct ace_state *st, const struct ace_params *p, int earth, double pitch_deg,
+                    double dt, const struct model_ctx *ctx)
+{
+    st->acq_t_s += dt;
+    if (st->mode == ACE_MODE_EARTH_ACQ) {
+        st->acq_seen_s = earth ? st->acq_seen_s + dt : 0.0;
+        if (st->acq_seen_s >= p->acq_confirm_s - 1e-9) {
+            /* The pitch loop starts from the measured pitch (no filter lag) and the wheel
+             * speed held, with no integral. */
+            st->mode = ACE_MODE_PITCH_CAPTURE;
+            st->acq = ACQ_CAPTURING;
+            st->pitch_f = pitch_deg * AOCS_DEG;
+            st->pitch_int = 0.0;
+            st->wheel_ref_rads = st->demand_rads;
+            st->capture_in_s = 0.0;
+            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
+                      "Earth acquired after %.0f s at pitch %.2f deg: pitch capture", st->acq_t_s,
+                      pitch_deg);
+        } else if (st->acq != ACQ_FAILED && st->acq_t_s >= p->acq_timeout_s) {
+            st->acq = ACQ_FAILED;
+            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ace", NULL,
+                      "Earth acquisition failed: no Earth in %.0f s (still searching)",
+                      st->acq_t_s);
+        }
+        return;
+    }
+    if (!earth) {
+        st->mode = ACE_MODE_EARTH_ACQ;
+        st->acq = ACQ_SEARCHING;
+        st->acq_seen_s = 0.0;
+        evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ace", NULL,
+                  "Earth lost during pitch capture: searching again");
+        return;
+    }
+    st->capture_in_s = fabs(st->pitch_f) < p->capture_deg * AOCS_DEG ? st->capture_in_s + dt : 0.0;
+    if (st->capture_in_s >= p->capture_s - 1e-9) {
+        st->mode = ACE_MODE_NORMAL;
+        st->acq = ACQ_DONE;
+        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
+                  "pitch captured (%.3f deg): handover to normal mode after %.0f s",
+                  st->pitch_f / AOCS_DEG, st->acq_t_s);
+    }
+}
+
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
 {
     struct ace_state *st = sv;
@@ -264,8 +331,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             esa_average(st, er);
             st->roll_f = lowpass(st->roll_f, er, p->roll_filter_s, dt);
         }
-        /* Pitch: PI through the wheel speed demand; held while the ESA has no pitch. */
-        if (pitch_ok) {
+        /* Pitch: PI through the wheel speed demand; held while the ESA has no pitch, and while
+         * the Earth is being searched for. */
+        if (pitch_ok && st->mode != ACE_MODE_EARTH_ACQ) {
             st->pitch_f = lowpass(st->pitch_f, ep * AOCS_DEG, p->pitch_filter_s, dt);
             double d = st->wheel_ref_rads - p->pitch_kp * st->pitch_f -
                        p->pitch_ki * (st->pitch_int + st->pitch_f * dt);
@@ -295,7 +363,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                 st->est_deg[0] = avg;
                 st->since_update_s = 0.0;
             }
-            if (st->mode != ACE_MODE_NORMAL) {
+            if (st->mode == ACE_MODE_SK_NS || st->mode == ACE_MODE_SK_EW) {
                 /* The integral takes up the EHT pair's steady disturbance torque (~0.02 N m),
                  * which a PD alone would leave as a 0.1 deg offset. */
                 for (int k = 0; k < 2; k++)
@@ -319,6 +387,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             if (st->pwm_phase_s >= p->ryt_pwm_period_s - 1e-9)
                 st->pwm_phase_s = 0.0;
         }
+        if (st->mode == ACE_MODE_EARTH_ACQ || st->mode == ACE_MODE_PITCH_CAPTURE)
+            acquire(st, p, esa_ok && pitch_ok, ep, dt, ctx);
         if (st->burn_left_s > 0.0) {
             eht = st->mode == ACE_MODE_SK_NS ? st->eht_pair : 0;
             st->burn_left_s = fmax(0.0, st->burn_left_s - dt);
@@ -342,6 +412,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->esa_avg, st->esa_n ? st->esa_sum / st->esa_n : 0.0, t);
     pool_put(pool, io->burn_left, st->burn_left_s, t);
     pool_put(pool, io->pitch_int, st->pitch_int / AOCS_DEG, t);
+    pool_put(pool, io->acq_state, st->acq, t);
+    pool_put(pool, io->acq_time, st->acq_t_s, t);
 }
 
 static const char *const ace_commands[] = {"power",    "mode",     "cal_start",
@@ -364,11 +436,26 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             st->on = 0;
         break;
     case 1:
-        if (v != ACE_MODE_NORMAL && v != ACE_MODE_SK_NS && v != ACE_MODE_SK_EW)
-            AOCS_WHY("mode %g: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W", v);
+        if (v != ACE_MODE_NORMAL && v != ACE_MODE_SK_NS && v != ACE_MODE_SK_EW &&
+            v != ACE_MODE_EARTH_ACQ)
+            AOCS_WHY("mode %g: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W, 3 Earth "
+                     "acquisition (pitch capture follows by itself)",
+                     v);
+        if (v == ACE_MODE_EARTH_ACQ) {
+            /* Hold the wheel at its speed now; the search starts. */
+            st->mode = ACE_MODE_EARTH_ACQ;
+            st->acq = ACQ_SEARCHING;
+            st->acq_t_s = st->acq_seen_s = st->capture_in_s = 0.0;
+            st->wheel_ref_rads = st->demand_rads = pool_get(ctx->pool, io->wheel_speed) * AOCS_RPM;
+            st->burn_left_s = 0.0;
+            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
+                      "Earth acquisition: wheel held at %.1f rpm", st->demand_rads / AOCS_RPM);
+            break;
+        }
         if (v != ACE_MODE_NORMAL && st->cal != CAL_DONE)
             AOCS_WHY("stationkeeping needs a completed RMA calibration (ACE_CAL_START)");
         st->mode = (int)v;
+        st->acq = ACQ_NONE;
         st->imp_acc[0] = st->imp_acc[1] = 0.0;
         st->sk_int[0] = st->sk_int[1] = 0.0;
         if (st->mode == ACE_MODE_NORMAL)
@@ -408,9 +495,10 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
 static int state_ok(const void *state, const void *params, char *why, size_t whylen)
 {
     const struct ace_state *st = state;
-    MC_REQUIRE(MC_IN(st->on, 0, 1) && st->mode >= ACE_MODE_NORMAL && st->mode <= ACE_MODE_SK_EW &&
-                   st->cal >= CAL_IDLE && st->cal <= CAL_DONE && st->eht_pair >= 0 &&
-                   st->eht_pair <= 2,
+    MC_REQUIRE(MC_IN(st->on, 0, 1) && st->mode >= ACE_MODE_NORMAL &&
+                   st->mode <= ACE_MODE_PITCH_CAPTURE && st->acq >= ACQ_NONE &&
+                   st->acq <= ACQ_FAILED && st->cal >= CAL_IDLE && st->cal <= CAL_DONE &&
+                   st->eht_pair >= 0 && st->eht_pair <= 2,
                "mode, calibration or EHT pair out of range");
     MC_REQUIRE(st->esa_n >= 0 && st->esa_n <= ESA_AVG_N && st->esa_i >= 0 && st->esa_i < ESA_AVG_N,
                "earth sensor average indices out of range");
@@ -420,7 +508,8 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
                    MC_FINITE(st->esa_ring) && MC_FINITE(st->esa_sum) && MC_FINITE(st->cal_t_s) &&
                    MC_FINITE(st->cal_sum) && MC_FINITE(st->bias_dps) && MC_FINITE(st->est_deg) &&
                    MC_FINITE(st->since_update_s) && MC_FINITE(st->imp_acc) &&
-                   MC_FINITE(st->sk_int) && MC_FINITE(st->burn_left_s),
+                   MC_FINITE(st->sk_int) && MC_FINITE(st->burn_left_s) && MC_FINITE(st->acq_t_s) &&
+                   MC_FINITE(st->acq_seen_s) && MC_FINITE(st->capture_in_s),
                "control state not finite");
     (void)params;
     return 0;
@@ -428,7 +517,7 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
 
 const struct model_def ace_model = {
     .name = "ace",
-    .title = "Attitude control electronics: normal and stationkeeping modes",
+    .title = "Attitude control electronics: normal, stationkeeping, Earth acquisition modes",
     .period_ns = MS_TO_NS(250),
     .params_size = sizeof(struct ace_params),
     .params_fields = ace_fields,

@@ -17,8 +17,15 @@ extern const struct model_def mwa_model;
 extern const struct model_def cps_model;
 extern const struct model_def akm_model;
 
-/* ACE modes (ACE.MODE). */
-enum ace_mode { ACE_MODE_NORMAL = 0, ACE_MODE_SK_NS = 1, ACE_MODE_SK_EW = 2 };
+/* ACE modes (ACE.MODE; the names are the TM database's ACE_MODE states). Earth acquisition and
+ * pitch capture end the LEOP: the ACE enters the second itself and hands over to normal. */
+enum ace_mode {
+    ACE_MODE_NORMAL = 0,
+    ACE_MODE_SK_NS = 1,
+    ACE_MODE_SK_EW = 2,
+    ACE_MODE_EARTH_ACQ = 3,
+    ACE_MODE_PITCH_CAPTURE = 4
+};
 
 #define CPS_MAX_THRUSTERS 20
 #define CPS_NUM_REA       16 /* 1-12 attitude and orbit, 13-16 spin control; EHTs follow */
