@@ -1,5 +1,6 @@
 """System tests of the launch and early orbit phase on the real artss, headless: the nominal
-procedure (procedures/leop/nominal.evt) and the contingency procedures pass on
+procedure (procedures/leop/nominal.evt, injection to normal mode) and the contingency procedures
+pass on
 data/scenarios/leop.yaml; two runs of it give
 the same telemetry byte for byte; runs restored from snapshots taken in the spinning transfer
 orbit and in the middle of the AKM burn continue exactly as the uninterrupted ones; an AKM fire before the authorised apogee is
@@ -29,9 +30,13 @@ class LeopSystem(ScratchCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertIn("0 failed", r.stdout)
             self.assertIn("PASS", r.stdout)
+            # The procedure's end: the ACE handed over to normal mode by itself, and normal mode
+            # holds the Earth.
+            self.assertIn("expect ACE.ACQ_STATE == 3", r.stdout)
+            self.assertIn("expect FDM.PITCH > -0.3 and FDM.PITCH < 0.3", r.stdout)
         a, b = self.tm(dbs[0]), self.tm(dbs[1])
-        # A minor frame every 2 s over the 58,800 s from injection to the post-burn checks.
-        self.assertGreaterEqual(len(a), 29000)
+        # A minor frame every 2 s over the 83,650 s from injection to normal mode.
+        self.assertGreaterEqual(len(a), 41800)
         self.assertEqual(a, b)
 
     def test_contingencies_pass(self):
