@@ -40,9 +40,14 @@ class LeopSystem(ScratchCase):
         self.assertEqual(a, b)
 
     def test_contingencies_pass(self):
-        for name in ("contingency_ssa_head", "contingency_akm_underperformance"):
+        for name, scen in (("contingency_ssa_head", "leop"),
+                           ("contingency_akm_underperformance", "leop"),
+                           ("contingency_rea_failure", "leop"),
+                           ("contingency_low_apogee", "leop_low_apogee"),
+                           ("contingency_earth_acquisition", "leop_acquisition")):
             ev = os.path.join(ROOT, "procedures/leop/%s.evt" % name)
-            r = run_batch("--scenario", SCENARIO, "--events", ev, timeout=1200)
+            sc = os.path.join(ROOT, "data/scenarios/%s.yaml" % scen)
+            r = run_batch("--scenario", sc, "--events", ev, timeout=1200)
             self.assertEqual(r.returncode, 0, name + ": " + r.stdout + r.stderr)
             self.assertIn(" 0 failed", r.stdout)
 
