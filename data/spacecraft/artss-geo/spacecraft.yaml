@@ -273,7 +273,7 @@ eps:
   base_load_w: 250.0            # data handling, AOCS electronics until the AOCS models declare theirs
   # Pool entries [W] summed as the bus load. Add AOCS.MWA1.POWER etc. here when those models exist.
   loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER]
-  eht_firing_input: ""          # e.g. AOCS.EHT.FIRING (> 0.5 = firing) once the EHT model exists
+  eht_firing_input: CPS.EHT_MASK # EHTs firing (bits of 17-20, > 0.5 = firing): EHT mode by itself
   eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
   eht_power_w: 600.0            # one EHT pair
 

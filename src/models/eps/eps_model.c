@@ -238,11 +238,12 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     case EPS_EHT: {
         /* Battery off the array: it feeds the EHTs alone, and the shunt keeps the bus at vreg
          * from the array alone, so the bus does not move when the thrusters switch. */
-        /* With a firing input configured the EHTs draw only while it says so; without one the
-         * commanded EHT mode stands for a firing at the nominal power. */
-        double p_eht = io->eht_fire >= 0 && !firing ? 0.0
-                       : io->eht_power >= 0         ? pool_get(pool, io->eht_power)
-                                                    : p->eht_power_w;
+        /* With a firing input configured the EHTs draw while it says so (the EPS entering EHT
+         * mode by itself); the commanded EHT mode stands for a firing at the nominal power,
+         * with or without one. */
+        double p_eht = io->eht_fire >= 0 && !firing && !st->eht_cmd ? 0.0
+                       : io->eht_power >= 0 && firing               ? pool_get(pool, io->eht_power)
+                                                                    : p->eht_power_w;
         i_b = -p_eht / vb;
         p_used_sa = load < p_sa ? load : p_sa;
         if (p_sa < load) {
