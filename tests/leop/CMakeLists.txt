@@ -7,3 +7,7 @@ add_test(NAME system_leop COMMAND ${PYTHON3} -m unittest -v test_leop_system
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(system_leop PROPERTIES LABELS "system;leop;nosan" TIMEOUT 1500 ENVIRONMENT
                      "ARTSS_BUILD=${CMAKE_BINARY_DIR};ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# The reorientation planner against spherical geometry (seconds, no simulator).
+add_test(NAME leop_reorient_plan COMMAND ${PYTHON3} -m unittest -v test_reorient_plan
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(leop_reorient_plan PROPERTIES LABELS "leop;unit")
