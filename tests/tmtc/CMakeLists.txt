@@ -8,7 +8,10 @@ target_link_libraries(tm_mkstream PRIVATE artss_core)
 add_test(NAME tmdump_stream
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tmdump_test.sh $<TARGET_FILE:tm_mkstream>
                  $<TARGET_FILE:artss-tmdump> ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/tmdump)
-set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
+# It also writes the stream file tmtc_link_tools reads: a fixture, so `ctest -R tmtc_link_tools`
+# runs it first too.
+set_tests_properties(tmdump_stream PROPERTIES LABELS "tmtc" FIXTURES_SETUP tm_stream
+                     ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 
 find_program(XMLLINT xmllint)
 # The XTCE 1.2 schema, the W3C xml.xsd it imports and their catalog are in data/xtce/.
@@ -27,7 +30,6 @@ if(PYTHON3)
   add_test(NAME tmtc_link_tools
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/link_test.py $<TARGET_FILE:artss-tcsend>
                    $<TARGET_FILE:artss-tmdump> ${CMAKE_CURRENT_BINARY_DIR}/tmdump/clean.bin)
-  # The stream file comes from the tmdump_stream test.
-  set_tests_properties(tmtc_link_tools PROPERTIES LABELS "tmtc" DEPENDS tmdump_stream
+  set_tests_properties(tmtc_link_tools PROPERTIES LABELS "tmtc" FIXTURES_REQUIRED tm_stream
                        ENVIRONMENT "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
 endif()
