@@ -92,10 +92,10 @@ commands:
     data: {states: [{raw: 0, state: 'OFF'}, {raw: 1, state: 'ON'}]}
   - mnemonic: ACE_MODE
     opcode: 0x0111
-    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W, 3 Earth acquisition"
     target: ace
     handler: mode
-    data: {range: [0, 2], poly: [0, 1]}
+    data: {range: [0, 3], poly: [0, 1]}
     verify: {param: ACE_MODE, expect: data}
   - mnemonic: ACE_CAL_START
     opcode: 0x0112
@@ -110,7 +110,7 @@ commands:
     data: {range: [64, 8192], poly: [0, 1]}
   - mnemonic: ACE_EHT_PAIR
     opcode: 0x0114
-    description: "EHT pair for N/S burns: 1 odd (13/15), 2 even (14/16)"
+    description: "EHT pair for N/S burns: 1 odd (17/19), 2 even (18/20)"
     target: ace
     handler: eht_pair
     data: {range: [1, 2], poly: [0, 1]}
@@ -175,18 +175,25 @@ commands:
     description: "Drive the MWA1 pivot to zero"
     target: mwa
     handler: pivot_zero1
+  - mnemonic: MWA1_SPINUP
+    opcode: 0x0136
+    description: "MWA1 spin-up mode: ramp the speed demand to this target [rpm] (dual-spin turn)"
+    target: mwa
+    handler: spinup1
+    data: {range: [-6500, 6500], poly: [-6500, 1]}
+    verify: {param: MWA1_SOURCE, expect: SPINUP}
   - mnemonic: REA_FIRE
     opcode: 0x0140
-    description: "Manual steady-state firing of one REA (1-12); sets the 11 s timer"
+    description: "Manual steady-state firing of one REA (1-16); sets the 11 s timer"
     target: cps
     handler: rea_fire
-    data: {range: [1, 12], poly: [0, 1]}
+    data: {range: [1, 16], poly: [0, 1]}
   - mnemonic: REA_STOP
     opcode: 0x0141
     description: "Stop a manual REA firing (0 = all)"
     target: cps
     handler: rea_stop
-    data: {range: [0, 12], poly: [0, 1]}
+    data: {range: [0, 16], poly: [0, 1]}
   - mnemonic: REA_TIMER_START
     opcode: 0x0142
     description: "Start (reset) the eleven-second timer"
@@ -194,7 +201,7 @@ commands:
     handler: timer_start
   - mnemonic: ECA_ENABLE
     opcode: 0x0150
-    description: "EHT control assembly: enable pair 1 odd (13/15) or 2 even (14/16)"
+    description: "EHT control assembly: enable pair 1 odd (17/19) or 2 even (18/20)"
     target: cps
     handler: eca_enable
     data: {range: [1, 2], poly: [0, 1]}
@@ -270,10 +277,10 @@ commands:
     data: {range: [1, 2000], poly: [0, 1]}
   - mnemonic: ACE_PREC_REA
     opcode: 0x0174
-    description: "REA (1-12) that gives the precession pulses"
+    description: "REA (1-16) that gives the precession pulses"
     target: toc
     handler: prec_rea
-    data: {range: [1, 12], poly: [0, 1]}
+    data: {range: [1, 16], poly: [0, 1]}
     verify: {param: TOC_REA, expect: data}
   - mnemonic: ACE_PREC_START
     opcode: 0x0175
@@ -284,6 +291,28 @@ commands:
     critical: true
     arm_window_s: 60
     verify: {param: TOC_MODE, expect: data}
+  - mnemonic: ACE_SPIN_RATE
+    opcode: 0x0176
+    description: "Target spin rate of the spin-rate control [rpm]"
+    target: toc
+    handler: spin_rate
+    data: {range: [0.4, 120], poly: [0, 0.01]}
+    verify: {param: TOC_SPIN_TARGET, expect: data}
+  - mnemonic: ACE_SPIN_REA
+    opcode: 0x0177
+    description: "Spin couple thrusters: PAIR (both), FIRST or SECOND (13/15 or 14/16 alone)"
+    target: toc
+    handler: spin_sel
+    data: {states: [{raw: 0, state: 'PAIR'}, {raw: 1, state: 'FIRST'}, {raw: 2, state: 'SECOND'}]}
+    verify: {param: TOC_SPIN_REA, expect: data}
+  - mnemonic: ACE_SPIN_START
+    opcode: 0x0178
+    description: "Start (START) or stop (STOP) the spin-rate control to the target rate"
+    target: toc
+    handler: spin_start
+    data: {states: [{raw: 0, state: 'STOP'}, {raw: 1, state: 'START'}]}
+    critical: true
+    arm_window_s: 60
   - mnemonic: SSA_SELECT
     opcode: 0x0170
     description: "Select the sun sensor head (A or B)"
