@@ -327,9 +327,13 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
 {
     const struct cps_state *st = state;
     const unsigned all = (1u << CPS_NUM_REA) - 1u;
+    /* prev_mask holds what fired last tick, EHTs (17-20) included. */
+    const unsigned any = (1u << CPS_MAX_THRUSTERS) - 1u;
     MC_REQUIRE((st->manual & ~all) == 0 && (st->stuck_open & ~all) == 0 &&
-                   (st->failed_closed & ~all) == 0 && (st->prev_mask & ~all) == 0,
-               "thruster masks name thrusters beyond %d", CPS_NUM_REA);
+                   (st->failed_closed & ~all) == 0,
+               "REA masks name thrusters beyond %d", CPS_NUM_REA);
+    MC_REQUIRE((st->prev_mask & ~any) == 0, "the firing mask names thrusters beyond %d",
+               CPS_MAX_THRUSTERS);
     MC_REQUIRE(MC_IN(st->timer_failed, 0, 1) && MC_IN(st->eca, 0, 1) && MC_IN(st->eca_fail, 0, 1) &&
                    MC_IN(st->eht_gnd, 0, 2) && MC_IN(st->ace_eht_prev, 0, 2) &&
                    MC_IN(st->ace_any, 0, 1),
