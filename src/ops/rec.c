@@ -23,19 +23,24 @@
 #define REC_FLUSH_WALL   30000000000LL  /* or 30 s of wall time, */
 #define REC_WAIT_NS      200000L        /* a full ring is polled every 0.2 ms */
 
-/* One recorded entry on the simulation thread. */
+/* A slot is head & (REC_SAMPLES - 1): no division per sample. */
+_Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power of two");
+
+/* One recorded entry on the simulation thread: 32 bytes, its pool entry by pointer, so that a
+ * bucket's check is a walk over a packed array. */
 struct rec_item {
-    pool_id id;
-    int32_t param; /* its id in the recording */
-    enum rec_kind kind;
-    bool has_last, last_valid;
-    double last, deadband;
+    const struct pool_entry *e;
+    double last, deadband; /* the value last recorded; REC_CHANGE's deadband */
+    int32_t param;         /* its id in the recording */
+    bool last_valid;
 };
 
-/* The entries checked on the same ticks (multiples of period). */
+/* The entries checked on the same ticks (multiples of period), by rule: items[first ..
+ * first + n_model) are recorded when written this tick, the n_change after them when they
+ * changed beyond their deadband, the n_every after those at every check. */
 struct rec_bucket {
     int64_t period, next;
-    int32_t first, n; /* items[first .. first + n) */
+    int32_t first, n_model, n_change, n_every;
 };
 
 struct writer {
@@ -54,6 +59,7 @@ struct rec {
     char meta[7][1200];
 
     struct rec_item *items;
+    const struct pool_entry *pool_base; /* the pool the items point into */
     struct rec_bucket buckets[16];
     int nbuckets;
     int64_t last_tick;
@@ -78,18 +84,16 @@ static int64_t mono_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-/* Waits until the ring has room for n more (the writer makes room at its next flush). */
-static void wait_room(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *dur, uint64_t cap,
-                      uint64_t n)
+/* Waits until a ring whose producer is at HEAD has room for n more (the writer makes room at its
+ * next flush). What the tick has put so far is published first, so that the writer sees it. */
+static void wait_room(struct rec *r, uint64_t head, _Atomic uint64_t *pub, _Atomic uint64_t *dur,
+                      uint64_t cap, uint64_t n)
 {
-    if (atomic_load_explicit(head, memory_order_relaxed) + n -
-            atomic_load_explicit(dur, memory_order_acquire) <=
-        cap)
+    if (head + n - atomic_load_explicit(dur, memory_order_acquire) <= cap)
         return;
+    atomic_store_explicit(pub, head, memory_order_release);
     int64_t t0 = mono_ns();
-    while (atomic_load_explicit(head, memory_order_relaxed) + n -
-               atomic_load_explicit(dur, memory_order_acquire) >
-           cap) {
+    while (head + n - atomic_load_explicit(dur, memory_order_acquire) > cap) {
         if (atomic_load(&r->failed))
             return;
         struct timespec ts = {0, REC_WAIT_NS};
@@ -106,10 +110,10 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
 {
     struct rec *r = ctx;
     struct rec_jhdr *h = r->j.hdr;
-    wait_room(r, &h->p_head, &h->p_dur, h->p_cap, 1);
+    uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
+    wait_room(r, head, &h->p_head, &h->p_dur, h->p_cap, 1);
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
-    uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
     struct rec_jpacket *slot = &r->j.packets[head % h->p_cap];
     slot->t_ns = r->sim->core->t_ns;
     slot->seq = ++r->tm_count;
@@ -122,46 +126,58 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
     atomic_store_explicit(&h->p_head, head + 1, memory_order_release);
 }
 
-static inline bool due(struct rec_item *it, const struct pool_entry *e, int64_t t)
+/* Records item IT's entry at the tick's time into ring slot HEAD. */
+static inline void put(struct rec *r, struct rec_item *it, int64_t t, uint64_t head)
 {
-    switch (it->kind) {
-    case REC_MODEL:
-        return e->t_ns == t || !it->has_last;
-    case REC_CHANGE:
-        /* fabs(NaN) <= d is false: a NaN is always recorded. */
-        return !it->has_last || e->valid != it->last_valid ||
-               (e->valid && !(fabs(e->eng - it->last) <= it->deadband));
-    case REC_EVERY:
-    case REC_OFF:
-        break;
-    }
-    return true;
+    const struct pool_entry *e = it->e;
+    struct rec_jsample *sl = &r->j.samples[head & (REC_SAMPLES - 1)];
+    sl->t_ns = t;
+    sl->param = it->param;
+    sl->valid = e->valid;
+    sl->eng = e->eng;
+    it->last_valid = e->valid;
+    it->last = e->eng;
 }
 
-/* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. */
+/* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops
+ * are one per rule and branch only on a sample to take: most checks find nothing to record. */
 static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const struct rec_bucket *bk,
                               uint64_t head, bool all)
 {
+    const int64_t t = c->t_ns;
+    struct rec_item *it = &r->items[bk->first];
     struct rec_jhdr *h = r->j.hdr;
-    const struct pool_entry *pe = c->pool.e;
-    atomic_store_explicit(&h->s_head, head, memory_order_release);
-    wait_room(r, &h->s_head, &h->s_dur, h->s_cap, (uint64_t)bk->n);
-    for (int32_t i = bk->first; i < bk->first + bk->n; i++) {
-        struct rec_item *it = &r->items[i];
-        const struct pool_entry *e = &pe[it->id];
-        if (!all && !due(it, e, c->t_ns))
-            continue;
-        struct rec_jsample *sl = &r->j.samples[head % h->s_cap];
-        sl->t_ns = c->t_ns;
-        sl->param = it->param;
-        sl->valid = e->valid;
-        sl->eng = e->eng;
-        it->has_last = true;
-        it->last_valid = e->valid;
-        it->last = e->eng;
-        head++;
+    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES,
+              (uint64_t)(bk->n_model + bk->n_change + bk->n_every));
+    if (all) {
+        for (int32_t i = 0; i < bk->n_model + bk->n_change + bk->n_every; i++)
+            put(r, &it[i], t, head++);
+        return head;
     }
+    for (int32_t i = 0; i < bk->n_model; i++, it++)
+        if (it->e->t_ns == t)
+            put(r, it, t, head++);
+    for (int32_t i = 0; i < bk->n_change; i++, it++) {
+        /* A change of validity, or of a valid value beyond the deadband (fabs(NaN) <= d is
+         * false: a NaN is always recorded), computed without branches: the one branch is on the
+         * outcome, which is nearly always "unchanged". */
+        const struct pool_entry *e = it->e;
+        const bool v = e->valid;
+        const bool ch = (v != it->last_valid) | (v & !(fabs(e->eng - it->last) <= it->deadband));
+        if (ch)
+            put(r, it, t, head++);
+    }
+    for (int32_t i = 0; i < bk->n_every; i++, it++)
+        put(r, it, t, head++);
     return head;
+}
+
+/* Points the items into C's pool (a recorder outlives no core, but costs nothing to make sure). */
+static void rebase(struct rec *r, const struct sim_core *c)
+{
+    for (int32_t i = 0; i < r->nids; i++)
+        r->items[i].e = c->pool.e + (r->items[i].e - r->pool_base);
+    r->pool_base = c->pool.e;
 }
 
 /* Every entry at the current time (the start, and after simulation time went back), and the
@@ -183,21 +199,27 @@ void rec_tick(struct rec *r, const struct sim_core *c)
 {
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
+    if (c->pool.e != r->pool_base)
+        rebase(r, c);
     if (c->tick <= r->last_tick) {
         /* Simulation time went back (restore): the recording starts again from here. */
         sample_all(r, c);
     } else {
         r->last_tick = c->tick;
         struct rec_jhdr *h = r->j.hdr;
-        uint64_t head = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+        const uint64_t head0 = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+        uint64_t head = head0;
         for (int b = 0; b < r->nbuckets; b++) {
             struct rec_bucket *bk = &r->buckets[b];
             if (c->tick < bk->next)
                 continue;
-            bk->next = (c->tick / bk->period + 1) * bk->period;
+            /* The next multiple of the period; no division on the usual step of one tick. */
+            bk->next = c->tick == bk->next ? bk->next + bk->period
+                                           : (c->tick / bk->period + 1) * bk->period;
             head = sample_bucket(r, c, bk, head, false);
         }
-        atomic_store_explicit(&h->s_head, head, memory_order_release);
+        if (head != head0)
+            atomic_store_explicit(&h->s_head, head, memory_order_release);
     }
     uint64_t lost = 0;
     if (c->tms != NULL && r->framed && c->tms->next_fseq != r->tm_after)
@@ -349,11 +371,15 @@ static void rec_free(struct rec *r)
     free(r);
 }
 
-/* Groups the items by check period, so that a tick looks only at the entries due. */
-static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *err, size_t errlen)
+/* Groups the items by check period, so that a tick looks only at the entries due, and within a
+ * period by rule, so that each rule's check is a loop of its own. */
+static int build_schedule(struct rec *r, const struct sim_core *c, const struct rec_entry_rule *er,
+                          char *err, size_t errlen)
 {
+    static const enum rec_kind order[3] = {REC_MODEL, REC_CHANGE, REC_EVERY};
     int32_t k = 0;
     r->nbuckets = 0;
+    r->pool_base = c->pool.e;
     for (int32_t i = 0; i < r->nids; i++) {
         bool seen = false;
         for (int b = 0; b < r->nbuckets && !seen; b++)
@@ -368,13 +394,17 @@ static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *
         struct rec_bucket *bk = &r->buckets[r->nbuckets++];
         bk->period = er[i].check_ticks;
         bk->first = k;
-        for (int32_t j = i; j < r->nids; j++) {
-            if (er[j].check_ticks != bk->period)
-                continue;
-            r->items[k++] = (struct rec_item){
-                .id = er[j].id, .param = j, .kind = er[j].kind, .deadband = er[j].deadband};
+        int32_t *count[3] = {&bk->n_model, &bk->n_change, &bk->n_every};
+        for (int o = 0; o < 3; o++) {
+            int32_t k0 = k;
+            for (int32_t j = i; j < r->nids; j++) {
+                if (er[j].check_ticks != bk->period || er[j].kind != order[o])
+                    continue;
+                r->items[k++] = (struct rec_item){
+                    .e = &c->pool.e[er[j].id], .param = j, .deadband = er[j].deadband};
+            }
+            *count[o] = k - k0;
         }
-        bk->n = k - bk->first;
     }
     return 0;
 }
@@ -416,7 +446,7 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         snprintf(r->units[i], POOL_UNIT_MAX, "%s", c->pool.e[er[i].id].unit);
         snprintf(r->rules[i], sizeof(r->rules[i]), "%s", er[i].rule_text);
     }
-    if (build_schedule(r, er, err, errlen) != 0)
+    if (build_schedule(r, c, er, err, errlen) != 0)
         goto fail;
     r->sim = s;
     snprintf(r->path, sizeof(r->path), "%s", path);
