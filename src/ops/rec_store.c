@@ -25,7 +25,10 @@ static void case_expr(struct strbuf *b, const char *prefix)
  * invalid sample (SQLite has no NaN either: a NaN is stored as NULL). */
 static void schema(struct strbuf *b)
 {
-    sb_printf(b, "PRAGMA journal_mode=WAL;"
+    /* 16 KB pages: half the writes and a sixth of the reads (at WAL checkpoints) of the default
+     * 4 KB, and fuller pages; the kernel's side of the writes was 40 % of the writer's CPU. */
+    sb_printf(b, "PRAGMA page_size=16384;"
+                 "PRAGMA journal_mode=WAL;"
                  "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
                  "CREATE TABLE param(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL, unit TEXT,"
                  " rule TEXT);"
