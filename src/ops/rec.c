@@ -31,16 +31,18 @@ _Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power o
 struct rec_item {
     const struct pool_entry *e;
     double last, deadband; /* the value last recorded; REC_CHANGE's deadband */
+    double cmp;            /* last when finite, else NaN (put) */
     int32_t param;         /* its id in the recording */
     bool last_valid;
 };
 
 /* The entries checked on the same ticks (multiples of period), by rule: items[first ..
- * first + n_model) are recorded when written this tick, the n_change after them when they
- * changed beyond their deadband, the n_every after those at every check. */
+ * first + n_model) are recorded when written this tick, the n_exact after them when they
+ * changed at all (deadband 0), the n_change after those when they changed beyond their deadband,
+ * the n_every after those at every check. */
 struct rec_bucket {
     int64_t period, next;
-    int32_t first, n_model, n_change, n_every;
+    int32_t first, n_model, n_exact, n_change, n_every;
 };
 
 struct writer {
@@ -137,6 +139,9 @@ static inline void put(struct rec *r, struct rec_item *it, int64_t t, uint64_t h
     sl->eng = e->eng;
     it->last_valid = e->valid;
     it->last = e->eng;
+    /* For the deadband-0 check (x == cmp): an infinity is then recorded at every check as
+     * fabs(inf - inf) > 0 would have it. */
+    it->cmp = isfinite(e->eng) ? e->eng : NAN;
 }
 
 /* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops
@@ -147,16 +152,25 @@ static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const str
     const int64_t t = c->t_ns;
     struct rec_item *it = &r->items[bk->first];
     struct rec_jhdr *h = r->j.hdr;
-    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES,
-              (uint64_t)(bk->n_model + bk->n_change + bk->n_every));
+    const int32_t n = bk->n_model + bk->n_exact + bk->n_change + bk->n_every;
+    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES, (uint64_t)n);
     if (all) {
-        for (int32_t i = 0; i < bk->n_model + bk->n_change + bk->n_every; i++)
+        for (int32_t i = 0; i < n; i++)
             put(r, &it[i], t, head++);
         return head;
     }
     for (int32_t i = 0; i < bk->n_model; i++, it++)
         if (it->e->t_ns == t)
             put(r, it, t, head++);
+    for (int32_t i = 0; i < bk->n_exact; i++, it++) {
+        /* As below with deadband 0, where |x - last| <= 0 is x == last for finite values, and a
+         * NaN or infinity compares unequal to cmp. */
+        const struct pool_entry *e = it->e;
+        const bool v = e->valid;
+        const bool ch = (v != it->last_valid) | (v & !(e->eng == it->cmp));
+        if (ch)
+            put(r, it, t, head++);
+    }
     for (int32_t i = 0; i < bk->n_change; i++, it++) {
         /* A change of validity, or of a valid value beyond the deadband (fabs(NaN) <= d is
          * false: a NaN is always recorded), computed without branches: the one branch is on the
@@ -376,7 +390,8 @@ static void rec_free(struct rec *r)
 static int build_schedule(struct rec *r, const struct sim_core *c, const struct rec_entry_rule *er,
                           char *err, size_t errlen)
 {
-    static const enum rec_kind order[3] = {REC_MODEL, REC_CHANGE, REC_EVERY};
+    /* REC_OFF stands for "change with deadband 0" here (no entry is recorded with it). */
+    static const enum rec_kind order[4] = {REC_MODEL, REC_OFF, REC_CHANGE, REC_EVERY};
     int32_t k = 0;
     r->nbuckets = 0;
     r->pool_base = c->pool.e;
@@ -394,11 +409,13 @@ static int build_schedule(struct rec *r, const struct sim_core *c, const struct 
         struct rec_bucket *bk = &r->buckets[r->nbuckets++];
         bk->period = er[i].check_ticks;
         bk->first = k;
-        int32_t *count[3] = {&bk->n_model, &bk->n_change, &bk->n_every};
-        for (int o = 0; o < 3; o++) {
+        int32_t *count[4] = {&bk->n_model, &bk->n_exact, &bk->n_change, &bk->n_every};
+        for (int o = 0; o < 4; o++) {
             int32_t k0 = k;
             for (int32_t j = i; j < r->nids; j++) {
-                if (er[j].check_ticks != bk->period || er[j].kind != order[o])
+                bool exact = er[j].kind == REC_CHANGE && er[j].deadband == 0;
+                enum rec_kind kind = exact ? REC_OFF : er[j].kind;
+                if (er[j].check_ticks != bk->period || kind != order[o])
                     continue;
                 r->items[k++] = (struct rec_item){
                     .e = &c->pool.e[er[j].id], .param = j, .deadband = er[j].deadband};

@@ -1,6 +1,7 @@
 # Operations features: unit tests with test models, system tests driving the real artss.
 artss_unit_test(test_ops test_ops.c probe_model.c LABELS ops)
 artss_unit_test(test_evf test_evf.c probe_model.c LABELS ops)
+artss_unit_test(test_rec test_rec.c probe_model.c LABELS ops)
 
 find_program(PYTHON3 python3 REQUIRED)
 set(_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
