@@ -75,6 +75,8 @@ struct rec {
     _Alignas(64) _Atomic uint64_t written_samples, written_packets, written_events, rows;
     _Alignas(64) atomic_bool stop;
     atomic_bool failed;
+    pthread_mutex_t mu; /* with cv: rec_stop wakes the writer from its sleep between passes */
+    pthread_cond_t cv;
     pthread_t th;
     struct writer w; /* the writer thread's own */
 };
@@ -320,6 +322,20 @@ static bool rings_empty(struct rec *r, const struct writer *w)
            atomic_load(&h->p_head) == atomic_load(&h->p_dur);
 }
 
+/* Sleeps NS, or until rec_stop: a stop does not wait out the sleep. */
+static void w_sleep(struct rec *r, long ns)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    ts.tv_nsec += ns;
+    ts.tv_sec += ts.tv_nsec / 1000000000L;
+    ts.tv_nsec %= 1000000000L;
+    pthread_mutex_lock(&r->mu);
+    while (!atomic_load(&r->stop) && pthread_cond_timedwait(&r->cv, &r->mu, &ts) == 0)
+        ;
+    pthread_mutex_unlock(&r->mu);
+}
+
 static void *writer_main(void *arg)
 {
     struct rec *r = arg;
@@ -331,9 +347,8 @@ static void *writer_main(void *arg)
         ok = w_pass(r, w, last) == 0;
         if (last && rings_empty(r, w))
             break;
-        struct timespec ts = {0, 20000000};
         if (!last && rings_empty(r, w))
-            nanosleep(&ts, NULL);
+            w_sleep(r, 20000000);
     }
     if (!ok) {
         atomic_store(&r->failed, true);
@@ -378,6 +393,8 @@ static void rec_free(struct rec *r)
     if (r == NULL)
         return;
     rec_journal_close(&r->j);
+    pthread_cond_destroy(&r->cv);
+    pthread_mutex_destroy(&r->mu);
     free(r->names);
     free(r->units);
     free(r->rules);
@@ -450,6 +467,12 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         return NULL;
     }
     r->nids = n;
+    pthread_condattr_t ca;
+    pthread_condattr_init(&ca);
+    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+    pthread_mutex_init(&r->mu, NULL);
+    pthread_cond_init(&r->cv, &ca);
+    pthread_condattr_destroy(&ca);
     size_t cap = (size_t)n + 1;
     if ((r->names = calloc(cap, sizeof(*r->names))) == NULL ||
         (r->units = calloc(cap, sizeof(*r->units))) == NULL ||
@@ -521,7 +544,10 @@ void rec_stop(struct rec *r)
 {
     if (r == NULL)
         return;
+    pthread_mutex_lock(&r->mu);
     atomic_store(&r->stop, true);
+    pthread_cond_signal(&r->cv);
+    pthread_mutex_unlock(&r->mu);
     pthread_join(r->th, NULL);
     rec_free(r);
 }

@@ -47,8 +47,13 @@ int rec_journal_create(struct rec_journal *j, const char *db_path, int32_t npara
         j->fd = -1;
         return -1;
     }
-    /* Touch every page now, not page by page inside ticks. */
-    memset(m, 0, j->bytes);
+    /* Fault every page in, writable, now rather than page by page inside ticks: in one call where
+     * the kernel can (Linux 5.14), which is several times faster than touching each page. The
+     * file is all zeros (ftruncate) either way. */
+#ifdef MADV_POPULATE_WRITE
+    if (madvise(m, j->bytes, MADV_POPULATE_WRITE) != 0)
+#endif
+        memset(m, 0, j->bytes);
     j->hdr = m;
     memcpy(j->hdr->magic, REC_JMAGIC, 8);
     j->hdr->version = REC_JVERSION;

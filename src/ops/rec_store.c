@@ -29,6 +29,8 @@ static void schema(struct strbuf *b)
      * 4 KB, and fuller pages; the kernel's side of the writes was 40 % of the writer's CPU. */
     sb_printf(b, "PRAGMA page_size=16384;"
                  "PRAGMA journal_mode=WAL;"
+                 /* One transaction with the meta and param rows (rec_store_create commits). */
+                 "BEGIN;"
                  "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
                  "CREATE TABLE param(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL, unit TEXT,"
                  " rule TEXT);"
@@ -121,7 +123,7 @@ int rec_store_create(struct rec_store *st, const char *path, const char *const *
     struct strbuf b;
     sb_init(&b);
     schema(&b);
-    int rc = b.oom || exec(st->db, b.p) != 0 || exec(st->db, "BEGIN") != 0 ? -1 : 0;
+    int rc = b.oom || exec(st->db, b.p) != 0 ? -1 : 0;
     sb_free(&b);
     sqlite3_stmt *q = NULL;
     if (rc == 0 &&
