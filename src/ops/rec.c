@@ -22,6 +22,8 @@
 #define REC_FLUSH_SIM_NS 600000000000LL /* partial blocks written every 10 min simulated, */
 #define REC_FLUSH_WALL   30000000000LL  /* or 30 s of wall time, */
 #define REC_WAIT_NS      200000L        /* a full ring is polled every 0.2 ms */
+#define REC_PACE_NS      50000000LL     /* the writer's passes: one per 50 ms at most, */
+#define REC_POLL_NS      10000000L      /* the rings' fill looked at every 10 ms meanwhile */
 
 /* A slot is head & (REC_SAMPLES - 1): no division per sample. */
 _Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power of two");
@@ -336,6 +338,24 @@ static void w_sleep(struct rec *r, long ns)
     pthread_mutex_unlock(&r->mu);
 }
 
+/* Waits until REC_PACE_NS after the start T0 of the last pass, or less when a ring fills up (a
+ * quarter of the samples or half the packets not yet taken) or the recording stops. Each commit
+ * rewrites every page its rows touched, among them most pages of the index on (param, t1), so
+ * that at maximum speed a pass per 50 ms, not per 15, halves what the writer writes. */
+static void w_pace(struct rec *r, const struct writer *w, int64_t t0)
+{
+    struct rec_jhdr *h = r->j.hdr;
+    for (;;) {
+        int64_t left = t0 + REC_PACE_NS - mono_ns();
+        uint64_t s_new = atomic_load_explicit(&h->s_head, memory_order_acquire) - w->s_cons;
+        uint64_t p_new = atomic_load_explicit(&h->p_head, memory_order_acquire) -
+                         atomic_load_explicit(&h->p_dur, memory_order_relaxed);
+        if (left <= 0 || s_new >= REC_SAMPLES / 4 || p_new >= h->p_cap / 2 || atomic_load(&r->stop))
+            return;
+        w_sleep(r, left < REC_POLL_NS ? (long)left : REC_POLL_NS);
+    }
+}
+
 static void *writer_main(void *arg)
 {
     struct rec *r = arg;
@@ -344,11 +364,12 @@ static void *writer_main(void *arg)
     while (ok) {
         /* After stop the simulation thread adds nothing more: drain, flush, done. */
         bool last = atomic_load(&r->stop);
+        int64_t t0 = mono_ns();
         ok = w_pass(r, w, last) == 0;
         if (last && rings_empty(r, w))
             break;
-        if (!last && rings_empty(r, w))
-            w_sleep(r, 20000000);
+        if (!last)
+            w_pace(r, w, t0);
     }
     if (!ok) {
         atomic_store(&r->failed, true);
