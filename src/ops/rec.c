@@ -71,7 +71,8 @@ struct rec {
     struct rec_journal j;
     /* Simulation thread only. */
     uint64_t tm_after, tm_count;
-    bool framed; /* ccsds profile: the units are TM frames behind their marker */
+    uint64_t s_limit, p_limit; /* wait_room's view of the rings' free space */
+    bool framed;               /* ccsds profile: the units are TM frames behind their marker */
     _Alignas(64) _Atomic uint64_t waits, wait_ns; /* ticks that waited for the writer */
     /* Writer only, read by status. */
     _Alignas(64) _Atomic uint64_t written_samples, written_packets, written_events, rows;
@@ -93,9 +94,14 @@ static int64_t mono_ns(void)
 /* Waits until a ring whose producer is at HEAD has room for n more (the writer makes room at its
  * next flush). What the tick has put so far is published first, so that the writer sees it. */
 static void wait_room(struct rec *r, uint64_t head, _Atomic uint64_t *pub, _Atomic uint64_t *dur,
-                      uint64_t cap, uint64_t n)
+                      uint64_t cap, uint64_t n, uint64_t *limit)
 {
-    if (head + n - atomic_load_explicit(dur, memory_order_acquire) <= cap)
+    /* LIMIT is the durable position last seen plus cap: slots below it were free then and still
+     * are, so most ticks need not read the line the writer stores to. */
+    if (head + n <= *limit)
+        return;
+    *limit = atomic_load_explicit(dur, memory_order_acquire) + cap;
+    if (head + n <= *limit)
         return;
     atomic_store_explicit(pub, head, memory_order_release);
     int64_t t0 = mono_ns();
@@ -105,6 +111,7 @@ static void wait_room(struct rec *r, uint64_t head, _Atomic uint64_t *pub, _Atom
         struct timespec ts = {0, REC_WAIT_NS};
         nanosleep(&ts, NULL);
     }
+    *limit = atomic_load_explicit(dur, memory_order_acquire) + cap;
     atomic_fetch_add(&r->waits, 1);
     atomic_fetch_add(&r->wait_ns, (uint64_t)(mono_ns() - t0));
 }
@@ -117,7 +124,7 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
     struct rec *r = ctx;
     struct rec_jhdr *h = r->j.hdr;
     uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
-    wait_room(r, head, &h->p_head, &h->p_dur, h->p_cap, 1);
+    wait_room(r, head, &h->p_head, &h->p_dur, h->p_cap, 1, &r->p_limit);
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
     struct rec_jpacket *slot = &r->j.packets[head % h->p_cap];
@@ -157,7 +164,7 @@ static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const str
     struct rec_item *it = &r->items[bk->first];
     struct rec_jhdr *h = r->j.hdr;
     const int32_t n = bk->n_model + bk->n_exact + bk->n_change + bk->n_every;
-    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES, (uint64_t)n);
+    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES, (uint64_t)n, &r->s_limit);
     if (all) {
         for (int32_t i = 0; i < n; i++)
             put(r, &it[i], t, head++);
