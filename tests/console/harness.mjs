@@ -2,7 +2,7 @@
 // in a temporary directory), speaks its control port, and launches Debian's chromium headless
 // through playwright-core. Nothing here is downloaded: the browser is /usr/bin/chromium.
 import { spawn, execFileSync } from "node:child_process";
-import { mkdtempSync, readFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { createConnection } from "node:net";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -15,10 +15,10 @@ export function addUser(file, name, role, password) {
     { input: password + "\n" });
 }
 
-export async function startArtss(dir, users, consolePort = 0) {
+export async function startArtss(dir, users, consolePort = 0, extra = []) {
   const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
     "--console", "127.0.0.1:" + consolePort, "--users", users, "--log", join(dir, "artss.log"),
-    "--control-key", join(dir, "control.key")],
+    "--control-key", join(dir, "control.key"), ...extra],
   { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   const ports = await new Promise((resolve, reject) => {
@@ -93,15 +93,16 @@ export async function login(page, url, user, password) {
   await page.click("#login-submit");
 }
 
-// Types a command into the (first) commander view and waits for its reply's text.
+// Types a command into the (first) commander view and waits for its reply's text (the view may
+// be built again meanwhile, a new spacecraft selection: it shows the page's whole transcript).
 export async function command(page, line) {
   const view = page.locator("[data-testid=view-commander]").first();
   const out = view.locator("[data-testid=cmd-out]");
   const before = await out.locator("div").count();
   await view.locator("[data-testid=cmd-input]").fill(line);
   await view.locator("[data-testid=cmd-input]").press("Enter");
-  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]").children.length >= n + 2, [before], { timeout: 90000 });
-  return out.locator("div").last().textContent();
+  await page.waitForFunction(([n]) => document.querySelector("[data-testid=view-commander] [data-testid=cmd-out]")?.children.length >= n + 2, [before], { timeout: 90000 });
+  return page.locator("[data-testid=view-commander] [data-testid=cmd-out] div").last().textContent();
 }
 
 // Goes to an object of the ARTSS tree by its path of keys below the spacecraft's root.
@@ -110,4 +111,14 @@ export async function browse(page, keys, query = "") {
     const sc = window.__artssConsole.objs.sc;
     location.hash = "#/browse/" + ["root", ...k].map((x) => `artss:${sc}~${x}`).join("/") + q;
   }, [keys, query]);
+}
+
+// A copy of a scenario of data/scenarios in DIR with every fixed TTC port of its fleet members
+// replaced by port 0 (a free one), so the test never collides with another artss on this machine.
+export function scenarioCopy(dir, name) {
+  const data = process.env.ARTSS_DATA_DIR || resolve("data");
+  const text = readFileSync(join(data, "scenarios", name + ".yaml"), "utf8").replace(/127\.0\.0\.1:5\d{3}/g, "127.0.0.1:0");
+  const path = join(dir, name + ".yaml");
+  writeFileSync(path, text);
+  return path;
 }
