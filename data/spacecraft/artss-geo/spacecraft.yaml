@@ -126,6 +126,10 @@ ace:
   cal_window_s: 8.0
   nutation_period_s: 180.5    # 2 pi / 0.034806 rad/s (docs/models/fdm.md)
   default_interval_s: 256
+  acq_confirm_s: 2.0          # Earth acquisition (LEOP, docs/leop.md): ESA valid this long
+  acq_timeout_s: 10800.0      # no Earth in 3 h: failure reported (two turns at the 0.05 deg/s scan)
+  capture_deg: 0.2            # pitch capture: within 0.2 deg ...
+  capture_s: 120.0            # ... for 2 minutes, then normal mode
 ssa:                          # transfer orbit: spin about the pitch axis (y)
   spin_axis: [0.0, 1.0, 0.0]
   ref_axis: [1.0, 0.0, 0.0]
@@ -159,16 +163,24 @@ mwa:
   max_rpm: 6500.0
   pivot_limit_deg: 2.3
   pivot_rate_dps: 0.01
+  spinup_rate_rpm_s: 5.0      # spin-up mode (dual-spin turn): 0 to 5000 rpm in 1000 s, 0.05 N m
   power_on: [1, 0]
 toc:                          # ACE transfer-orbit control (docs/leop.md)
   max_width_ms: 500.0
   max_count: 2000
   min_period_s: 0.5           # 120 rpm
-  max_period_s: 20.0          # 3 rpm
+  max_period_s: 150.0         # 0.4 rpm (the despin before the dual-spin turn)
+  spin_up_reas: [13, 14]      # +pitch couple (cps.thrusters): spin up
+  spin_down_reas: [15, 16]    # -pitch couple: spin down
+  spin_width_ms: 500.0        # one pulse every other spin: 0.1 rpm at 20 N m on ~1000 kg m^2
+  spin_deadband_rpm: 0.05     # no manoeuvre for less than half a pulse
 cps:
   timer_s: 11.0
   sync_mask_input: TOC.REA_MASK # REAs the transfer-orbit control pulses, every 10 ms
-  thrusters:                  # 1-12 REA (10 N, Isp 220 s), 13-16 EHT (0.4 N, Isp 300 s)
+  # 1-16 REA (10 N, Isp 220 s), 17-20 EHT (0.4 N, Isp 300 s). REAs 13-16 are the spin-control
+  # couples of the transfer orbit: tangential on the +-x faces at the centre of mass height, so a
+  # pair gives 20 N m about pitch (the spin axis) and no net force (docs/leop.md).
+  thrusters:
     - {position_m: [0.0, 0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 1 +roll
     - {position_m: [0.0, -0.3, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 2 -roll
     - {position_m: [-0.3, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 3 +yaw
@@ -181,10 +193,14 @@ cps:
     - {position_m: [0.0, -0.32, -1.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220} # 10 -roll B
     - {position_m: [-0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220} # 11 +yaw B
     - {position_m: [0.32, 1.0, 0.0], direction: [0, -1, 0], thrust_n: 10.0, isp_s: 220}  # 12 -yaw B
-    - {position_m: [0.26, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300}  # 13 north
-    - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 14 south
-    - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 15 north
-    - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 16 south
+    - {position_m: [1.0, 0.0, 0.0], direction: [0, 0, -1], thrust_n: 10.0, isp_s: 220}  # 13 +pitch (spin up)
+    - {position_m: [-1.0, 0.0, 0.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}  # 14 +pitch (spin up)
+    - {position_m: [1.0, 0.0, 0.0], direction: [0, 0, 1], thrust_n: 10.0, isp_s: 220}   # 15 -pitch (spin down)
+    - {position_m: [-1.0, 0.0, 0.0], direction: [0, 0, -1], thrust_n: 10.0, isp_s: 220} # 16 -pitch (spin down)
+    - {position_m: [0.26, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300}  # 17 north
+    - {position_m: [0.26, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300}  # 18 south
+    - {position_m: [-0.24, 1.0, 0.03], direction: [0, -1, 0], thrust_n: 0.4, isp_s: 300} # 19 north
+    - {position_m: [-0.24, -1.0, 0.03], direction: [0, 1, 0], thrust_n: 0.4, isp_s: 300} # 20 south
 akm:                          # a STAR-37-class solid motor (docs/leop.md)
   # Thrust-time profile from ignition (linear between points): ignition rise, a progressive
   # then regressive grain, tail-off. Total impulse 3.124 MN s: 1091 kg of grain at Isp 292 s.
@@ -257,7 +273,7 @@ eps:
   base_load_w: 250.0            # data handling, AOCS electronics until the AOCS models declare theirs
   # Pool entries [W] summed as the bus load. Add AOCS.MWA1.POWER etc. here when those models exist.
   loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER]
-  eht_firing_input: ""          # e.g. AOCS.EHT.FIRING (> 0.5 = firing) once the EHT model exists
+  eht_firing_input: CPS.EHT_MASK # EHTs firing (bits of 17-20, > 0.5 = firing): EHT mode by itself
   eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
   eht_power_w: 600.0            # one EHT pair
 

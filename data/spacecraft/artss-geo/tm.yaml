@@ -443,7 +443,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_ECA_ODD
-    description: "EHT odd pair (13/15) enabled"
+    description: "EHT odd pair (17/19) enabled"
     source: CPS.ECA_ODD
     word: 76
     bit: 4
@@ -451,7 +451,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_ECA_EVEN
-    description: "EHT even pair (14/16) enabled"
+    description: "EHT even pair (18/20) enabled"
     source: CPS.ECA_EVEN
     word: 76
     bit: 5
@@ -475,12 +475,18 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: ACE_MODE
-    description: "ACE mode: 0 normal, 1 stationkeeping N/S, 2 stationkeeping E/W"
+    description: "ACE mode: normal, stationkeeping N/S or E/W, Earth acquisition, pitch capture"
     source: ACE.MODE
     word: 77
     bits: 8
     type: unsigned
-    calibration: {poly: [0, 1]}
+    calibration:
+      states:
+        - {raw: 0, state: NORMAL}
+        - {raw: 1, state: SK_NS}
+        - {raw: 2, state: SK_EW}
+        - {raw: 3, state: EARTH_ACQ}
+        - {raw: 4, state: PITCH_CAPTURE}
   - name: ACE_CAL_STATE
     description: "RMA calibration: 0 idle, 1 running, 2 done"
     source: ACE.CAL_STATE
@@ -511,7 +517,7 @@ parameters:
     type: unsigned
     calibration: {poly: [0, 1]}
   - name: CPS_EHT_MASK
-    description: "EHTs firing (bit 0 = EHT 13 .. bit 3 = EHT 16)"
+    description: "EHTs firing (bit 0 = EHT 17 .. bit 3 = EHT 20)"
     source: CPS.EHT_MASK
     word: 84
     bits: 8
@@ -1478,6 +1484,7 @@ parameters:
       states:
         - {raw: 0, state: IDLE}
         - {raw: 1, state: PRECESSION}
+        - {raw: 2, state: SPIN_RATE}
   - name: TOC_REA
     description: "REA of the precession pulses"
     source: TOC.REA
@@ -1514,4 +1521,88 @@ parameters:
     bits: 16
     type: unsigned
     unit: ms
+    calibration: {poly: [0, 1]}
+  # --- LEOP spin-rate control (docs/leop.md), words 105-109 -----------------------------------
+  - name: TOC_SPIN_TARGET
+    description: "Target of the spin-rate control (0.01 rpm per count)"
+    source: TOC.SPIN_TARGET
+    word: 105
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.01]}
+  - name: TOC_SPIN_REA
+    description: "Spin couple thrusters in use"
+    source: TOC.SPIN_SEL
+    word: 107
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: PAIR}
+        - {raw: 1, state: FIRST}
+        - {raw: 2, state: SECOND}
+  - name: TOC_SPIN_MEAS
+    description: "Spin rate the spin-rate control measured last (SSA period; 0.01 rpm per count)"
+    source: TOC.SPIN_MEAS
+    word: 108
+    bits: 16
+    type: unsigned
+    unit: rpm
+    calibration: {poly: [0, 0.01]}
+  - name: MWA1_SOURCE
+    description: "MWA1 speed demand from the ACE, the ground, or the spin-up ramp"
+    source: MWA.MWA1_SOURCE
+    word: 110
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: ACE}
+        - {raw: 1, state: GROUND}
+        - {raw: 2, state: SPINUP}
+  - name: MWA1_DEMAND
+    description: "MWA1 speed demand in use"
+    source: MWA.MWA1_DEMAND
+    word: 111
+    bits: 16
+    type: signed
+    unit: rpm
+    calibration: {poly: [0, 1]}
+  - name: FDM_H_NORMAL
+    description: "Truth: angle of the angular momentum from the orbit normal (0.001 deg)"
+    source: FDM.H_NORMAL
+    word: 113
+    bits: 32
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: FDM_WHEEL_NORMAL
+    description: "Truth: angle of MWA1's momentum direction (positive speed) from the orbit normal"
+    source: FDM.WHEEL_NORMAL
+    word: 235
+    bits: 32
+    type: unsigned
+    unit: deg
+    calibration: {poly: [0, 0.001]}
+  - name: ACE_ACQ_STATE
+    description: "Earth acquisition and pitch capture"
+    source: ACE.ACQ_STATE
+    word: 239
+    bits: 8
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NONE}
+        - {raw: 1, state: SEARCHING}
+        - {raw: 2, state: CAPTURING}
+        - {raw: 3, state: DONE}
+        - {raw: 4, state: FAILED}
+  - name: ACE_ACQ_TIME
+    description: "Time since the Earth acquisition was commanded"
+    source: ACE.ACQ_TIME
+    word: 240
+    bits: 16
+    type: unsigned
+    unit: s
     calibration: {poly: [0, 1]}
