@@ -205,6 +205,14 @@ static void rebase(struct rec *r, const struct sim_core *c)
     r->pool_base = c->pool.e;
 }
 
+/* The first tick after C's current one on which work of PERIOD ticks is due: on the core's own
+ * schedule, shifted by its phase (kernel/sim.h, sim_core_due), so that a bucket of a model's
+ * period checks on the ticks that model writes, whatever fleet member it records. */
+static int64_t next_due(const struct sim_core *c, int64_t period)
+{
+    return ((c->tick + c->phase) / period + 1) * period - c->phase;
+}
+
 /* Every entry at the current time (the start, and after simulation time went back), and the
  * schedule from the next tick on. */
 static void sample_all(struct rec *r, const struct sim_core *c)
@@ -214,7 +222,7 @@ static void sample_all(struct rec *r, const struct sim_core *c)
     for (int b = 0; b < r->nbuckets; b++) {
         struct rec_bucket *bk = &r->buckets[b];
         head = sample_bucket(r, c, bk, head, true);
-        bk->next = (c->tick / bk->period + 1) * bk->period;
+        bk->next = next_due(c, bk->period);
     }
     atomic_store_explicit(&h->s_head, head, memory_order_release);
     r->last_tick = c->tick;
@@ -238,9 +246,8 @@ void rec_tick(struct rec *r, const struct sim_core *c)
             struct rec_bucket *bk = &r->buckets[b];
             if (c->tick < bk->next)
                 continue;
-            /* The next multiple of the period; no division on the usual step of one tick. */
-            bk->next = c->tick == bk->next ? bk->next + bk->period
-                                           : (c->tick / bk->period + 1) * bk->period;
+            /* The next due tick; no division on the usual step of one tick. */
+            bk->next = c->tick == bk->next ? bk->next + bk->period : next_due(c, bk->period);
             head = sample_bucket(r, c, bk, head, false);
         }
         if (head != head0)

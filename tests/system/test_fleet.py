@@ -90,6 +90,31 @@ class Fleet(unittest.TestCase):
             if os.path.exists(db):
                 os.unlink(db)
 
+    def test_a_recording_follows_the_members_schedule_phase(self):
+        # C is the third member: its schedule runs 20 ms ahead (docs/fleet.md), so its EPS
+        # writes at 1.98 s, 3.98 s, ...; with the `full` profile (every write) each of those
+        # writes is a sample at that time, none missed and none at the first member's 2 s ticks.
+        db = os.path.join(tempfile.gettempdir(), "fleet-phase-%d.db" % os.getpid())
+        try:
+            self.c.ok("C: record start --profile full --file %s" % db)
+            time.sleep(1.5)  # 6 s of simulation time at 4x: three EPS steps
+            self.c.ok("record stop")
+            con = sqlite3.connect(db)
+            ts = [r[0] for r in con.execute(
+                "SELECT s.t_ns FROM sample s JOIN param p ON p.id = s.param "
+                "WHERE p.name = 'EPS.BATT.SOC' ORDER BY s.t_ns")]
+            con.close()
+            steps = ts[1:]  # the first is the value at the start of the recording
+            self.assertGreaterEqual(len(steps), 2)
+            for t in steps:
+                self.assertEqual((t + 20000000) % 2000000000, 0, "sample at %d ns" % t)
+            self.assertEqual([b - a for a, b in zip(steps, steps[1:])],
+                             [2000000000] * (len(steps) - 1))
+        finally:
+            for f in (db, db + ".ring"):
+                if os.path.exists(f):
+                    os.unlink(f)
+
     def test_a_telecommand_reaches_only_its_spacecraft(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABC"}
         s = socket.create_connection(("127.0.0.1", self.links["B"][1]), timeout=10)
