@@ -22,20 +22,29 @@
 #define REC_FLUSH_SIM_NS 600000000000LL /* partial blocks written every 10 min simulated, */
 #define REC_FLUSH_WALL   30000000000LL  /* or 30 s of wall time, */
 #define REC_WAIT_NS      200000L        /* a full ring is polled every 0.2 ms */
+#define REC_PACE_NS      50000000LL     /* the writer's passes: one per 50 ms at most, */
+#define REC_POLL_NS      10000000L      /* the rings' fill looked at every 10 ms meanwhile */
 
-/* One recorded entry on the simulation thread. */
+/* A slot is head & (REC_SAMPLES - 1): no division per sample. */
+_Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power of two");
+
+/* One recorded entry on the simulation thread: 32 bytes, its pool entry by pointer, so that a
+ * bucket's check is a walk over a packed array. */
 struct rec_item {
-    pool_id id;
-    int32_t param; /* its id in the recording */
-    enum rec_kind kind;
-    bool has_last, last_valid;
-    double last, deadband;
+    const struct pool_entry *e;
+    double last, deadband; /* the value last recorded; REC_CHANGE's deadband */
+    double cmp;            /* last when finite, else NaN (put) */
+    int32_t param;         /* its id in the recording */
+    bool last_valid;
 };
 
-/* The entries checked on the same ticks (multiples of period). */
+/* The entries checked on the same ticks (multiples of period), by rule: items[first ..
+ * first + n_model) are recorded when written this tick, the n_exact after them when they
+ * changed at all (deadband 0), the n_change after those when they changed beyond their deadband,
+ * the n_every after those at every check. */
 struct rec_bucket {
     int64_t period, next;
-    int32_t first, n; /* items[first .. first + n) */
+    int32_t first, n_model, n_exact, n_change, n_every;
 };
 
 struct writer {
@@ -54,6 +63,7 @@ struct rec {
     char meta[7][1200];
 
     struct rec_item *items;
+    const struct pool_entry *pool_base; /* the pool the items point into */
     struct rec_bucket buckets[16];
     int nbuckets;
     int64_t last_tick;
@@ -61,12 +71,15 @@ struct rec {
     struct rec_journal j;
     /* Simulation thread only. */
     uint64_t tm_after, tm_count;
-    bool framed; /* ccsds profile: the units are TM frames behind their marker */
+    uint64_t s_limit, p_limit; /* wait_room's view of the rings' free space */
+    bool framed;               /* ccsds profile: the units are TM frames behind their marker */
     _Alignas(64) _Atomic uint64_t waits, wait_ns; /* ticks that waited for the writer */
     /* Writer only, read by status. */
     _Alignas(64) _Atomic uint64_t written_samples, written_packets, written_events, rows;
     _Alignas(64) atomic_bool stop;
     atomic_bool failed;
+    pthread_mutex_t mu; /* with cv: rec_stop wakes the writer from its sleep between passes */
+    pthread_cond_t cv;
     pthread_t th;
     struct writer w; /* the writer thread's own */
 };
@@ -78,23 +91,27 @@ static int64_t mono_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
-/* Waits until the ring has room for n more (the writer makes room at its next flush). */
-static void wait_room(struct rec *r, _Atomic uint64_t *head, _Atomic uint64_t *dur, uint64_t cap,
-                      uint64_t n)
+/* Waits until a ring whose producer is at HEAD has room for n more (the writer makes room at its
+ * next flush). What the tick has put so far is published first, so that the writer sees it. */
+static void wait_room(struct rec *r, uint64_t head, _Atomic uint64_t *pub, _Atomic uint64_t *dur,
+                      uint64_t cap, uint64_t n, uint64_t *limit)
 {
-    if (atomic_load_explicit(head, memory_order_relaxed) + n -
-            atomic_load_explicit(dur, memory_order_acquire) <=
-        cap)
+    /* LIMIT is the durable position last seen plus cap: slots below it were free then and still
+     * are, so most ticks need not read the line the writer stores to. */
+    if (head + n <= *limit)
         return;
+    *limit = atomic_load_explicit(dur, memory_order_acquire) + cap;
+    if (head + n <= *limit)
+        return;
+    atomic_store_explicit(pub, head, memory_order_release);
     int64_t t0 = mono_ns();
-    while (atomic_load_explicit(head, memory_order_relaxed) + n -
-               atomic_load_explicit(dur, memory_order_acquire) >
-           cap) {
+    while (head + n - atomic_load_explicit(dur, memory_order_acquire) > cap) {
         if (atomic_load(&r->failed))
             return;
         struct timespec ts = {0, REC_WAIT_NS};
         nanosleep(&ts, NULL);
     }
+    *limit = atomic_load_explicit(dur, memory_order_acquire) + cap;
     atomic_fetch_add(&r->waits, 1);
     atomic_fetch_add(&r->wait_ns, (uint64_t)(mono_ns() - t0));
 }
@@ -106,10 +123,10 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
 {
     struct rec *r = ctx;
     struct rec_jhdr *h = r->j.hdr;
-    wait_room(r, &h->p_head, &h->p_dur, h->p_cap, 1);
+    uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
+    wait_room(r, head, &h->p_head, &h->p_dur, h->p_cap, 1, &r->p_limit);
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
-    uint64_t head = atomic_load_explicit(&h->p_head, memory_order_relaxed);
     struct rec_jpacket *slot = &r->j.packets[head % h->p_cap];
     slot->t_ns = r->sim->core->t_ns;
     slot->seq = ++r->tm_count;
@@ -122,46 +139,78 @@ static void push_packet(void *ctx, const uint8_t *p, size_t n)
     atomic_store_explicit(&h->p_head, head + 1, memory_order_release);
 }
 
-static inline bool due(struct rec_item *it, const struct pool_entry *e, int64_t t)
+/* Records item IT's entry at the tick's time into ring slot HEAD. */
+static inline void put(struct rec *r, struct rec_item *it, int64_t t, uint64_t head)
 {
-    switch (it->kind) {
-    case REC_MODEL:
-        return e->t_ns == t || !it->has_last;
-    case REC_CHANGE:
-        /* fabs(NaN) <= d is false: a NaN is always recorded. */
-        return !it->has_last || e->valid != it->last_valid ||
-               (e->valid && !(fabs(e->eng - it->last) <= it->deadband));
-    case REC_EVERY:
-    case REC_OFF:
-        break;
-    }
-    return true;
+    const struct pool_entry *e = it->e;
+    struct rec_jsample *sl = &r->j.samples[head & (REC_SAMPLES - 1)];
+    sl->t_ns = t;
+    sl->param = it->param;
+    sl->valid = e->valid;
+    sl->eng = e->eng;
+    it->last_valid = e->valid;
+    it->last = e->eng;
+    /* For the deadband-0 check (x == cmp): an infinity is then recorded at every check as
+     * fabs(inf - inf) > 0 would have it. */
+    it->cmp = isfinite(e->eng) ? e->eng : NAN;
 }
 
-/* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. */
+/* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops
+ * are one per rule and branch only on a sample to take: most checks find nothing to record. */
 static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const struct rec_bucket *bk,
                               uint64_t head, bool all)
 {
+    const int64_t t = c->t_ns;
+    struct rec_item *it = &r->items[bk->first];
     struct rec_jhdr *h = r->j.hdr;
-    const struct pool_entry *pe = c->pool.e;
-    atomic_store_explicit(&h->s_head, head, memory_order_release);
-    wait_room(r, &h->s_head, &h->s_dur, h->s_cap, (uint64_t)bk->n);
-    for (int32_t i = bk->first; i < bk->first + bk->n; i++) {
-        struct rec_item *it = &r->items[i];
-        const struct pool_entry *e = &pe[it->id];
-        if (!all && !due(it, e, c->t_ns))
-            continue;
-        struct rec_jsample *sl = &r->j.samples[head % h->s_cap];
-        sl->t_ns = c->t_ns;
-        sl->param = it->param;
-        sl->valid = e->valid;
-        sl->eng = e->eng;
-        it->has_last = true;
-        it->last_valid = e->valid;
-        it->last = e->eng;
-        head++;
+    const int32_t n = bk->n_model + bk->n_exact + bk->n_change + bk->n_every;
+    wait_room(r, head, &h->s_head, &h->s_dur, REC_SAMPLES, (uint64_t)n, &r->s_limit);
+    if (all) {
+        for (int32_t i = 0; i < n; i++)
+            put(r, &it[i], t, head++);
+        return head;
     }
+    for (int32_t i = 0; i < bk->n_model; i++, it++)
+        if (it->e->t_ns == t)
+            put(r, it, t, head++);
+    for (int32_t i = 0; i < bk->n_exact; i++, it++) {
+        /* As below with deadband 0, where |x - last| <= 0 is x == last for finite values, and a
+         * NaN or infinity compares unequal to cmp. */
+        const struct pool_entry *e = it->e;
+        const bool v = e->valid;
+        const bool ch = (v != it->last_valid) | (v & !(e->eng == it->cmp));
+        if (ch)
+            put(r, it, t, head++);
+    }
+    for (int32_t i = 0; i < bk->n_change; i++, it++) {
+        /* A change of validity, or of a valid value beyond the deadband (fabs(NaN) <= d is
+         * false: a NaN is always recorded), computed without branches: the one branch is on the
+         * outcome, which is nearly always "unchanged". */
+        const struct pool_entry *e = it->e;
+        const bool v = e->valid;
+        const bool ch = (v != it->last_valid) | (v & !(fabs(e->eng - it->last) <= it->deadband));
+        if (ch)
+            put(r, it, t, head++);
+    }
+    for (int32_t i = 0; i < bk->n_every; i++, it++)
+        put(r, it, t, head++);
     return head;
+}
+
+/* Points the items into C's pool (a recorder outlives no core, but costs nothing to make sure). */
+static void rebase(struct rec *r, const struct sim_core *c)
+{
+    for (int32_t i = 0; i < r->nids; i++)
+        r->items[i].e = c->pool.e + (r->items[i].e - r->pool_base);
+    r->pool_base = c->pool.e;
+}
+
+/* The first tick after C's current one on which work of PERIOD ticks is due: on the core's own
+ * schedule, shifted by its phase (kernel/sim.h, sim_core_due), so that a bucket of a model's
+ * period checks on the ticks that model writes, whatever fleet member it records. */
+static int64_t next_due(const struct sim_core *c, int64_t period)
+{
+    return ((c->tick + c->phase) / period + 1) * period - c->phase;
 }
 
 /* Every entry at the current time (the start, and after simulation time went back), and the
@@ -173,7 +222,7 @@ static void sample_all(struct rec *r, const struct sim_core *c)
     for (int b = 0; b < r->nbuckets; b++) {
         struct rec_bucket *bk = &r->buckets[b];
         head = sample_bucket(r, c, bk, head, true);
-        bk->next = (c->tick / bk->period + 1) * bk->period;
+        bk->next = next_due(c, bk->period);
     }
     atomic_store_explicit(&h->s_head, head, memory_order_release);
     r->last_tick = c->tick;
@@ -183,21 +232,26 @@ void rec_tick(struct rec *r, const struct sim_core *c)
 {
     if (atomic_load_explicit(&r->failed, memory_order_relaxed))
         return;
+    if (c->pool.e != r->pool_base)
+        rebase(r, c);
     if (c->tick <= r->last_tick) {
         /* Simulation time went back (restore): the recording starts again from here. */
         sample_all(r, c);
     } else {
         r->last_tick = c->tick;
         struct rec_jhdr *h = r->j.hdr;
-        uint64_t head = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+        const uint64_t head0 = atomic_load_explicit(&h->s_head, memory_order_relaxed);
+        uint64_t head = head0;
         for (int b = 0; b < r->nbuckets; b++) {
             struct rec_bucket *bk = &r->buckets[b];
             if (c->tick < bk->next)
                 continue;
-            bk->next = (c->tick / bk->period + 1) * bk->period;
+            /* The next due tick; no division on the usual step of one tick. */
+            bk->next = c->tick == bk->next ? bk->next + bk->period : next_due(c, bk->period);
             head = sample_bucket(r, c, bk, head, false);
         }
-        atomic_store_explicit(&h->s_head, head, memory_order_release);
+        if (head != head0)
+            atomic_store_explicit(&h->s_head, head, memory_order_release);
     }
     uint64_t lost = 0;
     if (c->tms != NULL && r->framed && c->tms->next_fseq != r->tm_after)
@@ -284,6 +338,38 @@ static bool rings_empty(struct rec *r, const struct writer *w)
            atomic_load(&h->p_head) == atomic_load(&h->p_dur);
 }
 
+/* Sleeps NS, or until rec_stop: a stop does not wait out the sleep. */
+static void w_sleep(struct rec *r, long ns)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    ts.tv_nsec += ns;
+    ts.tv_sec += ts.tv_nsec / 1000000000L;
+    ts.tv_nsec %= 1000000000L;
+    pthread_mutex_lock(&r->mu);
+    while (!atomic_load(&r->stop) && pthread_cond_timedwait(&r->cv, &r->mu, &ts) == 0)
+        ;
+    pthread_mutex_unlock(&r->mu);
+}
+
+/* Waits until REC_PACE_NS after the start T0 of the last pass, or less when a ring fills up (a
+ * quarter of the samples or half the packets not yet taken) or the recording stops. Each commit
+ * rewrites every page its rows touched, among them most pages of the index on (param, t1), so
+ * that at maximum speed a pass per 50 ms, not per 15, halves what the writer writes. */
+static void w_pace(struct rec *r, const struct writer *w, int64_t t0)
+{
+    struct rec_jhdr *h = r->j.hdr;
+    for (;;) {
+        int64_t left = t0 + REC_PACE_NS - mono_ns();
+        uint64_t s_new = atomic_load_explicit(&h->s_head, memory_order_acquire) - w->s_cons;
+        uint64_t p_new = atomic_load_explicit(&h->p_head, memory_order_acquire) -
+                         atomic_load_explicit(&h->p_dur, memory_order_relaxed);
+        if (left <= 0 || s_new >= REC_SAMPLES / 4 || p_new >= h->p_cap / 2 || atomic_load(&r->stop))
+            return;
+        w_sleep(r, left < REC_POLL_NS ? (long)left : REC_POLL_NS);
+    }
+}
+
 static void *writer_main(void *arg)
 {
     struct rec *r = arg;
@@ -292,12 +378,12 @@ static void *writer_main(void *arg)
     while (ok) {
         /* After stop the simulation thread adds nothing more: drain, flush, done. */
         bool last = atomic_load(&r->stop);
+        int64_t t0 = mono_ns();
         ok = w_pass(r, w, last) == 0;
         if (last && rings_empty(r, w))
             break;
-        struct timespec ts = {0, 20000000};
-        if (!last && rings_empty(r, w))
-            nanosleep(&ts, NULL);
+        if (!last)
+            w_pace(r, w, t0);
     }
     if (!ok) {
         atomic_store(&r->failed, true);
@@ -342,6 +428,8 @@ static void rec_free(struct rec *r)
     if (r == NULL)
         return;
     rec_journal_close(&r->j);
+    pthread_cond_destroy(&r->cv);
+    pthread_mutex_destroy(&r->mu);
     free(r->names);
     free(r->units);
     free(r->rules);
@@ -349,11 +437,16 @@ static void rec_free(struct rec *r)
     free(r);
 }
 
-/* Groups the items by check period, so that a tick looks only at the entries due. */
-static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *err, size_t errlen)
+/* Groups the items by check period, so that a tick looks only at the entries due, and within a
+ * period by rule, so that each rule's check is a loop of its own. */
+static int build_schedule(struct rec *r, const struct sim_core *c, const struct rec_entry_rule *er,
+                          char *err, size_t errlen)
 {
+    /* REC_OFF stands for "change with deadband 0" here (no entry is recorded with it). */
+    static const enum rec_kind order[4] = {REC_MODEL, REC_OFF, REC_CHANGE, REC_EVERY};
     int32_t k = 0;
     r->nbuckets = 0;
+    r->pool_base = c->pool.e;
     for (int32_t i = 0; i < r->nids; i++) {
         bool seen = false;
         for (int b = 0; b < r->nbuckets && !seen; b++)
@@ -368,13 +461,19 @@ static int build_schedule(struct rec *r, const struct rec_entry_rule *er, char *
         struct rec_bucket *bk = &r->buckets[r->nbuckets++];
         bk->period = er[i].check_ticks;
         bk->first = k;
-        for (int32_t j = i; j < r->nids; j++) {
-            if (er[j].check_ticks != bk->period)
-                continue;
-            r->items[k++] = (struct rec_item){
-                .id = er[j].id, .param = j, .kind = er[j].kind, .deadband = er[j].deadband};
+        int32_t *count[4] = {&bk->n_model, &bk->n_exact, &bk->n_change, &bk->n_every};
+        for (int o = 0; o < 4; o++) {
+            int32_t k0 = k;
+            for (int32_t j = i; j < r->nids; j++) {
+                bool exact = er[j].kind == REC_CHANGE && er[j].deadband == 0;
+                enum rec_kind kind = exact ? REC_OFF : er[j].kind;
+                if (er[j].check_ticks != bk->period || kind != order[o])
+                    continue;
+                r->items[k++] = (struct rec_item){
+                    .e = &c->pool.e[er[j].id], .param = j, .deadband = er[j].deadband};
+            }
+            *count[o] = k - k0;
         }
-        bk->n = k - bk->first;
     }
     return 0;
 }
@@ -403,6 +502,12 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         return NULL;
     }
     r->nids = n;
+    pthread_condattr_t ca;
+    pthread_condattr_init(&ca);
+    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+    pthread_mutex_init(&r->mu, NULL);
+    pthread_cond_init(&r->cv, &ca);
+    pthread_condattr_destroy(&ca);
     size_t cap = (size_t)n + 1;
     if ((r->names = calloc(cap, sizeof(*r->names))) == NULL ||
         (r->units = calloc(cap, sizeof(*r->units))) == NULL ||
@@ -416,7 +521,7 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         snprintf(r->units[i], POOL_UNIT_MAX, "%s", c->pool.e[er[i].id].unit);
         snprintf(r->rules[i], sizeof(r->rules[i]), "%s", er[i].rule_text);
     }
-    if (build_schedule(r, er, err, errlen) != 0)
+    if (build_schedule(r, c, er, err, errlen) != 0)
         goto fail;
     r->sim = s;
     snprintf(r->path, sizeof(r->path), "%s", path);
@@ -474,7 +579,10 @@ void rec_stop(struct rec *r)
 {
     if (r == NULL)
         return;
+    pthread_mutex_lock(&r->mu);
     atomic_store(&r->stop, true);
+    pthread_cond_signal(&r->cv);
+    pthread_mutex_unlock(&r->mu);
     pthread_join(r->th, NULL);
     rec_free(r);
 }
