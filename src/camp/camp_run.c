@@ -24,16 +24,30 @@ struct camp_sim {
     int next_inj;
     char inj_err[512]; /* the size of camp_result.error, which it is copied to */
     pool_id id[CAMP_MAX_LIST];
+    const struct pool *pool[CAMP_MAX_LIST]; /* whose pool id[i] is in: a NAME: prefix's */
     double val[CAMP_MAX_LIST];
     bool have[CAMP_MAX_LIST];
 };
 
+/* The fleet member a "NAME:what" names (REST: what follows the prefix), or the first spacecraft
+ * for a name without one; -1 for a NAME the fleet does not have. */
+static int camp_target(const struct sim *s, const char *name, const char **rest)
+{
+    const char *colon = strchr(name, ':');
+    *rest = colon != NULL ? colon + 1 : name;
+    if (colon == NULL)
+        return 0;
+    char sc[CFG_SCNAME_MAX];
+    snprintf(sc, sizeof(sc), "%.*s", (int)(colon - name), name);
+    return sim_fleet_find(s, sc);
+}
+
 static void collect_tick(struct camp_sim *x)
 {
-    const struct pool *p = &x->s.core->pool;
     int64_t t = x->s.core->t_ns;
     for (int i = 0; i < x->c->ncoll; i++) {
         const struct camp_collect *k = &x->c->coll[i];
+        const struct pool *p = x->pool[i];
         if (k->kind == CAMP_END || !p->e[x->id[i]].valid)
             continue;
         double v = pool_reported(p, x->id[i]);
@@ -69,9 +83,15 @@ static void camp_tick(struct sim *s)
         struct ctl_out o;
         ctl_out_init(&o);
         char err[256];
-        if (anom_inject(ops_anom(s), s, in->name, in->kv, in->nkv, "campaign", &o, err,
-                        sizeof(err)) != 0 &&
-            x->inj_err[0] == '\0')
+        const char *what;
+        int k = camp_target(s, in->name, &what); /* bind() has checked the name */
+        /* The injection addresses member k: core points at it for that call only, as for a
+         * command with a NAME: prefix (ctl_run). */
+        s->core = sim_sc(s, k);
+        int rc =
+            anom_inject(ops_anom(s), s, what, in->kv, in->nkv, "campaign", &o, err, sizeof(err));
+        s->core = sim_sc(s, 0);
+        if (rc != 0 && x->inj_err[0] == '\0')
             snprintf(x->inj_err, sizeof(x->inj_err),
                      "anomaly set %s: inject %s at t=%" PRId64 " s: %s", x->anom->name, in->name,
                      s->core->t_ns / 1000000000, err);
@@ -110,9 +130,11 @@ static void gather_checks(const struct evf_prog *p, struct camp_result *res)
 /* Resolves the collected entries and checks the injections against the built core. */
 static int bind(struct camp_sim *x, char *err, size_t errlen)
 {
-    const struct sim_core *core = x->s.core;
     for (int i = 0; i < x->c->ncoll; i++) {
-        x->id[i] = pool_find(&core->pool, x->c->coll[i].pool);
+        const char *entry;
+        int k = camp_target(&x->s, x->c->coll[i].pool, &entry);
+        x->pool[i] = k >= 0 ? &sim_sc(&x->s, k)->pool : NULL;
+        x->id[i] = k >= 0 ? pool_find(x->pool[i], entry) : -1;
         if (x->id[i] < 0) {
             snprintf(err, errlen, "%s: collect %s: no pool entry '%s'", x->c->path,
                      x->c->coll[i].name, x->c->coll[i].pool);
@@ -124,7 +146,15 @@ static int bind(struct camp_sim *x, char *err, size_t errlen)
         int m, idx;
         double args[ANOM_MAX_PARAMS];
         char why[300];
-        if (anom_parse(core, in->name, in->kv, in->nkv, &m, &idx, args, why, sizeof(why)) != 0) {
+        const char *what;
+        int sc = camp_target(&x->s, in->name, &what);
+        if (sc < 0) {
+            snprintf(err, errlen, "%s: anomaly set %s: %s: no such spacecraft in the fleet",
+                     x->c->path, x->anom->name, in->name);
+            return -1;
+        }
+        if (anom_parse(sim_sc(&x->s, sc), what, in->kv, in->nkv, &m, &idx, args, why,
+                       sizeof(why)) != 0) {
             snprintf(err, errlen, "%s: anomaly set %s: %s", x->c->path, x->anom->name, why);
             return -1;
         }
@@ -244,7 +274,7 @@ int camp_run_one(const struct camp *c, const struct camp_run *r, const char *dat
     res.sim_s = NS_TO_S(s->core->t_ns);
     gather_checks(s->ops->evf.prog, &res);
     for (int i = 0; i < c->ncoll; i++) {
-        const struct pool *p = &s->core->pool;
+        const struct pool *p = x->pool[i];
         if (c->coll[i].kind == CAMP_END && p->e[x->id[i]].valid) {
             x->val[i] = pool_reported(p, x->id[i]);
             x->have[i] = true;

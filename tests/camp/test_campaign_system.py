@@ -180,6 +180,31 @@ class CampaignSystem(unittest.TestCase):
         self.assertIn("esa.noise_deg", r.stderr)
         self.assertIn("overridden", r.stderr)
 
+    def test_fleet_injections_and_values_by_spacecraft(self):
+        # On a fleet scenario, NAME: addresses one member: the bias goes into C2 only, and each
+        # collected value is read from the member it names (C2's Earth sensor shows the 0.5 deg
+        # bias as it is injected; C1's stays within its noise and control error, 0.1 deg).
+        c = self.out("f.yaml")
+        with open(self.out("p.evt"), "w") as f:
+            f.write("+1 tc TC_NOOP\n")
+        with open(c, "w") as f:
+            f.write("name: f\nuntil: 20\nscenarios: [fleet]\nprocedures: [p.evt]\n"
+                    "anomalies:\n  - name: c2-bias\n    inject:\n"
+                    "      - {at: 5, anomaly: \"C2:esa.bias\", args: [roll_deg=0.5]}\n"
+                    "collect:\n  - {name: c1, pool: \"C1:ESA.ROLL\", stat: max}\n"
+                    "  - {name: c2, pool: \"C2:ESA.ROLL\", stat: max}\n")
+        r = campaign(c, "-o", self.out("fo"))
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        (row,) = rows(self.out("fo")).values()
+        self.assertLess(abs(float(row["c1"])), 0.1)
+        self.assertGreater(float(row["c2"]), 0.4)
+        # A member the fleet does not have is refused before any run, naming it.
+        text = open(c).read().replace("C2:esa.bias", "C9:esa.bias")
+        open(c, "w").write(text)
+        r = campaign(c, "-o", self.out("fo2"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("C9:esa.bias: no such spacecraft in the fleet", r.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()
