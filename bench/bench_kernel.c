@@ -92,11 +92,7 @@ static int jitter(const struct model_def *const *ptrs, int seconds)
         fprintf(stderr, "bench: %s\n", err);
         return 1;
     }
-    pthread_mutex_init(&s->mu, NULL);
-    pthread_condattr_t ca;
-    pthread_condattr_init(&ca);
-    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
-    pthread_cond_init(&s->wake, &ca);
+    sim_sync_init(s);
     s->speed = 1.0;
     s->rt_priority = getenv("ARTSS_NO_RT") != NULL ? 0 : 20;
     pthread_t th;

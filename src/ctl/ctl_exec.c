@@ -426,18 +426,20 @@ int ctl_target(struct sim *s, const struct cl_cmd *cmd, char *err, size_t errlen
 int ctl_run(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
             char *err, size_t errlen)
 {
-    sim_lock(s);
-    int k = ctl_target(s, cmd, err, errlen);
-    sim_unlock(s);
-    if (k < 0)
-        return -1;
+    if (cmd->sc[0] != '\0') { /* the fleet's names, read under the lock; none to check without */
+        sim_lock(s);
+        int k = ctl_target(s, cmd, err, errlen);
+        sim_unlock(s);
+        if (k < 0)
+            return -1;
+    }
     if (cmd->verb == CL_SAVE || cmd->verb == CL_RESTORE || cmd->verb == CL_EVENT)
         return ops_exec_unlocked(s, cmd, user, out, err, errlen);
     if (cmd->verb == CL_HELP) /* reads the grammar only: no reason to make the simulation wait */
         return ctl_exec(s, cmd, user, out, err, errlen);
     sim_lock(s);
     /* The command addresses spacecraft k: core points at it for the command's duration only. */
-    k = ctl_target(s, cmd, err, errlen);
+    int k = ctl_target(s, cmd, err, errlen);
     int rc = -1;
     if (k >= 0) {
         s->core = sim_sc(s, k);

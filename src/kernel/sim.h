@@ -172,6 +172,9 @@ int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
                   const struct cfg_overrides *ov, const char *log_path, char *err, size_t errlen);
 void sim_destroy(struct sim *s);
 
+/* Sets up the lock (with priority inheritance) and the wake-up condition (CLOCK_MONOTONIC) of a
+ * sim that sim_init did not build. */
+void sim_sync_init(struct sim *s);
 /* Lock for threads other than the sim thread: the sim thread hands over between ticks. */
 void sim_lock(struct sim *s);
 void sim_unlock(struct sim *s);

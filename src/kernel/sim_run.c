@@ -52,12 +52,7 @@ int sim_init_over(struct sim *s, const char *data_dir, const char *scenario,
     s->core = s->fleet[0];
     snprintf(s->start_scenario, sizeof(s->start_scenario), "%s", s->core->cfg.scenario_path);
     s->log.epoch = &s->core->epoch;
-    pthread_mutex_init(&s->mu, NULL);
-    pthread_condattr_t ca;
-    pthread_condattr_init(&ca);
-    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
-    pthread_cond_init(&s->wake, &ca);
-    pthread_condattr_destroy(&ca);
+    sim_sync_init(s);
     s->speed = s->core->cfg.speed;
     s->state = SIM_READY;
     rth_reset(&s->health, rth_now_ns(), 0, 0);
@@ -81,6 +76,25 @@ void sim_destroy(struct sim *s)
     s->core = NULL;
     pthread_cond_destroy(&s->wake);
     pthread_mutex_destroy(&s->mu);
+}
+
+void sim_sync_init(struct sim *s)
+{
+    /* Priority inheritance: a normal-priority thread (the I/O thread running a command, the
+     * console) that holds the lock when the real-time sim thread wants it runs at the sim
+     * thread's priority until it lets go. Without it, any other program on the machine could
+     * preempt that thread in the middle of a command and hold the sim thread, and its tick,
+     * for as long as the scheduler pleases. */
+    pthread_mutexattr_t ma;
+    pthread_mutexattr_init(&ma);
+    pthread_mutexattr_setprotocol(&ma, PTHREAD_PRIO_INHERIT);
+    pthread_mutex_init(&s->mu, &ma);
+    pthread_mutexattr_destroy(&ma);
+    pthread_condattr_t ca;
+    pthread_condattr_init(&ca);
+    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+    pthread_cond_init(&s->wake, &ca);
+    pthread_condattr_destroy(&ca);
 }
 
 void sim_lock(struct sim *s)

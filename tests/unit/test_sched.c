@@ -159,11 +159,7 @@ static struct sim *start_sim(pthread_t *th)
     const struct model_def *defs[] = {&fast, &mid, &slow};
     s->core = make_core(defs, 3, err, sizeof(err));
     assert_non_null(s->core);
-    pthread_mutex_init(&s->mu, NULL);
-    pthread_condattr_t ca;
-    pthread_condattr_init(&ca);
-    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
-    pthread_cond_init(&s->wake, &ca);
+    sim_sync_init(s);
     s->speed = 0; /* max */
     /* As artss runs it: real-time priority while paced (normal scheduling where refused), so a
      * busy machine cannot make the paced checks below miss their marks. */
