@@ -99,6 +99,7 @@ esa:
   resolution_deg: 0.001
   chord_deg: 4.0              # north and south scan chords
   beam_deg: 1.3               # 1 deg beam half-width + the Sun's 0.27 deg radius
+  power_w: 6.0                # scanning IR Earth sensor, both heads (typical 5-8 W)
 rma:
   quantum_deg: 0.0001         # 0.36 arcsec per pulse
   arw_deg_rts: 0.00005        # angle random walk (0.003 deg/sqrt(h))
@@ -106,6 +107,7 @@ rma:
   warm_drift_dph: 3.0         # at switch-on, decaying
   warm_tau_s: 900.0
   warmup_s: 180.0
+  power_w: 12.0               # per gyro on: spin motor, heater, electronics (typical 10-15 W)
 ace:
   pitch_kp: 88.0              # wheel rad/s per rad: 0.02 rad/s loop, damping 0.7 (Iyy ~300)
   pitch_ki: 1.26
@@ -130,12 +132,14 @@ ace:
   acq_timeout_s: 10800.0      # no Earth in 3 h: failure reported (two turns at the 0.05 deg/s scan)
   capture_deg: 0.2            # pitch capture: within 0.2 deg ...
   capture_s: 120.0            # ... for 2 minutes, then normal mode
+  power_w: 40.0               # control electronics, redundant processor on (typical 30-50 W)
 ssa:                          # transfer orbit: spin about the pitch axis (y)
   spin_axis: [0.0, 1.0, 0.0]
   ref_axis: [1.0, 0.0, 0.0]
   slit_azimuth_deg: [0.0, 180.0] # heads A and B on opposite sides
   fov_deg: 60.0               # sun angles 30..150 deg from the spin axis
   noise_deg: 0.05
+  power_w: 1.0                # two slit heads and their electronics (~0.5 W each); no switch
 hsa:
   spin_axis: [0.0, 1.0, 0.0]
   ref_axis: [1.0, 0.0, 0.0]
@@ -143,9 +147,12 @@ hsa:
   azimuth_deg: [0.0, 45.0]    # rotated 45 deg about the spin axis from each other
   slit_azimuth_deg: 0.0       # counted from SSA head A's pulse
   horizon_km: 6418.0          # CO2 layer ~40 km above the surface
+  power_w: 3.0                # two bolometer telescopes and electronics; no switch
 ryt:
   dipole_am2: 100.0
   dipole_axis: [0.31, 0.0, 0.95] # yaw axis skewed 18 deg toward roll: yaw torque damps
+  power_w: 2.0                # drive electronics while on
+  coil_w: 6.0                 # coil energised (100 A m^2 torque rod: typical 5-8 W)
 mwa:
   k_t: 0.025                  # N m/A
   k_b: 0.025                  # V s/rad
@@ -165,6 +172,8 @@ mwa:
   pivot_rate_dps: 0.01
   spinup_rate_rpm_s: 5.0      # spin-up mode (dual-spin turn): 0 to 5000 rpm in 1000 s, 0.05 N m
   power_on: [1, 0]
+  power_w: 8.0                # drive electronics of one wheel while on (typical 5-10 W)
+  drive_efficiency: 0.85      # motor electrical power / bus power of the power amplifier
 toc:                          # ACE transfer-orbit control (docs/leop.md)
   max_width_ms: 500.0
   max_count: 2000
@@ -177,6 +186,7 @@ toc:                          # ACE transfer-orbit control (docs/leop.md)
 cps:
   timer_s: 11.0
   sync_mask_input: TOC.REA_MASK # REAs the transfer-orbit control pulses, every 10 ms
+  valve_w: 9.0                # one open REA flow-control valve (typical 8-10 W); EHTs: eps
   # 1-16 REA (10 N, Isp 220 s), 17-20 EHT (0.4 N, Isp 300 s). REAs 13-16 are the spin-control
   # couples of the transfer orbit: tangential on the +-x faces at the centre of mass height, so a
   # pair gives 20 N m about pitch (the spin axis) and no net force (docs/leop.md).
@@ -270,20 +280,27 @@ eps:
     recond_end_v_per_cell: 1.0
   bus_voltage_v: 42.0
   discharge_diode_v: 0.8
-  base_load_w: 250.0            # data handling, AOCS electronics until the AOCS models declare theirs
-  # Pool entries [W] summed as the bus load. Add AOCS.MWA1.POWER etc. here when those models exist.
-  loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER]
+  # Platform units no model declares (data handling, PCU/PSE own consumption, harness losses).
+  # Was 250 W before the AOCS units published their draw; their on-station mean is 70.4 W (ESA 6,
+  # SSA 1, HSA 3, ACE 40, RYT 3.1 at its 18 % coil duty, MWA1 17.3 at 5000 rpm; gyros, MWA2 and
+  # REA valves off), so 180 W keeps the on-station mean bus load within 0.5 W of what it was.
+  base_load_w: 180.0
+  # Pool entries [W] summed as the bus load: heaters, TC&R, payload and every AOCS unit.
+  loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER, ESA.POWER, RMA.POWER, SSA.POWER, HSA.POWER,
+          ACE.POWER, RYT.POWER, MWA.MWA1_POWER, MWA.MWA2_POWER, CPS.POWER]
   eht_firing_input: CPS.EHT_MASK # EHTs firing (bits of 17-20, > 0.5 = firing): EHT mode by itself
   eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
   eht_power_w: 600.0            # one EHT pair
 
 # Thermal (docs/models/thermal.md). Temperatures in degC; nodes are lumps of the structure.
 thermal:
+  # NORTH_PANEL internal_w is the base load (eps.base_load_w, all of it ends as heat there); the
+  # AOCS units add theirs through `dissipation` below.
   nodes:
     - {name: SOLAR_ARRAY, capacity_j_per_k: 30000, radiator_area_m2: 40.0, emissivity: 0.80,
        solar_area_m2: 20.0, absorptivity: 0.65, track_axis: [0.0, 1.0, 0.0], initial_c: 40.0}
     - {name: NORTH_PANEL, capacity_j_per_k: 80000, radiator_area_m2: 0.85, emissivity: 0.80,
-       solar_area_m2: 0.85, absorptivity: 0.10, normal: [0.0, -1.0, 0.0], internal_w: 250.0,
+       solar_area_m2: 0.85, absorptivity: 0.10, normal: [0.0, -1.0, 0.0], internal_w: 180.0,
        dissipation_input: TCRS.POWER, initial_c: 20.0}
     - {name: SOUTH_PANEL, capacity_j_per_k: 60000, radiator_area_m2: 0.80, emissivity: 0.80,
        solar_area_m2: 0.80, absorptivity: 0.10, normal: [0.0, 1.0, 0.0], internal_w: 30.0,
@@ -313,6 +330,19 @@ thermal:
        hcu: 1, enabled: true}
     - {name: EARTH, node: EARTH_DECK, power_w: 20.0, on_below_c: -20.0, off_above_c: -15.0,
        hcu: 1, enabled: true}
+  # Each unit's electrical draw [W, pool entry] heats the node it is mounted on
+  # (docs/models/thermal.md): the Earth-pointing sensors on the Earth deck, the AOCS electronics,
+  # gyros, wheels, torquer and REA valve drivers on the North (platform) panel.
+  dissipation:
+    - {input: ESA.POWER, node: EARTH_DECK}
+    - {input: SSA.POWER, node: EARTH_DECK}
+    - {input: HSA.POWER, node: EARTH_DECK}
+    - {input: ACE.POWER, node: NORTH_PANEL}
+    - {input: RMA.POWER, node: NORTH_PANEL}
+    - {input: RYT.POWER, node: NORTH_PANEL}
+    - {input: MWA.MWA1_POWER, node: NORTH_PANEL}
+    - {input: MWA.MWA2_POWER, node: NORTH_PANEL}
+    - {input: CPS.POWER, node: NORTH_PANEL}
   heater_control_units: 2       # hcu 0 = HCU1, 1 = HCU2
   open_thermistor_c: -150.0     # an open thermistor reads the bottom of its range
 

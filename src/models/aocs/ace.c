@@ -42,12 +42,13 @@ struct ace_params {
     double acq_confirm_s;          /* Earth seen this long: acquired */
     double acq_timeout_s;          /* no Earth for this long: acquisition failure reported */
     double capture_deg, capture_s; /* pitch within capture_deg for capture_s: normal mode */
+    double power_w;                /* electrical draw while on (ACE.POWER, an EPS load) */
 };
 
 struct ace_io {
     pool_id esa_roll, esa_pitch, esa_valid, esa_pitch_valid, rma_rate[2], rma_ready[2], wheel_speed;
     pool_id on, mode, wheel_demand, ryt_cmd, rea_on[CPS_NUM_REA], eht_cmd, roll_est, yaw_est,
-        bias[2], cal_state, interval, esa_avg, burn_left, pitch_int, acq_state, acq_time;
+        bias[2], cal_state, interval, esa_avg, burn_left, pitch_int, acq_state, acq_time, power;
 };
 
 /* ACE.ACQ_STATE */
@@ -109,6 +110,7 @@ static const cyaml_schema_field_t ace_fields[] = {
     CYAML_FIELD_FLOAT("acq_timeout_s", CYAML_FLAG_DEFAULT, struct ace_params, acq_timeout_s),
     CYAML_FIELD_FLOAT("capture_deg", CYAML_FLAG_DEFAULT, struct ace_params, capture_deg),
     CYAML_FIELD_FLOAT("capture_s", CYAML_FLAG_DEFAULT, struct ace_params, capture_s),
+    AOCS_POWER_FIELD("power_w", struct ace_params, power_w),
     CYAML_FIELD_END};
 
 static int valid_interval(unsigned s)
@@ -146,6 +148,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("acq_timeout_s", "acq_confirm_s 0..600 s, acq_timeout_s 1..1e6 s");
     if (!aocs_range(p->capture_deg, 0.001, 2.5) || !aocs_range(p->capture_s, 0.0, 3600.0))
         AOCS_BAD("capture_deg", "capture_deg 0.001..2.5 deg, capture_s 0..3600 s");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -183,6 +187,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->pitch_int, "ACE.PITCH_INT", "deg s");
     rc |= model_out(s, &io->acq_state, "ACE.ACQ_STATE", "");
     rc |= model_out(s, &io->acq_time, "ACE.ACQ_TIME", "s");
+    rc |= model_out(s, &io->power, "ACE.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -397,6 +402,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         }
     }
     pool_put(pool, io->on, st->on, t);
+    pool_put(pool, io->power, st->on ? p->power_w : 0.0, t);
     pool_put(pool, io->mode, st->mode, t);
     pool_put(pool, io->wheel_demand, st->demand_rads / AOCS_RPM, t);
     pool_put(pool, io->ryt_cmd, ryt, t);

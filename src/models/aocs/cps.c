@@ -27,13 +27,15 @@ struct cps_params {
     unsigned n_thrusters;
     double timer_s;
     char sync_mask_input[48]; /* pool entry: REAs (bit 0 = REA 1) held on this tick; "" none */
+    double valve_w;           /* drive of one open REA valve (CPS.POWER; the EHTs: the EPS) */
     /* torque-force table, filled by prepare() */
     double force_b[CPS_MAX_THRUSTERS][3], torque_b[CPS_MAX_THRUSTERS][3], mdot[CPS_MAX_THRUSTERS];
 };
 
 struct cps_io {
     pool_id ace_on[CPS_NUM_REA], ace_eht, sync;
-    pool_id force[3], torque[3], mdot, rea_mask, eht_mask, timer, eca[2], rejects, impulse, firings;
+    pool_id force[3], torque[3], mdot, rea_mask, eht_mask, timer, eca[2], rejects, impulse, firings,
+        power;
 };
 
 struct cps_state {
@@ -66,6 +68,7 @@ static const cyaml_schema_field_t cps_fields[] = {
     CYAML_FIELD_FLOAT("timer_s", CYAML_FLAG_DEFAULT, struct cps_params, timer_s),
     CYAML_FIELD_STRING("sync_mask_input", CYAML_FLAG_OPTIONAL, struct cps_params, sync_mask_input,
                        0),
+    AOCS_POWER_FIELD("valve_w", struct cps_params, valve_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -85,6 +88,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
     }
     if (!aocs_range(p->timer_s, 0.01, 600.0))
         AOCS_BAD("timer_s", "must be 0.01..600 s");
+    if (!aocs_range(p->valve_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("valve_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -135,6 +140,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->rejects, "CPS.EHT_REJECTS", "");
     rc |= model_out(s, &io->impulse, "CPS.IMPULSE", "N s");
     rc |= model_out(s, &io->firings, "CPS.FIRINGS", "");
+    rc |= model_out(s, &io->power, "CPS.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -222,6 +228,10 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->rejects, st->rejects, ctx->t_ns);
     pool_put(pool, io->impulse, st->impulse_ns, ctx->t_ns);
     pool_put(pool, io->firings, st->firings, ctx->t_ns);
+    unsigned open = 0;
+    for (unsigned m = mask; m; m &= m - 1u)
+        open++;
+    pool_put(pool, io->power, open * p->valve_w, ctx->t_ns);
 }
 
 static const char *const cps_commands[] = {"rea_fire",    "rea_stop", "timer_start", "eca_enable",

@@ -22,11 +22,12 @@ struct esa_params {
     double resolution_deg; /* output quantum */
     double chord_deg;      /* the two beams scan chords this far north and south */
     double beam_deg;       /* half-width of a beam plus the Sun's or Moon's radius */
+    double power_w;        /* electrical draw while on (ESA.POWER, an EPS load) */
 };
 
 struct esa_io {
     pool_id nadir[3], sun[3], r[3], q[4], illum;
-    pool_id roll, pitch, valid, pitch_valid, earth, sun_intr, moon_intr, power;
+    pool_id roll, pitch, valid, pitch_valid, earth, sun_intr, moon_intr, on, power;
 };
 
 struct esa_state {
@@ -54,6 +55,7 @@ static const cyaml_schema_field_t esa_fields[] = {
     CYAML_FIELD_FLOAT("resolution_deg", CYAML_FLAG_DEFAULT, struct esa_params, resolution_deg),
     CYAML_FIELD_FLOAT("chord_deg", CYAML_FLAG_DEFAULT, struct esa_params, chord_deg),
     CYAML_FIELD_FLOAT("beam_deg", CYAML_FLAG_DEFAULT, struct esa_params, beam_deg),
+    AOCS_POWER_FIELD("power_w", struct esa_params, power_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -72,6 +74,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("resolution_deg", "must be between 0 (none) and 0.1 deg");
     if (!aocs_range(p->chord_deg, 0.0, 8.0) || !aocs_range(p->beam_deg, 0.1, 5.0))
         AOCS_BAD("chord_deg", "chord_deg 0..8 deg (inside the Earth disc), beam_deg 0.1..5 deg");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -93,7 +97,8 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->earth, "ESA.EARTH_PRESENT", "");
     rc |= model_out(s, &io->sun_intr, "ESA.SUN_INTRUSION", "");
     rc |= model_out(s, &io->moon_intr, "ESA.MOON_INTRUSION", "");
-    rc |= model_out(s, &io->power, "ESA.POWER", "");
+    rc |= model_out(s, &io->on, "ESA.ON", "");
+    rc |= model_out(s, &io->power, "ESA.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -187,7 +192,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->earth, st->on && earth, t);
     pool_put(pool, io->sun_intr, st->on && sun_in, t);
     pool_put(pool, io->moon_intr, st->on && moon_in, t);
-    pool_put(pool, io->power, st->on, t);
+    pool_put(pool, io->on, st->on, t);
+    pool_put(pool, io->power, st->on ? p->power_w : 0.0, t);
 }
 
 static const char *const esa_commands[] = {"power"};

@@ -17,11 +17,12 @@ struct hsa_params {
     double cone_deg[2], azimuth_deg[2];
     double slit_azimuth_deg; /* the SSA slit whose pulse the times are counted from */
     double horizon_km;       /* Earth radius to the 14-16 um horizon */
+    double power_w;          /* both telescopes and electronics: the HSA has no power switch */
 };
 
 struct hsa_io {
     pool_id nadir[3], sun[3], r[3], w[3];
-    pool_id t_in[2], t_out[2], earth[2];
+    pool_id t_in[2], t_out[2], earth[2], power;
 };
 
 struct hsa_state {
@@ -40,6 +41,7 @@ static const cyaml_schema_field_t hsa_fields[] = {
                                &f64_entry, 2),
     CYAML_FIELD_FLOAT("slit_azimuth_deg", CYAML_FLAG_DEFAULT, struct hsa_params, slit_azimuth_deg),
     CYAML_FIELD_FLOAT("horizon_km", CYAML_FLAG_DEFAULT, struct hsa_params, horizon_km),
+    AOCS_POWER_FIELD("power_w", struct hsa_params, power_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -55,6 +57,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
             AOCS_BAD("cone_deg", "cone angles must be 1..179 deg");
     if (!aocs_range(p->horizon_km, 6378.0, 6500.0))
         AOCS_BAD("horizon_km", "must be 6378..6500 km");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -72,6 +76,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->t_out[1], "HSA.T2_OUT", "s");
     rc |= model_out(s, &io->earth[0], "HSA.EARTH1", "");
     rc |= model_out(s, &io->earth[1], "HSA.EARTH2", "");
+    rc |= model_out(s, &io->power, "HSA.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -90,6 +95,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     const struct hsa_io *io = iov;
     struct pool *pool = ctx->pool;
     double n[3], u[3], r[3], w[3], s[3], e1[3], e2[3];
+    pool_put(pool, io->power, p->power_w, ctx->t_ns);
     aocs_get3(pool, io->nadir, n);
     aocs_get3(pool, io->sun, u);
     aocs_get3(pool, io->r, r);

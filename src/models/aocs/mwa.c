@@ -24,13 +24,15 @@ struct mwa_params {
     double max_rpm;
     double pivot_limit_deg, pivot_rate_dps;
     double spinup_rate_rpm_s; /* ramp of the spin-up mode */
+    double power_w;           /* drive electronics of one wheel while on */
+    double drive_efficiency;  /* motor electrical power / bus power of the power amplifier */
     unsigned power_on[NW];
     unsigned n_power_on;
 };
 
 struct mwa_io {
     pool_id ace_demand, speed[NW];
-    pool_id torque[NW], pivot[NW], demand[NW], current[NW], on[NW], source[NW];
+    pool_id torque[NW], pivot[NW], demand[NW], current[NW], on[NW], source[NW], power[NW];
 };
 
 struct mwa_state {
@@ -63,6 +65,8 @@ static const cyaml_schema_field_t mwa_fields[] = {
     F(pivot_limit_deg),
     F(pivot_rate_dps),
     F(spinup_rate_rpm_s),
+    AOCS_POWER_FIELD("power_w", struct mwa_params, power_w),
+    F(drive_efficiency),
     CYAML_FIELD_SEQUENCE_COUNT("power_on", CYAML_FLAG_DEFAULT, struct mwa_params, power_on,
                                n_power_on, &u_entry, NW, NW),
     CYAML_FIELD_END};
@@ -89,6 +93,10 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("pivot_limit_deg", "pivot_limit_deg 0..10, pivot_rate_dps 1e-4..10");
     if (!aocs_range(p->spinup_rate_rpm_s, 0.01, 1000.0))
         AOCS_BAD("spinup_rate_rpm_s", "must be 0.01..1000 rpm/s");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
+    if (!aocs_range(p->drive_efficiency, 0.1, 1.0))
+        AOCS_BAD("drive_efficiency", "must be 0.1 to 1");
     return 0;
 }
 
@@ -110,6 +118,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
         OUT(current, "CURRENT", "A");
         OUT(on, "ON", "");
         OUT(source, "SOURCE", "");
+        OUT(power, "POWER", "W");
 #undef OUT
     }
     return rc ? -1 : 0;
@@ -151,6 +160,19 @@ static double wheel_torque(const struct mwa_params *p, const struct mwa_state *s
     return p->k_t * i - friction;
 }
 
+/* Bus power of one wheel [W]: the electronics while on, plus the motor's electrical input
+ * I (I R + K_B w) (copper loss and the mechanical power K_B w I) through the power amplifier's
+ * efficiency. Braking (I opposing w beyond the copper loss) returns nothing to the bus: the
+ * amplifier dissipates it, so the motor term is never negative. */
+static double wheel_power(const struct mwa_params *p, const struct mwa_state *st, int k, double w,
+                          double i)
+{
+    if (!st->on[k])
+        return 0.0;
+    double motor = i * (i * p->r_ohm + p->k_b * w);
+    return p->power_w + (motor > 0.0 ? motor / p->drive_efficiency : 0.0);
+}
+
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
 {
     struct mwa_state *st = sv;
@@ -172,8 +194,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         }
         double wd_rpm = st->ground[k] ? st->gnd_demand_rpm[k] : ace;
         double cur;
-        double tq = wheel_torque(p, st, k, pool_get(pool, io->speed[k]) * AOCS_RPM,
-                                 wd_rpm * AOCS_RPM, &cur);
+        double w_rad = pool_get(pool, io->speed[k]) * AOCS_RPM;
+        double tq = wheel_torque(p, st, k, w_rad, wd_rpm * AOCS_RPM, &cur);
         if (!st->pivot_stuck[k]) {
             double d = st->pivot_target_deg[k] - st->pivot_deg[k], mx = p->pivot_rate_dps * dt;
             st->pivot_deg[k] += aocs_clamp(d, -mx, mx);
@@ -184,6 +206,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         pool_put(pool, io->current[k], cur, ctx->t_ns);
         pool_put(pool, io->on[k], st->on[k], ctx->t_ns);
         pool_put(pool, io->source[k], st->ramp[k] ? 2 : st->ground[k], ctx->t_ns);
+        pool_put(pool, io->power[k], wheel_power(p, st, k, w_rad, cur), ctx->t_ns);
     }
 }
 

@@ -19,11 +19,12 @@ struct rma_params {
     double warm_drift_dph; /* extra drift at switch-on, decaying */
     double warm_tau_s;
     double warmup_s; /* output invalid this long after switch-on */
+    double power_w;  /* electrical draw of one gyro while on (spin motor, electronics) */
 };
 
 struct rma_io {
     pool_id w_b[3];
-    pool_id count[2], on[2], ready[2], rate[2];
+    pool_id count[2], on[2], ready[2], rate[2], power;
 };
 
 struct rma_state {
@@ -46,6 +47,7 @@ static const cyaml_schema_field_t rma_fields[] = {
     CYAML_FIELD_FLOAT("warm_drift_dph", CYAML_FLAG_DEFAULT, struct rma_params, warm_drift_dph),
     CYAML_FIELD_FLOAT("warm_tau_s", CYAML_FLAG_DEFAULT, struct rma_params, warm_tau_s),
     CYAML_FIELD_FLOAT("warmup_s", CYAML_FLAG_DEFAULT, struct rma_params, warmup_s),
+    AOCS_POWER_FIELD("power_w", struct rma_params, power_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -62,6 +64,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("warm_drift_dph", "must be within +-100 deg/h");
     if (!aocs_range(p->warm_tau_s, 1.0, 1e5) || !aocs_range(p->warmup_s, 0.0, 1e4))
         AOCS_BAD("warm_tau_s", "warm_tau_s 1..1e5 s, warmup_s 0..1e4 s");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -74,6 +78,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->count[1], "RMA.YAW_COUNT", "");
     rc |= model_out(s, &io->on[0], "RMA.ROLL_ON", "");
     rc |= model_out(s, &io->on[1], "RMA.YAW_ON", "");
+    rc |= model_out(s, &io->power, "RMA.POWER", "W");
     rc |= model_out(s, &io->ready[0], "RMA.ROLL_READY", "");
     rc |= model_out(s, &io->ready[1], "RMA.YAW_READY", "");
     rc |= model_out(s, &io->rate[0], "RMA.ROLL_RATE", "deg/s");
@@ -119,6 +124,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         pool_put(pool, io->ready[k], ready, ctx->t_ns);
         pool_put(pool, io->rate[k], (st->count[k] - before) * p->quantum_deg / dt, ctx->t_ns);
     }
+    pool_put(pool, io->power, (st->on[0] + st->on[1]) * p->power_w, ctx->t_ns);
 }
 
 static const char *const rma_commands[] = {"roll_power", "yaw_power"};

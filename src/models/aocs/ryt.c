@@ -13,11 +13,13 @@
 struct ryt_params {
     double dipole_am2;
     double dipole_axis[3]; /* body axes, positive polarity */
+    double power_w;        /* drive electronics while on */
+    double coil_w;         /* extra while the coil is energised (polarity +-1) */
 };
 
 struct ryt_io {
     pool_id ace_cmd;
-    pool_id dipole[3], on, polarity, mode;
+    pool_id dipole[3], on, polarity, mode, power;
 };
 
 struct ryt_state {
@@ -32,6 +34,8 @@ static const cyaml_schema_field_t ryt_fields[] = {
     CYAML_FIELD_FLOAT("dipole_am2", CYAML_FLAG_DEFAULT, struct ryt_params, dipole_am2),
     CYAML_FIELD_SEQUENCE_FIXED("dipole_axis", CYAML_FLAG_DEFAULT, struct ryt_params, dipole_axis,
                                &f64_entry, 3),
+    AOCS_POWER_FIELD("power_w", struct ryt_params, power_w),
+    AOCS_POWER_FIELD("coil_w", struct ryt_params, coil_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -41,6 +45,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("dipole_am2", "must be between 0 and 2000 A m^2");
     if (v3_norm(p->dipole_axis) < 1e-6)
         AOCS_BAD("dipole_axis", "must be a non-zero vector");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX) || !aocs_range(p->coil_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "power_w and coil_w must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -53,6 +59,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->on, "RYT.ON", "");
     rc |= model_out(s, &io->polarity, "RYT.POLARITY", "");
     rc |= model_out(s, &io->mode, "RYT.MODE", "");
+    rc |= model_out(s, &io->power, "RYT.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -82,6 +89,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(ctx->pool, io->on, st->on, ctx->t_ns);
     pool_put(ctx->pool, io->polarity, pol, ctx->t_ns);
     pool_put(ctx->pool, io->mode, st->ground, ctx->t_ns);
+    pool_put(ctx->pool, io->power, st->on ? p->power_w + (pol != 0 ? p->coil_w : 0.0) : 0.0,
+             ctx->t_ns);
 }
 
 static const char *const ryt_commands[] = {"power", "mode", "polarity"};

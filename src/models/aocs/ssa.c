@@ -17,11 +17,12 @@ struct ssa_params {
     double slit_azimuth_deg[2];       /* heads A and B */
     double fov_deg;                   /* Sun seen within +-fov_deg of the spin-normal plane */
     double noise_deg;                 /* sun angle, 1 sigma */
+    double power_w;                   /* both heads' electronics: the SSA has no power switch */
 };
 
 struct ssa_io {
     pool_id sun[3];
-    pool_id angle, pulse_t, period, valid, head;
+    pool_id angle, pulse_t, period, valid, head, power;
 };
 
 struct ssa_state {
@@ -41,6 +42,7 @@ static const cyaml_schema_field_t ssa_fields[] = {
                                slit_azimuth_deg, &f64_entry, 2),
     CYAML_FIELD_FLOAT("fov_deg", CYAML_FLAG_DEFAULT, struct ssa_params, fov_deg),
     CYAML_FIELD_FLOAT("noise_deg", CYAML_FLAG_DEFAULT, struct ssa_params, noise_deg),
+    AOCS_POWER_FIELD("power_w", struct ssa_params, power_w),
     CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
@@ -55,6 +57,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("ref_axis", "must be perpendicular to spin_axis");
     if (!aocs_range(p->fov_deg, 1.0, 90.0) || !aocs_range(p->noise_deg, 0.0, 5.0))
         AOCS_BAD("fov_deg", "fov_deg 1..90, noise_deg 0..5");
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX))
+        AOCS_BAD("power_w", "must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }
 
@@ -68,6 +72,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->period, "SSA.SPIN_PERIOD", "s");
     rc |= model_out(s, &io->valid, "SSA.VALID", "");
     rc |= model_out(s, &io->head, "SSA.HEAD", "");
+    rc |= model_out(s, &io->power, "SSA.POWER", "W");
     return rc ? -1 : 0;
 }
 
@@ -114,6 +119,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->period, st->period_s, ctx->t_ns);
     pool_put(pool, io->valid, ok, ctx->t_ns);
     pool_put(pool, io->head, st->head, ctx->t_ns);
+    pool_put(pool, io->power, p->power_w, ctx->t_ns);
 }
 
 static const char *const ssa_commands[] = {"select"};

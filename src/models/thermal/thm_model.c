@@ -40,6 +40,8 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
         snprintf(n, sizeof(n), "THM.%s.TEMP", p->nodes[i].name);
         rc |= model_out(s, &io->temp[i], n, "degC");
     }
+    for (unsigned k = 0; k < p->n_diss; k++)
+        rc |= model_in(s, &io->unit_diss[k], p->diss[k].input);
     for (unsigned k = 0; k < p->n_heaters; k++) {
         snprintf(n, sizeof(n), "THM.HTR.%s.ON", p->heaters[k].name);
         rc |= model_out(s, &io->htr_on[k], n, "");
@@ -158,6 +160,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     for (unsigned k = 0; k < p->n_heaters; k++)
         if (st->htr_on[k])
             q[p->heaters[k].inode] += p->heaters[k].power_w;
+    /* Each unit's electrical draw ends as heat in the node it is mounted on. */
+    for (unsigned k = 0; k < p->n_diss; k++)
+        q[p->diss[k].inode] += pool_get(pool, io->unit_diss[k]);
     for (unsigned k = 0; k < p->n_links; k++) {
         const struct thm_link *l = &p->links[k];
         double f = l->conductance_w_per_k * (st->t_k[l->ia] - st->t_k[l->ib]);

@@ -13,6 +13,7 @@
 #define THM_MAX_LINKS   32
 #define THM_MAX_HEATERS 16
 #define THM_MAX_HCUS    4
+#define THM_MAX_DISS    24
 #define THM_NAME_LEN    24
 #define THM_ENTRY_LEN   48
 
@@ -46,6 +47,14 @@ struct thm_heater {
     int inode;                      /* resolved by prepare() */
 };
 
+/* One unit's dissipation: the pool entry [W] it publishes (its electrical draw, all of which
+ * ends as heat) heats the node it is mounted on. */
+struct thm_diss {
+    char input[THM_ENTRY_LEN];
+    char node[THM_NAME_LEN];
+    int inode; /* resolved by prepare() */
+};
+
 struct thm_params {
     struct thm_node nodes[THM_MAX_NODES];
     unsigned n_nodes;
@@ -53,12 +62,14 @@ struct thm_params {
     unsigned n_links;
     struct thm_heater heaters[THM_MAX_HEATERS];
     unsigned n_heaters;
+    struct thm_diss diss[THM_MAX_DISS];
+    unsigned n_diss;
     unsigned hcus;
     double open_thermistor_c; /* what a failed (open) thermistor reads */
 };
 
 struct thm_io {
-    pool_id illum, sun_b[3], diss[THM_MAX_NODES];
+    pool_id illum, sun_b[3], diss[THM_MAX_NODES], unit_diss[THM_MAX_DISS];
     pool_id temp[THM_MAX_NODES], htr_on[THM_MAX_HEATERS], htr_en[THM_MAX_HEATERS],
         hcu_en[THM_MAX_HCUS], power;
 };

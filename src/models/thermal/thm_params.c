@@ -49,6 +49,12 @@ static const cyaml_schema_field_t heater_fields[] = {
 static const cyaml_schema_value_t heater_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct thm_heater, heater_fields)};
 
+static const cyaml_schema_field_t diss_fields[] = {
+    CYAML_FIELD_STRING("input", CYAML_FLAG_DEFAULT, struct thm_diss, input, 1),
+    CYAML_FIELD_STRING("node", CYAML_FLAG_DEFAULT, struct thm_diss, node, 1), CYAML_FIELD_END};
+static const cyaml_schema_value_t diss_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct thm_diss, diss_fields)};
+
 const cyaml_schema_field_t thm_params_fields[] = {
     CYAML_FIELD_SEQUENCE_COUNT("nodes", CYAML_FLAG_DEFAULT, struct thm_params, nodes, n_nodes,
                                &node_entry, 1, THM_MAX_NODES),
@@ -56,6 +62,8 @@ const cyaml_schema_field_t thm_params_fields[] = {
                                &link_entry, 0, THM_MAX_LINKS),
     CYAML_FIELD_SEQUENCE_COUNT("heaters", CYAML_FLAG_DEFAULT, struct thm_params, heaters, n_heaters,
                                &heater_entry, 0, THM_MAX_HEATERS),
+    CYAML_FIELD_SEQUENCE_COUNT("dissipation", CYAML_FLAG_OPTIONAL, struct thm_params, diss, n_diss,
+                               &diss_entry, 0, THM_MAX_DISS),
     CYAML_FIELD_UINT("heater_control_units", CYAML_FLAG_DEFAULT, struct thm_params, hcus),
     CYAML_FIELD_FLOAT("open_thermistor_c", CYAML_FLAG_DEFAULT, struct thm_params,
                       open_thermistor_c),
@@ -142,6 +150,25 @@ int thm_params_check(const void *pv, char *field, size_t fl, char *why, size_t w
             return -1;
         }
     }
+    for (unsigned k = 0; k < p->n_diss; k++) {
+        snprintf(field, fl, "dissipation[%u]", k);
+        if (node_index(p, p->diss[k].node) < 0) {
+            snprintf(why, wl, "node '%s' is not a node's name", p->diss[k].node);
+            return -1;
+        }
+        for (unsigned j = 0; j < k; j++)
+            if (strcmp(p->diss[j].input, p->diss[k].input) == 0) {
+                snprintf(why, wl, "input '%s' is already mapped (dissipation[%u]): its heat would "
+                         "count twice", p->diss[k].input, j);
+                return -1;
+            }
+        for (unsigned i = 0; i < p->n_nodes; i++)
+            if (strcmp(p->nodes[i].dissipation_input, p->diss[k].input) == 0) {
+                snprintf(why, wl, "input '%s' is already node %s's dissipation_input",
+                         p->diss[k].input, p->nodes[i].name);
+                return -1;
+            }
+    }
     return 0;
 }
 
@@ -157,5 +184,7 @@ int thm_params_prepare(void *pv, const char *data_dir, char *err, size_t errlen)
     }
     for (unsigned k = 0; k < p->n_heaters; k++)
         p->heaters[k].inode = node_index(p, p->heaters[k].node);
+    for (unsigned k = 0; k < p->n_diss; k++)
+        p->diss[k].inode = node_index(p, p->diss[k].node);
     return 0;
 }
