@@ -139,13 +139,17 @@ static void test_unit_switch_moves_load_and_battery(void **s)
      * the command: 0.04 %): 12 W / V_bus at the mean bus voltage (it fell linearly: < 1e-3),
      * plus the second-order part: B's battery, ever lower by its extra discharge, delivers A's
      * load minus the array, (L - P), at a lower voltage, so with more current,
-     * (L - P) dV / V^2, dV growing linearly from 0 to its end value. */
+     * (L - P) dV / V^2. dV is at once the extra current's drop in the cells' resistance,
+     * 27 x 0.002 ohm x 12 W / V, and then grows linearly (the open-circuit voltage falling with
+     * the charge) to its end value: its mean is the mean of the two. */
     double va = tc_get(&a, "EPS.BUS.VOLTAGE"), vb2 = tc_get(&b, "EPS.BUS.VOLTAGE");
     double lp = tc_get(&a, "EPS.BUS.LOAD") - tc_get(&a, "EPS.SA.POWER");
-    double amps = 12.0 / (0.5 * (v0 + vb)) + lp * 0.5 * (va - vb2) / (va * vb2);
+    double dv_r = 27.0 * 0.002 * 12.0 / vb;
+    double amps = 12.0 / (0.5 * (v0 + vb)) + lp * 0.5 * (va - vb2 + dv_r) / (va * vb2);
     double dq = amps * 602.0 / 3600.0 / 50.0;
     double got = (soc0_b - tc_get(&b, "EPS.BATT.SOC")) - (soc0_a - tc_get(&a, "EPS.BATT.SOC"));
-    assert_near(got, dq, dq * 0.01);
+    /* What is left is the linear-voltage approximations (< 1e-3, seen 1e-3 in development): 0.5 %. */
+    assert_near(got, dq, dq * 0.005);
     /* Off again: the loads are the same again. */
     assert_int_equal(tc_command(&b, "rma", "roll_power", 0.0), 0);
     tc_run(&a, 4.0);
