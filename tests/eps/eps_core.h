@@ -23,6 +23,9 @@ struct sim_model *tc_model(const struct tcore *t, const char *name);
 int tc_command(struct tcore *t, const char *model, const char *handler, double value);
 /* Calls model NAME's anomaly hook; returns its status. */
 int tc_anomaly(struct tcore *t, const char *model, const char *anomaly, bool inject, double arg);
+/* The draw the AOCS units publish [W]: ESA, RMA, SSA, HSA, ACE, RYT, both wheels, REA valves
+ * (EPS loads since the units declare their power, docs/models/eps.md). */
+double tc_aocs_power(const struct tcore *t);
 /* True when an event log entry from SOURCE contains TEXT. */
 bool tc_logged(struct tcore *t, const char *source, const char *text);
 

@@ -64,6 +64,12 @@ class EquinoxDay(unittest.TestCase):
             self.assertGreater(len(samples), 20)
             self.assertEqual(end["EPS.MODE"], 1.0)  # CHARGE after the eclipse
             dod = end["EPS.BATT.DOD_LAST"]
+            # The load is no longer constant with the heaters off: the torquer's coil (6 W)
+            # switches with its duty and the wheel's draw follows its current, so the load is
+            # its mean over the discharge polls (the heaters off, it varies by < 8 W).
+            load_w = sum(s["EPS.BUS.LOAD"] for s in samples) / len(samples)
+            self.assertLess(max(s["EPS.BUS.LOAD"] for s in samples) -
+                            min(s["EPS.BUS.LOAD"] for s in samples), 8.0)
             # Hand calculation. Eclipse: the satellite crosses the Earth's shadow cylinder,
             # half-angle asin(Re / r) either side of midnight, at the solar-day rate (the
             # declination of ~0.1 deg at 16 h on the equinox day shortens the chord by < 1e-4).

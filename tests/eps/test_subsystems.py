@@ -4,6 +4,10 @@ import unittest
 
 from eps_sys import Artss, command, run_until, values
 
+# The AOCS units' draw [W], EPS loads (docs/models/eps.md).
+AOCS_LOADS = ("ESA.POWER", "RMA.POWER", "SSA.POWER", "HSA.POWER", "ACE.POWER", "RYT.POWER",
+              "MWA.MWA1_POWER", "MWA.MWA2_POWER", "CPS.POWER")
+FAST_AOCS_LOADS = ("RYT.POWER", "MWA.MWA1_POWER")  # change every 250 ms
 HEATERS = {"BATT_A": 20.0, "BATT_B": 20.0, "TANK": 15.0, "SOUTH": 30.0, "EARTH": 20.0}
 
 
@@ -85,9 +89,10 @@ class Subsystems(unittest.TestCase):
         command(c)  # 3.5 s more, so that the EPS (which runs before the thermal model in a
         #             tick) has summed the heater power of at least one step since the switch
         after = values(c, "THM.HEATER_POWER", "EPS.BUS.LOAD", "THM.HTR.BATT_A.ON",
-                       "THM.HTR.BATT_B.ON", "PLD.POWER", "TCRS.POWER")
+                       "THM.HTR.BATT_B.ON", "PLD.POWER", "TCRS.POWER", *AOCS_LOADS)
         # Enabled below their on point, both switch on (and stay on for hours at -0.4 degC):
-        # 40 W more heater power, and the bus load is the declared loads plus the 250 W base
+        # 40 W more heater power, and the bus load is the declared loads (heaters, payload,
+        # TC&R, the AOCS units) plus the 180 W base
         # (a third heater switching in the last 2 s would break the equality: rare, the
         # thermostats switch about hourly).
         self.assertEqual(after["THM.HTR.BATT_A.ON"], 1.0)
@@ -95,8 +100,17 @@ class Subsystems(unittest.TestCase):
         self.assertEqual(after["THM.HEATER_POWER"], heater_sum(c))
         self.assertEqual(before["THM.HEATER_POWER"], heater_sum_of(before_states))
         self.assertGreaterEqual(after["THM.HEATER_POWER"], 40.0)
-        self.assertAlmostEqual(after["EPS.BUS.LOAD"], 250.0 + after["THM.HEATER_POWER"] +
-                               after["PLD.POWER"] + after["TCRS.POWER"], delta=1e-6)
+        # The torquer (its 6 W coil with the PWM) and the wheel (its motor current) change
+        # every 250 ms; the EPS summed them at its last 2 s step, up to 1.75 s before the
+        # pause, so they are compared to within what they can move in that time (the coil
+        # switching, 6 W, and the wheel's draw, < 0.5 W in 2 s on station). Every other term
+        # changes only on the 2 s steps and must be exact (the C tests test_thm and
+        # test_unit_power check the whole sum exactly at the EPS's instants).
+        slow = 180.0 + after["THM.HEATER_POWER"] + after["PLD.POWER"] + after["TCRS.POWER"] + \
+            sum(after[n] for n in AOCS_LOADS if n not in FAST_AOCS_LOADS)
+        fast = after["EPS.BUS.LOAD"] - slow
+        self.assertAlmostEqual(fast, sum(after[n] for n in FAST_AOCS_LOADS), delta=6.5)
+        self.assertGreaterEqual(fast, 2.0 + 8.0)  # torquer and wheel electronics at least
         v = run_until(c, 12 * 3600.0, None, ("THM.BATTERY.TEMP",))
         print("battery back to %.2f degC after 6 h with heaters" % v["THM.BATTERY.TEMP"])
         self.assertGreater(v["THM.BATTERY.TEMP"], t1 + 2.0)
