@@ -1606,3 +1606,86 @@ parameters:
     type: unsigned
     unit: s
     calibration: {poly: [0, 1]}
+  # --- AOCS units' power draw (EPS loads, docs/models/eps.md): word 252-253, subcommutated,
+  # one unit per minor frame 0-8 of the major frame (every 50 s) -------------------------------
+  - name: ESA_POWER
+    description: "Earth sensor power draw (0.01 W per count)"
+    source: ESA.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 0}
+    calibration: {poly: [0, 0.01]}
+  - name: RMA_POWER
+    description: "Gyros (both RMAs) power draw (0.01 W per count)"
+    source: RMA.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 1}
+    calibration: {poly: [0, 0.01]}
+  - name: SSA_POWER
+    description: "Sun sensor power draw (0.01 W per count)"
+    source: SSA.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 2}
+    calibration: {poly: [0, 0.01]}
+  - name: HSA_POWER
+    description: "Horizon sensor power draw (0.01 W per count)"
+    source: HSA.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 3}
+    calibration: {poly: [0, 0.01]}
+  - name: ACE_POWER
+    description: "Attitude control electronics power draw (0.01 W per count)"
+    source: ACE.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 4}
+    calibration: {poly: [0, 0.01]}
+  - name: RYT_POWER
+    description: "Roll/yaw torquer power draw (electronics + coil) (0.01 W per count)"
+    source: RYT.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 5}
+    calibration: {poly: [0, 0.01]}
+  - name: MWA1_POWER
+    description: "Momentum wheel 1 power draw (electronics + motor) (0.01 W per count)"
+    source: MWA.MWA1_POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 6}
+    calibration: {poly: [0, 0.01]}
+  - name: MWA2_POWER
+    description: "Momentum wheel 2 power draw (electronics + motor) (0.01 W per count)"
+    source: MWA.MWA2_POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 7}
+    calibration: {poly: [0, 0.01]}
+  - name: CPS_POWER
+    description: "REA valve drive power (open valves) (0.01 W per count)"
+    source: CPS.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 8}
+    calibration: {poly: [0, 0.01]}
