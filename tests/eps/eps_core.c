@@ -112,8 +112,8 @@ bool tc_logged(struct tcore *t, const char *source, const char *text)
 
 double tc_aocs_power(const struct tcore *t)
 {
-    static const char *const units[] = {"ESA.POWER", "RMA.POWER",      "SSA.POWER",
-                                        "HSA.POWER", "ACE.POWER",      "RYT.POWER",
+    static const char *const units[] = {"ESA.POWER",      "RMA.POWER",      "SSA.POWER",
+                                        "HSA.POWER",      "ACE.POWER",      "RYT.POWER",
                                         "MWA.MWA1_POWER", "MWA.MWA2_POWER", "CPS.POWER"};
     double w = 0.0;
     for (size_t i = 0; i < sizeof(units) / sizeof(units[0]); i++)

@@ -42,8 +42,8 @@ static void test_bus_load_is_the_sum(void **s)
     tc_run(&t, 600.0);
     const struct eps_params *p = eps_p(&t);
     /* Every AOCS unit is in the list (data, checked here against the models that publish). */
-    static const char *const aocs[] = {"ESA.POWER", "RMA.POWER",      "SSA.POWER",
-                                       "HSA.POWER", "ACE.POWER",      "RYT.POWER",
+    static const char *const aocs[] = {"ESA.POWER",      "RMA.POWER",      "SSA.POWER",
+                                       "HSA.POWER",      "ACE.POWER",      "RYT.POWER",
                                        "MWA.MWA1_POWER", "MWA.MWA2_POWER", "CPS.POWER"};
     for (size_t k = 0; k < sizeof(aocs) / sizeof(aocs[0]); k++) {
         bool listed = false;
@@ -148,7 +148,8 @@ static void test_unit_switch_moves_load_and_battery(void **s)
     double amps = 12.0 / (0.5 * (v0 + vb)) + lp * 0.5 * (va - vb2 + dv_r) / (va * vb2);
     double dq = amps * 602.0 / 3600.0 / 50.0;
     double got = (soc0_b - tc_get(&b, "EPS.BATT.SOC")) - (soc0_a - tc_get(&a, "EPS.BATT.SOC"));
-    /* What is left is the linear-voltage approximations (< 1e-3, seen 1e-3 in development): 0.5 %. */
+    /* What is left is the linear-voltage approximations (< 1e-3, seen 1e-3 in development): 0.5 %.
+     */
     assert_near(got, dq, dq * 0.005);
     /* Off again: the loads are the same again. */
     assert_int_equal(tc_command(&b, "rma", "roll_power", 0.0), 0);

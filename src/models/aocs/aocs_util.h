@@ -61,9 +61,8 @@ static inline int aocs_range(double v, double lo, double hi)
 
 /* The electrical draw of a unit [W] (its `power_w` key): every AOCS unit publishes what it takes
  * from the bus as UNIT.POWER, an EPS load (docs/models/eps.md), 0 while it is off. */
-#define AOCS_POWER_W_MAX 1000.0
-#define AOCS_POWER_FIELD(key, type, member)                                                        \
-    CYAML_FIELD_FLOAT(key, CYAML_FLAG_DEFAULT, type, member)
+#define AOCS_POWER_W_MAX                    1000.0
+#define AOCS_POWER_FIELD(key, type, member) CYAML_FIELD_FLOAT(key, CYAML_FLAG_DEFAULT, type, member)
 
 /* Semantic check failure: names the field inside the section and the reason. */
 #define AOCS_BAD(fld, ...)                                                                         \

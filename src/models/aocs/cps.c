@@ -68,8 +68,7 @@ static const cyaml_schema_field_t cps_fields[] = {
     CYAML_FIELD_FLOAT("timer_s", CYAML_FLAG_DEFAULT, struct cps_params, timer_s),
     CYAML_FIELD_STRING("sync_mask_input", CYAML_FLAG_OPTIONAL, struct cps_params, sync_mask_input,
                        0),
-    AOCS_POWER_FIELD("valve_w", struct cps_params, valve_w),
-    CYAML_FIELD_END};
+    AOCS_POWER_FIELD("valve_w", struct cps_params, valve_w), CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
 {

@@ -35,8 +35,7 @@ static const cyaml_schema_field_t ryt_fields[] = {
     CYAML_FIELD_SEQUENCE_FIXED("dipole_axis", CYAML_FLAG_DEFAULT, struct ryt_params, dipole_axis,
                                &f64_entry, 3),
     AOCS_POWER_FIELD("power_w", struct ryt_params, power_w),
-    AOCS_POWER_FIELD("coil_w", struct ryt_params, coil_w),
-    CYAML_FIELD_END};
+    AOCS_POWER_FIELD("coil_w", struct ryt_params, coil_w), CYAML_FIELD_END};
 
 static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t whylen)
 {
@@ -45,7 +44,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("dipole_am2", "must be between 0 and 2000 A m^2");
     if (v3_norm(p->dipole_axis) < 1e-6)
         AOCS_BAD("dipole_axis", "must be a non-zero vector");
-    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX) || !aocs_range(p->coil_w, 0.0, AOCS_POWER_W_MAX))
+    if (!aocs_range(p->power_w, 0.0, AOCS_POWER_W_MAX) ||
+        !aocs_range(p->coil_w, 0.0, AOCS_POWER_W_MAX))
         AOCS_BAD("power_w", "power_w and coil_w must be 0 to %g W", AOCS_POWER_W_MAX);
     return 0;
 }

@@ -158,8 +158,10 @@ int thm_params_check(const void *pv, char *field, size_t fl, char *why, size_t w
         }
         for (unsigned j = 0; j < k; j++)
             if (strcmp(p->diss[j].input, p->diss[k].input) == 0) {
-                snprintf(why, wl, "input '%s' is already mapped (dissipation[%u]): its heat would "
-                         "count twice", p->diss[k].input, j);
+                snprintf(why, wl,
+                         "input '%s' is already mapped (dissipation[%u]): its heat would "
+                         "count twice",
+                         p->diss[k].input, j);
                 return -1;
             }
         for (unsigned i = 0; i < p->n_nodes; i++)
