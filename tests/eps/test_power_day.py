@@ -37,6 +37,11 @@ class EquinoxDay(unittest.TestCase):
             cls.eps = yaml.safe_load(f)["eps"]
 
     def test_eclipse_depth_of_discharge_and_recharge(self):
+        def mode_changes(c, change):
+            """Simulation times of the EPS's "power mode A -> B" log lines for CHANGE."""
+            return [float(l.split()[1]) for l in c.ok("log --last 4096").lines
+                    if l.endswith(" eps power mode " + change)]
+
         sim = Artss("--paused", "--speed", "max", scenario="equinox")
         try:
             c = sim.client()
@@ -109,22 +114,19 @@ class EquinoxDay(unittest.TestCase):
             # Recharge at the regulator limit (the array surplus, ~580 W, is well above 5 A):
             # charge to put back (dod - (1 - full_soc)) C at 5 A x 0.85, against a self-discharge
             # of 5 %/day of C.
-            t_end_discharge = max(s["SIM.TIME"] for s in samples)
+            # The mode changes are timed by the EPS's own log lines (simulation time, to its 2 s
+            # step), not by polls, whose spacing at max speed depends on the machine's load.
+            (t_end_discharge,) = mode_changes(c, "DISCHARGE -> CHARGE")[-1:]
             hours = (dod - (1.0 - FULL_SOC)) * CAPACITY_AH / (
                 CHARGE_A * CHARGE_EFF - SELF_PER_DAY * CAPACITY_AH / 24.0)
-            t_trickle = [None]
-
-            def watch(x):
-                if t_trickle[0] is None and x["EPS.MODE"] == 2.0:
-                    t_trickle[0] = x["SIM.TIME"]
-
-            run_until(c, 86400.0, watch, ("EPS.MODE",))
-            self.assertIsNotNone(t_trickle[0], "no trickle charge by the end of the day")
+            run_until(c, 86400.0)
+            t_trickle = [t for t in mode_changes(c, "CHARGE -> TRICKLE") if t > t_end_discharge]
+            self.assertTrue(t_trickle, "no trickle charge by the end of the day")
             got_h = (t_trickle[0] - t_end_discharge) / 3600.0
             print("recharge to trickle in %.2f h (hand %.2f h)" % (got_h, hours))
-            # 5 min: the poll interval at max speed (< 60 s of simulation each way) and the
-            # self-discharge taken at the full charge state rather than the mean (< 1 min).
-            self.assertAlmostEqual(got_h, hours, delta=5.0 / 60.0)
+            # 2 min: the self-discharge taken at the full charge state rather than the mean
+            # (< 1 min) and the EPS's 2 s step at either end.
+            self.assertAlmostEqual(got_h, hours, delta=2.0 / 60.0)
             v = values(c, "EPS.BATT.SOC", "EPS.BATT.CURRENT")
             self.assertGreaterEqual(v["EPS.BATT.SOC"], FULL_SOC)
             self.assertAlmostEqual(v["EPS.BATT.CURRENT"], 0.8, delta=1e-9)  # trickle_a
