@@ -373,6 +373,21 @@ static int record_cmd(struct sim *s, const struct cl_cmd *cmd, const char *user,
 
 int ops_record(struct sim *s, const char *path, const char *profile, char *err, size_t errlen)
 {
+    if (sim_fleet_count(s) > 1) { /* a fleet: as `record start FILE` without a spacecraft */
+        struct cl_cmd *cmd = calloc(1, sizeof(*cmd));
+        struct ctl_out out;
+        ctl_out_init(&out);
+        int rc = cmd == NULL ? -1 : 0;
+        if (rc != 0)
+            snprintf(err, errlen, "record: out of memory");
+        else {
+            cmd->nargs = 1; /* "start", no patterns: the profile decides */
+            rc = record_fleet(s, cmd, path, profile, "run", &out, err, errlen);
+        }
+        ctl_out_free(&out);
+        free(cmd);
+        return rc;
+    }
     if (start_recording(s, path, profile, NULL, 0, err, errlen) != 0)
         return -1;
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "rec", "run", "recording started: %s", path);

@@ -3,6 +3,7 @@ on its own ports, addressed by the control language's spacecraft prefixes (docs/
 ground station here sends telecommands to one link and reads telemetry from each."""
 import os
 import re
+import shutil
 import socket
 import sqlite3
 import subprocess
@@ -248,6 +249,29 @@ class Fleet(unittest.TestCase):
             for f in (db, db + ".ring"):
                 if os.path.exists(f):
                     os.unlink(f)
+
+    def test_batch_run_records_every_spacecraft(self):
+        # `artss run --record FILE` on a fleet records as `record start` does: one file per
+        # spacecraft, each with its own spacecraft's values, over the same span.
+        from artss_harness import run_batch
+        d = tempfile.mkdtemp(prefix="artss-fleet-run-")
+        try:
+            r = run_batch("--scenario", SCENARIO, "--until", "30", "--record",
+                          os.path.join(d, "run.db"))
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(sorted(os.listdir(d)), ["run-A.db", "run-B.db", "run-C.db"])
+            lon = {}
+            for sc in "ABC":
+                con = sqlite3.connect(os.path.join(d, "run-%s.db" % sc))
+                lon[sc] = con.execute(
+                    "SELECT s.eng, s.t_ns FROM sample s JOIN param p ON p.id = s.param "
+                    "WHERE p.name = 'FDM.LON' ORDER BY s.t_ns LIMIT 1").fetchone()
+                con.close()
+            self.assertAlmostEqual(lon["A"][0], 116.0, places=1)
+            self.assertAlmostEqual(lon["C"][0], -30.0, places=1)
+            self.assertNotAlmostEqual(lon["B"][0], lon["A"][0], places=1)
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
 
     def test_a_telecommand_reaches_only_its_spacecraft(self):
         before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "ABC"}
