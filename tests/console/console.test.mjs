@@ -5,22 +5,13 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { mkdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { addUser, startArtss, launchBrowser, tempDir, login, command, control, browse } from "./harness.mjs";
+import { addUser, startArtss, launchBrowser, newPage, stopSim, tempDir, login, command, control, browse } from "./harness.mjs";
 
 const ART = process.env.ARTSS_ARTEFACTS || join(tempDir(), "artefacts");
 mkdirSync(ART, { recursive: true });
 const ALICE = ["alice", "instructor-pass-1"], BOB = ["bob", "operator-pass-1"];
 const figures = {};
 let dir, users, sim, browser, page;
-
-const stopSim = async (s) => {
-  const exited = new Promise((r) => s.proc.on("exit", (code, sig) => r([code, sig])));
-  s.proc.kill("SIGTERM");
-  const [code, sig] = await exited;
-  // Under the sanitizer build this also reports any leak or memory error of the whole run.
-  assert.doesNotMatch(s.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
-  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${s.output().slice(-3000)}`);
-};
 
 before(async () => {
   dir = tempDir();
@@ -29,10 +20,7 @@ before(async () => {
   addUser(users, BOB[0], "operator", BOB[1]);
   sim = await startArtss(dir, users);
   browser = await launchBrowser();
-  page = await (await browser.newContext({ viewport: { width: 1600, height: 1000 } })).newPage();
-  page.on("pageerror", (e) => console.log("page error:", e.message));
-  // Generous: the test must pass on a machine that other builds load (load average 20 seen).
-  page.setDefaultTimeout(90000);
+  page = await newPage(browser);
 });
 
 after(async () => {

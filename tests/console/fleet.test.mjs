@@ -7,7 +7,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { addUser, startArtss, launchBrowser, tempDir, login, command, control, browse, scenarioCopy } from "./harness.mjs";
+import { addUser, startArtss, launchBrowser, newPage, stopSim, tempDir, login, command, control, browse, scenarioCopy } from "./harness.mjs";
 
 const ART = process.env.ARTSS_ARTEFACTS || join(tempDir(), "artefacts");
 mkdirSync(ART, { recursive: true });
@@ -20,19 +20,12 @@ before(async () => {
   addUser(users, "alice", "instructor", "instructor-pass-1");
   sim = await startArtss(dir, users, 0, ["--scenario", scenarioCopy(dir, "fleet")]);
   browser = await launchBrowser();
-  page = await (await browser.newContext({ viewport: { width: 1600, height: 1000 } })).newPage();
-  page.on("pageerror", (e) => console.log("page error:", e.message));
-  page.setDefaultTimeout(90000);
+  page = await newPage(browser);
 });
 
 after(async () => {
   if (browser) await browser.close();
-  if (!sim) return;
-  const exited = new Promise((r) => sim.proc.on("exit", (code, sig) => r([code, sig])));
-  sim.proc.kill("SIGTERM");
-  const [code, sig] = await exited;
-  assert.doesNotMatch(sim.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
-  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${sim.output().slice(-3000)}`);
+  if (sim) await stopSim(sim);
 });
 
 const shot = (name) => page.screenshot({ path: join(ART, name + ".png") });

@@ -1,6 +1,7 @@
 // Starts the real artss for the browser tests (free ports, its own users file, log and layouts
 // in a temporary directory), speaks its control port, and launches Debian's chromium headless
 // through playwright-core. Nothing here is downloaded: the browser is /usr/bin/chromium.
+import assert from "node:assert/strict";
 import { spawn, execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { createConnection } from "node:net";
@@ -82,6 +83,25 @@ export function launchBrowser() {
       "--disable-background-networking", "--disable-component-update", "--disable-sync",
       "--enable-unsafe-swiftshader"],
   });
+}
+
+// A page of a fresh context at the console's design size, printing the page's own errors, with
+// timeouts generous enough for a machine that other builds load (load average 20 seen).
+export async function newPage(browser) {
+  const page = await (await browser.newContext({ viewport: { width: 1600, height: 1000 } })).newPage();
+  page.on("pageerror", (e) => console.log("page error:", e.message));
+  page.setDefaultTimeout(90000);
+  return page;
+}
+
+// Stops artss as systemd would (SIGTERM) and checks it exits 0; under the sanitizer build this
+// also reports any leak or memory error of the whole run.
+export async function stopSim(s) {
+  const exited = new Promise((r) => s.proc.on("exit", (code, sig) => r([code, sig])));
+  s.proc.kill("SIGTERM");
+  const [code, sig] = await exited;
+  assert.doesNotMatch(s.output(), /AddressSanitizer|LeakSanitizer|runtime error/);
+  assert.equal(code, 0, `artss exit ${code} ${sig}:\n${s.output().slice(-3000)}`);
 }
 
 export function tempDir() { return mkdtempSync(join(tmpdir(), "artss-console-")); }
