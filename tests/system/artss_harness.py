@@ -147,6 +147,16 @@ class Artss:
                 self.tc_port = int(m.group(1))
             assert time.time() < deadline, "no banner"
 
+    def links(self, first):
+        """The TTC ports of each fleet member, by name: FIRST (the first member) on the
+        scenario's ports, the others as the banner lists them ("sc NAME tm HOST:PORT tc ...")."""
+        ports = {first: (self.tm_port, self.tc_port)}
+        for line in self.banner:
+            m = re.search(r"sc (\w+)\s+tm 127\.0\.0\.1:(\d+) tc 127\.0\.0\.1:(\d+)", line)
+            if m:
+                ports[m.group(1)] = (int(m.group(2)), int(m.group(3)))
+        return ports
+
     def client(self):
         return Client(self.port)
 

@@ -22,11 +22,7 @@ class Fleet(unittest.TestCase):
     def setUpClass(cls):
         cls.sim = Artss("--speed", "4", scenario=SCENARIO)
         cls.c = cls.sim.client()
-        cls.links = {"A": (cls.sim.tm_port, cls.sim.tc_port)}
-        for line in cls.sim.banner:
-            m = re.search(r"sc (\w+)\s+tm 127\.0\.0\.1:(\d+) tc 127\.0\.0\.1:(\d+)", line)
-            if m:
-                cls.links[m.group(1)] = (int(m.group(2)), int(m.group(3)))
+        cls.links = cls.sim.links("A")
         with open(os.path.join(DATA, "spacecraft/artss-geo/tc.yaml")) as f:
             cls.apid = next(int(l.split(":")[1].split("#")[0].strip(), 0) for l in f
                             if l.strip().startswith("apid:"))

@@ -30,11 +30,7 @@ class SharedPorts(unittest.TestCase):
     def setUpClass(cls):
         cls.sim = Artss("--speed", "4", scenario=SCENARIO)
         cls.c = cls.sim.client()
-        cls.ports = {"A": (cls.sim.tm_port, cls.sim.tc_port)}
-        for line in cls.sim.banner:
-            m = re.search(r"sc (\w+)\s+tm 127\.0\.0\.1:(\d+) tc 127\.0\.0\.1:(\d+)", line)
-            if m:
-                cls.ports[m.group(1)] = (int(m.group(2)), int(m.group(3)))
+        cls.ports = cls.sim.links("A")
 
     @classmethod
     def tearDownClass(cls):
