@@ -17,7 +17,7 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
-from artss_harness import ARTSS, BUILD, DATA, Artss  # noqa: E402
+from artss_harness import ARTSS, BUILD, DATA, Artss, data_with_link, start_replay  # noqa: E402
 from ccsds_ground import Deframer  # noqa: E402
 
 TMDUMP = os.path.join(BUILD, "artss-tmdump")
@@ -31,20 +31,6 @@ tm:
   reed_solomon: 1       # 32 check symbols after the frame, randomised with it
 """ % FRAME_LEN
 RS_PARITY = 32
-
-
-def data_with_link():
-    """A copy of the data tree with a randomised ccsds link profile and a scenario using it."""
-    d = tempfile.mkdtemp(prefix="artss-reclink-")
-    shutil.copytree(DATA, d, dirs_exist_ok=True)
-    with open(os.path.join(d, "spacecraft/artss-geo/link-rtest.yaml"), "w") as f:
-        f.write(LINK)
-    with open(os.path.join(DATA, "scenarios/default.yaml")) as f:
-        scen = f.read().replace("name: default", "name: rec-link")
-    scen = scen.replace("spacecraft: artss-geo", "spacecraft: artss-geo\nlink: rtest")
-    with open(os.path.join(d, "scenarios/rec-link.yaml"), "w") as f:
-        f.write(scen)
-    return d
 
 
 class Station:
@@ -118,16 +104,8 @@ class RecordingByLink(unittest.TestCase):
 
     def replay_to_tmdump(self, db, data, link_args):
         """Serves the recording with artss replay and decodes it with artss-tmdump over TCP."""
-        p = subprocess.Popen([ARTSS, "replay", db, "--speed", "max", "--tm", "127.0.0.1:0"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        p, port = start_replay(db, "max")
         try:
-            port = None
-            while port is None:
-                line = p.stdout.readline()
-                if not line:
-                    self.fail(p.stderr.read())
-                if "telemetry" in line:
-                    port = int(line.split(":")[1].split()[0])
             d = subprocess.run([TMDUMP, "--connect", "127.0.0.1:%d" % port, "--quiet",
                                 "--data-dir", data] + link_args, capture_output=True, text=True,
                                timeout=120)
@@ -163,7 +141,7 @@ class RecordingByLink(unittest.TestCase):
         self.assertEqual(d.returncode, 0, d.stdout + d.stderr)
 
     def test_ccsds_profile_records_the_frames_the_ground_received(self):
-        self.data = data_with_link()
+        self.data = data_with_link("artss-reclink-", "rtest", LINK, "rec-link")
         db, units, meta = self.record_live(self.data, "rec-link")
         self.assertEqual(meta["tm_unit"], "ccsds-tm-frame-asm")
         self.assertIn("frame_length %d" % FRAME_LEN, meta["link"])

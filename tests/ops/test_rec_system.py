@@ -16,7 +16,7 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../system"))
-from artss_harness import ARTSS, DATA, Artss, Client, run_batch  # noqa: E402
+from artss_harness import ARTSS, DATA, Artss, Client, run_batch, start_replay  # noqa: E402
 
 
 def samples(db):
@@ -111,16 +111,8 @@ class Recording(unittest.TestCase):
         want = [bytes(r[0]) for r in con.execute("SELECT data FROM tm ORDER BY seq")]
         con.close()
         self.assertEqual(len(want), 20)
-        p = subprocess.Popen([ARTSS, "replay", db, "--speed", "20", "--tm", "127.0.0.1:0"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        p, port = start_replay(db, "20")
         try:
-            port = None
-            while port is None:
-                line = p.stdout.readline()
-                if not line:
-                    self.fail(p.stderr.read())
-                if "telemetry" in line:
-                    port = int(line.split(":")[1].split()[0])
             s = socket.create_connection(("127.0.0.1", port), timeout=30)
             t0, got = time.monotonic(), b""
             while True:

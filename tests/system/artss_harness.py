@@ -16,6 +16,34 @@ CLI = os.environ.get("ARTSS_CLI", os.path.join(BUILD, "artss-cli"))
 DATA = os.environ.get("ARTSS_DATA_DIR", os.path.join(os.path.dirname(__file__), "../../data"))
 
 
+def data_with_link(prefix, link, text, scenario):
+    """A copy of the data tree in a new temporary folder with the link profile LINK
+    (spacecraft/artss-geo/link-LINK.yaml, holding TEXT) and the scenario SCENARIO: the default
+    scenario on that link."""
+    d = tempfile.mkdtemp(prefix=prefix)
+    shutil.copytree(DATA, d, dirs_exist_ok=True)
+    with open(os.path.join(d, "spacecraft/artss-geo/link-%s.yaml" % link), "w") as f:
+        f.write(text)
+    with open(os.path.join(DATA, "scenarios/default.yaml")) as f:
+        scen = f.read().replace("name: default", "name: " + scenario)
+    scen = scen.replace("spacecraft: artss-geo", "spacecraft: artss-geo\nlink: " + link)
+    with open(os.path.join(d, "scenarios/%s.yaml" % scenario), "w") as f:
+        f.write(scen)
+    return d
+
+
+def start_replay(db, speed):
+    """`artss replay DB` at SPEED on a free TM port: (the process, its TM port)."""
+    p = subprocess.Popen([ARTSS, "replay", db, "--speed", speed, "--tm", "127.0.0.1:0"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    while True:
+        line = p.stdout.readline()
+        if not line:
+            raise RuntimeError("artss replay exited: %s" % p.stderr.read())
+        if "telemetry" in line:
+            return p, int(line.split(":")[1].split()[0])
+
+
 class Reply:
     def __init__(self, ok, lines, error=None):
         self.ok, self.lines, self.error = ok, lines, error

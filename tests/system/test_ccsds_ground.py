@@ -12,11 +12,10 @@ import shutil
 import socket
 import struct
 import subprocess
-import tempfile
 import time
 import unittest
 
-from artss_harness import ARTSS, Artss, DATA
+from artss_harness import ARTSS, Artss, data_with_link
 from ccsds_ground import Deframer, Fop, Xtce, clcw_fields, cltu, tc_frame, TC_PN
 
 LINK = """profile: ccsds
@@ -33,18 +32,9 @@ tc:
 """
 
 
-def make_data(udp=False, link=LINK):
-    """A copy of the data tree with a test link profile and scenario."""
-    d = tempfile.mkdtemp(prefix="artss-ccsds-")
-    shutil.copytree(DATA, d, dirs_exist_ok=True)
-    with open(os.path.join(d, "spacecraft/artss-geo/link-test.yaml"), "w") as f:
-        f.write(link)
-    with open(os.path.join(DATA, "scenarios/default.yaml")) as f:
-        scen = f.read().replace("name: default", "name: ccsds-test")
-    scen = scen.replace("spacecraft: artss-geo", "spacecraft: artss-geo\nlink: test")
-    with open(os.path.join(d, "scenarios/ccsds-test.yaml"), "w") as f:
-        f.write(scen)
-    return d
+def make_data(link=LINK):
+    """A copy of the data tree with the test link profile LINK and its scenario ccsds-test."""
+    return data_with_link("artss-ccsds-", "test", link, "ccsds-test")
 
 
 def export_xtce(data):
