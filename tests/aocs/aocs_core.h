@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "kernel/sim.h"
+#include "models/fdm/fdm_vec.h"
 
 #define AOCS_RPM_T (2.0 * M_PI / 60.0)
 
@@ -132,6 +133,19 @@ static inline void ar_add(struct at_range *r, double v)
 static inline double ar_abs(const struct at_range *r)
 {
     return fmax(fabs(r->lo), fabs(r->hi));
+}
+
+/* The spacecraft's total angular momentum (FDM.H_B_*, body axes) in inertial axes. */
+static inline void at_h_inertial(struct aocs_t *t, double hi[3])
+{
+    static const char *const n[3] = {"FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z"};
+    double hb[3], q[4], a[3][3];
+    for (int i = 0; i < 3; i++)
+        hb[i] = at_get(t, n[i]);
+    q[0] = at_get(t, "FDM.Q0"), q[1] = at_get(t, "FDM.Q1"), q[2] = at_get(t, "FDM.Q2"),
+    q[3] = at_get(t, "FDM.Q3");
+    q_to_dcm(q, a);
+    m3t_mul_v(a, hb, hi);
 }
 
 #endif

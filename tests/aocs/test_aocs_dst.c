@@ -10,18 +10,6 @@
 
 #include "models/fdm/fdm_vec.h"
 
-static void h_inertial(struct aocs_t *t, double hi[3])
-{
-    static const char *const n[3] = {"FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z"};
-    double hb[3], q[4], a[3][3];
-    for (int i = 0; i < 3; i++)
-        hb[i] = at_get(t, n[i]);
-    q[0] = at_get(t, "FDM.Q0"), q[1] = at_get(t, "FDM.Q1"), q[2] = at_get(t, "FDM.Q2"),
-    q[3] = at_get(t, "FDM.Q3");
-    q_to_dcm(q, a);
-    m3t_mul_v(a, hb, hi);
-}
-
 static void test_dual_spin_turn(void **s)
 {
     (void)s;
@@ -31,7 +19,7 @@ static void test_dual_spin_turn(void **s)
     assert_int_equal(at_cmd(&t, "ryt", "power", 0), 0);
     at_run(&t, 600.0);
     double h0[3], h1[3];
-    h_inertial(&t, h0);
+    at_h_inertial(&t, h0);
     double hn0 = at_get(&t, "FDM.H_NORMAL"), wn0 = at_get(&t, "FDM.WHEEL_NORMAL");
     assert_int_equal(at_cmd(&t, "mwa", "spinup1", 5000.0), 0);
     at_run(&t, 0.3);
@@ -46,7 +34,7 @@ static void test_dual_spin_turn(void **s)
     double flip_t = -1.0, max_dh = 0.0;
     for (int i = 0; i < 4000; i++) {
         at_run(&t, 1.0);
-        h_inertial(&t, h1);
+        at_h_inertial(&t, h1);
         double d[3];
         v3_sub(h1, h0, d);
         max_dh = fmax(max_dh, v3_norm(d));

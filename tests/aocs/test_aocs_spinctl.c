@@ -55,18 +55,6 @@ struct run {
     double m0, m1;   /* propellant before and after */
 };
 
-static void h_inertial(struct aocs_t *t, double hi[3])
-{
-    static const char *const n[3] = {"FDM.H_B_X", "FDM.H_B_Y", "FDM.H_B_Z"};
-    double hb[3], q[4], a[3][3];
-    for (int i = 0; i < 3; i++)
-        hb[i] = at_get(t, n[i]);
-    q[0] = at_get(t, "FDM.Q0"), q[1] = at_get(t, "FDM.Q1"), q[2] = at_get(t, "FDM.Q2"),
-    q[3] = at_get(t, "FDM.Q3");
-    q_to_dcm(q, a);
-    m3t_mul_v(a, hb, hi);
-}
-
 /* Commands the spin-rate control to target and runs it to its end. */
 static void spin_to(struct aocs_t *t, double target, int sel, struct run *r, double max_s)
 {
@@ -74,7 +62,7 @@ static void spin_to(struct aocs_t *t, double target, int sel, struct run *r, dou
     memset(r, 0, sizeof(*r));
     r->w0 = at_get(t, "FDM.SPIN_RATE");
     r->m0 = at_get(t, "FDM.PROPELLANT");
-    h_inertial(t, h0);
+    at_h_inertial(t, h0);
     assert_int_equal(at_cmd(t, "toc", "spin_rate", target), 0);
     assert_int_equal(at_cmd(t, "toc", "spin_sel", sel), 0);
     assert_int_equal(at_cmd(t, "toc", "spin_start", 1), 0);
@@ -93,7 +81,7 @@ static void spin_to(struct aocs_t *t, double target, int sel, struct run *r, dou
     at_run(t, 5 * TICK_S);
     r->w1 = at_get(t, "FDM.SPIN_RATE");
     r->m1 = at_get(t, "FDM.PROPELLANT");
-    h_inertial(t, h1);
+    at_h_inertial(t, h1);
     r->hdir_deg = acos(fmin(1.0, v3_dot(h0, h1) / (v3_norm(h0) * v3_norm(h1)))) * 180.0 / M_PI;
 }
 
