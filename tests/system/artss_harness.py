@@ -237,6 +237,27 @@ def run_batch(*args, timeout=120):
                           text=True, timeout=timeout)
 
 
+class FleetCase(unittest.TestCase):
+    """A test of a fleet on one artss: the class's SIM and its client C, started by the subclass's
+    setUpClass, stopped here; pool values by spacecraft and waits on a condition."""
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.c.close()
+        cls.sim.stop()
+
+    def value(self, sc, name):
+        return float(self.c.ok("get %s:%s" % (sc, name)).lines[0].split()[1])
+
+    def wait(self, pred, what, timeout=20):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if pred():
+                return
+            time.sleep(0.05)
+        self.fail(what)
+
+
 class ScratchCase(unittest.TestCase):
     """A test case with a scratch directory of its own, removed afterwards, and the TM packets
     of a recording read back in order."""

@@ -11,13 +11,13 @@ import tempfile
 import time
 import unittest
 
-from artss_harness import Artss, BUILD, DATA
+from artss_harness import Artss, BUILD, DATA, FleetCase
 from test_link import Ground, tc_packet
 
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "fleet3.yaml")
 
 
-class Fleet(unittest.TestCase):
+class Fleet(FleetCase):
     @classmethod
     def setUpClass(cls):
         cls.sim = Artss("--speed", "4", scenario=SCENARIO)
@@ -26,23 +26,6 @@ class Fleet(unittest.TestCase):
         with open(os.path.join(DATA, "spacecraft/artss-geo/tc.yaml")) as f:
             cls.apid = next(int(l.split(":")[1].split("#")[0].strip(), 0) for l in f
                             if l.strip().startswith("apid:"))
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.c.close()
-        cls.sim.stop()
-
-    def value(self, sc, name):
-        r = self.c.ok("get %s:%s" % (sc, name))
-        return float(r.lines[0].split()[1])
-
-    def wait(self, pred, what, timeout=20):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if pred():
-                return
-            time.sleep(0.05)
-        self.fail(what)
 
     def test_every_spacecraft_has_its_own_link(self):
         self.assertEqual(sorted(self.links), ["A", "B", "C"])

@@ -12,7 +12,7 @@ import subprocess
 import time
 import unittest
 
-from artss_harness import Artss, BUILD, DATA
+from artss_harness import Artss, BUILD, DATA, FleetCase
 from ccsds_ground import cltu, tc_frame
 from test_link import tc_packet
 
@@ -25,28 +25,12 @@ APID_OFFSET = {"C": 0, "D": 200}
 TC_ARM = 2  # harmless: arms a critical command (its data word, shown in TC_LAST_DATA) for 30 s
 
 
-class SharedPorts(unittest.TestCase):
+class SharedPorts(FleetCase):
     @classmethod
     def setUpClass(cls):
         cls.sim = Artss("--speed", "4", scenario=SCENARIO)
         cls.c = cls.sim.client()
         cls.ports = cls.sim.links("A")
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.c.close()
-        cls.sim.stop()
-
-    def value(self, sc, name):
-        return float(self.c.ok("get %s:%s" % (sc, name)).lines[0].split()[1])
-
-    def wait(self, pred, what, timeout=20):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if pred():
-                return
-            time.sleep(0.05)
-        self.fail(what)
 
     def send(self, port, data):
         s = socket.create_connection(("127.0.0.1", port), timeout=10)
