@@ -24,6 +24,7 @@
 #define REC_WAIT_NS      200000L        /* a full ring is polled every 0.2 ms */
 #define REC_PACE_NS      50000000LL     /* the writer's passes: one per 50 ms at most, */
 #define REC_POLL_NS      10000000L      /* the rings' fill looked at every 10 ms meanwhile */
+#define REC_CHUNK        8              /* exact_run()'s items per quick test */
 
 /* A slot is head & (REC_SAMPLES - 1): no division per sample. */
 _Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power of two");
@@ -33,8 +34,9 @@ _Static_assert((REC_SAMPLES & (REC_SAMPLES - 1)) == 0, "REC_SAMPLES is a power o
 struct rec_item {
     const struct pool_entry *e;
     double last, deadband; /* the value last recorded; REC_CHANGE's deadband */
-    double cmp;            /* last when finite, else NaN (put) */
+    double cmp;            /* last when valid and finite, else NaN (put) */
     int32_t param;         /* its id in the recording */
+    int32_t chunk;         /* deadband-0 items: its chunk of exact_run() (else -1) */
     bool last_valid;
 };
 
@@ -63,6 +65,7 @@ struct rec {
     char meta[7][1200];
 
     struct rec_item *items;
+    int32_t *nan_items;                 /* per chunk of exact_run(): its items whose cmp is NaN */
     const struct pool_entry *pool_base; /* the pool the items point into */
     struct rec_bucket buckets[16];
     int nbuckets;
@@ -151,8 +154,64 @@ static inline void put(struct rec *r, struct rec_item *it, int64_t t, uint64_t h
     it->last_valid = e->valid;
     it->last = e->eng;
     /* For the deadband-0 check (x == cmp): an infinity is then recorded at every check as
-     * fabs(inf - inf) > 0 would have it. */
-    it->cmp = isfinite(e->eng) ? e->eng : NAN;
+     * fabs(inf - inf) > 0 would have it; NaN after an invalid sample makes the quick test of
+     * exact_run() look at the entry again at every check, until it is valid again. */
+    const double cmp = e->valid && isfinite(e->eng) ? e->eng : NAN;
+    if (it->chunk >= 0)
+        r->nan_items[it->chunk] += (int32_t)isnan(cmp) - (int32_t)isnan(it->cmp);
+    it->cmp = cmp;
+}
+
+/* The exact check (deadband 0) of the N items at IT, as the deadband check of sample_bucket with
+ * deadband 0, where |x - last| <= 0 is x == last for finite values and a NaN or infinity compares
+ * unequal to cmp. Items that changed since they were last recorded are put from HEAD on. An
+ * unchanged valid item whose value differs from cmp in its bits (0 and -0) takes them, so that
+ * exact_run's quick test passes it over at the next check: x == cmp is the same test after. */
+static uint64_t exact_items(struct rec *r, struct rec_item *it, int32_t n, int64_t t,
+                            uint64_t head)
+{
+    for (int32_t i = 0; i < n; i++, it++) {
+        const struct pool_entry *e = it->e;
+        const bool v = e->valid;
+        const bool ch = (v != it->last_valid) | (v & !(e->eng == it->cmp));
+        if (ch)
+            put(r, it, t, head++);
+        else if (v)
+            it->cmp = e->eng;
+    }
+    return head;
+}
+
+static inline uint64_t bits(const double *x)
+{
+    uint64_t u;
+    memcpy(&u, x, sizeof(u));
+    return u;
+}
+
+/* The exact check of a bucket's N deadband-0 items, REC_CHUNK at a time. Nearly all of them are
+ * unchanged at nearly every check (the default profile's 60 entries checked at every tick
+ * changed 110 times in 3.6 million ticks), so a chunk is first looked at with a test of a few
+ * instructions an item and no branch: are all its items valid, and each value the same bits as
+ * its cmp? Only a chunk where that fails, or which holds an item whose cmp is NaN (last recorded
+ * invalid or not finite), goes through exact_items. Nothing is missed: an item that changed is
+ * either invalid now, or valid with a value unequal to a cmp that is not NaN, and so different
+ * in its bits. */
+static uint64_t exact_run(struct rec *r, struct rec_item *it, int32_t n, int64_t t, uint64_t head)
+{
+    int32_t i = 0;
+    for (; i + REC_CHUNK <= n; i += REC_CHUNK) {
+        const struct rec_item *c = &it[i];
+        uint64_t differ = 0;
+        bool valid = true;
+        for (int32_t k = 0; k < REC_CHUNK; k++) {
+            differ |= bits(&c[k].e->eng) ^ bits(&c[k].cmp);
+            valid &= c[k].e->valid;
+        }
+        if ((differ != 0) | !valid | (r->nan_items[c->chunk] != 0))
+            head = exact_items(r, &it[i], REC_CHUNK, t, head);
+    }
+    return exact_items(r, &it[i], n - i, t, head);
 }
 
 /* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops
@@ -173,15 +232,8 @@ static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const str
     for (int32_t i = 0; i < bk->n_model; i++, it++)
         if (it->e->t_ns == t)
             put(r, it, t, head++);
-    for (int32_t i = 0; i < bk->n_exact; i++, it++) {
-        /* As below with deadband 0, where |x - last| <= 0 is x == last for finite values, and a
-         * NaN or infinity compares unequal to cmp. */
-        const struct pool_entry *e = it->e;
-        const bool v = e->valid;
-        const bool ch = (v != it->last_valid) | (v & !(e->eng == it->cmp));
-        if (ch)
-            put(r, it, t, head++);
-    }
+    head = exact_run(r, it, bk->n_exact, t, head);
+    it += bk->n_exact;
     for (int32_t i = 0; i < bk->n_change; i++, it++) {
         /* A change of validity, or of a valid value beyond the deadband (fabs(NaN) <= d is
          * false: a NaN is always recorded), computed without branches: the one branch is on the
@@ -434,6 +486,7 @@ static void rec_free(struct rec *r)
     free(r->units);
     free(r->rules);
     free(r->items);
+    free(r->nan_items);
     free(r);
 }
 
@@ -444,7 +497,7 @@ static int build_schedule(struct rec *r, const struct sim_core *c, const struct 
 {
     /* REC_OFF stands for "change with deadband 0" here (no entry is recorded with it). */
     static const enum rec_kind order[4] = {REC_MODEL, REC_OFF, REC_CHANGE, REC_EVERY};
-    int32_t k = 0;
+    int32_t k = 0, nchunks = 0;
     r->nbuckets = 0;
     r->pool_base = c->pool.e;
     for (int32_t i = 0; i < r->nids; i++) {
@@ -469,9 +522,17 @@ static int build_schedule(struct rec *r, const struct sim_core *c, const struct 
                 enum rec_kind kind = exact ? REC_OFF : er[j].kind;
                 if (er[j].check_ticks != bk->period || kind != order[o])
                     continue;
-                r->items[k++] = (struct rec_item){
-                    .e = &c->pool.e[er[j].id], .param = j, .deadband = er[j].deadband};
+                r->items[k] = (struct rec_item){.e = &c->pool.e[er[j].id],
+                                                .param = j,
+                                                .deadband = er[j].deadband,
+                                                .chunk = order[o] == REC_OFF ? nchunks : -1};
+                k++;
+                /* The next REC_CHUNK deadband-0 items of this bucket are exact_run()'s next. */
+                if (order[o] == REC_OFF && (k - k0) % REC_CHUNK == 0)
+                    nchunks++;
             }
+            if (order[o] == REC_OFF && (k - k0) % REC_CHUNK != 0)
+                nchunks++;
             *count[o] = k - k0;
         }
     }
@@ -512,7 +573,8 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
     if ((r->names = calloc(cap, sizeof(*r->names))) == NULL ||
         (r->units = calloc(cap, sizeof(*r->units))) == NULL ||
         (r->rules = calloc(cap, sizeof(*r->rules))) == NULL ||
-        (r->items = calloc(cap, sizeof(*r->items))) == NULL) {
+        (r->items = calloc(cap, sizeof(*r->items))) == NULL ||
+        (r->nan_items = calloc(cap, sizeof(*r->nan_items))) == NULL) {
         snprintf(err, errlen, "record: out of memory");
         goto fail;
     }
