@@ -167,8 +167,7 @@ static inline void put(struct rec *r, struct rec_item *it, int64_t t, uint64_t h
  * unequal to cmp. Items that changed since they were last recorded are put from HEAD on. An
  * unchanged valid item whose value differs from cmp in its bits (0 and -0) takes them, so that
  * exact_run's quick test passes it over at the next check: x == cmp is the same test after. */
-static uint64_t exact_items(struct rec *r, struct rec_item *it, int32_t n, int64_t t,
-                            uint64_t head)
+static uint64_t exact_items(struct rec *r, struct rec_item *it, int32_t n, int64_t t, uint64_t head)
 {
     for (int32_t i = 0; i < n; i++, it++) {
         const struct pool_entry *e = it->e;
