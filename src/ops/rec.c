@@ -188,7 +188,8 @@ static inline uint64_t bits(const double *x)
     return u;
 }
 
-/* The exact check of a bucket's N deadband-0 items, REC_CHUNK at a time. Nearly all of them are
+/* The exact check of a bucket's N deadband-0 items, REC_CHUNK at a time (the last chunk may be
+ * shorter). Nearly all of them are
  * unchanged at nearly every check (the default profile's 60 entries checked at every tick
  * changed 110 times in 3.6 million ticks), so a chunk is first looked at with a test of a few
  * instructions an item and no branch: are all its items valid, and each value the same bits as
@@ -198,19 +199,19 @@ static inline uint64_t bits(const double *x)
  * in its bits. */
 static uint64_t exact_run(struct rec *r, struct rec_item *it, int32_t n, int64_t t, uint64_t head)
 {
-    int32_t i = 0;
-    for (; i + REC_CHUNK <= n; i += REC_CHUNK) {
+    for (int32_t i = 0; i < n; i += REC_CHUNK) {
         const struct rec_item *c = &it[i];
+        const int32_t m = n - i < REC_CHUNK ? n - i : REC_CHUNK;
         uint64_t differ = 0;
         bool valid = true;
-        for (int32_t k = 0; k < REC_CHUNK; k++) {
+        for (int32_t k = 0; k < m; k++) {
             differ |= bits(&c[k].e->eng) ^ bits(&c[k].cmp);
             valid &= c[k].e->valid;
         }
         if ((differ != 0) | !valid | (r->nan_items[c->chunk] != 0))
-            head = exact_items(r, &it[i], REC_CHUNK, t, head);
+            head = exact_items(r, &it[i], m, t, head);
     }
-    return exact_items(r, &it[i], n - i, t, head);
+    return head;
 }
 
 /* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops

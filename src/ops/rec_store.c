@@ -97,9 +97,12 @@ static int open_db(struct rec_store *st, const char *path, int flags, char *err,
                  st->db != NULL ? sqlite3_errmsg(st->db) : "out of memory");
         return -1;
     }
-    /* No fsync per commit: a kill -9 loses nothing the kernel has (the journal covers the rest),
-     * a power cut at most the commits since the last WAL checkpoint, never the file. */
-    exec(st->db, "PRAGMA synchronous=NORMAL");
+    /* No fsync at all: a kill -9 of artss loses nothing the kernel has (the journal covers what
+     * is not yet committed), and that is the guarantee a recording gives. Against a crash of the
+     * operating system or a power cut it gives none (docs/operations.md): NORMAL's fsyncs at each
+     * WAL checkpoint cost 0.2-0.3 s of a 36,000 s run at max speed, 20-40 ms of them at its end,
+     * and their I/O slows the simulation thread on this class of VM. */
+    exec(st->db, "PRAGMA synchronous=OFF");
     return 0;
 }
 
