@@ -34,6 +34,10 @@ struct pool {
     /* Incremented by every pool_force and pool_release: what the reported values depend on
      * besides the entries' writes (event-file checks skip conditions nothing has touched). */
     uint64_t forced_gen;
+    /* Incremented whenever an entry may have turned invalid (pool_invalidate, a snapshot
+     * restore): the recorder's quick check of unchanged entries looks at values only, and
+     * relies on this for validity (ops/rec.c, exact_run). */
+    uint64_t invalid_gen;
     struct pool_entry e[POOL_CAPACITY];
 };
 
@@ -73,6 +77,7 @@ static inline void pool_put_raw(struct pool *p, pool_id id, int64_t raw, double 
 static inline void pool_invalidate(struct pool *p, pool_id id, int64_t t_ns)
 {
     p->e[id].valid = false;
+    p->invalid_gen++;
     p->e[id].t_ns = t_ns;
 }
 

@@ -46,6 +46,7 @@ struct rec_item {
  * the n_every after those at every check. */
 struct rec_bucket {
     int64_t period, next;
+    uint64_t gen; /* the pool's invalid_gen at its last check (exact_run) */
     int32_t first, n_model, n_exact, n_change, n_every;
 };
 
@@ -189,26 +190,25 @@ static inline uint64_t bits(const double *x)
 }
 
 /* The exact check of a bucket's N deadband-0 items, REC_CHUNK at a time (the last chunk may be
- * shorter). Nearly all of them are
- * unchanged at nearly every check (the default profile's 60 entries checked at every tick
- * changed 110 times in 3.6 million ticks), so a chunk is first looked at with a test of a few
- * instructions an item and no branch: are all its items valid, and each value the same bits as
- * its cmp? Only a chunk where that fails, or which holds an item whose cmp is NaN (last recorded
- * invalid or not finite), goes through exact_items. Nothing is missed: an item that changed is
- * either invalid now, or valid with a value unequal to a cmp that is not NaN, and so different
- * in its bits. */
-static uint64_t exact_run(struct rec *r, struct rec_item *it, int32_t n, int64_t t, uint64_t head)
+ * shorter). Nearly all of them are unchanged at nearly every check (the default profile's 60
+ * entries checked at every tick changed 110 times in 3.6 million ticks), so a chunk is first
+ * looked at with a test of a few instructions an item and no branch: has each item's value the
+ * same bits as its cmp? Only a chunk where that fails, or which holds an item whose cmp is NaN
+ * (last recorded invalid or not finite), goes through exact_items. Nothing is missed: an item
+ * that changed is either valid with a value unequal to a cmp that is not NaN, and so different in
+ * its bits, or was valid and is invalid now, which only pool_invalidate or a restore can do:
+ * both count in the pool's invalid_gen, and the first check of a bucket after it moved is the
+ * full one (QUICK false). */
+static uint64_t exact_run(struct rec *r, struct rec_item *it, int32_t n, int64_t t, uint64_t head,
+                          bool quick)
 {
     for (int32_t i = 0; i < n; i += REC_CHUNK) {
         const struct rec_item *c = &it[i];
         const int32_t m = n - i < REC_CHUNK ? n - i : REC_CHUNK;
         uint64_t differ = 0;
-        bool valid = true;
-        for (int32_t k = 0; k < m; k++) {
+        for (int32_t k = 0; k < m; k++)
             differ |= bits(&c[k].e->eng) ^ bits(&c[k].cmp);
-            valid &= c[k].e->valid;
-        }
-        if ((differ != 0) | !valid | (r->nan_items[c->chunk] != 0))
+        if ((differ != 0) | (r->nan_items[c->chunk] != 0) | !quick)
             head = exact_items(r, &it[i], m, t, head);
     }
     return head;
@@ -216,7 +216,7 @@ static uint64_t exact_run(struct rec *r, struct rec_item *it, int32_t n, int64_t
 
 /* Copies the entries of bucket BK that are due (ALL: every one) at the current tick. The loops
  * are one per rule and branch only on a sample to take: most checks find nothing to record. */
-static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const struct rec_bucket *bk,
+static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, struct rec_bucket *bk,
                               uint64_t head, bool all)
 {
     const int64_t t = c->t_ns;
@@ -232,7 +232,8 @@ static uint64_t sample_bucket(struct rec *r, const struct sim_core *c, const str
     for (int32_t i = 0; i < bk->n_model; i++, it++)
         if (it->e->t_ns == t)
             put(r, it, t, head++);
-    head = exact_run(r, it, bk->n_exact, t, head);
+    head = exact_run(r, it, bk->n_exact, t, head, bk->gen == c->pool.invalid_gen);
+    bk->gen = c->pool.invalid_gen;
     it += bk->n_exact;
     for (int32_t i = 0; i < bk->n_change; i++, it++) {
         /* A change of validity, or of a valid value beyond the deadband (fabs(NaN) <= d is
@@ -255,6 +256,9 @@ static void rebase(struct rec *r, const struct sim_core *c)
     for (int32_t i = 0; i < r->nids; i++)
         r->items[i].e = c->pool.e + (r->items[i].e - r->pool_base);
     r->pool_base = c->pool.e;
+    /* Another pool: its validity is not the one the items' last samples saw. */
+    for (int b = 0; b < r->nbuckets; b++)
+        r->buckets[b].gen = ~c->pool.invalid_gen;
 }
 
 /* The first tick after C's current one on which work of PERIOD ticks is due: on the core's own
@@ -513,6 +517,7 @@ static int build_schedule(struct rec *r, const struct sim_core *c, const struct 
         }
         struct rec_bucket *bk = &r->buckets[r->nbuckets++];
         bk->period = er[i].check_ticks;
+        bk->gen = ~c->pool.invalid_gen; /* the first check is the full one */
         bk->first = k;
         int32_t *count[4] = {&bk->n_model, &bk->n_exact, &bk->n_change, &bk->n_every};
         for (int o = 0; o < 4; o++) {

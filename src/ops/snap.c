@@ -452,8 +452,10 @@ static int apply_or_check(struct sim *s, struct anom_set *anom, const unsigned c
             for (int i = 0; i < n && commit; i++)
                 if (lsec[i].n > 0)
                     memcpy(lsec[i].p, ssec[i].p, lsec[i].n);
-            if (commit) /* every model's state passed its check: a halted spacecraft runs again */
+            if (commit) { /* every model's state passed its check: a halted spacecraft runs again */
                 c->halted = false;
+                c->pool.invalid_gen++; /* restored entries may be invalid ones */
+            }
             rc = 0;
         }
     }

@@ -110,10 +110,56 @@ static void test_change_rule_special_values(void **st)
     probe_sim_free(s);
 }
 
+/* An entry that turns invalid without a change of value, on a tick where it is checked: the
+ * recorder's quick test of deadband-0 entries compares values only and relies on the pool's
+ * invalid_gen for this (ops/rec.c, exact_run); the invalid sample must be recorded all the same,
+ * and the valid one after it. */
+static void test_change_rule_invalidation(void **st)
+{
+    (void)st;
+    struct sim *s = probe_sim(true);
+    assert_non_null(s);
+    char dir[] = "/tmp/artss-test-rec-XXXXXX", path[64], err[600];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof(path), "%s/r.db", dir);
+    struct rec_profile *p = calloc(1, sizeof(*p));
+    assert_non_null(p);
+    snprintf(p->name, sizeof(p->name), "test");
+    p->nrules = 2;
+    p->rule[0] = (struct rec_rule){.match = "PROBE2.BIAS", .kind = REC_CHANGE};
+    p->rule[1] = (struct rec_rule){.match = "*", .kind = REC_OFF};
+    struct rec *r = rec_start(s, path, p, err, sizeof(err));
+    if (r == NULL)
+        fail_msg("rec_start: %s", err);
+    pool_id id = pool_find(&s->core->pool, "PROBE2.BIAS");
+    assert_true(id >= 0);
+    struct probe_state *s2 = s->core->models[1].state;
+    s2->bias = 1.0;
+    /* PROBE2 writes (and is checked) at ticks 5, 10, ...; at tick 10 the entry is invalidated
+     * after the write, before the check; tick 15 writes it valid again, with the same value. */
+    for (int k = 1; k <= 20; k++) {
+        sim_core_tick(s->core, &s->log);
+        if (k == 10)
+            pool_invalidate(&s->core->pool, id, s->core->t_ns);
+        rec_tick(r, s->core);
+    }
+    rec_stop(r);
+    free(p);
+    sqlite3 *db;
+    assert_int_equal(sqlite3_open_v2(path, &db, SQLITE_OPEN_READONLY, NULL), SQLITE_OK);
+    const struct want w[] = {{0, true, 0}, {5, false, 1.0}, {10, true, 0}, {15, false, 1.0}};
+    expect_samples(db, "PROBE2.BIAS", w, (int)(sizeof(w) / sizeof(w[0])));
+    sqlite3_close(db);
+    unlink(path);
+    rmdir(dir);
+    probe_sim_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_change_rule_special_values),
+        cmocka_unit_test(test_change_rule_invalidation),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
