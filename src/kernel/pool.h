@@ -31,13 +31,14 @@ struct pool_entry {
 
 struct pool {
     int32_t count;
+    /* Incremented whenever an entry may have turned invalid (pool_invalidate, a snapshot
+     * restore): the recorder's quick check of unchanged entries looks at values only, and
+     * relies on this for validity (ops/rec.c, exact_run). 32 bits, in what was padding, so that
+     * the entries keep their alignment. */
+    uint32_t invalid_gen;
     /* Incremented by every pool_force and pool_release: what the reported values depend on
      * besides the entries' writes (event-file checks skip conditions nothing has touched). */
     uint64_t forced_gen;
-    /* Incremented whenever an entry may have turned invalid (pool_invalidate, a snapshot
-     * restore): the recorder's quick check of unchanged entries looks at values only, and
-     * relies on this for validity (ops/rec.c, exact_run). */
-    uint64_t invalid_gen;
     struct pool_entry e[POOL_CAPACITY];
 };
 

@@ -46,7 +46,7 @@ struct rec_item {
  * the n_every after those at every check. */
 struct rec_bucket {
     int64_t period, next;
-    uint64_t gen; /* the pool's invalid_gen at its last check (exact_run) */
+    uint32_t gen; /* the pool's invalid_gen at its last check (exact_run) */
     int32_t first, n_model, n_exact, n_change, n_every;
 };
 
