@@ -132,8 +132,11 @@ struct evf_run {
     bool done, aborted;
     int passed, failed, cmd_errors;
     int64_t last_tick_ns; /* the time of the previous evf_tick */
-    uint64_t forced_gen;  /* pool.forced_gen then */
-    char *scratch;        /* the values of a condition, as long as the longest can be */
+    /* Until this time a telecommand a line sent may still execute or be refused by its target
+     * (tms_tag_last): the file is not done before, and refusals fail the line that sent it. */
+    int64_t tc_until_ns;
+    uint64_t forced_gen; /* pool.forced_gen then */
+    char *scratch;       /* the values of a condition, as long as the longest can be */
     size_t scratch_cap;
 };
 

@@ -9,6 +9,7 @@
 #include "ctl/ctl_exec.h"
 #include "kernel/sim.h"
 #include "ops/evf.h"
+#include "tmtc/tms.h"
 
 #define EVF_USER "event"
 
@@ -73,10 +74,20 @@ static void run_command(struct evf_run *r, struct sim *s, struct evf_line *l)
     if (k < 0)
         rc = -1;
     if (rc == 0) {
-        struct sim_core *was = s->core;
-        s->core = sim_sc(s, k);
+        struct sim_core *was = s->core, *sc = sim_sc(s, k);
+        uint64_t gen = s->generation;
+        int queued = sc->tms != NULL ? sc->tms->nqueue : 0;
+        struct evf_prog *prog = r->prog; /* the command may end or replace the program */
+        uint32_t tag = (uint32_t)(l - prog->line) + 1;
+        s->core = sc;
         rc = ctl_exec(s, cmd, EVF_USER, &out, err, sizeof(err));
         s->core = was;
+        /* A telecommand queued: its target's verdict comes on the next subsystem tick. */
+        if (rc == 0 && r->prog == prog && s->generation == gen && sc->tms != NULL &&
+            sc->tms->nqueue == queued + 1) {
+            tms_tag_last(sc->tms, tag);
+            r->tc_until_ns = s->core->t_ns + TMS_EXEC_NS + MODEL_TICK_NS;
+        }
     }
     if (rc == 0) {
         /* The first data line is the useful part of a reply (one line in the log per line). */
@@ -136,10 +147,30 @@ static void check_pending(struct evf_run *r, struct sim *s)
     r->npending = k;
 }
 
+/* A command line whose telecommand its target refused fails, when the refusal comes. */
+static void check_refusals(struct evf_run *r, struct sim *s)
+{
+    struct tms_refusal f[TMS_QUEUE];
+    char why[256];
+    for (int k = 0; k < sim_fleet_count(s); k++) {
+        struct tms *t = sim_sc(s, k)->tms;
+        int n = t != NULL && t->nrefused > 0 ? tms_take_refusals(t, f) : 0;
+        for (int i = 0; i < n; i++) {
+            if (f[i].tag == 0 || f[i].tag > (uint32_t)r->prog->n ||
+                r->prog->line[f[i].tag - 1].kind != EVF_CMD)
+                continue;
+            snprintf(why, sizeof(why), "accepted but not executed: %s", f[i].why);
+            result(r, s, &r->prog->line[f[i].tag - 1], EVF_FAIL, "%s", why);
+        }
+    }
+}
+
 static void evf_run_lines(struct evf_run *r, struct sim *s)
 {
     struct sim_core *c = s->core;
     int64_t t = c->t_ns;
+    if (t <= r->tc_until_ns)
+        check_refusals(r, s);
     check_pending(r, s);
     while (r->next < r->prog->n) {
         struct evf_line *l = &r->prog->line[r->next];
@@ -186,7 +217,7 @@ static void evf_run_lines(struct evf_run *r, struct sim *s)
         }
         r->next++;
     }
-    if (r->npending == 0 && !r->waiting && !r->done) {
+    if (r->npending == 0 && !r->waiting && !r->done && t > r->tc_until_ns) {
         r->done = true;
         evlog_add(&s->log, t, r->failed + r->cmd_errors > 0 ? EV_WARNING : EV_INFO, "event",
                   EVF_USER, "event file %s done: %d checks passed, %d failed, %d command errors",
@@ -222,6 +253,10 @@ void evf_start(struct evf_run *r, struct evf_prog *p, struct sim *s)
     r->scratch = malloc(r->scratch_cap + 1);
     r->scratch_cap = r->scratch != NULL ? r->scratch_cap + 1 : 0;
     r->start_ns = r->last_ns = s->core->t_ns;
+    r->tc_until_ns = INT64_MIN;
+    for (int k = 0; k < sim_fleet_count(s); k++) /* tags of an earlier program are not ours */
+        if (sim_sc(s, k)->tms != NULL)
+            tms_forget_tags(sim_sc(s, k)->tms);
     evlog_add(&s->log, s->core->t_ns, EV_INFO, "event", EVF_USER,
               "event file %s loaded: %d lines from %d files", p->files[0], p->n, p->nfiles);
     evf_tick(r, s); /* what is due now runs now, not one tick later */

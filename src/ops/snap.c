@@ -454,6 +454,8 @@ static int apply_or_check(struct sim *s, struct anom_set *anom, const unsigned c
                     memcpy(lsec[i].p, ssec[i].p, lsec[i].n);
             if (commit) /* every model's state passed its check: a halted spacecraft runs again */
                 c->halted = false;
+            if (commit && c->tms != NULL)
+                tms_forget_tags(c->tms);
             rc = 0;
         }
     }

@@ -16,7 +16,7 @@
 
 #define TICKS_PER_FRAME     (TM_PERIOD_NS / MODEL_TICK_NS)
 #define TICKS_PER_DWELL     (TM_DWELL_NS / MODEL_TICK_NS)
-#define TICKS_PER_SUBSYSTEM 25 /* 250 ms: when queued commands execute */
+#define TICKS_PER_SUBSYSTEM (TMS_EXEC_NS / MODEL_TICK_NS)
 
 static bool exists(const char *path)
 {
@@ -334,7 +334,7 @@ static void link_tick(struct tms *t, const struct sim_core *c)
 
 /* Runs one accepted command: the TM/TC handling's own, or the target model's handler. */
 static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd, const char *user,
-                    struct evlog *log)
+                    uint32_t tag, struct evlog *log)
 {
     char why[200] = "";
     int rc;
@@ -371,6 +371,10 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
     else
         evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "%s accepted but not executed: %s",
                   cmd->mnemonic, why);
+    if (rc != 0 && tag != 0 && t->nrefused < TMS_QUEUE) { /* taken every tick: never full */
+        t->refused[t->nrefused].tag = tag;
+        snprintf(t->refused[t->nrefused++].why, sizeof(t->refused[0].why), "%s", why);
+    }
 }
 
 static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
@@ -447,7 +451,8 @@ void tms_tick(struct tms *t, struct sim_core *c, struct evlog *log)
 {
     if (sim_core_due(c, TICKS_PER_SUBSYSTEM) && t->nqueue > 0) {
         for (int i = 0; i < t->nqueue; i++)
-            execute(t, c, &t->queue[i], t->queue_user[i], log);
+            execute(t, c, &t->queue[i], t->queue_user[i], t->queue_tag[i], log);
+        memset(t->queue_tag, 0, sizeof(t->queue_tag));
         t->nqueue = 0;
     }
     uint8_t pkt[TMS_PKT_MAX];
@@ -503,6 +508,26 @@ enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const
               (unsigned)cmd->raw);
     tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
     return TC_ACCEPTED;
+}
+
+void tms_tag_last(struct tms *t, uint32_t tag)
+{
+    if (t->nqueue > 0)
+        t->queue_tag[t->nqueue - 1] = tag;
+}
+
+int tms_take_refusals(struct tms *t, struct tms_refusal *out)
+{
+    int n = t->nrefused;
+    memcpy(out, t->refused, sizeof(*out) * (size_t)n);
+    t->nrefused = 0;
+    return n;
+}
+
+void tms_forget_tags(struct tms *t)
+{
+    memset(t->queue_tag, 0, sizeof(t->queue_tag));
+    t->nrefused = 0;
 }
 
 /* Hands units with seq > after to fn, oldest first; both rings keep seq, len and data alike. */

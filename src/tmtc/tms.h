@@ -21,8 +21,9 @@ struct sim_core;
 struct evlog;
 struct model_setup;
 
-#define TMS_RING    1024 /* packets kept for the link: 34 minutes of frames in real time */
-#define TMS_QUEUE   64   /* accepted commands waiting for the next subsystem tick */
+#define TMS_RING    1024        /* packets kept for the link: 34 minutes of frames in real time */
+#define TMS_QUEUE   64          /* accepted commands waiting for the next subsystem tick */
+#define TMS_EXEC_NS 250000000LL /* queued commands execute on these boundaries (250 ms) */
 #define TMS_PKT_MAX TM_PKT_FRAME_LEN
 #define TMS_FRING   512 /* TM transfer frames kept for the link (ccsds profile) */
 
@@ -30,6 +31,12 @@ struct tms_packet {
     uint64_t seq; /* 1, 2, 3 ... over the life of the instance */
     uint16_t len;
     uint8_t data[TMS_PKT_MAX];
+};
+
+/* A tagged command (tms_tag_last) that was accepted but not executed. */
+struct tms_refusal {
+    uint32_t tag;
+    char why[200];
 };
 
 struct tms_frame {
@@ -60,6 +67,12 @@ struct tms {
     int nqueue;
     struct tc_cmd queue[TMS_QUEUE];
     char queue_user[TMS_QUEUE][16];
+    /* Tags of the queued commands (0: none) and the refusals of tagged ones not yet taken: how
+     * an event file learns that a command it sent was refused by its target. Not in snapshots
+     * (a restore forgets them: tms_forget_tags). */
+    uint32_t queue_tag[TMS_QUEUE];
+    int nrefused;
+    struct tms_refusal refused[TMS_QUEUE];
     uint64_t next_seq;
     uint64_t ev_seen; /* the last event-log entry looked at for service 5 (not in snapshots) */
     struct tms_packet ring[TMS_RING];
@@ -123,6 +136,12 @@ void tms_link_skipped(struct tms *t, struct sim_core *c, uint64_t n);
 int tms_tc_by_name(struct tms *t, struct sim_core *c, bool running, const char *mnemonic,
                    const char *value, const char *user, struct evlog *log, struct tc_cmd *cmd,
                    char *err, size_t errlen);
+/* Tags the command queued last (after tms_submit or tms_tc_by_name accepted it). */
+void tms_tag_last(struct tms *t, uint32_t tag);
+/* Moves the refusals of tagged commands since the last call into out (room for TMS_QUEUE);
+ * returns how many. */
+int tms_take_refusals(struct tms *t, struct tms_refusal *out);
+void tms_forget_tags(struct tms *t);
 /* `dwell PARAM...|off`: replaces the dwell selection (an instructor action, not a telecommand). */
 int tms_dwell_select(struct tms *t, const char *const *names, int n, char *err, size_t errlen);
 

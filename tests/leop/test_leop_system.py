@@ -111,9 +111,12 @@ tc AKM_FIRE
 expect AKM.PROPELLANT > 1000
 """)
         r = run_batch("--scenario", SCENARIO, "--events", ev, "--log", log, timeout=600)
-        # The motor stayed armed with its grain: the run's expectations hold.
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertIn("3 passed, 0 failed", r.stdout)
+        # The refused command fails its line (and so the run), with the motor's reason; the
+        # motor stayed armed with its grain: the run's expectations hold.
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("early.evt:7: tc AKM_FIRE  (t=18674.250 s: accepted but not executed: apogee "
+                      "pass 1 is before the authorised pass 2)", r.stdout)
+        self.assertIn("4 checks, 3 passed, 1 failed (1 of them rejected commands)", r.stdout)
         with open(log) as f:
             text = f.read()
         self.assertIn("AKM fire refused: apogee pass 1 is before the authorised pass 2", text)

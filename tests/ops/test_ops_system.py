@@ -56,6 +56,24 @@ class OpsSystem(ScratchCase):
         self.assertIn("FAIL  %s:1: tc TC_CNT_RESET" % ev, r.stdout)
         self.assertIn("not armed", r.stdout)
 
+    def test_command_refused_by_spacecraft_fails(self):
+        # Accepted by the TC chain, refused by the ACE when it executes (no RMA calibration):
+        # the line fails when the verdict comes, a quarter second later, even as the last line.
+        ev = self.write("ref.evt", "+1 tc ACE_MODE 1\n+2 expect ACE.MODE == 0\n+1 tc ACE_MODE 2\n")
+        r = run_batch("--events", ev, "--junit", self.path("j.xml"))
+        self.assertEqual(r.returncode, 1, r.stdout)
+        why = "accepted but not executed: stationkeeping needs a completed RMA calibration"
+        self.assertIn("FAIL  %s:1: tc ACE_MODE 1  (t=1.250 s: %s" % (ev, why), r.stdout)
+        self.assertIn("FAIL  %s:3: tc ACE_MODE 2  (t=4.250 s: %s" % (ev, why), r.stdout)
+        self.assertIn("3 checks, 1 passed, 2 failed (2 of them rejected commands)", r.stdout)
+        suite = ET.parse(self.path("j.xml")).getroot().find("testsuite")
+        self.assertEqual(suite.get("failures"), "2")
+        # A command the spacecraft executes stays a command, not a check.
+        ok = self.write("ok.evt", "+1 tc ACE_MODE 0\n+1 expect ACE.MODE == 0\n")
+        r = run_batch("--events", ok)
+        self.assertEqual(r.returncode, 0, r.stdout)
+        self.assertIn("1 checks, 1 passed, 0 failed", r.stdout)
+
     def test_malformed_refused_before_start(self):
         ev = self.write("mal.evt", "+1 tc TC_NOOP\nwait until TC.ACC_CONT >= 1\n")
         rec = self.path("never.db")
