@@ -41,7 +41,7 @@ static bool whole_numbers(const struct tm_param *p)
             (p->cal.n < 2 || p->cal.poly[1] == 1));
 }
 
-static void tm_param_json(struct strbuf *b, const struct tm_param *p)
+static void tm_param_json(struct strbuf *b, const struct tmdb *db, const struct tm_param *p)
 {
     sb_add(b, "{\"name\":", 8);
     con_json_str(b, p->name);
@@ -65,7 +65,17 @@ static void tm_param_json(struct strbuf *b, const struct tm_param *p)
         pair(b, p->lim.hard_lo, p->lim.hard_hi);
     else
         sb_add(b, "null", 4);
-    sb_add(b, "}", 1);
+    /* The limits' context, as [parameter, operator, value] comparisons that must all hold. */
+    static const char *const ops[] = {"==", "!=", "<", "<=", ">", ">="};
+    sb_add(b, ",\"when\":[", 9);
+    for (int k = 0; k < p->lim.nwhen; k++) {
+        sb_add(b, k ? ",[" : "[", k ? 2 : 1);
+        con_json_str(b, db->p[p->lim.when[k].param].name);
+        sb_printf(b, ",\"%s\",", ops[p->lim.when[k].op]);
+        con_json_num(b, p->lim.when[k].value);
+        sb_add(b, "]", 1);
+    }
+    sb_add(b, "]}", 2);
 }
 
 static const char *verify_kind(enum tc_verify_kind k)
@@ -148,7 +158,7 @@ void con_dict_send(struct con_ws *w, long id, const char *sc)
     for (int i = 0; tm != NULL && i < tm->nparams; i++) {
         if (i)
             sb_add(&b, ",", 1);
-        tm_param_json(&b, &tm->p[i]);
+        tm_param_json(&b, tm, &tm->p[i]);
     }
     sb_add(&b, "],\"tc\":[", 8);
     const struct tcdb *tc = c->tms != NULL ? c->tms->tcdb : NULL;

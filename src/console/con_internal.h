@@ -77,6 +77,12 @@ struct con_server {
     int snap_misses; /* refreshes skipped in a row because the lock was busy */
 };
 
+/* A subscribed parameter's limits and the pool entries their context reads (tm_limits.when). */
+struct con_lim {
+    struct tm_limits lim;
+    pool_id ctx[TM_LIM_WHEN_MAX];
+};
+
 /* One WebSocket client. */
 struct con_ws {
     struct con_server *srv;
@@ -99,7 +105,7 @@ struct con_ws {
     int *sub_sc;                   /* the fleet index it names, -1 for none */
     pool_id *sub_id;
     int *sub_tm;                /* index of the TM parameter whose source it is, -1 for none */
-    struct tm_limits *sub_lim;  /* its limits, copied at subscription */
+    struct con_lim *sub_lim;    /* its limits, copied at subscription */
     struct tm_param *sub_param; /* the whole TM parameter, for its raw counts */
     uint64_t sub_gen;
     long sub_seq; /* the client's id of its current subscription, echoed in every live update */

@@ -175,7 +175,10 @@ static void resolve(struct con_ws *w)
         for (int k2 = 0; db != NULL && k2 < db->nparams && w->sub_tm[i] < 0; k2++)
             if (strcmp(db->p[k2].source, entry) == 0) {
                 w->sub_tm[i] = k2;
-                w->sub_lim[i] = db->p[k2].lim;
+                w->sub_lim[i].lim = db->p[k2].lim;
+                for (int j = 0; j < db->p[k2].lim.nwhen; j++)
+                    w->sub_lim[i].ctx[j] =
+                        pool_find(&c->pool, db->p[db->p[k2].lim.when[j].param].source);
                 w->sub_param[i] = db->p[k2];
             }
     }
@@ -250,8 +253,16 @@ void con_snap_free(struct con_snap *sn)
     free(sn);
 }
 
-static int lim_state(const struct tm_limits *l, double v)
+/* The limit level of V, 0 when its limits' context does not hold in the snapshot SC. */
+static int lim_state(const struct con_lim *cl, const struct con_snap_sc *sc, double v)
 {
+    const struct tm_limits *l = &cl->lim;
+    for (int k = 0; k < l->nwhen; k++) {
+        pool_id id = cl->ctx[k];
+        if (id < 0 || id >= sc->count || !sc->e[id].valid ||
+            !tm_cmp_holds(l->when[k].op, sc->e[id].eng, l->when[k].value))
+            return 0;
+    }
     if (l->has_hard && (v < l->hard_lo || v > l->hard_hi))
         return 2;
     if (l->has_soft && (v < l->soft_lo || v > l->soft_hi))
@@ -282,7 +293,7 @@ static void send_live(struct con_ws *w)
         resolve(w);
         sim_unlock(s);
     }
-    const struct tm_limits *lim = w->sub_lim;
+    const struct con_lim *lim = w->sub_lim;
     double sim_s = sn->sim_s, speed = sn->speed;
     const char *utc = sn->utc, *state = sn->state;
     uint64_t gen = sn->gen;
@@ -320,7 +331,7 @@ static void send_live(struct con_ws *w)
             sb_printf(&b, ",%lld", (long long)v->raw);
         else
             sb_add(&b, ",null", 5);
-        sb_printf(&b, ",%d,%d,%d]", v->valid ? 1 : 0, lim_state(&lim[i], v->eng),
+        sb_printf(&b, ",%d,%d,%d]", v->valid ? 1 : 0, lim_state(&lim[i], &sn->sc[k], v->eng),
                   v->forced ? 1 : 0);
     }
     sb_add(&b, "],\"ev\":[", 8);
@@ -358,7 +369,7 @@ static void do_sub(struct con_ws *w, char *args)
          t = strtok_r(NULL, " ", &save))
         if (strlen(t) < CON_SUB_NAME_MAX)
             snprintf(w->sub[w->nsub++], CON_SUB_NAME_MAX, "%s", t);
-    const struct tm_limits *lim = w->sub_lim; /* filled by resolve() below */
+    const struct con_lim *lim = w->sub_lim; /* filled by resolve() below */
     char(*mnem)[64] = calloc((size_t)w->nsub + 1, sizeof(*mnem));
     char(*unit)[POOL_UNIT_MAX] = calloc((size_t)w->nsub + 1, sizeof(*unit));
     if (mnem == NULL || unit == NULL) {
@@ -388,7 +399,7 @@ static void do_sub(struct con_ws *w, char *args)
         sb_add(&b, ",\"tm\":", 6);
         con_json_str(&b, mnem[i]);
         sb_printf(&b, ",\"known\":%s,\"lim\":", w->sub_id[i] >= 0 ? "true" : "false");
-        const struct tm_limits *l = &lim[i];
+        const struct tm_limits *l = &lim[i].lim;
         if (!l->has_soft && !l->has_hard) {
             sb_add(&b, "null}", 5);
             continue;

@@ -148,6 +148,39 @@ enum tm_level tm_limit_level(const struct tm_limits *l, double eng)
     return TM_LIM_NOMINAL;
 }
 
+bool tm_cmp_holds(enum tm_cmp op, double a, double b)
+{
+    if (isnan(a) || isnan(b))
+        return false;
+    switch (op) {
+    case TM_CMP_EQ:
+        return a == b;
+    case TM_CMP_NE:
+        return a != b;
+    case TM_CMP_LT:
+        return a < b;
+    case TM_CMP_LE:
+        return a <= b;
+    case TM_CMP_GT:
+        return a > b;
+    case TM_CMP_GE:
+        return a >= b;
+    }
+    return false;
+}
+
+bool tm_limits_apply(const struct tmdb *db, const struct tm_limits *l, const struct tm_state *st)
+{
+    for (int k = 0; k < l->nwhen; k++) {
+        const struct tm_lim_when *w = &l->when[k];
+        const struct tm_sample *s = &st->s[w->param];
+        double v = s->valid ? tm_param_eng(&db->p[w->param], s->bits) : NAN;
+        if (!tm_cmp_holds(w->op, v, w->value))
+            return false;
+    }
+    return true;
+}
+
 const char *tm_level_name(enum tm_level l)
 {
     static const char *const names[] = {"nominal", "soft low", "soft high", "hard low",
@@ -170,11 +203,12 @@ int tm_limits_check(const struct tmdb *db, struct tm_state *st, struct tm_limit_
         double eng = tm_param_eng(p, s->bits);
         if (isnan(eng))
             continue;
-        enum tm_level lv = tm_limit_level(&p->lim, eng);
+        bool apply = tm_limits_apply(db, &p->lim, st);
+        enum tm_level lv = apply ? tm_limit_level(&p->lim, eng) : TM_LIM_NOMINAL;
         if ((uint8_t)lv == st->level[i])
             continue;
         if (n < max)
-            ev[n] = (struct tm_limit_event){i, (enum tm_level)st->level[i], lv, eng};
+            ev[n] = (struct tm_limit_event){i, (enum tm_level)st->level[i], lv, eng, !apply};
         n++;
         st->level[i] = (uint8_t)lv;
     }

@@ -65,6 +65,7 @@ struct tm_limit_event {
     int param;
     enum tm_level from, to;
     double eng;
+    bool unchecked; /* to nominal because the limits' context ended, not by the value */
 };
 
 /* Binds every parameter's source (the pool must hold them: see tmdb_check_pool). */
@@ -94,6 +95,10 @@ size_t tm_build_dwell(const struct tm_fmt *f, struct tm_state *st, const struct 
  * beyond max). */
 int tm_limits_check(const struct tmdb *db, struct tm_state *st, struct tm_limit_event *ev, int max);
 enum tm_level tm_limit_level(const struct tm_limits *l, double eng);
+/* Whether A OP B; false when either is NaN (an invalid value satisfies no context). */
+bool tm_cmp_holds(enum tm_cmp op, double a, double b);
+/* Whether L's context holds on the last sampled values of ST (true without a context). */
+bool tm_limits_apply(const struct tmdb *db, const struct tm_limits *l, const struct tm_state *st);
 const char *tm_level_name(enum tm_level l);
 
 /* Dwell selection. Add returns -1 with a reason for a bad parameter number or a full list. */

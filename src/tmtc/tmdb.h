@@ -47,10 +47,25 @@ struct tm_calib {
     struct tm_state_def states[TM_CAL_MAX_STATES];
 };
 
-/* Limits on the engineering value: hard_lo <= soft_lo < soft_hi <= hard_hi. */
+#define TM_LIM_WHEN_MAX 4
+enum tm_cmp { TM_CMP_EQ, TM_CMP_NE, TM_CMP_LT, TM_CMP_LE, TM_CMP_GT, TM_CMP_GE };
+
+/* One comparison of a limit's context: parameter PARAM's engineering value OP VALUE. */
+struct tm_lim_when {
+    char name[TMDB_NAME_MAX]; /* as written; tmdb_check resolves it into param */
+    int param;
+    enum tm_cmp op;
+    double value;
+};
+
+/* Limits on the engineering value: hard_lo <= soft_lo < soft_hi <= hard_hi. With nwhen > 0 they
+ * apply only while every comparison of `when` holds (a context: attitude limits in the modes
+ * that hold attitude); outside it the parameter is not checked. */
 struct tm_limits {
     bool has_soft, has_hard;
     double soft_lo, soft_hi, hard_lo, hard_hi;
+    int nwhen;
+    struct tm_lim_when when[TM_LIM_WHEN_MAX];
 };
 
 struct tm_param {

@@ -170,6 +170,36 @@ static int check_calib(const struct tmdb *db, int i, char *err, size_t errlen)
     return 0;
 }
 
+/* A context names another parameter of the database, one whose limits have no context (a
+ * context is decided on plain values, never on another context). */
+static int check_when(const struct tmdb *db, int i, char *err, size_t errlen)
+{
+    const struct tm_limits *l = &db->p[i].lim;
+    char kp[80];
+    if (l->nwhen > 0 && !l->has_soft && !l->has_hard) {
+        snprintf(kp, sizeof(kp), "parameters[%d].limits.when", i);
+        return yl_fail(err, errlen, db->path, kp, "a context without soft or hard limits");
+    }
+    for (int k = 0; k < l->nwhen; k++) {
+        const struct tm_lim_when *w = &l->when[k];
+        snprintf(kp, sizeof(kp), "parameters[%d].limits.when[%d].param", i, k);
+        if (w->param < 0)
+            return yl_fail(err, errlen, db->path, kp, "'%s' is not a parameter of this database",
+                           w->name);
+        if (w->param == i)
+            return yl_fail(err, errlen, db->path, kp, "'%s' cannot be its own limits' context",
+                           w->name);
+        if (db->p[w->param].lim.nwhen > 0)
+            return yl_fail(err, errlen, db->path, kp,
+                           "'%s' has a limit context itself: name the parameters that one reads",
+                           w->name);
+        snprintf(kp, sizeof(kp), "parameters[%d].limits.when[%d].value", i, k);
+        if (!isfinite(w->value))
+            return yl_fail(err, errlen, db->path, kp, "must be a finite number");
+    }
+    return 0;
+}
+
 static int check_limits(const struct tmdb *db, int i, char *err, size_t errlen)
 {
     const struct tm_limits *l = &db->p[i].lim;
@@ -195,6 +225,9 @@ int tmdb_check(const struct tmdb *db, char *err, size_t errlen)
             check_calib(db, i, err, errlen) != 0 || check_limits(db, i, err, errlen) != 0)
             return -1;
     }
+    for (int i = 0; i < db->nparams; i++)
+        if (check_when(db, i, err, errlen) != 0)
+            return -1;
     return check_overlaps(db, err, errlen);
 }
 

@@ -27,11 +27,18 @@ struct y_comm {
     int64_t *frames;
     unsigned frames_count;
 };
+struct y_when {
+    char *param;
+    int op;
+    double value;
+};
 struct y_lim {
     double *soft;
     unsigned soft_count;
     double *hard;
     unsigned hard_count;
+    struct y_when *when;
+    unsigned when_count;
 };
 struct y_param {
     char *name, *source, *description, *unit;
@@ -83,11 +90,26 @@ static const cyaml_schema_field_t y_comm_fields[] = {
                          &y_int, 1, TM_MINOR_FRAMES),
     CYAML_FIELD_END,
 };
+static const cyaml_strval_t y_cmps[] = {
+    {"==", TM_CMP_EQ}, {"!=", TM_CMP_NE}, {"<", TM_CMP_LT},
+    {"<=", TM_CMP_LE}, {">", TM_CMP_GT},  {">=", TM_CMP_GE},
+};
+static const cyaml_schema_field_t y_when_fields[] = {
+    CYAML_FIELD_STRING_PTR("param", CYAML_FLAG_POINTER, struct y_when, param, 1, TMDB_NAME_MAX - 1),
+    CYAML_FIELD_ENUM("op", CYAML_FLAG_STRICT, struct y_when, op, y_cmps, CYAML_ARRAY_LEN(y_cmps)),
+    CYAML_FIELD_FLOAT("value", CYAML_FLAG_DEFAULT, struct y_when, value),
+    CYAML_FIELD_END,
+};
+static const cyaml_schema_value_t y_when_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct y_when, y_when_fields),
+};
 static const cyaml_schema_field_t y_lim_fields[] = {
     CYAML_FIELD_SEQUENCE("soft", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_lim, soft,
                          &y_double, 2, 2),
     CYAML_FIELD_SEQUENCE("hard", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_lim, hard,
                          &y_double, 2, 2),
+    CYAML_FIELD_SEQUENCE("when", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct y_lim, when,
+                         &y_when_entry, 1, TM_LIM_WHEN_MAX),
     CYAML_FIELD_END,
 };
 static const cyaml_strval_t y_types[] = {
@@ -251,6 +273,14 @@ static int convert_param(const char *path, int i, const struct y_param *y, struc
             p->lim.hard_lo = yl->hard[0];
             p->lim.hard_hi = yl->hard[1];
         }
+        p->lim.nwhen = (int)yl->when_count;
+        for (unsigned k = 0; k < yl->when_count; k++) {
+            struct tm_lim_when *w = &p->lim.when[k];
+            copy_str(w->name, sizeof(w->name), yl->when[k].param);
+            w->param = -1;
+            w->op = (enum tm_cmp)yl->when[k].op;
+            w->value = yl->when[k].value;
+        }
     }
     return 0;
 }
@@ -269,6 +299,9 @@ int tmdb_load(const char *path, struct tmdb *db, char *err, size_t errlen)
         db->nparams = (int)i + 1;
     }
     yl_free(&y_tmdb_schema, y);
+    for (int i = 0; i < db->nparams && rc == 0; i++) /* limit contexts name other parameters */
+        for (int k = 0; k < db->p[i].lim.nwhen; k++)
+            db->p[i].lim.when[k].param = tmdb_find(db, db->p[i].lim.when[k].name);
     if (rc == 0)
         rc = tmdb_check(db, err, errlen);
     if (rc != 0)

@@ -387,8 +387,9 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
                                : ev[i].to == TM_LIM_HARD_LOW || ev[i].to == TM_LIM_HARD_HIGH
                                    ? EV_ERROR
                                    : EV_WARNING;
-        evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s", p->name, ev[i].eng,
-                  p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to));
+        evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s%s", p->name, ev[i].eng,
+                  p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to),
+                  ev[i].unchecked ? " (out of its limits' context: not checked)" : "");
         if (t->link.prof.pus) {
             /* Service 5: event ID = parameter number; from and to levels, the raw sample. */
             uint8_t d[8];

@@ -36,21 +36,48 @@ static bool identity(const struct tm_calib *c)
     return c->kind == TM_CAL_POLY && c->n == 2 && c->poly[0] == 0.0 && c->poly[1] == 1.0;
 }
 
-static void alarm(FILE *o, const struct tm_limits *l)
+static void alarm_ranges(FILE *o, const struct tm_limits *l)
 {
-    if (!l->has_soft && !l->has_hard)
-        return;
-    fprintf(o, "      <" NS "DefaultAlarm><" NS "StaticAlarmRanges>\n");
+    fprintf(o, "      <" NS "StaticAlarmRanges>\n");
     if (l->has_soft)
         fprintf(o, "        <" NS "WarningRange minInclusive=\"%.17g\" maxInclusive=\"%.17g\"/>\n",
                 l->soft_lo, l->soft_hi);
     if (l->has_hard)
         fprintf(o, "        <" NS "CriticalRange minInclusive=\"%.17g\" maxInclusive=\"%.17g\"/>\n",
                 l->hard_lo, l->hard_hi);
-    fprintf(o, "      </" NS "StaticAlarmRanges></" NS "DefaultAlarm>\n");
+    fprintf(o, "      </" NS "StaticAlarmRanges>\n");
 }
 
-static void param_type(FILE *o, const struct tm_param *p)
+/* Limits with a context are a context alarm and no default one: outside the context XTCE's
+ * default applies, which is none, as in the simulator. A state parameter compares by its raw
+ * value (its states' names cannot be ordered); a calibrated one by its engineering value. */
+static void alarm(FILE *o, const struct tmdb *db, const struct tm_limits *l)
+{
+    static const char *const ops[] = {"==", "!=", "&lt;", "&lt;=", "&gt;", "&gt;="};
+    if (!l->has_soft && !l->has_hard)
+        return;
+    if (l->nwhen == 0) {
+        fprintf(o, "      <" NS "DefaultAlarm>\n");
+        alarm_ranges(o, l);
+        fprintf(o, "      </" NS "DefaultAlarm>\n");
+        return;
+    }
+    fprintf(o, "      <" NS "ContextAlarmList><" NS "ContextAlarm>\n");
+    alarm_ranges(o, l);
+    fprintf(o, "      <" NS "ContextMatch><" NS "ComparisonList>\n");
+    for (int k = 0; k < l->nwhen; k++) {
+        const struct tm_param *c = &db->p[l->when[k].param];
+        fprintf(o,
+                "        <" NS "Comparison parameterRef=\"%s\" useCalibratedValue=\"%s\" "
+                "comparisonOperator=\"%s\" value=\"%.17g\"/>\n",
+                c->name, c->cal.kind == TM_CAL_STATES ? "false" : "true", ops[l->when[k].op],
+                l->when[k].value);
+    }
+    fprintf(o, "      </" NS "ComparisonList></" NS "ContextMatch>\n");
+    fprintf(o, "      </" NS "ContextAlarm></" NS "ContextAlarmList>\n");
+}
+
+static void param_type(FILE *o, const struct tmdb *db, const struct tm_param *p)
 {
     const char *enc = p->type == TM_RAW_SIGNED ? "twosComplement" : "unsigned";
     if (p->cal.kind == TM_CAL_STATES) {
@@ -93,7 +120,7 @@ static void param_type(FILE *o, const struct tm_param *p)
         }
         fprintf(o, "      </" NS "IntegerDataEncoding>\n");
     }
-    alarm(o, &p->lim);
+    alarm(o, db, &p->lim);
     fprintf(o, "    </" NS "FloatParameterType>\n");
 }
 
@@ -315,7 +342,7 @@ static void telemetry(FILE *o, const struct tmdb *tm, int pus_apid)
                 "StringDataEncoding></" NS "StringParameterType>\n",
                 LK_PUS_EVENT_TEXT_MAX * 8);
     for (int i = 0; i < tm->nparams; i++)
-        param_type(o, &tm->p[i]);
+        param_type(o, tm, &tm->p[i]);
     fprintf(o, "    </" NS "ParameterTypeSet>\n    <" NS "ParameterSet>\n");
     fprintf(o,
             "    <" NS "Parameter name=\"PACKET_TIME\" parameterTypeRef=\"CUC_TIME_T\" "

@@ -254,13 +254,22 @@ static void test_limits(void **s)
         {0.0, 1, TM_LIM_HARD_LOW, TM_LIM_NOMINAL},
     };
     /* Everything else nominal: set every other source to 0 except the ones whose soft range
-     * excludes 0 (FDM_SMA), which go to their centre. */
+     * excludes 0 (FDM_SMA), which go to their centre; on station (mass set -1), ACE normal
+     * mode, ACE on: the attitude limits' context holds. */
     for (int i = 0; i < db->nparams; i++) {
         const struct tm_limits *l = &db->p[i].lim;
         pool_put(pool, fmt->src[i], l->has_soft ? 0.5 * (l->soft_lo + l->soft_hi) : 0.0, 0);
     }
+    int mass_set = tmdb_find(db, "FDM_MASS_SET"), ace_mode = tmdb_find(db, "ACE_MODE");
+    pool_put(pool, fmt->src[mass_set], -1.0, 0);
+    pool_put(pool, fmt->src[tmdb_find(db, "ACE_POWER")], 40.0, 0);
     uint8_t f[TM_FRAME_WORDS];
     struct tm_limit_event ev[8];
+    /* A major frame, so that the subcommutated ACE_POWER has been sampled once. */
+    for (int k = 0; k < TM_MINOR_FRAMES; k++) {
+        tm_build_minor(fmt, st, pool, f);
+        assert_int_equal(tm_limits_check(db, st, ev, 8), 0);
+    }
     for (size_t j = 0; j < sizeof(seq) / sizeof(seq[0]); j++) {
         pool_put(pool, fmt->src[roll], seq[j].v, 0);
         tm_build_minor(fmt, st, pool, f);
@@ -279,6 +288,42 @@ static void test_limits(void **s)
     /* An invalid entry is not limit checked, whatever its zero bits decode to. */
     pool_put(pool, fmt->src[roll], 0.3, 0);
     pool_invalidate(pool, fmt->src[roll], 0);
+    tm_build_minor(fmt, st, pool, f);
+    assert_int_equal(tm_limits_check(db, st, ev, 8), 0);
+
+    /* The context (tm.yaml: mass set not 0 or 1, ACE mode <= 2, ACE on): in Earth acquisition a
+     * roll of 0.6 deg is not checked; leaving the context clears a violation, marked as such; back
+     * in normal mode it is checked again; an invalid context entry is out of context. */
+    const struct {
+        double roll, mode;
+        bool valid_mass;
+        int n;
+        enum tm_level to;
+        bool unchecked;
+    } ctx[] = {
+        {0.6, 0, true, 1, TM_LIM_HARD_HIGH, false}, {0.6, 3, true, 1, TM_LIM_NOMINAL, true},
+        {0.7, 4, true, 0, TM_LIM_NOMINAL, false},   {0.7, 2, true, 1, TM_LIM_HARD_HIGH, false},
+        {0.7, 2, false, 1, TM_LIM_NOMINAL, true},   {0.0, 0, true, 0, TM_LIM_NOMINAL, false},
+    };
+    for (size_t j = 0; j < sizeof(ctx) / sizeof(ctx[0]); j++) {
+        pool_put(pool, fmt->src[roll], ctx[j].roll, 0);
+        pool_put(pool, fmt->src[ace_mode], ctx[j].mode, 0);
+        pool_put(pool, fmt->src[mass_set], -1.0, 0);
+        if (!ctx[j].valid_mass)
+            pool_invalidate(pool, fmt->src[mass_set], 0);
+        tm_build_minor(fmt, st, pool, f);
+        int n = tm_limits_check(db, st, ev, 8);
+        if (n != ctx[j].n)
+            fail_msg("context step %zu: %d transitions, expected %d", j, n, ctx[j].n);
+        if (n == 1) {
+            assert_int_equal(ev[0].param, roll);
+            assert_int_equal(ev[0].to, ctx[j].to);
+            assert_int_equal(ev[0].unchecked, ctx[j].unchecked);
+        }
+    }
+    /* The same in transfer orbit (mass set 0) with ACE in normal mode: not checked. */
+    pool_put(pool, fmt->src[roll], 0.6, 0);
+    pool_put(pool, fmt->src[mass_set], 0.0, 0);
     tm_build_minor(fmt, st, pool, f);
     assert_int_equal(tm_limits_check(db, st, ev, 8), 0);
 }

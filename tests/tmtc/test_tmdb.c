@@ -197,6 +197,31 @@ static void test_tm_broken(void **st)
     expect_tm_error(TM_HEAD P_A "    limits: {soft: [-1, 1], hard: [-0.5, 5]}\n", 9,
                     "must enclose the soft limits");
     expect_tm_error(TM_HEAD P_A "    limits: {soft: [2, 1]}\n", 9, "low must be below high");
+    /* A limit context names another parameter (line 11: the comparison's param), takes one of
+     * six operators, and needs limits to apply. */
+    const char *ctx_b = "  - name: B\n    source: X.B\n    word: 9\n    bits: 8\n" /* 12-15 */
+                        "    type: unsigned\n    calibration: {poly: [0, 1]}\n";
+    expect_tm_error(TM_HEAD P_A "    limits:\n      soft: [-1, 1]\n      when:\n" /* 9-11 */
+                                "        - {param: C, op: \"==\", value: 1}\n",   /* 12 */
+                    12, "'C' is not a parameter of this database");
+    expect_tm_error(TM_HEAD P_A "    limits:\n      soft: [-1, 1]\n      when:\n"
+                                "        - {param: A, op: \"==\", value: 1}\n",
+                    12, "cannot be its own limits' context");
+    expect_tm_error(TM_HEAD P_A "    limits:\n      soft: [-1, 1]\n      when:\n"
+                                "        - {param: B, op: \"=<\", value: 1}\n",
+                    12, "op");
+    expect_tm_error(TM_HEAD P_A
+                    "    limits:\n      when:\n        - {param: B, op: \"==\", value: 1}\n",
+                    10, "a context without soft or hard limits");
+    char ok[1024];
+    snprintf(ok, sizeof(ok),
+             "%s%s    limits:\n      soft: [-1, 1]\n      when:\n"
+             "        - {param: B, op: \">=\", value: 2}\n%s",
+             TM_HEAD, P_A, ctx_b);
+    assert_int_equal(tmdb_load(write_file("test_tmdb_ok.yaml", ok), tm_db, err, sizeof(err)), 0);
+    assert_int_equal(tm_db->p[0].lim.nwhen, 1);
+    assert_int_equal(tm_db->p[0].lim.when[0].param, 1);
+    assert_int_equal(tm_db->p[0].lim.when[0].op, TM_CMP_GE);
     /* Positions over the header words and past the end of the frame. */
     expect_tm_error(TM_HEAD "  - name: A\n    source: X.A\n    word: 4\n    bits: 8\n"
                             "    type: unsigned\n    calibration: {poly: [0, 1]}\n",

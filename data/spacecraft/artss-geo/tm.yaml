@@ -104,7 +104,16 @@ parameters:
     type: signed
     unit: deg
     calibration: {poly: [0, 0.0054931640625]}
-    limits: {soft: [-0.1, 0.1], hard: [-0.5, 0.5]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-0.5, 0.5]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   - name: FDM_PITCH
     description: Pitch angle, orbit reference frame
     source: FDM.PITCH
@@ -113,7 +122,16 @@ parameters:
     type: signed
     unit: deg
     calibration: {poly: [0, 0.0054931640625]}
-    limits: {soft: [-0.1, 0.1], hard: [-0.5, 0.5]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-0.5, 0.5]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   - name: FDM_YAW
     description: Yaw angle, orbit reference frame
     source: FDM.YAW
@@ -122,7 +140,16 @@ parameters:
     type: signed
     unit: deg
     calibration: {poly: [0, 0.0054931640625]}
-    limits: {soft: [-0.5, 0.5], hard: [-2, 2]}
+    limits:
+      soft: [-0.5, 0.5]
+      hard: [-2, 2]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   # Rates: signed 16 bits over +-2 deg/s (6.1e-5 deg/s per count).
   - name: FDM_W_B_X
     description: Body rate about X
@@ -132,7 +159,16 @@ parameters:
     type: signed
     unit: deg/s
     calibration: {poly: [0, 6.103515625e-05]}
-    limits: {soft: [-0.1, 0.1], hard: [-1, 1]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-1, 1]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   - name: FDM_W_B_Y
     description: Body rate about Y
     source: FDM.W_B_Y
@@ -141,7 +177,16 @@ parameters:
     type: signed
     unit: deg/s
     calibration: {poly: [0, 6.103515625e-05]}
-    limits: {soft: [-0.1, 0.1], hard: [-1, 1]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-1, 1]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   - name: FDM_W_B_Z
     description: Body rate about Z
     source: FDM.W_B_Z
@@ -150,7 +195,16 @@ parameters:
     type: signed
     unit: deg/s
     calibration: {poly: [0, 6.103515625e-05]}
-    limits: {soft: [-0.1, 0.1], hard: [-1, 1]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-1, 1]
+      # Only while the ACE holds the attitude: not spinning in the transfer orbit (transfer
+      # and burn-out mass sets), not in Earth acquisition or pitch capture, not with it off.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
+        - {param: ACE_MODE, op: "<=", value: 2}
+        - {param: ACE_POWER, op: ">", value: 0}
   # --- momentum wheels: signed 16 bits, 0.25 rpm per count (+-8192 rpm) -------------------
   - name: FDM_MWA1_SPEED
     description: Momentum wheel 1 speed
@@ -272,7 +326,13 @@ parameters:
     unit: km
     commutation: {every: 5, start: 1}
     calibration: {poly: [0, 1]}
-    limits: {soft: [42150, 42180], hard: [42000, 42330]}
+    limits:
+      soft: [42150, 42180]
+      hard: [42000, 42330]
+      # On station only: the transfer orbit is far from the slot by design.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
   - name: FDM_ECC
     description: Eccentricity (1e-6 per count)
     source: FDM.ECC
@@ -281,7 +341,13 @@ parameters:
     type: unsigned
     commutation: {every: 5, start: 1}
     calibration: {poly: [0, 1.0e-6]}
-    limits: {soft: [-1, 0.001], hard: [-1, 0.01]}
+    limits:
+      soft: [-1, 0.001]
+      hard: [-1, 0.01]
+      # On station only: the transfer orbit is meant to be eccentric.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
   - name: FDM_INC
     description: Inclination (0.001 deg per count)
     source: FDM.INC
@@ -291,7 +357,13 @@ parameters:
     unit: deg
     commutation: {every: 5, start: 1}
     calibration: {poly: [0, 0.001]}
-    limits: {soft: [-1, 0.1], hard: [-1, 1]}
+    limits:
+      soft: [-1, 0.1]
+      hard: [-1, 1]
+      # On station only: the transfer orbit is far from the slot by design.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
   - name: FDM_LON
     description: Sub-satellite longitude (east positive)
     source: FDM.LON
@@ -310,7 +382,13 @@ parameters:
     unit: deg
     commutation: {every: 5, start: 1}
     calibration: {poly: [0, 0.00274658203125]}
-    limits: {soft: [-0.1, 0.1], hard: [-1, 1]}
+    limits:
+      soft: [-0.1, 0.1]
+      hard: [-1, 1]
+      # On station only: the transfer orbit is far from the slot by design.
+      when:
+        - {param: FDM_MASS_SET, op: "!=", value: 0}
+        - {param: FDM_MASS_SET, op: "!=", value: 1}
   # --- environment in body axes, minor frames 2, 7, 12, 17, 22 -----------------------------
   - name: FDM_SUN_B_X
     description: Sun direction, body X (unit vector)

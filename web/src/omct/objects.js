@@ -46,7 +46,7 @@ export class ArtssObjects {
     for (const [name, unit] of dict.pool) this.points.set(name, { name, unit, tm: null });
     for (const p of dict.tm) {
       const e = this.points.get(p.source);
-      if (e && !e.tm) Object.assign(e, { tm: p.name, desc: p.desc, soft: p.soft, hard: p.hard, states: p.states, int: p.int, unit: p.unit || e.unit });
+      if (e && !e.tm) Object.assign(e, { tm: p.name, desc: p.desc, soft: p.soft, hard: p.hard, when: p.when || [], states: p.states, int: p.int, unit: p.unit || e.unit });
     }
     this.tc = dict.tc;
     this.tmByName = new Map(dict.tm.map((p) => [p.name, p]));

@@ -51,8 +51,12 @@ export function telemetryProvider(ctx) {
       for (const fn of fns) fn(datum);
     }
   });
-  const evaluate = (p, value) => {
+  // A parameter whose limits have a context (tm.yaml limits.when) is judged by the simulator,
+  // which knows whether the context held: a live sample carries its verdict (lim), a historical
+  // one does not and is not coloured.
+  const evaluate = (p, value, lim) => {
     if (!p || value === undefined || value === null) return undefined;
+    if (p.when && p.when.length && !lim) return undefined;
     const out = (l) => l && (value < l[0] || value > l[1]);
     const side = (l) => (value < l[0] ? " is-limit--lwr" : " is-limit--upr");
     if (out(p.hard)) return { cssClass: LIMIT_CLASS[2] + side(p.hard), name: `Red ${value < p.hard[0] ? "low" : "high"} (hard ${p.hard[0]} .. ${p.hard[1]})`, low: p.hard[0], high: p.hard[1] };
@@ -82,7 +86,7 @@ export function telemetryProvider(ctx) {
     supportsLimits: (o) => o.identifier.namespace === NS && o.type === "artss.telemetry" && !!objs.point(o.artss.name)?.tm,
     getLimitEvaluator(o) {
       const p = objs.point(o.artss.name);
-      return { evaluate: (datum, meta) => (meta && meta.key !== "value" ? undefined : evaluate(p, datum.value)) };
+      return { evaluate: (datum, meta) => (meta && meta.key !== "value" ? undefined : evaluate(p, datum.value, datum.lim)) };
     },
     getLimits(o) {
       const p = objs.point(o.artss.name), out = {};
