@@ -456,6 +456,8 @@ static int apply_or_check(struct sim *s, struct anom_set *anom, const unsigned c
                 c->halted = false;
                 c->pool.invalid_gen++; /* restored entries may be invalid ones */
             }
+            if (commit && c->tms != NULL)
+                tms_forget_tags(c->tms);
             rc = 0;
         }
     }
