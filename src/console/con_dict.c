@@ -172,6 +172,8 @@ bool con_ext_request(struct con_ws *w, const char *verb, long id, char *rest)
         con_hist_request(w, id, rest);
     else if (strcmp(verb, "recs") == 0)
         con_hist_recordings(w, id);
+    else if (strcmp(verb, "feed") == 0)
+        con_feed_request(w, id);
     else
         return con_store_request(w, verb, id, rest);
     return true;

@@ -57,6 +57,13 @@ struct con_snap {
 };
 void con_snap_free(struct con_snap *sn);
 
+/* The fleet feed (con_feed.c): every spacecraft's name, position, modes, halted state, alarms,
+ * anomalies and forced entries in one message per CON_FEED_NS, for the clients that asked. */
+#define CON_FEED_NS   (1000LL * 1000000LL)
+#define CON_FEED_NVAL 8
+struct con_feed;
+void con_feed_free(struct con_feed *f);
+
 struct con_server {
     struct sim *sim;
     struct lws_context *ctx;
@@ -74,7 +81,8 @@ struct con_server {
     bool page_missing;
     struct con_snap *snap;
     struct con_hist *hist;
-    int snap_misses; /* refreshes skipped in a row because the lock was busy */
+    int snap_misses;       /* refreshes skipped in a row because the lock was busy */
+    struct con_feed *feed; /* made when a client first asks for it */
 };
 
 /* One WebSocket client. */
@@ -104,6 +112,8 @@ struct con_ws {
     uint64_t sub_gen;
     long sub_seq; /* the client's id of its current subscription, echoed in every live update */
     char sc[CL_SC_MAX]; /* the connection's current spacecraft (`sc NAME`); "" = the first */
+    bool feed;          /* asked for the fleet feed (`feed ID`) */
+    uint64_t feed_seq;  /* the last feed message sent to it */
 };
 
 /* A pool name a client may give: ENTRY (the first spacecraft's) or SC:ENTRY (a fleet member's).
@@ -137,6 +147,9 @@ struct con_hist *con_hist_start(struct con_server *srv);
 void con_hist_free(struct con_hist *h);
 void con_hist_request(struct con_ws *w, long id, const char *args);
 void con_hist_recordings(struct con_ws *w, long id);
+/* `feed ID`: from now on the client gets the fleet feed; con_feed_send at each live timer. */
+void con_feed_request(struct con_ws *w, long id);
+void con_feed_send(struct con_ws *w);
 bool con_store_request(struct con_ws *w, const char *verb, long id, char *rest);
 double con_utc_ms(const struct simtime_epoch *ep, int64_t t_ns);
 

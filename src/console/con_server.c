@@ -372,5 +372,6 @@ void con_server_stop(struct con_server *c)
     lws_context_destroy(c->ctx);
     con_hist_free(c->hist);
     con_snap_free(c->snap);
+    con_feed_free(c->feed);
     free(c);
 }

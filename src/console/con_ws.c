@@ -668,6 +668,7 @@ int con_ws_callback(struct lws *wsi, enum lws_callback_reasons reason, void *use
         if (w->in == NULL)
             return 0;
         send_live(w);
+        con_feed_send(w);
         lws_set_timer_usecs(wsi, CON_LIVE_US);
         return 0;
     case LWS_CALLBACK_SERVER_WRITEABLE: {

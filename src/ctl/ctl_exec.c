@@ -45,12 +45,7 @@ void ctl_format_entry(const struct pool_entry *e, char *buf, size_t len)
 /* TM parameters out of their limits now (soft or hard): the spacecraft's alarms. */
 static int alarms(const struct sim_core *c)
 {
-    if (c->tms == NULL)
-        return 0;
-    int n = 0;
-    for (int i = 0; i < c->tms->tmdb->nparams; i++)
-        n += c->tms->tm.level[i] != TM_LIM_NOMINAL;
-    return n;
+    return c->tms != NULL ? tms_alarms(c->tms) : 0;
 }
 
 /* One line per spacecraft of the fleet, for `status` and `sc`. */

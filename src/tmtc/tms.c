@@ -548,6 +548,14 @@ int tms_queue_room(const struct tms *t)
     return TMS_QUEUE - t->nqueue;
 }
 
+int tms_alarms(const struct tms *t)
+{
+    int n = 0;
+    for (int i = 0; i < t->tmdb->nparams; i++)
+        n += t->tm.level[i] != TM_LIM_NOMINAL;
+    return n;
+}
+
 static void link_refuse(struct tms *t, struct sim_core *c, uint32_t code, bool cltu,
                         const char *user, struct evlog *log, const char *detail)
 {

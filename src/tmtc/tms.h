@@ -107,6 +107,10 @@ struct ccsds_cuc tms_cuc(const struct tms *t, int64_t t_ns);
  * waits while this is 0 rather than have commands refused. */
 int tms_queue_room(const struct tms *t);
 
+/* TM parameters out of their limits now (soft or hard): the spacecraft's alarms (`status`, `sc`
+ * and the console's fleet feed count them the same way). */
+int tms_alarms(const struct tms *t);
+
 /* ccsds profile: the information octets of one CLTU (lk_cltu_rx) from the link. Every TC frame
  * in it is checked, goes through the FARM, and each packet of an accepted frame through
  * tms_submit. Refusals are counted in LINK.* and logged with their reason. */

@@ -10,6 +10,10 @@
 // one is the selected spacecraft's (prefix), so the views ask for FDM.ROLL and read the
 // spacecraft the console shows; a new selection is a new subscription, and values are kept
 // under their qualified names, so none is ever read as another spacecraft's.
+//
+// The views of the whole fleet (3D orbit, ground track, fleet overview) read the fleet feed
+// instead (`feed ID`, src/console/con_feed.c): one message a second with every spacecraft's
+// position, modes and state, whatever the size of the fleet; the newest is kept in `feed`.
 const BACKOFF_MS = [500, 1000, 2000, 4000, 8000, 15000];
 
 export class Conn {
@@ -27,6 +31,8 @@ export class Conn {
     // connection has until its first "sub" arrives.
     this.subs = new Map([[0, []]]);
     this.values = new Map();  // name -> {eng, raw, valid, lim, forced} (latest)
+    this.feed = null;         // the newest fleet feed (feedMembers), null before the first
+    this.wantFeed = false;
     this.closedByUs = false;
     this.attempt = 0;
     this.stats = { live: 0, unmatched: 0, dropped: 0, reconnects: 0, lastReason: "" };
@@ -43,6 +49,7 @@ export class Conn {
       this.onStatus("ok", "connected");
       this.emit("open", {});
       if (this.names.length) this.sendSub();
+      if (this.wantFeed) this.request("feed").catch(() => {});
     };
     ws.onmessage = (ev) => this.receive(JSON.parse(ev.data));
     ws.onclose = (ev) => {
@@ -74,6 +81,7 @@ export class Conn {
       // The server has the new list: older ones can no longer arrive after this message.
       for (const k of this.subs.keys()) if (k > 0 && k < m.sub) this.subs.delete(k);
     }
+    if (m.t === "fleet") this.feed = feedMembers(m);
     if (m.t === "live") {
       this.stats.live++;
       this.stats.dropped = m.dropped;
@@ -95,6 +103,8 @@ export class Conn {
       this.ws.send(`${kind} ${id}${line === "" ? "" : " " + line}`);
     });
   }
+  // From now on (and after every reconnection) the server sends the fleet feed.
+  askFeed() { this.wantFeed = true; return this.request("feed"); }
   check(line) { return this.request("check", line); }
   cmd(line) { return this.request("cmd", line); }
   send(text) { if (this.ws && this.ws.readyState === WebSocket.OPEN) this.ws.send(text); }
@@ -120,4 +130,15 @@ export class Conn {
   }
   value(name) { return this.values.get(this.q(name)); }
   num(name) { const v = this.values.get(this.q(name)); return v ? v.eng : NaN; }
+}
+
+// A fleet feed message as the views read it: each spacecraft's name, halted model (null when
+// running), alarms, anomalies, forced entries and its values by pool name (null: none or invalid).
+export function feedMembers(m) {
+  const members = m.sc.map(([name, halted, alarms, anomalies, forced, ...vals]) => {
+    const v = {};
+    m.entries.forEach((e, i) => { v[e] = vals[i]; });
+    return { name, halted, alarms, anomalies, forced, v };
+  });
+  return { seq: m.seq, sim_s: m.sim_s, workers: m.workers, members, byName: new Map(members.map((x) => [x.name, x])) };
 }

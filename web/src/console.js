@@ -83,6 +83,8 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   const objs = new ArtssObjects(dict, recs.recs);
   ctx.objs = objs;
   installSelection(ctx, fleet, sc);
+  // Every spacecraft's position, modes and state, once a second (the fleet views).
+  conn.askFeed().catch(() => {});
   window.__artssConsole = ctx; // for the browser tests
   const openmct = window.openmct;
   window.__artssOpenmct = openmct;

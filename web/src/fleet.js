@@ -1,71 +1,66 @@
-// Fleet overview: every spacecraft of the simulation (`sc`): its fleet name and spacecraft data,
-// the ticks it has run, and what needs an operator's eye: active anomalies, TM parameters out of
-// their limits (alarms) and forced telemetry, with its modes and position from live telemetry.
-// Refreshed every two seconds and when the log reports an anomaly or a limit. The selected
-// spacecraft (select.js: the one every view shows and every command goes to) is marked; a click
-// on another row selects that one.
-export const FLEET_LIVE_MAX = 32; // spacecraft with live columns (the subscription holds 256 names)
+// Fleet overview: every spacecraft of the simulation, one row each from the fleet feed (conn.js,
+// src/console/con_feed.c: a message a second with every spacecraft, whatever the size of the
+// fleet): its fleet name and spacecraft data, whether it runs or was halted by a model error,
+// its modes and longitude, and what needs an operator's eye: active anomalies, TM parameters out
+// of their limits (alarms) and forced telemetry. The selected spacecraft (select.js: the one
+// every view shows and every command goes to) is marked; a click on another row selects that one.
+export const FLEET_LABEL_MAX = 64; // above this many, the 3D orbit and the ground track draw the rest of the fleet without names
 const LIVE = [["ACE.MODE", "ACE mode"], ["TOC.MODE", "TOC mode"], ["EPS.MODE", "EPS mode"], ["FDM.LON", "lon deg"]];
 
 export function fleetOverview(ctx, body) {
   const live = LIVE.filter(([n]) => ctx.objs.point(n));
-  body.innerHTML = `<div class="tools"><span data-testid="fleet-summary"></span></div>
+  body.innerHTML = `<div class="tools"><span data-testid="fleet-summary">waiting for the fleet feed</span></div>
     <table class="tm" data-testid="fleet-table"><thead><tr><th>Spacecraft</th><th>Data</th>
-    <th>Ticks</th>${live.map(([, l]) => `<th>${l}</th>`).join("")}<th>Anomalies</th><th>Alarms</th><th>Forced</th></tr></thead><tbody></tbody></table>`;
+    <th>State</th>${live.map(([, l]) => `<th>${l}</th>`).join("")}<th>Anomalies</th><th>Alarms</th><th>Forced</th></tr></thead><tbody></tbody></table>`;
   const rows = body.querySelector("tbody"), summary = body.querySelector("[data-testid=fleet-summary]");
-  const members = (ctx.fleet || []).slice(0, FLEET_LIVE_MAX).map((f) => f.name);
-  const cells = new Map(); // spacecraft -> live cells
+  const data = new Map((ctx.fleet || []).map((f) => [f.name, f.spacecraft]));
   const fmt = (name, v) => {
-    if (!v || !v.valid) return "-";
-    const p = ctx.objs.point(name), st = p && p.states && p.states.find(([raw]) => raw === Math.round(v.eng));
-    return st ? st[1] : name === "FDM.LON" ? v.eng.toFixed(3) : String(Math.round(v.eng));
+    if (v === null || v === undefined) return "-";
+    const p = ctx.objs.point(name), st = p && p.states && p.states.find(([raw]) => raw === Math.round(v));
+    return st ? st[1] : name === "FDM.LON" ? v.toFixed(3) : String(Math.round(v));
   };
-  const refresh = async () => {
-    const r = await ctx.conn.cmd("sc").catch(() => null);
-    if (!r || !r.ok) { summary.textContent = r ? r.error : "no reply"; return; }
+  let shownSeq = -1, order = "";
+  const cells = new Map(); // spacecraft -> {tr, state, live cells, anomalies, alarms, forced}
+  // The rows, built again only when the fleet itself changes (init of another scenario).
+  const build = (feed) => {
     rows.innerHTML = "";
     cells.clear();
-    let alarmed = 0, n = 0;
-    for (const l of r.lines) {
-      const w = l.split(" ");
-      if (w[0] === "fleet") { summary.textContent = `${w[1]} spacecraft, ${w[3]} worker threads`; continue; }
-      if (w[0] !== "sc") continue;
-      const f = {};
-      for (let i = 2; i + 1 < w.length; i += 2) f[w[i]] = w[i + 1];
+    feed.members.forEach((m, n) => {
       const tr = document.createElement("tr");
-      tr.dataset.sc = w[1];
+      tr.dataset.sc = m.name;
       const td = (v) => { const c = document.createElement("td"); c.textContent = v ?? ""; tr.append(c); return c; };
-      td(w[1]); td(f.spacecraft); td(f.ticks);
-      cells.set(w[1], live.map(() => td("-")));
-      td(f.anomalies); td(f.alarms); td(f.forced);
-      const bad = Number(f.anomalies) > 0 || Number(f.alarms) > 0;
-      if (bad) { tr.classList.add("alarm"); alarmed++; }
-      if (ctx.sc === w[1] || (!ctx.sc && n === 0)) { tr.classList.add("selected"); tr.title = "the spacecraft every view shows"; }
-      else if (ctx.select) { tr.title = "click: show this spacecraft in every view"; tr.onclick = () => ctx.select(w[1]); }
+      td(m.name); td(data.get(m.name) || ctx.objs.sc);
+      const state = td(""), lc = live.map(() => td("-"));
+      cells.set(m.name, { tr, state, live: lc, anomalies: td(""), alarms: td(""), forced: td("") });
+      if (ctx.sc === m.name || (!ctx.sc && n === 0)) { tr.classList.add("selected"); tr.title = "the spacecraft every view shows"; }
+      else if (ctx.select) { tr.title = "click: show this spacecraft in every view"; tr.onclick = () => ctx.select(m.name); }
       rows.append(tr);
-      n++;
-    }
-    summary.textContent += ` — ${alarmed} of ${n} with anomalies or alarms` + (ctx.sc ? `; every view shows ${ctx.sc} (click a row for another)` : "");
-    fillLive();
-  };
-  const fillLive = () => {
-    for (const [sc, tds] of cells) live.forEach(([name], i) => {
-      const q = ctx.sc ? `${sc}:${name}` : name;
-      tds[i].textContent = fmt(name, ctx.conn.value(q));
     });
+    order = feed.members.map((m) => m.name).join(" ");
   };
-  refresh();
-  const every = setInterval(refresh, 2000);
-  let timer = null;
+  const fill = () => {
+    const feed = ctx.conn.feed;
+    if (!feed || feed.seq === shownSeq) return;
+    shownSeq = feed.seq;
+    if (feed.members.map((m) => m.name).join(" ") !== order) build(feed);
+    let alarmed = 0, halted = 0;
+    for (const m of feed.members) {
+      const c = cells.get(m.name);
+      c.state.textContent = m.halted ? `halted (${m.halted})` : "running";
+      live.forEach(([name], i) => { c.live[i].textContent = fmt(name, m.v[name]); });
+      c.anomalies.textContent = m.anomalies; c.alarms.textContent = m.alarms; c.forced.textContent = m.forced;
+      const bad = m.anomalies > 0 || m.alarms > 0 || !!m.halted;
+      c.tr.classList.toggle("alarm", bad);
+      alarmed += bad; halted += !!m.halted;
+    }
+    summary.textContent = `${feed.members.length} spacecraft, ${feed.workers} worker threads — ${alarmed} of ${feed.members.length} with anomalies, alarms or halted` +
+      (halted ? ` (${halted} halted)` : "") + (ctx.sc ? `; every view shows ${ctx.sc} (click a row for another)` : "");
+    body.dataset.rows = String(feed.members.length);
+  };
+  fill();
   return {
-    names: () => (ctx.sc ? members.flatMap((m) => live.map(([n]) => `${m}:${n}`)) : live.map(([n]) => n)),
-    events(evs) {
-      if (evs.some((e) => /anomaly|limits/.test(e.text + " " + (e.source || "")))) {
-        clearTimeout(timer);
-        timer = setTimeout(refresh, 100);
-      }
-    },
-    update() { fillLive(); },
-    destroy() { clearInterval(every); clearTimeout(timer); },
+    names: () => [],
+    update() { fill(); },
+    destroy() {},
   };
 }

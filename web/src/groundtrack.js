@@ -4,13 +4,14 @@
 // visibility circle: the sub-satellite points from which the station sees the satellite above
 // its minimum elevation, for the satellite's current orbit radius. No map tiles are fetched.
 // In a fleet: the selected spacecraft's track and circles as above, in the selection's colour,
-// and every other spacecraft's sub-satellite point with its name.
+// and every other spacecraft's sub-satellite point (from the fleet feed, conn.js: the whole fleet
+// whatever its size), red when halted, with its name up to FLEET_LABEL_MAX of them.
 import { feature } from "topojson-client";
 import land110 from "world-atlas/land-110m.json";
 import { subsolar } from "./astro.js";
 import ground from "./ground.json";
 import { centralAngleDeg, visibilityAngleDeg } from "./geom.js";
-import { FLEET_LIVE_MAX } from "./fleet.js";
+import { FLEET_LABEL_MAX } from "./fleet.js";
 
 const land = feature(land110, land110.objects.land);
 const NAMES = ["FDM.LON", "FDM.LAT", "FDM.R_ECI_X", "FDM.R_ECI_Y", "FDM.R_ECI_Z", "FDM.SUN_ECI_X", "FDM.SUN_ECI_Y", "FDM.SUN_ECI_Z"];
@@ -36,7 +37,7 @@ export function groundTrack(ctx, el) {
   el.append(cv);
   const track = [];
   let last = null;
-  const others = (ctx.fleet || []).slice(0, FLEET_LIVE_MAX).map((f) => f.name).filter((n) => n !== ctx.sc);
+  const labelled = (ctx.fleet || []).length <= FLEET_LABEL_MAX + 1;
   const resize = () => {
     // The whole map in the view: 2:1, as large as the view's width and height allow.
     const w = Math.max(200, Math.min(el.clientWidth - 4, 2 * (el.clientHeight - 4)));
@@ -111,14 +112,16 @@ export function groundTrack(ctx, el) {
     let shown = 0;
     const near = new Map();
     g.font = "11px sans-serif";
-    for (const name of others) {
-      const lo = ctx.conn.num(`${name}:FDM.LON`), la = ctx.conn.num(`${name}:FDM.LAT`);
-      if (!isFinite(lo) || !isFinite(la)) continue;
+    const others = ctx.sc && ctx.conn.feed ? ctx.conn.feed.members.filter((m) => m.name !== ctx.sc) : [];
+    for (const m of others) {
+      const lo = m.v["FDM.LON"], la = m.v["FDM.LAT"];
+      if (lo == null || la == null) continue;
       shown++;
+      g.fillStyle = m.halted ? "#ff5050" : "#ddd"; g.beginPath(); g.arc(X(lo), Y(la), labelled ? 3.5 : 2.5, 0, 7); g.fill();
+      if (!labelled) continue;
       const cell = `${Math.round(X(lo) / 40)},${Math.round(Y(la) / 12)}`, k = near.get(cell) || 0;
       near.set(cell, k + 1);
-      g.fillStyle = "#ddd"; g.beginPath(); g.arc(X(lo), Y(la), 3.5, 0, 7); g.fill();
-      g.fillText(name, X(lo) + 6, Y(la) + 14 + 12 * k);
+      g.fillText(m.name, X(lo) + 6, Y(la) + 14 + 12 * k);
     }
     if (track.length) {
       const [lo, la] = track[track.length - 1], col = ctx.sc ? "#e0a030" : "#fff";
@@ -134,7 +137,7 @@ export function groundTrack(ctx, el) {
   };
   resize();
   return {
-    names: () => [...NAMES, ...others.flatMap((m) => [`${m}:FDM.LON`, `${m}:FDM.LAT`])],
+    names: () => NAMES,
     update() {
       const n = (k) => ctx.conn.num(k);
       const lon = n("FDM.LON"), lat = n("FDM.LAT");

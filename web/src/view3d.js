@@ -3,8 +3,9 @@
 // axes. Orbit: the Earth lit from the Sun's direction, the orbit traced so far, the satellite and
 // the Sun line. Scene axes are GCRS, with three.js's "up" set to +Z.
 //
-// In a fleet the orbit view shows every spacecraft (up to FLEET_LIVE_MAX), each labelled, the
-// selected one larger and in the selection's colour with its trail and osculating orbit. In an
+// In a fleet the orbit view shows every spacecraft (the others from the fleet feed, conn.js, a
+// point each, red when halted; named up to FLEET_LABEL_MAX), the selected one larger and in the
+// selection's colour with its trail and osculating orbit. In an
 // eccentric (transfer) orbit it marks perigee and apogee with their altitudes and every apogee
 // pass (AKM.APOGEE_COUNT, else the true anomaly crossing 180 deg). The attitude view shows a
 // spinning spacecraft's angular momentum (fixed in inertial space when no torque acts), its spin
@@ -12,7 +13,7 @@
 // cone), and turns the body between updates with its measured rate.
 import * as THREE from "three";
 import { apsides } from "./geom.js";
-import { FLEET_LIVE_MAX } from "./fleet.js";
+import { FLEET_LABEL_MAX } from "./fleet.js";
 
 const RE = 6378.137;
 const ATT = ["FDM.Q0", "FDM.Q1", "FDM.Q2", "FDM.Q3", "FDM.ROLL", "FDM.PITCH", "FDM.YAW",
@@ -219,8 +220,7 @@ export function attitude3d(ctx, body) {
 
 export function orbit3d(ctx, body) {
   const v = setup(body, "orbit-canvas", [45000, -70000, 35000]);
-  const others = (ctx.fleet || []).slice(0, FLEET_LIVE_MAX).map((f) => f.name).filter((n) => n !== ctx.sc);
-  const names = () => [...ORB, ...others.flatMap((m) => ["X", "Y", "Z"].map((a) => `${m}:FDM.R_ECI_${a}`))];
+  const names = () => ORB;
   if (!v) return { names, update() {}, destroy() {} };
   const { renderer, scene, cam } = v;
   scene.add(new THREE.AmbientLight(0xffffff, 0.08));
@@ -236,19 +236,27 @@ export function orbit3d(ctx, body) {
   const fleet = ctx.sc != null;
   const sat = new THREE.Mesh(new THREE.SphereGeometry(fleet ? 1300 : 900, 16, 8), new THREE.MeshBasicMaterial({ color: fleet ? SEL_COLOUR : 0xffffff }));
   scene.add(sat);
-  // The other spacecraft of the fleet: a smaller white sphere and a label each. The labels of
-  // spacecraft within LABEL_NEAR_KM of each other (co-located: a few km apart, one point at
-  // this scale) are stacked.
+  // The other spacecraft of the fleet (from the feed): one point each, white, red when halted,
+  // and up to FLEET_LABEL_MAX of them a label each. The labels of spacecraft within
+  // LABEL_NEAR_KM of each other (co-located: a few km apart, one point at this scale) are stacked.
   const satLabel = fleet ? label(ctx.sc + " (selected)", "#e0a030", true) : null;
   if (satLabel) sat.add(satLabel);
-  const mates = others.map((name) => {
-    const m = new THREE.Mesh(new THREE.SphereGeometry(700, 12, 6), new THREE.MeshBasicMaterial({ color: 0xdddddd }));
-    const tag = label(name, "#dddddd", false);
-    m.add(tag);
-    m.visible = false;
-    scene.add(m);
-    return { name, m, tag };
-  });
+  const nFleet = (ctx.fleet || []).length, labelled = nFleet <= FLEET_LABEL_MAX + 1;
+  let matePos = null, mateCol = null;
+  const mateGeo = new THREE.BufferGeometry();
+  const room = (n) => { // the point buffers, for n spacecraft
+    if (matePos && matePos.length >= n * 3) return;
+    matePos = new Float32Array(Math.max(1, n) * 3); mateCol = new Float32Array(Math.max(1, n) * 3);
+    mateGeo.setAttribute("position", new THREE.BufferAttribute(matePos, 3));
+    mateGeo.setAttribute("color", new THREE.BufferAttribute(mateCol, 3));
+  };
+  room(nFleet);
+  mateGeo.setDrawRange(0, 0);
+  const matePoints = new THREE.Points(mateGeo, new THREE.PointsMaterial({ size: 6, sizeAttenuation: false, vertexColors: true }));
+  matePoints.frustumCulled = false;
+  scene.add(matePoints);
+  const tags = new Map(); // name -> label sprite (fleets up to FLEET_LABEL_MAX + 1)
+  let feedSeq = -1, mates = [];
   // Transfer orbit: perigee and apogee marks with their altitudes, and each apogee pass.
   const apoMark = new THREE.Mesh(new THREE.SphereGeometry(500, 10, 6), new THREE.MeshBasicMaterial({ color: 0xff9a30 }));
   const periMark = new THREE.Mesh(new THREE.SphereGeometry(400, 10, 6), new THREE.MeshBasicMaterial({ color: 0x7fc8ff }));
@@ -281,21 +289,33 @@ export function orbit3d(ctx, body) {
     names,
     update() {
       const r = ORB.slice(0, 3).map((k) => ctx.conn.num(k)), s = ORB.slice(3, 6).map((k) => ctx.conn.num(k));
-      let shown = r.every(isFinite) ? 1 : 0;
-      for (const { name, m } of mates) {
-        const p = ["X", "Y", "Z"].map((a) => ctx.conn.num(`${name}:FDM.R_ECI_${a}`));
-        m.visible = p.every(isFinite);
-        if (m.visible) { m.position.set(...p); shown++; }
+      const feed = ctx.conn.feed;
+      if (feed && feed.seq !== feedSeq) {
+        feedSeq = feed.seq;
+        mates = !fleet ? [] : feed.members.filter((m) => m.name !== ctx.sc && ["X", "Y", "Z"].every((a) => m.v[`FDM.R_ECI_${a}`] != null));
+        room(mates.length);
+        mates.forEach((m, i) => {
+          matePos.set(["X", "Y", "Z"].map((a) => m.v[`FDM.R_ECI_${a}`]), i * 3);
+          mateCol.set(m.halted ? [1, 0.25, 0.25] : [0.87, 0.87, 0.87], i * 3);
+        });
+        mateGeo.setDrawRange(0, mates.length);
+        mateGeo.attributes.position.needsUpdate = mateGeo.attributes.color.needsUpdate = true;
+        if (labelled) {
+          const placed = r.every(isFinite) ? [new THREE.Vector3(...r)] : [];
+          for (const m of mates) {
+            let tag = tags.get(m.name);
+            if (!tag) { tag = label(m.name, "#dddddd", false); tags.set(m.name, tag); scene.add(tag); }
+            tag.position.set(...["X", "Y", "Z"].map((a) => m.v[`FDM.R_ECI_${a}`]));
+            const k = placed.filter((p) => p.distanceTo(tag.position) < LABEL_NEAR_KM).length;
+            tag.center.y = -0.4 - 1.2 * k;
+            placed.push(tag.position);
+          }
+          const drawn = new Set(mates.map((m) => m.name));
+          for (const [name, tag] of tags) tag.visible = drawn.has(name);
+        }
       }
-      canvasEl.dataset.spacecraft = String(shown);
-      const placed = r.every(isFinite) ? [sat.position] : [];
-      for (const { m, tag } of mates) {
-        if (!m.visible) continue;
-        const k = placed.filter((p) => p.distanceTo(m.position) < LABEL_NEAR_KM).length;
-        tag.center.y = -0.4 - 1.2 * k;
-        placed.push(m.position);
-      }
-      canvasEl.dataset.names = [ctx.sc || "", ...mates.filter((x) => x.m.visible).map((x) => x.name)].join(" ").trim();
+      canvasEl.dataset.spacecraft = String((r.every(isFinite) ? 1 : 0) + mates.length);
+      canvasEl.dataset.names = [ctx.sc || "", ...mates.map((x) => x.name)].join(" ").trim();
       if (r.every(isFinite)) {
         // Framed on the orbit: the camera keeps its direction at 2.4 orbit radii, set again when
         // the radius changes by a tenth (a transfer orbit), not on every update (user's zoom).
@@ -347,7 +367,7 @@ export function orbit3d(ctx, body) {
         const auth = ctx.conn.num("AKM.APOGEE_AUTH");
         info.textContent = `${ctx.sc ? ctx.sc + ": " : ""}transfer orbit ${Math.round(lastApsides.rp - RE)} x ${Math.round(lastApsides.ra - RE)} km, e ${lastApsides.ecc.toFixed(4)}` +
           `\napogee passes ${isFinite(count) ? count : passes.length}` + (isFinite(auth) && auth > 0 ? `, AKM allowed from pass ${auth}` : "");
-      } else info.textContent = ctx.sc ? `${ctx.sc} (orange) and ${mates.length} more of the fleet` : "";
+      } else info.textContent = ctx.sc ? `${ctx.sc} (orange) and ${mates.length} more of the fleet` + (labelled ? "" : " (points; named up to " + FLEET_LABEL_MAX + ")") : "";
       if (s.every(isFinite)) { const d = new THREE.Vector3(...s).normalize(); sunArrow.setDirection(d); sunl.position.copy(d.multiplyScalar(1e5)); }
       draw();
     },
