@@ -105,7 +105,7 @@ int con_form_get(const char *body, size_t len, const char *name, char *out, size
 
 int con_req_parse(char *msg, size_t len, struct con_req *r, char *err, size_t errlen)
 {
-    static const char *const verbs[] = {"check", "cmd",  "sub",     "dict",   "hist",
+    static const char *const verbs[] = {"check", "cmd",  "sub",     "dict",    "hist",
                                         "recs",  "objs", "obj-put", "publish", "feed"};
     memset(r, 0, sizeof(*r));
     if (memchr(msg, '\0', len) != NULL) {
