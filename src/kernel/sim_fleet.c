@@ -7,6 +7,7 @@
 #include "kernel/sim.h"
 
 #include <sched.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,6 +119,12 @@ static void follow_policy(int want, int *have)
 static void *worker_main(void *arg)
 {
     struct sim_workers *w = arg;
+    /* A worker takes no signal: sim_init starts the workers before artss blocks SIGINT and
+     * SIGTERM for its signalfd, and a SIGTERM the kernel gave a worker with it unblocked ended
+     * the process (killed by the signal, not the orderly exit 0). */
+    sigset_t all;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, NULL);
     uint64_t seen = 0;
     int prio = 0;
     pthread_mutex_lock(&w->mu);

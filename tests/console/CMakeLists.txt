@@ -12,8 +12,8 @@ if(NODE_EXE)
   set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 2400
                        RUN_SERIAL TRUE
                        ENVIRONMENT "ARTSS_SANITIZED=$<BOOL:${ARTSS_SANITIZE}>;ARTSS_BIN=$<TARGET_FILE:artss>;ARTSS_ARTEFACTS=${CMAKE_BINARY_DIR}/artefacts/console;ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
-  # A fleet (data/scenarios/fleet.yaml) and the LEOP (data/scenarios/leop.yaml) in the console.
-  foreach(t fleet leop)
+  # A fleet (data/scenarios/fleet.yaml), a fleet of 100 (generated) and the LEOP (data/scenarios/leop.yaml) in the console.
+  foreach(t fleet fleetbig leop)
     add_test(NAME console_${t}
              COMMAND ${NODE_EXE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/${t}.test.mjs)
     set_tests_properties(console_${t} PROPERTIES LABELS "browser;system" TIMEOUT 1200 RUN_SERIAL TRUE
