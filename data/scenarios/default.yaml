@@ -12,6 +12,11 @@ network:
   tm: 127.0.0.1:5101
   tc: 127.0.0.1:5102
   console: 127.0.0.1:8080
+station:                      # the station-keeping box (the console's station-keeping view)
+  lon_deg: 116.0
+  half_width_deg: 0.05        # +- this in longitude and latitude
+  inc_max_deg: 0.05
+  ecc_max: 0.0005
 initial:
   fdm:
     orbit: geo                # geo (lon_deg), kepler (sma_km ecc inc_deg raan_deg aop_deg ta_deg),

@@ -33,6 +33,13 @@ initial:                      # what every member starts from unless it gives it
     attitude: nadir
     rpy_deg: [0.0, 0.0, 0.0]
     wheel_rpm: [5000.0, 0.0]
+# The station-keeping box of every member unless it gives its own (the console's station-keeping
+# view judges each spacecraft against its box): the co-located four share the 116 deg E slot.
+station:
+  lon_deg: 116.0
+  half_width_deg: 0.05        # +- this in longitude and latitude
+  inc_max_deg: 0.05
+  ecc_max: 0.0005
 # Co-location: a = 42164.17 km, e = 2e-4 (a*e = 8.4 km) and i = 0.02 deg (14.7 km), the e- and
 # i-vectors parallel and turned by 90 deg from one spacecraft to the next. Elements are true of
 # date; raan + aop + ta = 116 + 172.374 deg (Greenwich sidereal time at the epoch) puts each in the
@@ -104,6 +111,7 @@ fleet:
     seed: 11
     tm: 127.0.0.1:5141
     tc: 127.0.0.1:5142
+    station: {lon_deg: 10.0, half_width_deg: 0.05, inc_max_deg: 0.05, ecc_max: 0.0005}
     initial:
       fdm:
         orbit: geo
@@ -115,6 +123,7 @@ fleet:
     seed: 12
     tm: 127.0.0.1:5151
     tc: 127.0.0.1:5152
+    station: {lon_deg: 75.0, half_width_deg: 0.05, inc_max_deg: 0.05, ecc_max: 0.0005}
     initial:
       fdm:
         orbit: geo
@@ -126,6 +135,7 @@ fleet:
     seed: 13
     tm: 127.0.0.1:5161
     tc: 127.0.0.1:5162
+    station: {lon_deg: 160.0, half_width_deg: 0.05, inc_max_deg: 0.05, ecc_max: 0.0005}
     initial:
       fdm:
         orbit: geo
@@ -137,6 +147,7 @@ fleet:
     seed: 14
     tm: 127.0.0.1:5171
     tc: 127.0.0.1:5172
+    station: {lon_deg: -30.0, half_width_deg: 0.05, inc_max_deg: 0.05, ecc_max: 0.0005}
     initial:
       fdm:
         orbit: geo

@@ -102,6 +102,11 @@ static const cyaml_schema_field_t shared_port_fields[] = {
     CYAML_FIELD_STRING_PTR("tm", CYAML_FLAG_POINTER, struct cfg_shared_port, tm, 1, 80),
     CYAML_FIELD_STRING_PTR("tc", CYAML_FLAG_POINTER, struct cfg_shared_port, tc, 1, 80),
     CYAML_FIELD_END};
+static const cyaml_schema_field_t station_fields[] = {
+    CYAML_FIELD_FLOAT("lon_deg", CYAML_FLAG_DEFAULT, struct cfg_station, lon_deg),
+    CYAML_FIELD_FLOAT("half_width_deg", CYAML_FLAG_DEFAULT, struct cfg_station, half_width_deg),
+    CYAML_FIELD_FLOAT("inc_max_deg", CYAML_FLAG_DEFAULT, struct cfg_station, inc_max_deg),
+    CYAML_FIELD_FLOAT("ecc_max", CYAML_FLAG_DEFAULT, struct cfg_station, ecc_max), CYAML_FIELD_END};
 static const cyaml_schema_value_t shared_port_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct cfg_shared_port, shared_port_fields)};
 
@@ -149,6 +154,8 @@ static int build_scenario_schema(struct cfg *c)
                                 struct cfg_scenario_doc, network, network_fields),
         CYAML_FIELD_STRING_PTR("link", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                                struct cfg_scenario_doc, link, 1, 32),
+        CYAML_FIELD_MAPPING_PTR("station", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                                struct cfg_scenario_doc, station, station_fields),
     };
     size_t nfixed = sizeof(fixed) / sizeof(fixed[0]);
     c->scen_fields = calloc(nfixed + 4, sizeof(cyaml_schema_field_t));
@@ -186,6 +193,8 @@ static int build_scenario_schema(struct cfg *c)
                              struct cfg_fleet_member, apid_offset),
         CYAML_FIELD_UINT_PTR("phase_ms", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
                              struct cfg_fleet_member, phase_ms),
+        CYAML_FIELD_MAPPING_PTR("station", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+                                struct cfg_fleet_member, station, station_fields),
     };
     size_t nm = sizeof(mfixed) / sizeof(mfixed[0]);
     c->member_fields = calloc(nm + 2, sizeof(cyaml_schema_field_t));
@@ -477,6 +486,28 @@ static int check_ports(const char *p, const char *kp, const char *tm, const char
     return 0;
 }
 
+/* A station-keeping box at KEY ("station" or "fleet[3].station"): numbers a geostationary box
+ * can have. */
+static int check_station(const char *p, const char *key, const struct cfg_station *st, char *err,
+                         size_t errlen)
+{
+    char kp[64];
+    const char *field = NULL, *why = NULL;
+    double v = 0;
+    if (!(st->lon_deg >= -180.0 && st->lon_deg < 360.0))
+        field = "lon_deg", v = st->lon_deg, why = "a longitude from -180 to 360 deg East";
+    else if (!(st->half_width_deg > 0.0 && st->half_width_deg <= 10.0))
+        field = "half_width_deg", v = st->half_width_deg, why = "above 0 and at most 10 deg";
+    else if (!(st->inc_max_deg >= 0.0 && st->inc_max_deg <= 10.0))
+        field = "inc_max_deg", v = st->inc_max_deg, why = "from 0 to 10 deg";
+    else if (!(st->ecc_max >= 0.0 && st->ecc_max < 0.1))
+        field = "ecc_max", v = st->ecc_max, why = "from 0 to below 0.1 (a near-circular orbit)";
+    if (field == NULL)
+        return 0;
+    snprintf(kp, sizeof(kp), "%s.%s", key, field);
+    return yl_fail(err, errlen, p, kp, "%g: expected %s", v, why);
+}
+
 /* Checks the `fleet:` list and makes member K the spacecraft this cfg describes: its settings are
  * swapped into the scenario document (swapped, not copied, so each libcyaml pointer is still
  * freed once). */
@@ -485,6 +516,8 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
     struct cfg_scenario_doc *s = c->scen;
     const char *p = c->scenario_path;
     c->member = k;
+    if (s->station != NULL && check_station(p, "station", s->station, err, errlen) != 0)
+        return -1;
     if (s->fleet == NULL) {
         if (k != 0) {
             snprintf(err, errlen, "%s: no `fleet:` list, so no spacecraft #%d", p, k);
@@ -512,6 +545,9 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
             return yl_fail(err, errlen, p, kp,
                            "%llu: expected a whole number of 10 ms ticks from 0 to 59990",
                            (unsigned long long)*m->phase_ms);
+        snprintf(kp, sizeof(kp), "fleet[%u].station", i);
+        if (m->station != NULL && check_station(p, kp, m->station, err, errlen) != 0)
+            return -1;
         snprintf(kp, sizeof(kp), "fleet[%u]", i);
         if (check_ports(p, kp, m->tm, m->tc, err, errlen) != 0)
             return -1;
@@ -563,6 +599,11 @@ static int apply_member(struct cfg *c, int k, char *err, size_t errlen)
     }
     if (m->seed != NULL)
         s->seed = *m->seed;
+    if (m->station != NULL) {
+        struct cfg_station *st = s->station;
+        s->station = m->station;
+        m->station = st;
+    }
     /* Each member runs its slower models and TM frames on its own ticks, so that a large fleet
      * does not do all its 2 s work in one tick (docs/fleet.md). */
     c->phase_ms = m->phase_ms != NULL ? (int64_t)*m->phase_ms : (int64_t)(k % 200) * 10;

@@ -22,6 +22,15 @@ struct cfg_network {
     char *console;
 };
 
+/* A spacecraft's station-keeping box (`station:`, the scenario's or a fleet member's own): what
+ * the console's station-keeping view judges the spacecraft against (docs/fleet.md). */
+struct cfg_station {
+    double lon_deg;        /* the station's longitude, degrees East (-180 to 360) */
+    double half_width_deg; /* the box: this much either side in longitude and in latitude */
+    double inc_max_deg;    /* the largest inclination the box allows */
+    double ecc_max;        /* the largest eccentricity */
+};
+
 /* One entry of a scenario's `fleet:` list: a spacecraft of the fleet. Whatever it leaves out comes
  * from the scenario around it; an `initial` section it gives replaces the scenario's whole section
  * of that model. */
@@ -33,9 +42,10 @@ struct cfg_fleet_member {
     char *tm, *tc;     /* its own TTC ports; NULL: no TTC link (the first member: the scenario's) */
     char *shared_port; /* the name of a `shared_ports:` entry it uses instead of tm/tc; NULL */
     uint64_t *scid;    /* `spacecraft_id`: replaces the link profile's; NULL: the profile's */
-    uint64_t *apid_offset; /* added to every APID the spacecraft uses (TM and TC); NULL: 0 */
-    uint64_t *phase_ms;    /* its schedule phase; NULL: 10 ms times its place in the list */
-    void **initial;        /* NULL, or one pointer per registry model as in the scenario */
+    uint64_t *apid_offset;       /* added to every APID the spacecraft uses (TM and TC); NULL: 0 */
+    uint64_t *phase_ms;          /* its schedule phase; NULL: 10 ms times its place in the list */
+    struct cfg_station *station; /* its station-keeping box; NULL: the scenario's */
+    void **initial;              /* NULL, or one pointer per registry model as in the scenario */
 };
 
 /* One entry of a scenario's `shared_ports:` list: a TM and a TC port that several spacecraft of
@@ -62,6 +72,7 @@ struct cfg_scenario_doc {
     unsigned fleet_count;
     struct cfg_shared_port *shared_ports; /* NULL: none */
     unsigned shared_ports_count;
+    struct cfg_station *station; /* the station-keeping box (a member's own after cfg_load) */
 };
 
 struct cfg_spacecraft_doc {

@@ -120,7 +120,15 @@ static void send_hello(struct con_ws *w)
         con_json_str(&fl, c->cfg.sc_name);
         sb_add(&fl, ",\"spacecraft\":", 14);
         con_json_str(&fl, c->cfg.sc->name);
-        sb_add(&fl, "}", 1);
+        /* Its station-keeping box (the scenario's `station:`, or the member's own). */
+        const struct cfg_station *st = c->cfg.scen->station;
+        if (st != NULL)
+            sb_printf(&fl,
+                      ",\"station\":{\"lon_deg\":%.10g,\"half_width_deg\":%.10g,"
+                      "\"inc_max_deg\":%.10g,\"ecc_max\":%.10g}}",
+                      st->lon_deg, st->half_width_deg, st->inc_max_deg, st->ecc_max);
+        else
+            sb_printf(&fl, ",\"station\":null}");
     }
     sim_unlock(s);
     for (int i = 0; nu != NULL && i < n; i++) {

@@ -69,16 +69,20 @@ static void add_entry(struct evlog *l, const struct timespec *ts, int64_t sim_ns
 /* A text longer than one entry holds is not cut: it continues in the entries that follow, each
  * but the last ending in " ...", each but the first starting with "... " (split between UTF-8
  * characters). Beyond EVLOG_ADD_MAX bytes the rest is replaced by a note of its length. */
-void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char *source,
-               const char *user, const char *fmt, ...)
+static void add_v(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_severity sev,
+                  const char *source, const char *user, const char *fmt, va_list ap)
+    __attribute__((format(printf, 7, 0)));
+static void add_v(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_severity sev,
+                  const char *source, const char *user, const char *fmt, va_list ap)
 {
     struct timespec ts;
     clock_gettime(CLOCK_REALTIME, &ts);
     char text[EVLOG_ADD_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    int full = vsnprintf(text, sizeof(text), fmt, ap);
-    va_end(ap);
+    /* A fleet member's line starts with its name, as a command addressed to it is written. */
+    int pre = sc != NULL && sc[0] != '\0' ? snprintf(text, sizeof(text), "%.40s: ", sc) : 0;
+    int full = vsnprintf(text + pre, sizeof(text) - (size_t)pre, fmt, ap);
+    if (full >= 0)
+        full += pre;
     size_t len = strlen(text);
     if (full > 0 && (size_t)full >= sizeof(text)) {
         char note[64];
@@ -106,6 +110,24 @@ void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char
         }
     }
     pthread_mutex_unlock(&l->mu);
+}
+
+void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char *source,
+               const char *user, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    add_v(l, NULL, sim_ns, sev, source, user, fmt, ap);
+    va_end(ap);
+}
+
+void evlog_add_sc(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_severity sev,
+                  const char *source, const char *user, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    add_v(l, sc, sim_ns, sev, source, user, fmt, ap);
+    va_end(ap);
 }
 
 uint64_t evlog_last_seq(struct evlog *l)

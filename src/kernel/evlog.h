@@ -51,6 +51,11 @@ void evlog_close(struct evlog *l);
 
 void evlog_add(struct evlog *l, int64_t sim_ns, enum ev_severity sev, const char *source,
                const char *user, const char *fmt, ...) __attribute__((format(printf, 6, 7)));
+/* The same for spacecraft SC of a fleet: the text starts with "SC: " (SC NULL or "": as
+ * evlog_add), so that every line of a model or TM/TC service names its spacecraft. */
+void evlog_add_sc(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_severity sev,
+                  const char *source, const char *user, const char *fmt, ...)
+    __attribute__((format(printf, 7, 8)));
 
 /* Copies entries with seq > after (at most max, oldest first) into out; returns how many. */
 int evlog_since(struct evlog *l, uint64_t after, struct ev_entry *out, int max);

@@ -31,7 +31,8 @@ struct model_ctx {
     struct pool *pool;                /* read inputs, write outputs */
     const struct simtime_epoch *time; /* the scenario epoch, for UTC/TAI/TT/UT1 conversions */
     struct evlog *log;                /* for events a real operator would see (evlog.h) */
-    uint64_t seed;                    /* scenario seed mixed with the model's index (reset only) */
+    const char *sc; /* a fleet member's name (its lines start "NAME: "), or NULL */
+    uint64_t seed;  /* scenario seed mixed with the model's index (reset only) */
 };
 
 /* A telecommand routed to the model. handler is the index into model_def.commands that the

@@ -135,6 +135,12 @@ void sim_fleet_free(struct sim_core **fleet, int n);
 /* The spacecraft sharing a TTC port (cfg.shared_port) can be told apart on it and speak one link
  * (sim_share.c). 0, or -1 with "file:line: field: reason". */
 int sim_share_check(struct sim_core **fleet, int n, char *err, size_t errlen);
+/* The name C's log lines carry: its fleet name in a fleet, NULL for a spacecraft alone (whose
+ * lines are as they always were). */
+static inline const char *sim_core_log_name(const struct sim_core *c)
+{
+    return c->cfg.scen != NULL && c->cfg.scen->fleet != NULL ? c->cfg.sc_name : NULL;
+}
 /* Spacecraft K of the fleet. A sim whose core a test set by hand (no fleet) is a fleet of one. */
 static inline struct sim_core *sim_sc(const struct sim *s, int k)
 {

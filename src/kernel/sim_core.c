@@ -33,6 +33,7 @@ static struct model_ctx ctx_for(struct sim_core *c, const struct sim_model *m, s
         .pool = &c->pool,
         .time = &c->epoch,
         .log = log,
+        .sc = sim_core_log_name(c),
         .seed = m->seed,
     };
     return ctx;

@@ -76,6 +76,7 @@ static struct model_ctx ctx_of(struct sim *s, int m)
                             .pool = &c->pool,
                             .time = &c->epoch,
                             .log = &s->log,
+                            .sc = sim_core_log_name(c),
                             .seed = c->models[m].seed};
     return ctx;
 }
@@ -188,8 +189,8 @@ int anom_inject(struct anom_set *set, struct sim *s, const char *name, const cha
     act->t_ns = c->t_ns;
     char shown[400];
     format_args(a, args, shown, sizeof(shown));
-    evlog_add(&s->log, c->t_ns, EV_WARNING, d->name, user, "anomaly injected: %s.%s%s", d->name,
-              a->name, shown);
+    evlog_add_sc(&s->log, sim_core_log_name(c), c->t_ns, EV_WARNING, d->name, user,
+                 "anomaly injected: %s.%s%s", d->name, a->name, shown);
     ctl_out_line(o, "injected %s.%s%s", d->name, a->name, shown);
     return 0;
 }
@@ -218,8 +219,8 @@ int anom_clear(struct anom_set *set, struct sim *s, const char *name, const char
         return -1;
     }
     set->a[slot] = set->a[--set->n];
-    evlog_add(&s->log, c->t_ns, EV_INFO, d->name, user, "anomaly cleared: %s.%s", d->name,
-              d->anomalies[k].name);
+    evlog_add_sc(&s->log, sim_core_log_name(c), c->t_ns, EV_INFO, d->name, user,
+                 "anomaly cleared: %s.%s", d->name, d->anomalies[k].name);
     ctl_out_line(o, "cleared %s.%s", d->name, d->anomalies[k].name);
     return 0;
 }

@@ -354,6 +354,7 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
                                 .pool = &c->pool,
                                 .time = &c->epoch,
                                 .log = log,
+                                .sc = sim_core_log_name(c),
                                 .seed = m->seed};
         rc = m->def->command(m->state, m->params, m->io, &mc, &ctx, why, sizeof(why));
     }
@@ -366,11 +367,12 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
         pus_verify(t, c, cmd, LK_PUS_1_8, LK_PUS_FAIL_EXECUTION);
     }
     if (rc == 0)
-        evlog_add(log, c->t_ns, EV_INFO, "tc", user, "executed %s (opcode 0x%04X, data %u) by %s",
-                  cmd->mnemonic, cmd->opcode, (unsigned)cmd->raw, cmd->target);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "tc", user,
+                     "executed %s (opcode 0x%04X, data %u) by %s", cmd->mnemonic, cmd->opcode,
+                     (unsigned)cmd->raw, cmd->target);
     else
-        evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "%s accepted but not executed: %s",
-                  cmd->mnemonic, why);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "tc", user,
+                     "%s accepted but not executed: %s", cmd->mnemonic, why);
 }
 
 static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
@@ -383,8 +385,9 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
                                : ev[i].to == TM_LIM_HARD_LOW || ev[i].to == TM_LIM_HARD_HIGH
                                    ? EV_ERROR
                                    : EV_WARNING;
-        evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s", p->name, ev[i].eng,
-                  p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to));
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, sev, "limits", NULL,
+                     "%s %.6g %s: %s -> %s", p->name, ev[i].eng, p->unit, tm_level_name(ev[i].from),
+                     tm_level_name(ev[i].to));
         if (t->link.prof.pus) {
             /* Service 5: event ID = parameter number; from and to levels, the raw sample. */
             uint8_t d[8];
@@ -400,8 +403,8 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
         }
     }
     if (n > 16)
-        evlog_add(log, c->t_ns, EV_WARNING, "limits", NULL,
-                  "%d more limit transitions in the same frame", n - 16);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "limits", NULL,
+                     "%d more limit transitions in the same frame", n - 16);
 }
 
 /* The model that wrote an event-log entry (its source is the model's name), or -1: the kernel,
@@ -490,17 +493,18 @@ enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const
     else if (r == TC_ACCEPTED)
         pus_verify(t, c, cmd, LK_PUS_1_1, 0);
     if (r != TC_ACCEPTED) {
-        evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "telecommand rejected: %s%s%s",
-                  tc_reject_name(r), cmd->mnemonic[0] ? " " : "", cmd->mnemonic);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "tc", user,
+                     "telecommand rejected: %s%s%s", tc_reject_name(r), cmd->mnemonic[0] ? " " : "",
+                     cmd->mnemonic);
         tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
         return r;
     }
     t->queue[t->nqueue] = *cmd;
     snprintf(t->queue_user[t->nqueue], sizeof(t->queue_user[0]), "%s", user ? user : "");
     t->nqueue++;
-    evlog_add(log, c->t_ns, EV_INFO, "tc", user,
-              "telecommand accepted: %s (opcode 0x%04X, data %u)", cmd->mnemonic, cmd->opcode,
-              (unsigned)cmd->raw);
+    evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "tc", user,
+                 "telecommand accepted: %s (opcode 0x%04X, data %u)", cmd->mnemonic, cmd->opcode,
+                 (unsigned)cmd->raw);
     tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
     return TC_ACCEPTED;
 }
@@ -564,8 +568,8 @@ static void link_refuse(struct tms *t, struct sim_core *c, uint32_t code, bool c
     else
         t->link.n.frame_rej++;
     t->link.n.last_reject = code;
-    evlog_add(log, c->t_ns, EV_WARNING, "link", user, "%s refused: %s%s",
-              cltu ? "CLTU" : "TC frame", lk_reject_name(code), detail);
+    evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "link", user, "%s refused: %s%s",
+                 cltu ? "CLTU" : "TC frame", lk_reject_name(code), detail);
     link_publish(t, &c->pool, c->t_ns);
 }
 
@@ -610,8 +614,8 @@ static size_t take_frame(struct tms *t, struct sim_core *c, bool running, const 
     }
     if (t->link.drop_tc > 0) {
         t->link.drop_tc--;
-        evlog_add(log, c->t_ns, EV_WARNING, "link", user,
-                  "anomaly: TC frame N(S) %u lost on the uplink", h.seq);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "link", user,
+                     "anomaly: TC frame N(S) %u lost on the uplink", h.seq);
         return h.len;
     }
     int npk = h.ctrl ? 0 : count_packets(d, dl);
@@ -622,8 +626,8 @@ static size_t take_frame(struct tms *t, struct sim_core *c, bool running, const 
     }
     t->link.n.frame_ok++;
     if (r == LK_FARM_UNLOCK || r == LK_FARM_SET_VR)
-        evlog_add(log, c->t_ns, EV_INFO, "link", user, "COP-1 %s: V(R) %u", lk_farm_result_name(r),
-                  t->link.farm.vr);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "link", user, "COP-1 %s: V(R) %u",
+                     lk_farm_result_name(r), t->link.farm.vr);
     if (npk < 0) {
         link_refuse(t, c, LK_REJ_NOT_PACKETS, false, user, log, detail);
         return h.len;

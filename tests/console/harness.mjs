@@ -16,14 +16,15 @@ export function addUser(file, name, role, password) {
     { input: password + "\n" });
 }
 
-export async function startArtss(dir, users, consolePort = 0, extra = []) {
+// A large fleet takes longer to build: BANNER_MS is how long to wait for the banner.
+export async function startArtss(dir, users, consolePort = 0, extra = [], BANNER_MS = 15000) {
   const p = spawn(ARTSS, ["--control", "127.0.0.1:0", "--tm", "127.0.0.1:0", "--tc", "127.0.0.1:0",
     "--console", "127.0.0.1:" + consolePort, "--users", users, "--log", join(dir, "artss.log"),
     "--control-key", join(dir, "control.key"), ...extra],
   { cwd: dir, stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   const ports = await new Promise((resolve, reject) => {
-    const t = setTimeout(() => reject(new Error("artss did not print its banner:\n" + out)), 15000);
+    const t = setTimeout(() => reject(new Error("artss did not print its banner:\n" + out)), BANNER_MS);
     p.stdout.on("data", (d) => {
       out += d;
       const con = out.match(/console\s+http:\/\/127\.0\.0\.1:(\d+)\//), ctl = out.match(/control port\s+127\.0\.0\.1:(\d+)/);

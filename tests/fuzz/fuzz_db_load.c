@@ -66,7 +66,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 tm_build_minor(&c->fmt, &c->st, &c->pool, frame);
                 tm_limits_check(&c->tm, &c->st, ev, 8);
             }
-            xtce_export(&c->tm, NULL, NULL, null, err, sizeof(err));
+            xtce_export(&c->tm, NULL, NULL, NULL, null, err, sizeof(err));
         } else if (strchr(err, ':') == NULL) {
             abort(); /* a refusal always names the file and a line */
         }

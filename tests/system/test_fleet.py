@@ -280,6 +280,33 @@ class Fleet(FleetCase):
         self.assertTrue(st.field("fleet").startswith("3 "), st.lines)
         self.assertEqual(len([l for l in st.lines if l.startswith("sc ")]), 4)  # 1 + 3
 
+    def test_log_lines_of_a_model_and_a_tm_tc_service_name_their_spacecraft(self):
+        s = socket.create_connection(("127.0.0.1", self.links["B"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))  # TC_NOOP, on B's own port
+        time.sleep(0.05)
+        s.close()
+        self.c.ok("C: anomaly inject esa.loss_of_earth")
+        try:
+            # The TC service's lines (source tc) and the model's own (source esa), each with
+            # the name of the spacecraft it is about, as a command addressed to it is written.
+            self.wait(lambda: any(re.search(r" tc (\[\S+\] )?B: executed TC_NOOP", l)
+                                  for l in self.c.ok("log --last 300").lines),
+                      "B's telecommand was not logged as B's")
+            log = self.c.ok("log --last 300").lines
+            self.assertTrue(any(re.search(r" tc (\[\S+\] )?B: telecommand accepted: TC_NOOP", l)
+                                for l in log), log)
+            self.assertTrue(any(re.search(r" esa \[\S+\] C: anomaly injected: esa\.loss_of_earth", l)
+                                for l in log), log)
+            self.assertTrue(any(re.search(r" esa (\[\S+\] )?C: anomaly loss_of_earth", l)
+                                for l in log), log)
+            # No line of a model or TC service without its spacecraft.
+            for l in log:
+                m = re.search(r" (?:tc|esa|limits) (?:\[\S+\] )?(.*)$", l)
+                if m:
+                    self.assertRegex(m.group(1), r"^[ABC]: ", l)
+        finally:
+            self.c.ok("C: anomaly clear esa.loss_of_earth")
+
     def test_a_fault_on_one_leaves_the_others_untouched(self):
         self.c.ok("C: anomaly inject esa.loss_of_earth")
         try:

@@ -11,6 +11,7 @@ import socket
 import subprocess
 import time
 import unittest
+import xml.etree.ElementTree as ET
 
 from artss_harness import Artss, BUILD, DATA, FleetCase
 from ccsds_ground import cltu, tc_frame
@@ -62,6 +63,59 @@ class SharedPorts(FleetCase):
                      "sc D            spacecraft artss-geo, seed 4, shared port packets, "
                      "TC APID 216"):
             self.assertIn(want, p.stdout)
+
+    def xtce(self, sc):
+        """artss export xtce of fleet member SC: the parsed document, validated by the schema."""
+        out = os.path.join(self.sim.dir, "xtce-%s.xml" % sc)
+        p = subprocess.run([os.path.join(BUILD, "artss"), "export", "xtce", "--data-dir", DATA,
+                            "--scenario", SCENARIO, "--member", sc, "-o", out],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        v = subprocess.run(["xmllint", "--nonet", "--noout", "--schema",
+                            os.path.join(DATA, "xtce", "xtce-1.2.xsd"), out],
+                           capture_output=True, text=True, timeout=60,
+                           env=dict(os.environ, XML_CATALOG_FILES=os.path.join(DATA, "xtce",
+                                                                               "catalog.xml")))
+        self.assertEqual(v.returncode, 0, v.stderr)
+        return ET.parse(out).getroot()
+
+    def test_the_xtce_export_of_each_member_carries_its_own_identity(self):
+        x = "{http://www.omg.org/spec/XTCE/20180204}"
+        frame_apid = {}
+        for sc in "ABCD":
+            doc = self.xtce(sc)
+            self.assertEqual(doc.get("name"), sc)
+            anc = {a.get("name"): a.text for a in doc.iter(x + "AncillaryData")}
+            self.assertEqual(anc["fleet.member"], sc)
+            off = APID_OFFSET.get(sc, 0)
+            self.assertEqual(int(anc["fleet.apid_offset"]), off)
+            if sc in SCID:
+                self.assertEqual(int(anc["ccsds.spacecraft_id"]), SCID[sc])
+            apids = {}
+            for c in doc.iter(x + "SequenceContainer"):
+                for cmp in c.iter(x + "Comparison"):
+                    if cmp.get("parameterRef") == "CCSDS_APID":
+                        apids[c.get("name")] = int(cmp.get("value"))
+            self.assertEqual(apids["MinorFrame"], 100 + off, sc)
+            self.assertEqual(apids["DwellPacket"], 101 + off, sc)
+            frame_apid[sc] = apids["MinorFrame"]
+            # Every telecommand's packet header: version 0, TC, secondary header, its APID.
+            ids = {e.get("binaryValue") for e in doc.iter(x + "FixedValueEntry")
+                   if e.get("name") == "CCSDS_ID"}
+            self.assertEqual(ids, {"%04X" % (0x1800 | (TC_APID + off))}, sc)
+        # What C and D send on their shared packet port is what their documents describe: the
+        # minor frames of both, under the APIDs of the two documents and no other.
+        s = socket.create_connection(("127.0.0.1", self.ports["C"][0]), timeout=10)
+        buf, seen, t0 = b"", set(), time.monotonic()
+        while time.monotonic() - t0 < 20 and not {frame_apid["C"], frame_apid["D"]} <= seen:
+            buf += s.recv(65536)
+            while len(buf) >= 6 and len(buf) >= 7 + (buf[4] << 8 | buf[5]):
+                n = 7 + (buf[4] << 8 | buf[5])
+                seen.add((buf[0] & 7) << 8 | buf[1])
+                buf = buf[n:]
+        s.close()
+        self.assertLessEqual({frame_apid["C"], frame_apid["D"]}, seen)
+        self.assertLessEqual(seen, {100, 101, 300, 301}, seen)
 
     def test_spacecraft_share_the_ports_they_are_given(self):
         self.assertEqual(sorted(self.ports), ["A", "B", "C", "D"])

@@ -78,6 +78,7 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   // In a fleet the page shows one spacecraft (select.js): its dictionary builds the tree.
   const { fleet } = await hello;
   const sc = initialSc(fleet);
+  ctx.helloFleet = fleet; // every member with its spacecraft data and station-keeping box
   const [dict, recs, stores] = await Promise.all([conn.request("dict", sc || ""), conn.request("recs"), loadStores(conn), firstLive,
     loadScript("openmct/openmct.js")]);
   const objs = new ArtssObjects(dict, recs.recs);

@@ -16,6 +16,7 @@
 #include "subcmd.h"
 #include "tmtc/tcdb.h"
 #include "tmtc/tmdb.h"
+#include "tmtc/tms.h"
 #include "link/lk_profile.h"
 #include "util/exitcode.h"
 #include "tmtc/xtce.h"
@@ -32,11 +33,17 @@ static void usage(FILE *f)
 {
     fputs("usage: artss export xtce [--spacecraft NAME] [--link VARIANT] [--data-dir DIR] "
           "[-o FILE]\n"
+          "       artss export xtce --scenario SCENARIO [--member NAME] [--data-dir DIR] "
+          "[-o FILE]\n"
           "Writes DATA/spacecraft/NAME/tm.yaml and tc.yaml as an XTCE 1.2 document, with the\n"
           "link profile (link.yaml, or link-VARIANT.yaml) as ancillary data (DATA/xtce/ holds\n"
-          "the schema to validate it against: docs/xtce-validation.md).\n"
+          "the schema to validate it against: docs/xtce-validation.md). With --scenario: the\n"
+          "document of one spacecraft of the scenario's fleet, with its own spacecraft data,\n"
+          "link, spacecraft_id and apid_offset (docs/fleet.md).\n"
           "  --spacecraft NAME  spacecraft to export (default: artss-geo)\n"
           "  --link VARIANT     link profile variant, as a scenario's link: (e.g. ccsds)\n"
+          "  --scenario SCEN    a scenario (name or path): export one of its spacecraft\n"
+          "  --member NAME      that spacecraft's fleet name (default: the first)\n"
           "  --data-dir DIR     data directory (default: $ARTSS_DATA_DIR, else the data/\n"
           "                     beside the program)\n"
           "  -o, --output FILE  where to write (default: standard output)\n"
@@ -59,6 +66,66 @@ static void usage(FILE *f)
           f);
 }
 
+/* The XTCE document of fleet member MEMBER (NULL: the first) of SCENARIO: its spacecraft data,
+ * link profile, spacecraft id and APIDs, taken as the simulator takes them (cfg_load_member,
+ * tms_load, tms_identity), so that the document describes what that spacecraft sends. */
+static int export_member(const char *dir, const char *scen, const char *member, const char *out)
+{
+    char err[1024];
+    struct cfg *c = calloc(1, sizeof(*c));
+    if (c == NULL) {
+        fprintf(stderr, "artss export: out of memory\n");
+        return ARTSS_EXIT_TROUBLE;
+    }
+    int k = 0;
+    if (member != NULL) {
+        if (cfg_load(c, dir, scen, err, sizeof(err)) != 0) {
+            fprintf(stderr, "artss export: %s\n", err);
+            free(c);
+            return ARTSS_EXIT_TROUBLE;
+        }
+        const struct cfg_scenario_doc *s = c->scen;
+        k = -1;
+        for (unsigned i = 0; s->fleet != NULL && i < s->fleet_count && k < 0; i++)
+            if (strcmp(s->fleet[i].name, member) == 0)
+                k = (int)i;
+        if (k < 0)
+            fprintf(stderr, "artss export: %s: no spacecraft '%s' in its fleet%s\n",
+                    c->scenario_path, member, s->fleet == NULL ? " (it has no `fleet:` list)" : "");
+        cfg_free(c);
+        if (k < 0) {
+            free(c);
+            return ARTSS_EXIT_TROUBLE;
+        }
+    }
+    struct tms *t = NULL;
+    int rc = ARTSS_EXIT_TROUBLE;
+    if (cfg_load_member(c, dir, scen, k, err, sizeof(err)) != 0) {
+        fprintf(stderr, "artss export: %s\n", err);
+        free(c);
+        return rc;
+    }
+    if (tms_load(c->spacecraft_dir, c->scen->link, &t, err, sizeof(err)) != 0 ||
+        (t != NULL && tms_identity(t, c->has_scid, c->scid, c->apid_offset, err, sizeof(err)) != 0))
+        fprintf(stderr, "artss export: %s\n", err);
+    else if (t == NULL)
+        fprintf(stderr, "artss export: %s: spacecraft %s has no TM/TC databases\n", c->sc_name,
+                c->scen->spacecraft);
+    else {
+        struct xtce_member m = {c->sc_name, c->apid_offset};
+        if ((out != NULL
+                 ? xtce_export_file(t->tmdb, t->tcdb, &t->link.prof, &m, out, err, sizeof(err))
+                 : xtce_export(t->tmdb, t->tcdb, &t->link.prof, &m, stdout, err, sizeof(err))) != 0)
+            fprintf(stderr, "artss export: %s\n", err);
+        else
+            rc = 0;
+    }
+    tms_free(t);
+    cfg_free(c);
+    free(c);
+    return rc;
+}
+
 static int export_xtce(int argc, char **argv)
 {
     static const struct option longs[] = {
@@ -66,16 +133,27 @@ static int export_xtce(int argc, char **argv)
         {"data-dir", required_argument, NULL, 'd'},
         {"output", required_argument, NULL, 'o'},
         {"link", required_argument, NULL, 'l'},
+        {"scenario", required_argument, NULL, 'S'},
+        {"member", required_argument, NULL, 'm'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *sc = "artss-geo", *dir = NULL, *out = NULL, *link = NULL;
+    const char *sc = "artss-geo", *dir = NULL, *out = NULL, *link = NULL, *scen = NULL,
+               *member = NULL;
+    bool sc_given = false;
     int ch;
     optind = 1;
     while ((ch = getopt_long(argc, argv, "o:h", longs, NULL)) != -1) {
         switch (ch) {
         case 's':
             sc = optarg;
+            sc_given = true;
+            break;
+        case 'S':
+            scen = optarg;
+            break;
+        case 'm':
+            member = optarg;
             break;
         case 'd':
             dir = optarg;
@@ -104,6 +182,17 @@ static int export_xtce(int argc, char **argv)
         fprintf(stderr, "artss export: %s\n", err);
         return ARTSS_EXIT_TROUBLE;
     }
+    if (scen != NULL && (sc_given || link != NULL)) {
+        fprintf(stderr, "artss export: with --scenario the spacecraft data and the link are the "
+                        "member's (leave out --spacecraft and --link)\n");
+        return ARTSS_EXIT_TROUBLE;
+    }
+    if (scen == NULL && member != NULL) {
+        fprintf(stderr, "artss export: --member names a spacecraft of a --scenario\n");
+        return ARTSS_EXIT_TROUBLE;
+    }
+    if (scen != NULL)
+        return export_member(dir, scen, member, out);
     struct lk_profile prof;
     snprintf(sc_dir, sizeof(sc_dir), "%s/spacecraft/%s", dir, sc);
     snprintf(tm_path, sizeof(tm_path), "%s/spacecraft/%s/tm.yaml", dir, sc);
@@ -119,8 +208,8 @@ static int export_xtce(int argc, char **argv)
                tcdb_check_tm(tc, tm, err, sizeof(err)) != 0) {
         fprintf(stderr, "artss export: %s\n", err);
     } else if (lk_profile_load(sc_dir, link, &prof, err, sizeof(err)) != 0 ||
-               (out != NULL ? xtce_export_file(tm, tc, &prof, out, err, sizeof(err))
-                            : xtce_export(tm, tc, &prof, stdout, err, sizeof(err))) != 0) {
+               (out != NULL ? xtce_export_file(tm, tc, &prof, NULL, out, err, sizeof(err))
+                            : xtce_export(tm, tc, &prof, NULL, stdout, err, sizeof(err))) != 0) {
         fprintf(stderr, "artss export: %s\n", err);
     } else {
         rc = 0;

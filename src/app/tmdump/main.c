@@ -265,7 +265,7 @@ int main(int argc, char **argv)
         snprintf(path, sizeof(path), "%s/tc.yaml", dir);
         if (tcdb_load(path, tc, err, sizeof(err)) != 0 ||
             tcdb_check_tm(tc, db, err, sizeof(err)) != 0 ||
-            xtce_export_file(db, tc, &prof, xtce, err, sizeof(err)) != 0) {
+            xtce_export_file(db, tc, &prof, NULL, xtce, err, sizeof(err)) != 0) {
             fprintf(stderr, "artss-tmdump: %s\n", err);
             goto out;
         }

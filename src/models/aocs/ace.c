@@ -247,9 +247,9 @@ static void calibrate(struct ace_state *st, const struct ace_params *p, const do
         st->est_deg[1] = 0.0;
         st->since_update_s = 0.0;
         st->cal = CAL_DONE;
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
-                  "RMA calibration done: bias roll %.4f yaw %.4f deg/h, roll %.4f deg",
-                  st->bias_dps[0] * 3600.0, st->bias_dps[1] * 3600.0, st->est_deg[0]);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "ace", NULL,
+                     "RMA calibration done: bias roll %.4f yaw %.4f deg/h, roll %.4f deg",
+                     st->bias_dps[0] * 3600.0, st->bias_dps[1] * 3600.0, st->est_deg[0]);
     }
 }
 
@@ -289,14 +289,14 @@ static void acquire(struct ace_state *st, const struct ace_params *p, int earth,
             st->pitch_int = 0.0;
             st->wheel_ref_rads = st->demand_rads;
             st->capture_in_s = 0.0;
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
-                      "Earth acquired after %.0f s at pitch %.2f deg: pitch capture", st->acq_t_s,
-                      pitch_deg);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "ace", NULL,
+                         "Earth acquired after %.0f s at pitch %.2f deg: pitch capture",
+                         st->acq_t_s, pitch_deg);
         } else if (st->acq != ACQ_FAILED && st->acq_t_s >= p->acq_timeout_s) {
             st->acq = ACQ_FAILED;
-            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ace", NULL,
-                      "Earth acquisition failed: no Earth in %.0f s (still searching)",
-                      st->acq_t_s);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "ace", NULL,
+                         "Earth acquisition failed: no Earth in %.0f s (still searching)",
+                         st->acq_t_s);
         }
         return;
     }
@@ -304,17 +304,17 @@ static void acquire(struct ace_state *st, const struct ace_params *p, int earth,
         st->mode = ACE_MODE_EARTH_ACQ;
         st->acq = ACQ_SEARCHING;
         st->acq_seen_s = 0.0;
-        evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ace", NULL,
-                  "Earth lost during pitch capture: searching again");
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "ace", NULL,
+                     "Earth lost during pitch capture: searching again");
         return;
     }
     st->capture_in_s = fabs(st->pitch_f) < p->capture_deg * AOCS_DEG ? st->capture_in_s + dt : 0.0;
     if (st->capture_in_s >= p->capture_s - 1e-9) {
         st->mode = ACE_MODE_NORMAL;
         st->acq = ACQ_DONE;
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
-                  "pitch captured (%.3f deg): handover to normal mode after %.0f s",
-                  st->pitch_f / AOCS_DEG, st->acq_t_s);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "ace", NULL,
+                     "pitch captured (%.3f deg): handover to normal mode after %.0f s",
+                     st->pitch_f / AOCS_DEG, st->acq_t_s);
     }
 }
 
@@ -398,7 +398,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             eht = st->mode == ACE_MODE_SK_NS ? st->eht_pair : 0;
             st->burn_left_s = fmax(0.0, st->burn_left_s - dt);
             if (st->burn_left_s <= 0.0)
-                evlog_add(ctx->log, t, EV_INFO, "ace", NULL, "N/S burn complete");
+                evlog_add_sc(ctx->log, ctx->sc, t, EV_INFO, "ace", NULL, "N/S burn complete");
         }
     }
     pool_put(pool, io->on, st->on, t);
@@ -454,8 +454,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             st->acq_t_s = st->acq_seen_s = st->capture_in_s = 0.0;
             st->wheel_ref_rads = st->demand_rads = pool_get(ctx->pool, io->wheel_speed) * AOCS_RPM;
             st->burn_left_s = 0.0;
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "ace", NULL,
-                      "Earth acquisition: wheel held at %.1f rpm", st->demand_rads / AOCS_RPM);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "ace", NULL,
+                         "Earth acquisition: wheel held at %.1f rpm", st->demand_rads / AOCS_RPM);
             break;
         }
         if (v != ACE_MODE_NORMAL && st->cal != CAL_DONE)

@@ -181,15 +181,16 @@ static int ignite(struct akm_state *st, const struct akm_params *p, const struct
         AOCS_WHY("no apogee pass authorised (AKM_APOGEE)");
     int pass = current_pass(st, p);
     if (pass < st->auth_pass) {
-        evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "akm", NULL,
-                  "AKM fire refused: apogee pass %d is before the authorised pass %d", pass,
-                  st->auth_pass);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "akm", NULL,
+                     "AKM fire refused: apogee pass %d is before the authorised pass %d", pass,
+                     st->auth_pass);
         AOCS_WHY("apogee pass %d is before the authorised pass %d", pass, st->auth_pass);
     }
     st->state = AKM_BURNING;
     st->burn_t_s = 0.0;
     st->fire_at_s = 0.0;
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "akm", NULL, "AKM ignition at apogee pass %d", pass);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "akm", NULL,
+                 "AKM ignition at apogee pass %d", pass);
     return 0;
 }
 
@@ -210,8 +211,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     if (st->fire_at_s > 0.0 && now >= st->fire_at_s - 1e-9) {
         char why[160];
         if (ignite(st, p, ctx, why, sizeof(why)) != 0) {
-            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "akm", NULL, "timed AKM fire refused: %s",
-                      why);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "akm", NULL,
+                         "timed AKM fire refused: %s", why);
             st->fire_at_s = 0.0;
         }
     }
@@ -224,9 +225,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         st->left_kg = fmax(0.0, st->left_kg - mdot * dt);
         if (st->burn_t_s >= p->profile[p->n_profile - 1].t_s - 1e-9 || st->left_kg <= 0.0) {
             st->state = AKM_SPENT;
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "akm", NULL,
-                      "AKM burn out after %.2f s, %.1f kg of grain left", st->burn_t_s,
-                      st->left_kg);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "akm", NULL,
+                         "AKM burn out after %.2f s, %.1f kg of grain left", st->burn_t_s,
+                         st->left_kg);
         }
     }
     /* Thrust from the mass actually burnt this tick (the grain may end inside it), times the
@@ -303,8 +304,9 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     if (index != 0)
         AOCS_WHY("akm has no anomaly %d", index);
     st->isp_factor = inject ? (args ? args[0] : perf_arg[0].def) : 1.0;
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "akm", NULL, "anomaly underperformance %s (%.2f)",
-              inject ? "injected" : "cleared", st->isp_factor);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "akm", NULL,
+                 "anomaly underperformance %s (%.2f)", inject ? "injected" : "cleared",
+                 st->isp_factor);
     return 0;
 }
 

@@ -154,9 +154,9 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
 static void eht_reject(struct cps_state *st, const struct model_ctx *ctx, int pair, const char *who)
 {
     st->rejects += 1.0;
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "cps", NULL,
-              "EHT %s pair fired by %s but not enabled by the ECA: no thrust",
-              pair == 1 ? "odd (17/19)" : "even (18/20)", who);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "cps", NULL,
+                 "EHT %s pair fired by %s but not enabled by the ECA: no thrust",
+                 pair == 1 ? "odd (17/19)" : "even (18/20)", who);
 }
 
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
@@ -181,8 +181,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     if (st->manual) {
         st->timer_left_s -= dt;
         if (st->timer_left_s <= 1e-9 && !st->timer_failed) {
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "cps", NULL,
-                      "eleven-second timer expired: manual REA firing terminated");
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "cps", NULL,
+                         "eleven-second timer expired: manual REA firing terminated");
             st->manual = 0;
         }
     }
@@ -266,7 +266,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             AOCS_WHY("EHT pair %d: 1 odd (17/19), 2 even (18/20)", v);
         if (cmd->handler == 3) {
             if (st->eca_fail[v - 1])
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "cps", NULL, "ECA enable received");
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "cps", NULL,
+                             "ECA enable received");
             else
                 st->eca[v - 1] = 1;
         } else if (cmd->handler == 4) {
@@ -325,8 +326,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     default:
         AOCS_WHY("cps has no anomaly %d", index);
     }
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "cps", NULL, "anomaly %s %s",
-              cps_anomalies[index].name, inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "cps", NULL, "anomaly %s %s",
+                 cps_anomalies[index].name, inject ? "injected" : "cleared");
     return 0;
 }
 

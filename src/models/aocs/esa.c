@@ -206,7 +206,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     if (cmd->handler != 0)
         AOCS_WHY("esa has no handler %d", cmd->handler);
     st->on = cmd->value != 0.0;
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "esa", NULL, "ESA %s", st->on ? "on" : "off");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "esa", NULL, "ESA %s",
+                 st->on ? "on" : "off");
     return 0;
 }
 
@@ -238,8 +239,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     default:
         AOCS_WHY("esa has no anomaly %d", index);
     }
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "esa", NULL, "anomaly %s %s",
-              esa_anomalies[index].name, inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "esa", NULL, "anomaly %s %s",
+                 esa_anomalies[index].name, inject ? "injected" : "cleared");
     return 0;
 }
 

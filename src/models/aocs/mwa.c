@@ -188,8 +188,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             st->gnd_demand_rpm[k] += aocs_clamp(d, -mx, mx);
             if (fabs(d) <= mx) {
                 st->ramp[k] = 0;
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "mwa", NULL,
-                          "MWA%d spin-up: demand at %.0f rpm", k + 1, st->ramp_target_rpm[k]);
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "mwa", NULL,
+                             "MWA%d spin-up: demand at %.0f rpm", k + 1, st->ramp_target_rpm[k]);
             }
         }
         double wd_rpm = st->ground[k] ? st->gnd_demand_rpm[k] : ace;
@@ -242,9 +242,9 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         break;
     case 3:
         if (fabs(v) > p->pivot_limit_deg)
-            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "mwa", NULL,
-                      "MWA%d pivot %.3f deg: electrical limit %.2f deg", k + 1, v,
-                      p->pivot_limit_deg);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "mwa", NULL,
+                         "MWA%d pivot %.3f deg: electrical limit %.2f deg", k + 1, v,
+                         p->pivot_limit_deg);
         st->pivot_target_deg[k] = aocs_clamp(v, -p->pivot_limit_deg, p->pivot_limit_deg);
         break;
     case 4:
@@ -259,9 +259,9 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         st->ramp[k] = 1;
         st->ramp_target_rpm[k] = v;
         st->gnd_demand_rpm[k] = pool_get(ctx->pool, io->speed[k]);
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "mwa", NULL,
-                  "MWA%d spin-up: %.0f to %.0f rpm at %g rpm/s", k + 1, st->gnd_demand_rpm[k], v,
-                  p->spinup_rate_rpm_s);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "mwa", NULL,
+                     "MWA%d spin-up: %.0f to %.0f rpm at %g rpm/s", k + 1, st->gnd_demand_rpm[k], v,
+                     p->spinup_rate_rpm_s);
         break;
     }
     return 0;
@@ -308,8 +308,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     default:
         AOCS_WHY("mwa has no anomaly %d", index);
     }
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "mwa", NULL, "anomaly %s MWA%d %s",
-              mwa_anomalies[index].name, k + 1, inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "mwa", NULL, "anomaly %s MWA%d %s",
+                 mwa_anomalies[index].name, k + 1, inject ? "injected" : "cleared");
     return 0;
 }
 

@@ -143,8 +143,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         st->count[k] = 0.0;
     }
     st->on[k] = on;
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "rma", NULL, "%s RMA %s", axis_name[k],
-              on ? "on (warming up)" : "off");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "rma", NULL, "%s RMA %s", axis_name[k],
+                 on ? "on (warming up)" : "off");
     return 0;
 }
 
@@ -166,8 +166,9 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         st->step_dph[k] = args[1];
     else
         st->step_dph[0] = st->step_dph[1] = 0.0;
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "rma", NULL, "anomaly drift_step %s (%s)",
-              inject ? "injected" : "cleared", inject ? axis_name[k] : "both axes");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "rma", NULL,
+                 "anomaly drift_step %s (%s)", inject ? "injected" : "cleared",
+                 inject ? axis_name[k] : "both axes");
     return 0;
 }
 

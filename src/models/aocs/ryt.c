@@ -133,8 +133,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
     if (index != 0)
         AOCS_WHY("ryt has no anomaly %d", index);
     st->stuck = inject ? (args[0] < 0.0 ? -1 : 1) : 0;
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ryt", NULL, "anomaly polarity_stuck %s",
-              inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "ryt", NULL, "anomaly polarity_stuck %s",
+                 inject ? "injected" : "cleared");
     return 0;
 }
 

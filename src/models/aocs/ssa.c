@@ -154,8 +154,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         st->failed[0] = st->failed[1] = 0;
     else
         st->failed[h] = inject;
-    evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "ssa", NULL, "anomaly head_failure %s",
-              inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "ssa", NULL, "anomaly head_failure %s",
+                 inject ? "injected" : "cleared");
     return 0;
 }
 

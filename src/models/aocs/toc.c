@@ -176,9 +176,9 @@ static unsigned spin_step(struct toc_state *st, const struct toc_params *p, cons
             if (done) {
                 st->mode = TOC_IDLE;
                 st->spin_ticks = 0;
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                          "spin-rate control complete: %.3f rpm (target %.2f) after %d pulses", w,
-                          st->spin_target_rpm, st->done);
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                             "spin-rate control complete: %.3f rpm (target %.2f) after %d pulses",
+                             w, st->spin_target_rpm, st->done);
                 return 0;
             }
             /* Even pulses start at the sun pulse, odd ones half a spin later; a pulse ends
@@ -214,8 +214,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         if (!sun_ok(p, pool, io)) {
             st->mode = TOC_IDLE;
             st->spin_ticks = st->spin_delay_ticks = 0;
-            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "toc", NULL,
-                      "spin-rate control suspended after %d pulses: no valid sun pulse", st->done);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "toc", NULL,
+                         "spin-rate control suspended after %d pulses: no valid sun pulse",
+                         st->done);
         } else {
             mask = spin_step(st, p, io, ctx);
         }
@@ -223,8 +224,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         if (!sun_ok(p, pool, io)) {
             st->mode = TOC_IDLE;
             st->firing = 0;
-            evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "toc", NULL,
-                      "precession suspended after %d pulses: no valid sun pulse", st->done);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "toc", NULL,
+                         "precession suspended after %d pulses: no valid sun pulse", st->done);
         } else {
             double tp = pool_get(pool, io->pulse_t), per = pool_get(pool, io->period);
             /* Pulse centre phase_deg of spin after the last sun pulse, or after the next one
@@ -249,8 +250,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                 st->firing = 0;
             if (!st->firing && st->left == 0) {
                 st->mode = TOC_IDLE;
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                          "precession complete: %d pulses", st->done);
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                             "precession complete: %d pulses", st->done);
             }
         }
     }
@@ -325,8 +326,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     case CMD_SPIN_START:
         if (v == 0.0) {
             if (st->mode == TOC_SPIN) {
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                          "spin-rate control stopped after %d pulses", st->done);
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                             "spin-rate control stopped after %d pulses", st->done);
                 st->mode = TOC_IDLE;
                 st->spin_ticks = st->spin_delay_ticks = 0;
             }
@@ -345,9 +346,9 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             st->spin_ticks = st->spin_delay_ticks = 0;
             st->spin_before_rpm = st->spin_step_rpm = 0.0;
             st->done = 0;
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                      "spin-rate control: %.2f to %.2f rpm, REAs 0x%x", w, st->spin_target_rpm,
-                      spin_mask(p, st));
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                         "spin-rate control: %.2f to %.2f rpm, REAs 0x%x", w, st->spin_target_rpm,
+                         spin_mask(p, st));
         }
         break;
     case CMD_START:
@@ -355,8 +356,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             if (st->mode == TOC_SPIN)
                 break; /* a spin manoeuvre is stopped by ACE_SPIN_START STOP */
             if (st->mode != TOC_IDLE)
-                evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                          "precession stopped after %d pulses", st->done);
+                evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                             "precession stopped after %d pulses", st->done);
             st->mode = TOC_IDLE;
             st->firing = 0;
             break;
@@ -373,9 +374,9 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         st->done = 0;
         st->fired_tp = -1e9;
         st->firing = 0;
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "toc", NULL,
-                  "precession: REA %d, %d pulses of %.0f ms at %.1f deg after the sun pulse",
-                  st->rea, st->count, st->width_s * 1e3, st->phase_deg);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "toc", NULL,
+                     "precession: REA %d, %d pulses of %.0f ms at %.1f deg after the sun pulse",
+                     st->rea, st->count, st->width_s * 1e3, st->phase_deg);
         break;
     default:
         AOCS_WHY("toc has no handler %d", cmd->handler);

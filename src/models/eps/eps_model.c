@@ -177,8 +177,8 @@ static void set_mode(struct eps_state *st, int mode, const struct model_ctx *ctx
         st->dod_last = st->dod_max;
         st->dod_max = 0.0;
     }
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "eps", NULL, "power mode %s -> %s",
-              mode_names[st->mode], mode_names[mode]);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL, "power mode %s -> %s",
+                 mode_names[st->mode], mode_names[mode]);
     st->mode = mode;
 }
 
@@ -211,8 +211,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         /* Reconditioning belongs outside the eclipse seasons: an eclipse (or a load above the
          * array) ends it, and the battery goes back on the bus. */
         st->recond = false;
-        evlog_add(ctx->log, ctx->t_ns, EV_WARNING, "eps", NULL,
-                  "reconditioning aborted: the array no longer carries the load");
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "eps", NULL,
+                     "reconditioning aborted: the array no longer carries the load");
     }
     if (st->recond) {
         if (st->mode != EPS_RECOND && st->mode != EPS_PULLUP)
@@ -258,9 +258,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         i_b = -vb / b->recond_resistor_ohm;
         p_used_sa = load < p_sa ? load : p_sa;
         if (vb / cells <= b->recond_end_v_per_cell) {
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "eps", NULL,
-                      "reconditioning: end of discharge at %.3f V per cell, pull-up begins",
-                      vb / cells);
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL,
+                         "reconditioning: end of discharge at %.3f V per cell, pull-up begins",
+                         vb / cells);
             set_mode(st, EPS_PULLUP, ctx);
         }
         break;
@@ -276,7 +276,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         p_used_sa = load + i_b * vb;
         if (st->mode == EPS_PULLUP && st->soc >= b->full_soc) {
             st->recond = false;
-            evlog_add(ctx->log, ctx->t_ns, EV_INFO, "eps", NULL, "reconditioning complete");
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL,
+                         "reconditioning complete");
             set_mode(st, EPS_TRICKLE, ctx);
         }
         break;
@@ -348,7 +349,7 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
             return -1;
         }
         st->deployed = true;
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "eps", NULL, "solar array deployed");
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL, "solar array deployed");
         return 0;
     case CMD_DRIVE:
         st->sada_track = on;
@@ -398,8 +399,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         snprintf(why, whylen, "no such EPS anomaly %d", index);
         return -1;
     }
-    evlog_add(ctx->log, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "eps", NULL, "anomaly %s %s",
-              anomalies[index].name, inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "eps", NULL,
+                 "anomaly %s %s", anomalies[index].name, inject ? "injected" : "cleared");
     return 0;
 }
 

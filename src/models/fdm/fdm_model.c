@@ -178,8 +178,8 @@ static void mass_event(struct fdm_state *st, const struct fdm_params *p,
     st->mass_set = k;
     mass_update(st, p, keep_h);
     if (ctx->log) /* the FDM test harness runs without a log */
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "fdm", NULL, "mass properties: set %s (%.1f kg)",
-                  name, sc_mass(st, p));
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "fdm", NULL,
+                     "mass properties: set %s (%.1f kg)", name, sc_mass(st, p));
 }
 
 /* Sun direction, shadow and magnetic field at the current position (slow environment). */

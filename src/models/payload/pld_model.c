@@ -169,9 +169,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     bool hw = link == PLD_LINK_OK;
     if (link != st->last_link) {
         if (hw || st->last_link == PLD_LINK_OK)
-            evlog_add(ctx->log, t, hw ? EV_INFO : EV_WARNING, "payload", NULL,
-                      "payload telemetry now from the %s",
-                      hw ? "transponder hardware" : "model (transponder link down)");
+            evlog_add_sc(ctx->log, ctx->sc, t, hw ? EV_INFO : EV_WARNING, "payload", NULL,
+                         "payload telemetry now from the %s",
+                         hw ? "transponder hardware" : "model (transponder link down)");
         st->last_link = link;
     }
     double base = io->baseplate >= 0 ? pool_get(pool, io->baseplate) : p->baseplate_c;
@@ -302,8 +302,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         snprintf(why, whylen, "no such payload anomaly %d", index);
         return -1;
     }
-    evlog_add(ctx->log, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "payload", NULL, "anomaly %s %s",
-              anomalies[index].name, inject ? "injected" : "cleared");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "payload", NULL,
+                 "anomaly %s %s", anomalies[index].name, inject ? "injected" : "cleared");
     return 0;
 }
 

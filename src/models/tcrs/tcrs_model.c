@@ -108,8 +108,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         return -1;
     }
     st->on[u] = on;
-    evlog_add(ctx->log, ctx->t_ns, EV_INFO, "tcrs", NULL, "%s switched %s", p->units[u].name,
-              on ? "on" : "off");
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "tcrs", NULL, "%s switched %s",
+                 p->units[u].name, on ? "on" : "off");
     return 0;
 }
 
@@ -129,9 +129,9 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         return -1;
     }
     st->failed[u - 1] = inject;
-    evlog_add(ctx->log, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "tcrs", NULL,
-              "anomaly unit_failure %s on %s", inject ? "injected" : "cleared",
-              p->units[u - 1].name);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "tcrs", NULL,
+                 "anomaly unit_failure %s on %s", inject ? "injected" : "cleared",
+                 p->units[u - 1].name);
     return 0;
 }
 

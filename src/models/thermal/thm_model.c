@@ -141,8 +141,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                 st->htr_on[k] = false;
         }
         if (was != st->htr_on[k])
-            evlog_add(ctx->log, ctx->t_ns, EV_DEBUG, "thermal", NULL, "heater %s %s", h->name,
-                      st->htr_on[k] ? "on" : "off");
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_DEBUG, "thermal", NULL, "heater %s %s",
+                         h->name, st->htr_on[k] ? "on" : "off");
     }
     double s[3];
     for (int i = 0; i < 3; i++)
@@ -196,11 +196,11 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     const char *what =
         cmd->handler == CMD_HTR_ENA || cmd->handler == CMD_HCU_ENA ? "enabled" : "disabled";
     if (heater)
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "thermal", NULL, "heater %s %s", p->heaters[k].name,
-                  what);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "thermal", NULL, "heater %s %s",
+                     p->heaters[k].name, what);
     else
-        evlog_add(ctx->log, ctx->t_ns, EV_INFO, "thermal", NULL, "heater control unit HCU%u %s",
-                  k + 1, what);
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "thermal", NULL,
+                     "heater control unit HCU%u %s", k + 1, what);
     switch (cmd->handler) {
     case CMD_HTR_ENA:
     case CMD_HTR_DIS:
@@ -243,9 +243,9 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
         st->sensor_failed[k] = inject;
     else
         st->stuck[k] = inject ? (index == 0 ? THM_STUCK_ON : THM_STUCK_OFF) : THM_OK;
-    evlog_add(ctx->log, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "thermal", NULL,
-              "anomaly %s %s on %s", anomalies[index].name, inject ? "injected" : "cleared",
-              index == 2 ? p->nodes[k].name : p->heaters[k].name);
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, inject ? EV_WARNING : EV_INFO, "thermal", NULL,
+                 "anomaly %s %s on %s", anomalies[index].name, inject ? "injected" : "cleared",
+                 index == 2 ? p->nodes[k].name : p->heaters[k].name);
     return 0;
 }
 

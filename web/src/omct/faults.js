@@ -73,7 +73,11 @@ export function faultSystem(openmct, ctx) {
     }
     for (const e of m.ev) {
       if ((e.sev !== "warning" && e.sev !== "error") || NOT_SPACECRAFT.has(e.src)) continue;
-      raise(`ev:${e.seq}`, { name: `${e.src}: ${e.text.slice(0, 60)}`, severity: e.sev === "error" ? "CRITICAL" : "WARNING",
+      // In a fleet a model's or TM/TC service's line starts with its spacecraft ("C3: anomaly
+      // ..."): the alarm is named by it, as limit alarms are.
+      const m2 = ctx.fleet && ctx.fleet.length ? e.text.match(/^([A-Za-z0-9_-]+): (.*)$/s) : null;
+      const who = m2 && ctx.fleet.some((f) => f.name === m2[1]) ? m2[1] + " " : "", text = who ? m2[2] : e.text;
+      raise(`ev:${e.seq}`, { name: `${who}${e.src}: ${text.slice(0, 60)}`, severity: e.sev === "error" ? "CRITICAL" : "WARNING",
         shortDescription: e.text, range: "event" }, e.sim_s);
       faults.get(`ev:${e.seq}`).active = false; // an event is a moment: it only waits to be acknowledged
     }
