@@ -125,6 +125,27 @@ test("the fleet desk: overview selecting, every spacecraft in the 3D orbit and t
   await shot("fleet-desk");
 });
 
+test("the station-keeping view judges each spacecraft against its own box (its scenario's station:)", async () => {
+  // A2 (selected) has its own box at 75 deg E in fleet.yaml; C1 the scenario's, 116 deg E.
+  await browse(page, ["views", "view~manoeuvre"]);
+  const box = page.locator("[data-testid=sk-box]");
+  await page.waitForFunction(() => document.querySelector("[data-testid=sk-box]")?.dataset.stationLon === "75" &&
+    document.querySelector("[data-testid=sk-dlon]")?.textContent !== "");
+  assert.equal(await box.getAttribute("data-from"), "scenario");
+  // On station: inside its box (0.05 deg), so the offset is not marked out of the box.
+  const dlon = Number((await page.locator("[data-testid=sk-dlon]").textContent()).replace("°", ""));
+  assert.ok(Math.abs(dlon) < 0.05, `A2 ${dlon} deg from its station`);
+  assert.notEqual(await page.locator("[data-testid=sk-dlon]").evaluate((td) => td.parentElement.className), "lim2");
+  await page.selectOption("[data-testid=sc-select]", "C1");
+  await waitSelected("C1");
+  await page.waitForFunction(() => document.querySelector("[data-testid=sk-box]")?.dataset.stationLon === "116", null, { timeout: 90000 });
+  await page.waitForFunction(() => document.querySelector("[data-testid=sk-dlon]")?.textContent !== "");
+  const c1 = Number((await page.locator("[data-testid=sk-dlon]").textContent()).replace("°", ""));
+  assert.ok(Math.abs(c1) < 0.05, `C1 ${c1} deg from its station`);
+  await page.selectOption("[data-testid=sc-select]", "A2");
+  await waitSelected("A2");
+});
+
 test("history is kept per spacecraft: the ring answers for the one asked", async () => {
   const hist = (name) => page.evaluate((n) => window.__artssConn.request("hist", `${n} 0 9e15 50`).then((r) => r.pts.map((p) => p[1])), name);
   const a2 = await hist("A2:FDM.LON"), c1 = await hist("C1:FDM.LON"), a4 = await hist("A4:FDM.LON");
