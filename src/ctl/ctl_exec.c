@@ -298,9 +298,96 @@ static int dwell(struct sim *s, const struct cl_cmd *cmd, const char *user, stru
     return 0;
 }
 
+/* `init NAME:`: spacecraft NAME of the fleet alone is built again from its scenario entry (as
+ * `init` would build it, --set included) and brought up to the fleet's time by running it from
+ * the epoch on its own, without the lock and with its log lines kept apart (they are past), then
+ * swapped in at the tick the fleet has reached. Its run is then the same spacecraft's solo run,
+ * without the commands and anomalies it had; the other spacecraft are not touched. A recording
+ * holds its spacecraft, so none may run meanwhile. */
+static int init_member(struct sim *s, const char *arg, const char *user, struct ctl_out *out,
+                       char *err, size_t errlen)
+{
+    char sc[CFG_SCNAME_MAX], scenario[CFG_PATH_MAX + 32];
+    size_t n = strlen(arg) - 1; /* without its ':' */
+    if (n == 0 || n >= sizeof(sc)) {
+        snprintf(err, errlen, "init %.40s: expected a spacecraft's fleet name before ':'", arg);
+        return -1;
+    }
+    memcpy(sc, arg, n);
+    sc[n] = '\0';
+    sim_lock(s);
+    int k = sim_fleet_find(s, sc);
+    const char *why = NULL;
+    if (sim_fleet_count(s) < 2)
+        why = "restarts one spacecraft of a fleet; this simulation runs one (init restarts it)";
+    else if (k < 0)
+        why = "the fleet has no such spacecraft";
+    else if (s->ops != NULL && s->ops->rec != NULL)
+        why = "a recording is running (record stop first): it holds the spacecraft it records";
+    if (why != NULL) {
+        sim_unlock(s);
+        snprintf(err, errlen, "init %s: %s", arg, why);
+        return -1;
+    }
+    snprintf(scenario, sizeof(scenario), "%s", sim_sc(s, k)->cfg.scenario_path);
+    const struct cfg_overrides *ov = strcmp(scenario, s->start_scenario) == 0 ? &s->start_ov : NULL;
+    uint64_t gen = s->generation;
+    int64_t target = sim_sc(s, k)->tick;
+    sim_unlock(s);
+    int pre = snprintf(err, errlen, "init %s: ", arg);
+    struct evlog *past = malloc(sizeof(*past));
+    if (past == NULL || evlog_init(past, NULL, err + pre, errlen - (size_t)pre) != 0) {
+        free(past);
+        return -1;
+    }
+    struct sim_core *fresh =
+        sim_core_build_at(s->data_dir, scenario, k, ov, &s->log, err + pre, errlen - (size_t)pre);
+    if (fresh == NULL) {
+        evlog_close(past);
+        free(past);
+        return -1;
+    }
+    while (fresh->tick < target) /* the long part, while the fleet runs on */
+        sim_core_tick(fresh, past);
+    sim_lock(s);
+    struct sim_core *old = NULL;
+    if (s->generation != gen || sim_fleet_find(s, sc) != k) {
+        snprintf(err, errlen, "init %s: the simulation was initialised meanwhile; nothing changed",
+                 arg);
+        old = fresh;
+    } else {
+        old = s->fleet[k];
+        while (fresh->tick < old->tick) /* the few ticks the fleet ran meanwhile */
+            sim_core_tick(fresh, past);
+        if (fresh->tms != NULL)
+            tms_restart_floor(fresh->tms);
+        s->fleet[k] = fresh;
+        if (s->core == old)
+            s->core = fresh;
+        if (s->log.epoch == &old->epoch)
+            s->log.epoch = &fresh->epoch;
+        if (s->ops != NULL)
+            s->ops->anom[fresh->cfg.member].n = 0;
+        evlog_add(&s->log, fresh->t_ns, EV_WARNING, "kernel", user,
+                  "spacecraft %s restarted from its initial conditions: its run since the epoch "
+                  "replayed alone without commands (%lld ticks); the rest of the fleet untouched",
+                  sc, (long long)fresh->tick);
+        ctl_out_line(out, "sc %s restarted ticks %lld", sc, (long long)fresh->tick);
+    }
+    bool ok = old != fresh;
+    sim_unlock(s);
+    sim_core_free(old);
+    evlog_close(past);
+    free(past);
+    return ok ? 0 : -1;
+}
+
 int ctl_init(struct sim *s, const struct cl_cmd *cmd, const char *user, struct ctl_out *out,
              char *err, size_t errlen)
 {
+    size_t alen = cmd->nargs > 0 ? strlen(cmd->args[0]) : 0;
+    if (alen > 0 && cmd->args[0][alen - 1] == ':')
+        return init_member(s, cmd->args[0], user, out, err, errlen);
     char scenario[CFG_PATH_MAX + 32];
     sim_lock(s);
     snprintf(scenario, sizeof(scenario), "%s", s->core->cfg.scenario_path);

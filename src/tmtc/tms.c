@@ -529,9 +529,23 @@ static uint64_t ring_read(const unsigned char *ring, size_t stride, size_t cap, 
     return last > after ? last : after;
 }
 
+/* A reader's position on a restarted spacecraft's ring: never before its floor, and a reader
+ * ahead of it (it read the spacecraft it replaced) starts at the floor. */
+static uint64_t past_floor(uint64_t after, uint64_t floor, uint64_t last)
+{
+    return floor != 0 && (after < floor || after > last) ? floor : after;
+}
+
+void tms_restart_floor(struct tms *t)
+{
+    t->floor_seq = t->next_seq; /* the last unit made (sequence numbers start at 1) */
+    t->floor_fseq = t->next_fseq;
+}
+
 uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
                   void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
 {
+    after = past_floor(after, t->floor_seq, t->next_seq);
     return ring_read((const unsigned char *)t->ring, sizeof(t->ring[0]), TMS_RING,
                      offsetof(struct tms_packet, len), offsetof(struct tms_packet, data),
                      t->next_seq, after, lost, fn, ctx);
@@ -542,6 +556,7 @@ uint64_t tms_read_frames(const struct tms *t, uint64_t after, uint64_t *lost,
 {
     if (t->fring == NULL)
         return after;
+    after = past_floor(after, t->floor_fseq, t->next_fseq);
     return ring_read((const unsigned char *)t->fring, sizeof(t->fring[0]), TMS_FRING,
                      offsetof(struct tms_frame, len), offsetof(struct tms_frame, data),
                      t->next_fseq, after, lost, fn, ctx);

@@ -62,6 +62,10 @@ struct tms {
     char queue_user[TMS_QUEUE][16];
     uint64_t next_seq;
     uint64_t ev_seen; /* the last event-log entry looked at for service 5 (not in snapshots) */
+    /* A spacecraft restarted alone (`init NAME:`) is brought up to the fleet's time before it
+     * joins: the packets and frames it made meanwhile (up to these sequence numbers) are past
+     * and never read by a link. 0: none. */
+    uint64_t floor_seq, floor_fseq;
     struct tms_packet ring[TMS_RING];
     /* ccsds profile: frames for the link, and whether any went out this subsystem tick. */
     struct tms_frame *fring;
@@ -110,6 +114,8 @@ int tms_queue_room(const struct tms *t);
 /* TM parameters out of their limits now (soft or hard): the spacecraft's alarms (`status`, `sc`
  * and the console's fleet feed count them the same way). */
 int tms_alarms(const struct tms *t);
+/* After a restart (`init NAME:`): what was made so far is never read (floor_seq, floor_fseq). */
+void tms_restart_floor(struct tms *t);
 
 /* ccsds profile: the information octets of one CLTU (lk_cltu_rx) from the link. Every TC frame
  * in it is checked, goes through the FARM, and each packet of an accepted frame through

@@ -307,6 +307,43 @@ class Fleet(FleetCase):
         finally:
             self.c.ok("C: anomaly clear esa.loss_of_earth")
 
+    def test_init_name_restarts_one_spacecraft_alone(self):
+        # C executes a telecommand first; a restart replays its run from the epoch without it.
+        s = socket.create_connection(("127.0.0.1", self.links["C"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))  # TC_NOOP
+        time.sleep(0.05)
+        s.close()
+        self.wait(lambda: self.value("C", "TC.ACC_COUNT") >= 1, "C never took its telecommand")
+        before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "AB"}
+        r = self.c.ok("init C:")
+        self.assertRegex(r.lines[0], r"^sc C restarted ticks \d+$")
+        self.assertEqual(self.value("C", "TC.ACC_COUNT"), 0.0)
+        self.assertAlmostEqual(self.value("C", "FDM.LON"), -30.0, places=2)
+        # On the fleet's one clock, and running on.
+        self.assertLess(abs(self.value("C", "SIM.TIME") - self.value("A", "SIM.TIME")), 1.0)
+        st = self.c.ok("status")
+        self.assertEqual(st.field("state"), "running")
+        self.assertFalse(any(l.startswith("sc C ") and "halted" in l for l in st.lines), st.lines)
+        # The rest of the fleet untouched, the fleet not initialised.
+        self.assertEqual({sc: self.value(sc, "TC.ACC_COUNT") for sc in "AB"}, before)
+        log = self.c.ok("log --last 50").lines
+        self.assertTrue(any("spacecraft C restarted from its initial conditions" in l
+                            for l in log), log)
+        self.assertFalse(any("initialised: scenario" in l for l in log), log)
+        # C's own link serves the new C: telemetry frames, and telecommands executed.
+        g = Ground(self.links["C"][0])
+        self.assertTrue(g.frames(1)[0]["crc_ok"])
+        g.close()
+        s = socket.create_connection(("127.0.0.1", self.links["C"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))
+        time.sleep(0.05)
+        s.close()
+        self.wait(lambda: self.value("C", "TC.ACC_COUNT") == 1.0, "the new C took no telecommand")
+        # Refused with its reason: a spacecraft the fleet lacks.
+        r = self.c.cmd("init Q:")
+        self.assertFalse(r.ok)
+        self.assertIn("no such spacecraft", r.error)
+
     def test_a_fault_on_one_leaves_the_others_untouched(self):
         self.c.ok("C: anomaly inject esa.loss_of_earth")
         try:

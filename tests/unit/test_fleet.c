@@ -222,6 +222,66 @@ static bool equal(const struct sim_core *c, const struct copy *k)
            memcmp(c->pool.e, k->pool, sizeof(struct pool_entry) * (size_t)c->pool.count) == 0;
 }
 
+static int init_line(struct sim *s, const char *line, char *err, size_t errlen)
+{
+    struct cl_cmd *cmd = malloc(sizeof(*cmd));
+    struct ctl_out o;
+    ctl_out_init(&o);
+    assert_int_equal(cl_parse(line, cmd, err, errlen), 0);
+    int rc = ctl_init(s, cmd, "test", &o, err, errlen);
+    ctl_out_free(&o);
+    free(cmd);
+    return rc;
+}
+
+/* `init C4:` restarts the halted C4 alone: built again from its scenario entry and brought up to
+ * the fleet's time, it runs on as its solo run (the same ticks from the epoch, no fault), while
+ * every other spacecraft stays bit-identical to its own solo run, untouched by the restart. */
+static void test_restart_one_halted(void **state)
+{
+    (void)state;
+    struct sim *s = fleet_sim(1);
+    for (int t = 0; t < 150; t++)
+        sim_fleet_tick(s);
+    struct sim_core *bad = s->fleet[3];
+    for (int i = 0; i < bad->nmodels; i++)
+        if (strcmp(bad->models[i].def->name, "fdm") == 0)
+            memset(bad->models[i].state, 0xFF, bad->models[i].def->state_size);
+    for (int t = 150; t < 250; t++)
+        sim_fleet_tick(s);
+    assert_true(s->fleet[3]->halted);
+    char err[600];
+    uint64_t seen = evlog_last_seq(&s->log);
+    assert_int_equal(init_line(s, "init C4:", err, sizeof(err)), 0);
+    assert_false(s->fleet[3]->halted);
+    assert_int_equal(s->fleet[3]->tick, s->fleet[0]->tick);
+    assert_ptr_equal(s->core, s->fleet[0]);
+    struct ev_entry ev[64];
+    int n = evlog_since(&s->log, seen, ev, 64), said = 0;
+    for (int i = 0; i < n; i++)
+        said += strstr(ev[i].text, "spacecraft C4 restarted from its initial conditions") != NULL;
+    assert_int_equal(said, 1); /* and nothing of its replayed past (those lines are kept apart) */
+    assert_int_equal(n, 1);
+    /* The telemetry made while it was brought up to time is never read by a link. */
+    uint64_t lost = 0;
+    assert_true(s->fleet[3]->tms->next_seq > 0);
+    assert_int_equal(tms_read(s->fleet[3]->tms, 0, &lost, NULL, NULL), s->fleet[3]->tms->next_seq);
+    assert_int_equal(lost, 0);
+    for (int t = 250; t < TICKS; t++)
+        sim_fleet_tick(s);
+    for (int k = 0; k < s->nfleet; k++) {
+        struct sim_core *c = solo(s, k, TICKS);
+        assert_true(same_run(s->fleet[k], c));
+        sim_core_free(c);
+    }
+    /* Refused, and nothing changed: a spacecraft the fleet lacks, a bad name. */
+    assert_int_equal(init_line(s, "init Q9:", err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "no such spacecraft"));
+    assert_int_equal(init_line(s, "init :", err, sizeof(err)), -1);
+    sim_destroy(s);
+    free(s);
+}
+
 static void test_fleet_save_restore(void **state)
 {
     (void)state;
@@ -355,6 +415,7 @@ int main(void)
         cmocka_unit_test(test_phases_spread_the_slow_work),
         cmocka_unit_test(test_anomaly_on_one),
         cmocka_unit_test(test_model_fault_halts_one),
+        cmocka_unit_test(test_restart_one_halted),
         cmocka_unit_test(test_fleet_save_restore),
         cmocka_unit_test(test_prefix_parse),
         cmocka_unit_test(test_prefixed_conditions),
