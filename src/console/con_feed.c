@@ -163,18 +163,13 @@ static void refresh(struct con_server *srv)
         sim_unlock(s);
         return;
     }
-    int64_t h0 = con_now_ns();
     copy_rows(f, s);
-    int64_t h1 = con_now_ns();
     double sim_s = (double)s->core->t_ns * 1e-9;
     double utc_ms = con_utc_ms(&s->core->epoch, s->core->t_ns);
     int workers = sim_workers_count(s);
     sim_unlock(s);
     f->seq++;
-    int64_t h2 = con_now_ns();
     format_msg(f, sim_s, utc_ms, workers);
-    fprintf(stderr, "FEEDHOLD copy_us %.1f format_us %.1f n %d\n", (double)(h1 - h0) / 1e3,
-            (double)(con_now_ns() - h2) / 1e3, f->n);
     f->taken_ns = now;
 }
 
