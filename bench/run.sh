@@ -16,5 +16,7 @@ echo "== bench_link"
 python3 "$(dirname "$0")/bench_link.py" "$BUILD" 10 10
 echo "== bench_console"
 ARTSS_BIN="$BUILD/artss" node "$(dirname "$0")/bench_console.mjs"
+echo "== bench_feed"
+ARTSS_BIN="$BUILD/artss" node "$(dirname "$0")/bench_feed.mjs" 1000 60
 echo "== bench_leop"
 python3 "$(dirname "$0")/bench_leop.py" "$BUILD" 3

@@ -28,7 +28,9 @@ static const struct cl_verbspec grammar[] = {
                 "scenario epoch. The simulation stays paused until 'start'. Forced telemetry "
                 "is dropped; watches stay. Without SCENARIO, the --set overrides "
                 "of the artss command line apply again; a scenario named explicitly loads "
-                "as its files say.",
+                "as its files say. In a fleet, 'init NAME:' (a spacecraft's fleet name and a "
+                "colon) restarts that spacecraft alone from its initial conditions at the "
+                "fleet's time, the others untouched.",
         .args = {{"SCENARIO", CL_K_FILE, CL_OPTIONAL, 0, 0}},
         .nargs = 1,
         .instructor = true,

@@ -284,8 +284,9 @@ static void health(struct sim_core *c, struct evlog *log)
         c->halt_model = i;
         evlog_add(log, c->t_ns, EV_ERROR, "kernel", NULL,
                   "spacecraft %s halted: model %s: %s; its models and telemetry stop, the rest of "
-                  "the fleet runs on (restore or init to resume)",
-                  c->cfg.sc_name[0] != '\0' ? c->cfg.sc_name : "(unnamed)", m->def->name, why);
+                  "the fleet runs on (init %s: restarts it alone; restore or init resumes all)",
+                  c->cfg.sc_name[0] != '\0' ? c->cfg.sc_name : "(unnamed)", m->def->name, why,
+                  c->cfg.sc_name[0] != '\0' ? c->cfg.sc_name : "NAME");
         return;
     }
 }
