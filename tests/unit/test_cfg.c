@@ -79,7 +79,11 @@ static void test_fleet_members(void **st)
     put(DIR "/scenarios/fleet.yaml", "name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\n"
                                      "seed: 5\nfleet:\n  - name: A\n  - name: B\n    seed: 7\n"
                                      "    tm: 127.0.0.1:7001\n    tc: 127.0.0.1:7002\n"
-                                     "  - name: C\n    phase_ms: 1230\n");
+                                     "  - name: C\n    phase_ms: 1230\n"
+                                     "    station: {lon_deg: -30, half_width_deg: 0.1, "
+                                     "inc_max_deg: 0.05, ecc_max: 0.001}\n"
+                                     "station:\n  lon_deg: 116\n  half_width_deg: 0.05\n"
+                                     "  inc_max_deg: 0.05\n  ecc_max: 0.0005\n");
     struct cfg c;
     char err[800];
     assert_int_equal(cfg_fleet_size(DIR, "fleet", err, sizeof(err)), 3);
@@ -87,7 +91,9 @@ static void test_fleet_members(void **st)
     assert_string_equal(c.sc_name, "A");
     assert_int_equal(c.scen->seed, 5);
     assert_null(c.tm);
-    assert_int_equal(c.phase_ms, 0); /* by default 10 ms times the place in the list */
+    assert_int_equal(c.phase_ms, 0);  /* by default 10 ms times the place in the list */
+    assert_non_null(c.scen->station); /* the scenario's box */
+    assert_true(c.scen->station->lon_deg == 116.0 && c.scen->station->half_width_deg == 0.05);
     cfg_free(&c);
     assert_int_equal(cfg_load_member(&c, DIR, "fleet", 1, err, sizeof(err)), 0);
     assert_string_equal(c.sc_name, "B");
@@ -99,6 +105,8 @@ static void test_fleet_members(void **st)
     cfg_free(&c);
     assert_int_equal(cfg_load_member(&c, DIR, "fleet", 2, err, sizeof(err)), 0);
     assert_int_equal(c.phase_ms, 1230); /* as given */
+    assert_true(c.scen->station->lon_deg == -30.0 && c.scen->station->half_width_deg == 0.1 &&
+                c.scen->station->ecc_max == 0.001); /* its own box */
     cfg_free(&c);
     assert_int_equal(cfg_load_member(&c, DIR, "fleet", 3, err, sizeof(err)), -1);
     assert_non_null(strstr(err, "no #3"));
@@ -162,6 +170,14 @@ static void test_bad_scenarios(void **st)
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
          "    phase_ms: 60000\n",
          {"bad.yaml:6:", "fleet[0].phase_ms", "0 to 59990"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet:\n  - name: A\n"
+         "    station: {lon_deg: 10, half_width_deg: 0, inc_max_deg: 0.05, ecc_max: 0.0005}\n",
+         {"bad.yaml:6:", "fleet[0].station.half_width_deg", "above 0"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nstation:\n  lon_deg: 400\n"
+         "  half_width_deg: 0.05\n  inc_max_deg: 0.05\n  ecc_max: 0.0005\n",
+         {"bad.yaml:5:", "station.lon_deg", "-180 to 360"}},
+        {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nstation:\n  lon_deg: 10\n",
+         {"bad.yaml:5:", "Missing required mapping field: half_width_deg", NULL}},
         {"name: s\nspacecraft: sc1\nepoch: 2027-03-15T00:00:00Z\nfleet: []\n",
          {"bad.yaml:4:", "Insufficient entries", NULL}},
         {"", {"bad.yaml:1:", "empty", NULL}},
