@@ -103,7 +103,11 @@ static void copy_rows(struct con_feed *f, const struct sim *s)
         r->forced = ids->forced;
         for (int i = 0; i < CON_FEED_NVAL; i++) {
             pool_id id = ids->id[i];
-            r->v[i] = id >= 0 && c->pool.e[id].valid ? pool_reported(&c->pool, id) : NAN;
+            /* (An id is checked against the pool: `init NAME:` swaps in a core without a new
+             * generation, built from the same data, but its files may have changed.) */
+            r->v[i] = id >= 0 && id < c->pool.count && c->pool.e[id].valid
+                          ? pool_reported(&c->pool, id)
+                          : NAN;
         }
     }
 }
