@@ -491,7 +491,7 @@ static int check_ports(const char *p, const char *kp, const char *tm, const char
 static int check_station(const char *p, const char *key, const struct cfg_station *st, char *err,
                          size_t errlen)
 {
-    char kp[64];
+    char kp[96]; /* KEY (at most 63) and a field name */
     const char *field = NULL, *why = NULL;
     double v = 0;
     if (!(st->lon_deg >= -180.0 && st->lon_deg < 360.0))

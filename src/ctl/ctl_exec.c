@@ -298,6 +298,16 @@ static int dwell(struct sim *s, const struct cl_cmd *cmd, const char *user, stru
     return 0;
 }
 
+static bool same_pool(const struct pool *a, const struct pool *b)
+{
+    if (a->count != b->count)
+        return false;
+    for (pool_id i = 0; i < a->count; i++)
+        if (strcmp(a->e[i].name, b->e[i].name) != 0)
+            return false;
+    return true;
+}
+
 /* `init NAME:`: spacecraft NAME of the fleet alone is built again from its scenario entry (as
  * `init` would build it, --set included) and brought up to the fleet's time by running it from
  * the epoch on its own, without the lock and with its log lines kept apart (they are past), then
@@ -353,6 +363,14 @@ static int init_member(struct sim *s, const char *arg, const char *user, struct 
     struct sim_core *old = NULL;
     if (s->generation != gen || sim_fleet_find(s, sc) != k) {
         snprintf(err, errlen, "init %s: the simulation was initialised meanwhile; nothing changed",
+                 arg);
+        old = fresh;
+    } else if (!same_pool(&fresh->pool, &s->fleet[k]->pool)) {
+        /* Links, watches, event files and the console keep pool ids by spacecraft: the new
+         * one must have the same entries in the same places. */
+        snprintf(err, errlen,
+                 "init %s: its spacecraft data changed since the fleet was built (other pool "
+                 "entries); init the whole fleet",
                  arg);
         old = fresh;
     } else {
