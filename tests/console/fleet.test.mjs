@@ -138,6 +138,9 @@ test("the station-keeping view judges each spacecraft against its own box (its s
   assert.notEqual(await page.locator("[data-testid=sk-dlon]").evaluate((td) => td.parentElement.className), "lim2");
   await page.selectOption("[data-testid=sc-select]", "C1");
   await waitSelected("C1");
+  // The view again (a new selection builds the displays anew, by way of the tree's root).
+  await page.waitForTimeout(500);
+  await browse(page, ["views", "view~manoeuvre"]);
   await page.waitForFunction(() => document.querySelector("[data-testid=sk-box]")?.dataset.stationLon === "116", null, { timeout: 90000 });
   await page.waitForFunction(() => document.querySelector("[data-testid=sk-dlon]")?.textContent !== "");
   const c1 = Number((await page.locator("[data-testid=sk-dlon]").textContent()).replace("°", ""));
