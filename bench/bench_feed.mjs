@@ -16,7 +16,7 @@ const TCK = 100; // clock ticks per second of /proc/PID/stat on Linux
 
 const dir = tempDir(), users = join(dir, "users"), scen = join(dir, "feed.yaml");
 addUser(users, "alice", "instructor", "instructor-pass-1");
-let text = readFileSync(resolve("data/scenarios/default.yaml"), "utf8") + "fleet:\n";
+let text = readFileSync(join(process.env.ARTSS_DATA_DIR || resolve("data"), "scenarios", "default.yaml"), "utf8") + "fleet:\n";
 for (let i = 0; i < N; i++) {
   text += `  - name: F${String(i).padStart(4, "0")}\n    seed: ${i + 1}\n    initial:\n      fdm:\n        orbit: geo\n` +
     `        lon_deg: ${(-179.5 + (359 * i) / N).toFixed(3)}\n        attitude: nadir\n        rpy_deg: [0.0, 0.0, 0.0]\n        wheel_rpm: [5000.0, 0.0]\n`;
