@@ -8,7 +8,10 @@
 name: leop
 description: GTO injection to near-synchronous orbit, target slot 116 deg E, June 2027
 spacecraft: artss-geo
-epoch: 2027-06-10T21:30:00Z
+# The injection time is chosen so that the second apogee, where the AKM fires, falls 2 deg east
+# of the slot: the drift to 116 deg E then takes about two days (docs/leop.md, "Station
+# acquisition"); at 21:30 UTC it fell at 201 deg E, 85 deg away.
+epoch: 2027-06-11T03:02:40Z
 ut1_utc: 0.0
 seed: 12
 speed: max
