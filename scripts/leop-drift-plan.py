@@ -100,13 +100,13 @@ def plan(t0, lon, sma_km, ecc, ta, mass, slot, thrust, isp):
         dvs = split(a0, ecc, y, f)
         burns, end = fly(st, dvs, thrust, isp)
         miss = end["lam"] - math.radians(slot)
+        if abs(miss) < 1e-10:
+            break
         # Linear in y: d(lambda_end)/dy by a finite difference.
         dvs2 = split(a0, ecc, y + 0.01, f)
         _, end2 = fly(st, dvs2, thrust, isp)
         slope = (end2["lam"] - end["lam"]) / 0.01
         y -= miss / slope
-        if abs(miss) < 1e-9:
-            break
     return burns, end, y, f
 
 

@@ -11,3 +11,8 @@ set_tests_properties(system_leop PROPERTIES LABELS "system;leop;nosan" TIMEOUT 1
 add_test(NAME leop_reorient_plan COMMAND ${PYTHON3} -m unittest -v test_reorient_plan
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(leop_reorient_plan PROPERTIES LABELS "leop;unit")
+# The drift planner against the flight dynamics theory, and the nominal procedure holding its
+# output (seconds, no simulator).
+add_test(NAME leop_drift_plan COMMAND ${PYTHON3} -m unittest -v test_drift_plan
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(leop_drift_plan PROPERTIES LABELS "leop;unit")

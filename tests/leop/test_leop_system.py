@@ -1,10 +1,10 @@
 """System tests of the launch and early orbit phase on the real artss, headless: the nominal
-procedure (procedures/leop/nominal.evt, injection to normal mode) and the contingency procedures
-pass on
-data/scenarios/leop.yaml; two runs of it give
-the same telemetry byte for byte; runs restored from snapshots taken in the spinning transfer
-orbit and in the middle of the AKM burn continue exactly as the uninterrupted ones; an AKM fire before the authorised apogee is
-accepted by the telecommand chain but not executed by the motor, and logged."""
+procedure (procedures/leop/nominal.evt, injection to normal mode and on to the 116 deg E slot)
+and the contingency procedures pass on data/scenarios/leop.yaml; two runs of it give the same
+telemetry byte for byte; runs restored from snapshots taken in the spinning transfer orbit, in
+the middle of the AKM burn and in the drift to the slot continue exactly as the uninterrupted
+ones; an AKM fire before the authorised apogee is accepted by the telecommand chain but not
+executed by the motor, and logged."""
 import os
 import sqlite3
 import sys
@@ -21,23 +21,43 @@ NOMINAL = os.path.join(ROOT, "procedures/leop/nominal.evt")
 class LeopSystem(ScratchCase):
     prefix = "artss-leop-"
 
-    def test_nominal_passes_twice_identically(self):
+    def test_nominal_passes_twice_identically_and_restores_in_the_drift(self):
+        # Run 0 saves a snapshot in the drift to the slot (between the burns A2 and B1, which
+        # changes no telemetry), run 1 is the procedure as it is, run 2 restores the snapshot
+        # and flies the rest of the procedure from there.
+        with open(NOMINAL) as f:
+            lines = f.read().split("\n")
+        lines = [("include " + os.path.join(os.path.dirname(NOMINAL), ln.split()[1]))
+                 if ln.startswith("include ") else ln for ln in lines]
+        cal = [i for i, ln in enumerate(lines) if ln.endswith(" tc ACE_CAL_START")]
+        self.assertEqual(len(cal), 4, "four E/W burns, each after a calibration")
+        snap = self.path("drift.snap")
+        t_save = 180000
+        saving = lines[:cal[2]] + ["T+%d save %s" % (t_save, snap)] + lines[cal[2]:]
+        events = [self.write("nominal_save.evt", "\n".join(saving)), NOMINAL,
+                  self.write("rest.evt", "\n".join(["restore " + snap] + lines[cal[2]:]))]
         dbs = []
-        for k in range(2):
+        for k, ev in enumerate(events):
             dbs.append(self.path("nominal%d.db" % k))
-            r = run_batch("--scenario", SCENARIO, "--events", NOMINAL, "--record", dbs[-1],
+            r = run_batch("--scenario", SCENARIO, "--events", ev, "--record", dbs[-1],
                           timeout=1200)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertIn("0 failed", r.stdout)
+            self.assertIn(" 0 failed", r.stdout)
             self.assertIn("PASS", r.stdout)
-            # The procedure's end: the ACE handed over to normal mode by itself, and normal mode
-            # holds the Earth.
-            self.assertIn("expect ACE.ACQ_STATE == 3", r.stdout)
-            self.assertIn("expect FDM.PITCH > -0.3 and FDM.PITCH < 0.3", r.stdout)
+            # The procedure's end: in the box it states, on the slot in normal mode.
+            self.assertIn("expect FDM.LON > 115.9 and FDM.LON < 116.1", r.stdout)
+            self.assertIn("expect ACE.MODE == 0 and ESA.VALID == 1", r.stdout)
+            if k < 2:
+                # The ACE handed over to normal mode by itself, and normal mode holds the Earth.
+                self.assertIn("expect ACE.ACQ_STATE == 3", r.stdout)
+                self.assertIn("expect FDM.PITCH > -0.3 and FDM.PITCH < 0.3", r.stdout)
         a, b = self.tm(dbs[0]), self.tm(dbs[1])
-        # A minor frame every 2 s over the 83,650 s from injection to normal mode.
-        self.assertGreaterEqual(len(a), 41800)
+        # A minor frame every 2 s over the 300,000 s from injection to the end on the slot.
+        self.assertGreaterEqual(len(a), 149000)
         self.assertEqual(a, b)
+        c = self.tm(dbs[2])
+        self.assertGreaterEqual(len(c), 59000)
+        self.assertEqual(self.tm(dbs[1], t_save * 10**9), c)
 
     def test_contingencies_pass(self):
         for name, scen in (("contingency_ssa_head", "leop"),
