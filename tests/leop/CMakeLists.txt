@@ -16,3 +16,7 @@ set_tests_properties(leop_reorient_plan PROPERTIES LABELS "leop;unit")
 add_test(NAME leop_drift_plan COMMAND ${PYTHON3} -m unittest -v test_drift_plan
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(leop_drift_plan PROPERTIES LABELS "leop;unit")
+# The raise planner (the low-apogee recovery) against the two-body problem (seconds).
+add_test(NAME leop_raise_plan COMMAND ${PYTHON3} -m unittest -v test_raise_plan
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(leop_raise_plan PROPERTIES LABELS "leop;unit")
