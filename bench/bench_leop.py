@@ -35,7 +35,7 @@ def main():
     with tempfile.NamedTemporaryFile("w", suffix=".evt", delete=False) as f:
         f.write("T+5 tc ACE_POWER OFF\n+1 tc MWA1_POWER OFF\n+1 tc RYT_POWER OFF\n")
         spin_evt = f.name
-    cases = [("nominal LEOP (injection to normal mode)",
+    cases = [("nominal LEOP (injection to the 116 deg E slot)",
               ["--events", os.path.join(ROOT, "procedures/leop/nominal.evt")]),
              ("spinning transfer orbit, 12 h", ["--events", spin_evt, "--until", "43200"])]
     res = {name: [] for name, _ in cases}
