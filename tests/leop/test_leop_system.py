@@ -134,8 +134,11 @@ expect AKM.PROPELLANT > 1000
         # The refused command fails its line (and so the run), with the motor's reason; the
         # motor stayed armed with its grain: the run's expectations hold.
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
-        self.assertIn("early.evt:7: tc AKM_FIRE  (t=18674.250 s: accepted but not executed: apogee "
-                      "pass 1 is before the authorised pass 2)", r.stdout)
+        # (The time is the first apogee's, which the Sun and the Moon move with the injection
+        # time: not the point here.)
+        self.assertRegex(r.stdout, r"early\.evt:7: tc AKM_FIRE  \(t=18[0-9]{3}\.[0-9]{3} s: "
+                         r"accepted but not executed: apogee pass 1 is before the authorised "
+                         r"pass 2\)")
         self.assertIn("4 checks, 3 passed, 1 failed (1 of them rejected commands)", r.stdout)
         with open(log) as f:
             text = f.read()
