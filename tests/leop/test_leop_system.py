@@ -5,7 +5,9 @@ telemetry byte for byte; runs restored from snapshots taken in the spinning tran
 the middle of the AKM burn and in the drift to the slot continue exactly as the uninterrupted
 ones; an AKM fire before the authorised apogee is accepted by the telecommand chain but not
 executed by the motor, and logged."""
+import math
 import os
+import re
 import sqlite3
 import sys
 import unittest
@@ -51,6 +53,8 @@ class LeopSystem(ScratchCase):
                 # The ACE handed over to normal mode by itself, and normal mode holds the Earth.
                 self.assertIn("expect ACE.ACQ_STATE == 3", r.stdout)
                 self.assertIn("expect FDM.PITCH > -0.3 and FDM.PITCH < 0.3", r.stdout)
+            if k == 1:
+                self.check_drift_physics(r.stdout, "\n".join(lines))
         a, b = self.tm(dbs[0]), self.tm(dbs[1])
         # A minor frame every 2 s over the 300,000 s from injection to the end on the slot.
         self.assertGreaterEqual(len(a), 149000)
@@ -58,6 +62,49 @@ class LeopSystem(ScratchCase):
         c = self.tm(dbs[2])
         self.assertGreaterEqual(len(c), 59000)
         self.assertEqual(self.tm(dbs[1], t_save * 10**9), c)
+
+    def check_drift_physics(self, out, proc):
+        """The station acquisition's telemetry against the theory, independently of the
+        planner: each E/W burn's change of semi-major axis against 2 dv / n with dv = F t / m
+        (the pair's 20 N, the firing time the procedure commands, the mass from telemetry less
+        the hydrazine at 220 s), and the drift rate measured between the burns A2 and B1 against
+        -1.5 n (a - a_s) / a_s with a from telemetry."""
+        n, a_s, f, mdot = 7.2921150e-5, 42166.26, 20.0, 20.0 / (220.0 * 9.80665)
+        checks = []  # (the first entry the expectation names, time, the values it read)
+        for name, t, vals in re.findall(r"PASS  \S*nominal\.evt:\d+: expect (\S+) .*?"
+                                        r"\(t=([0-9.]+) s: (.*)\)$", out, re.M):
+            checks.append((name, float(t), dict(re.findall(r"(\S+?)=([-0-9.e]+)", vals))))
+        sma = [(t, float(v["FDM.SMA"]), v.get("FDM.MASS")) for name, t, v in checks
+               if name == "FDM.SMA"]
+        lon = [(t, float(v["FDM.LON"])) for name, t, v in checks if name == "FDM.LON"]
+        stops = [float(x) for x in re.findall(r"^T\+([0-9.]+) tc REA_STOP 0$", proc, re.M)]
+        self.assertEqual(len(stops), 4)
+        t_state = max(t for t, _, m in sma if m)
+        mass = [float(m) for t, _, m in sma if m][0]
+        a_before = [v for t, v, _ in sma if t == t_state][0]
+        starts = [t for t, _ in lon if t_state < t < stops[-1]]
+        self.assertEqual(len(starts), 4)
+        signs = [1, 1, -1, -1]  # east pair twice, then the west pair
+        for k in range(4):
+            dur = stops[k] - starts[k]
+            dv = f * dur / (mass - mdot * dur / 2.0)
+            mass -= mdot * dur
+            a_after = [v for t, v, _ in sma if stops[k] < t < stops[k] + 120][0]
+            # 2 km: the Moon's and the Sun's short-period terms in each osculating value (~1 km),
+            # the telecommands' 0.25 s steps and the ACE's pulses (< 0.1 km).
+            self.assertAlmostEqual(a_after - a_before, signs[k] * 2.0 * dv / n * 1e-3, delta=2.0,
+                                   msg="burn %d" % (k + 1))
+            if k == 1:
+                a_drift = a_after
+            a_before = a_after
+        # The drift between the starts of A2 and B1 (both half a burn before a perigee: the
+        # true longitude is the mean one there within 2 e sin(n t / 2), e < 0.001, 0.0005 deg).
+        # 2 %: ~1 km of short-period terms in the one osculating a of 106 km above synchronous
+        # (1 %), A2's 100 s of burn inside the day (0.1 %), margin.
+        (t0, l0), (t1, l1) = [x for x in lon if x[0] in (starts[1], starts[2])]
+        measured = (l1 - l0) / (t1 - t0) * 86400.0
+        theory = -1.5 * math.degrees(n) * 86400.0 * (a_drift - a_s) / a_s
+        self.assertAlmostEqual(measured / theory, 1.0, delta=0.02)
 
     def test_contingencies_pass(self):
         for name, scen in (("contingency_ssa_head", "leop"),
