@@ -52,6 +52,34 @@ def plan(t0, sma_km, ecc, ta, mass, lead, thrust, isp):
     return [("1", dv1, t1, d1, mass, at), ("2", dv2, t2, d2, m2, R_SYNC)]
 
 
+def plan_apogee(t0, sma_km, ecc, ta, mass, nburns, thrust, isp):
+    """Circularisation at the apogee radius ra of an eccentric orbit in nburns equal burns
+    centred on successive apogees, for a spinning spacecraft whose axial pair thrusts along the
+    inertially fixed velocity direction of that apogee (dv = sqrt(mu / ra) - v_a in all). The
+    thrust stays fixed while the velocity turns at v_a / ra through the burn, so each burn is
+    lengthened by 1 / sinc(phi / 2) for the phi it spans (the radial parts cancel about the
+    apsis). Returns (name, dv, centre, duration, mass before, a after [m])."""
+    a = sma_km * 1e3
+    ra = a * (1.0 + ecc)
+    va = math.sqrt(MU * (2.0 / ra - 1.0 / a))
+    total = math.sqrt(MU / ra) - va
+    n = math.sqrt(MU / a**3)
+    tc = t0 + ((math.pi - mean_anomaly(math.radians(ta), ecc)) % (2.0 * math.pi)) / n
+    out = []
+    for k in range(nburns):
+        dv = total / nburns
+        dur = burn_time(dv, mass, thrust, isp)
+        for _ in range(5):
+            phi = va / ra * dur
+            dur = burn_time(dv / (math.sin(phi / 2.0) / (phi / 2.0)), mass, thrust, isp)
+        va += dv
+        a = 1.0 / (2.0 / ra - va**2 / MU)
+        out.append((str(k + 1), dv, tc, dur, mass, a))
+        mass -= dur * thrust / (isp * G0)
+        tc += 2.0 * math.pi * math.sqrt(a**3 / MU)
+    return out, ra
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--t0", type=float, required=True, help="time of the state [s]")
@@ -65,7 +93,13 @@ def main():
     ap.add_argument("--isp", type=float, default=220.0, help="REA specific impulse [s]")
     ap.add_argument("--timer", type=float, default=10.0,
                     help="restart of the eleven-second timer every this many s")
+    ap.add_argument("--apogee-burns", type=int, default=0,
+                    help="spinning: circularise at apogee in this many burns of the axial "
+                         "pair 3+4 (ground firings, ACE off) instead of the Hohmann transfer")
     a = ap.parse_args()
+    if a.apogee_burns > 0:
+        print_apogee(a)
+        return
     burns = plan(a.t0, a.sma, a.ecc, a.ta, a.mass, a.lead, a.thrust, a.isp)
     used = sum(b[3] for b in burns) * a.thrust / (a.isp * G0)
     print("# raise plan: Hohmann from %.1f km (e %.5f) to %.1f km, dv %.3f + %.3f m/s, "
@@ -91,6 +125,26 @@ def main():
         # short-period terms ~1 km, a burn of 12 deg of arc loses < 0.1 % of its energy change
         # off the apsis (~1 km), margin.
         print("expect FDM.SMA > %.1f and FDM.SMA < %.1f"
+              % ((a_after - SMA_TOL) * 1e-3, (a_after + SMA_TOL) * 1e-3))
+
+
+def print_apogee(a):
+    burns, ra = plan_apogee(a.t0, a.sma, a.ecc, a.ta, a.mass, a.apogee_burns, a.thrust, a.isp)
+    used = sum(b[3] for b in burns) * a.thrust / (a.isp * G0)
+    print("# raise plan: circularisation at the apogee radius %.1f km from %.1f km (e %.5f) in %d "
+          "burns of REA 3+4, dv %.3f m/s, hydrazine %.2f kg"
+          % (ra * 1e-3, a.sma, a.ecc, len(burns), sum(b[1] for b in burns), used))
+    for name, dv, tc, dur, m, a_after in burns:
+        t_on = tc - dur / 2.0
+        print("# burn %s: REA 3+4 along the apogee's velocity, dv %.3f m/s = %.1f s at %.0f N "
+              "from %.1f kg, centred on T+%.1f" % (name, dv, dur, a.thrust, m, tc))
+        print("T+%.2f tc REA_FIRE 3" % t_on)
+        print("tc REA_FIRE 4")
+        for _ in range(int(math.ceil(dur / a.timer)) - 1):
+            print("+%g tc REA_TIMER_START" % a.timer)
+        print("T+%.2f tc REA_STOP 0" % (t_on + dur))
+        # Two-body semi-major axis after the burn (tolerance: as for the Hohmann burns).
+        print("+60 expect FDM.SMA > %.1f and FDM.SMA < %.1f"
               % ((a_after - SMA_TOL) * 1e-3, (a_after + SMA_TOL) * 1e-3))
 
 
