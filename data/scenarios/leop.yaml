@@ -3,8 +3,8 @@
 # 7 deg, perigee argument 178 deg so that apogee falls at the equator), spinning at 50 rpm about
 # its pitch axis (the major axis while stowed), arrays stowed, AKM loaded, the spin axis 0.4 deg
 # north of the AKM firing attitude (the launcher's pointing error, which the nominal procedure
-# trims by precession). Target slot: 116 deg E (procedures/leop/nominal.evt checks the orbit the
-# AKM leaves).
+# trims by precession). Target slot: 116 deg E (procedures/leop/nominal.evt flies the drift to it
+# and ends in its box).
 name: leop
 description: GTO injection to near-synchronous orbit, target slot 116 deg E, June 2027
 spacecraft: artss-geo
