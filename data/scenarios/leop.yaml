@@ -3,12 +3,15 @@
 # 7 deg, perigee argument 178 deg so that apogee falls at the equator), spinning at 50 rpm about
 # its pitch axis (the major axis while stowed), arrays stowed, AKM loaded, the spin axis 0.4 deg
 # north of the AKM firing attitude (the launcher's pointing error, which the nominal procedure
-# trims by precession). Target slot: 116 deg E (procedures/leop/nominal.evt checks the orbit the
-# AKM leaves).
+# trims by precession). Target slot: 116 deg E (procedures/leop/nominal.evt flies the drift to it
+# and ends in its box).
 name: leop
 description: GTO injection to near-synchronous orbit, target slot 116 deg E, June 2027
 spacecraft: artss-geo
-epoch: 2027-06-10T21:30:00Z
+# The injection time is chosen so that the second apogee, where the AKM fires, falls 2 deg east
+# of the slot: the drift to 116 deg E then takes about two days (docs/leop.md, "Station
+# acquisition"); at 21:30 UTC it fell at 201 deg E, 85 deg away.
+epoch: 2027-06-11T03:02:40Z
 ut1_utc: 0.0
 seed: 12
 speed: max
