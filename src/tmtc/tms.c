@@ -354,6 +354,7 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
                                 .pool = &c->pool,
                                 .time = &c->epoch,
                                 .log = log,
+                                .sc = sim_core_log_name(c),
                                 .seed = m->seed};
         rc = m->def->command(m->state, m->params, m->io, &mc, &ctx, why, sizeof(why));
     }
@@ -366,11 +367,12 @@ static void execute(struct tms *t, struct sim_core *c, const struct tc_cmd *cmd,
         pus_verify(t, c, cmd, LK_PUS_1_8, LK_PUS_FAIL_EXECUTION);
     }
     if (rc == 0)
-        evlog_add(log, c->t_ns, EV_INFO, "tc", user, "executed %s (opcode 0x%04X, data %u) by %s",
-                  cmd->mnemonic, cmd->opcode, (unsigned)cmd->raw, cmd->target);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "tc", user,
+                     "executed %s (opcode 0x%04X, data %u) by %s", cmd->mnemonic, cmd->opcode,
+                     (unsigned)cmd->raw, cmd->target);
     else
-        evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "%s accepted but not executed: %s",
-                  cmd->mnemonic, why);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "tc", user,
+                     "%s accepted but not executed: %s", cmd->mnemonic, why);
     if (rc != 0 && tag != 0 && t->nrefused < TMS_QUEUE) { /* taken every tick: never full */
         t->refused[t->nrefused].tag = tag;
         snprintf(t->refused[t->nrefused++].why, sizeof(t->refused[0].why), "%s", why);
@@ -387,9 +389,10 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
                                : ev[i].to == TM_LIM_HARD_LOW || ev[i].to == TM_LIM_HARD_HIGH
                                    ? EV_ERROR
                                    : EV_WARNING;
-        evlog_add(log, c->t_ns, sev, "limits", NULL, "%s %.6g %s: %s -> %s%s", p->name, ev[i].eng,
-                  p->unit, tm_level_name(ev[i].from), tm_level_name(ev[i].to),
-                  ev[i].unchecked ? " (out of its limits' context: not checked)" : "");
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, sev, "limits", NULL,
+                     "%s %.6g %s: %s -> %s%s", p->name, ev[i].eng, p->unit,
+                     tm_level_name(ev[i].from), tm_level_name(ev[i].to),
+                     ev[i].unchecked ? " (out of its limits' context: not checked)" : "");
         if (t->link.prof.pus) {
             /* Service 5: event ID = parameter number; from and to levels, the raw sample. */
             uint8_t d[8];
@@ -405,8 +408,8 @@ static void check_limits(struct tms *t, struct sim_core *c, struct evlog *log)
         }
     }
     if (n > 16)
-        evlog_add(log, c->t_ns, EV_WARNING, "limits", NULL,
-                  "%d more limit transitions in the same frame", n - 16);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "limits", NULL,
+                     "%d more limit transitions in the same frame", n - 16);
 }
 
 /* The model that wrote an event-log entry (its source is the model's name), or -1: the kernel,
@@ -496,17 +499,18 @@ enum tc_reject tms_submit(struct tms *t, struct sim_core *c, bool running, const
     else if (r == TC_ACCEPTED)
         pus_verify(t, c, cmd, LK_PUS_1_1, 0);
     if (r != TC_ACCEPTED) {
-        evlog_add(log, c->t_ns, EV_WARNING, "tc", user, "telecommand rejected: %s%s%s",
-                  tc_reject_name(r), cmd->mnemonic[0] ? " " : "", cmd->mnemonic);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "tc", user,
+                     "telecommand rejected: %s%s%s", tc_reject_name(r), cmd->mnemonic[0] ? " " : "",
+                     cmd->mnemonic);
         tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
         return r;
     }
     t->queue[t->nqueue] = *cmd;
     snprintf(t->queue_user[t->nqueue], sizeof(t->queue_user[0]), "%s", user ? user : "");
     t->nqueue++;
-    evlog_add(log, c->t_ns, EV_INFO, "tc", user,
-              "telecommand accepted: %s (opcode 0x%04X, data %u)", cmd->mnemonic, cmd->opcode,
-              (unsigned)cmd->raw);
+    evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "tc", user,
+                 "telecommand accepted: %s (opcode 0x%04X, data %u)", cmd->mnemonic, cmd->opcode,
+                 (unsigned)cmd->raw);
     tc_publish(&t->tc, &c->pool, &t->tci, c->t_ns);
     return TC_ACCEPTED;
 }
@@ -551,9 +555,23 @@ static uint64_t ring_read(const unsigned char *ring, size_t stride, size_t cap, 
     return last > after ? last : after;
 }
 
+/* A reader's position on a restarted spacecraft's ring: never before its floor, and a reader
+ * ahead of it (it read the spacecraft it replaced) starts at the floor. */
+static uint64_t past_floor(uint64_t after, uint64_t floor, uint64_t last)
+{
+    return floor != 0 && (after < floor || after > last) ? floor : after;
+}
+
+void tms_restart_floor(struct tms *t)
+{
+    t->floor_seq = t->next_seq; /* the last unit made (sequence numbers start at 1) */
+    t->floor_fseq = t->next_fseq;
+}
+
 uint64_t tms_read(const struct tms *t, uint64_t after, uint64_t *lost,
                   void (*fn)(void *ctx, const uint8_t *p, size_t n), void *ctx)
 {
+    after = past_floor(after, t->floor_seq, t->next_seq);
     return ring_read((const unsigned char *)t->ring, sizeof(t->ring[0]), TMS_RING,
                      offsetof(struct tms_packet, len), offsetof(struct tms_packet, data),
                      t->next_seq, after, lost, fn, ctx);
@@ -564,6 +582,7 @@ uint64_t tms_read_frames(const struct tms *t, uint64_t after, uint64_t *lost,
 {
     if (t->fring == NULL)
         return after;
+    after = past_floor(after, t->floor_fseq, t->next_fseq);
     return ring_read((const unsigned char *)t->fring, sizeof(t->fring[0]), TMS_FRING,
                      offsetof(struct tms_frame, len), offsetof(struct tms_frame, data),
                      t->next_fseq, after, lost, fn, ctx);
@@ -574,6 +593,14 @@ int tms_queue_room(const struct tms *t)
     return TMS_QUEUE - t->nqueue;
 }
 
+int tms_alarms(const struct tms *t)
+{
+    int n = 0;
+    for (int i = 0; i < t->tmdb->nparams; i++)
+        n += t->tm.level[i] != TM_LIM_NOMINAL;
+    return n;
+}
+
 static void link_refuse(struct tms *t, struct sim_core *c, uint32_t code, bool cltu,
                         const char *user, struct evlog *log, const char *detail)
 {
@@ -582,8 +609,8 @@ static void link_refuse(struct tms *t, struct sim_core *c, uint32_t code, bool c
     else
         t->link.n.frame_rej++;
     t->link.n.last_reject = code;
-    evlog_add(log, c->t_ns, EV_WARNING, "link", user, "%s refused: %s%s",
-              cltu ? "CLTU" : "TC frame", lk_reject_name(code), detail);
+    evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "link", user, "%s refused: %s%s",
+                 cltu ? "CLTU" : "TC frame", lk_reject_name(code), detail);
     link_publish(t, &c->pool, c->t_ns);
 }
 
@@ -628,8 +655,8 @@ static size_t take_frame(struct tms *t, struct sim_core *c, bool running, const 
     }
     if (t->link.drop_tc > 0) {
         t->link.drop_tc--;
-        evlog_add(log, c->t_ns, EV_WARNING, "link", user,
-                  "anomaly: TC frame N(S) %u lost on the uplink", h.seq);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_WARNING, "link", user,
+                     "anomaly: TC frame N(S) %u lost on the uplink", h.seq);
         return h.len;
     }
     int npk = h.ctrl ? 0 : count_packets(d, dl);
@@ -640,8 +667,8 @@ static size_t take_frame(struct tms *t, struct sim_core *c, bool running, const 
     }
     t->link.n.frame_ok++;
     if (r == LK_FARM_UNLOCK || r == LK_FARM_SET_VR)
-        evlog_add(log, c->t_ns, EV_INFO, "link", user, "COP-1 %s: V(R) %u", lk_farm_result_name(r),
-                  t->link.farm.vr);
+        evlog_add_sc(log, sim_core_log_name(c), c->t_ns, EV_INFO, "link", user, "COP-1 %s: V(R) %u",
+                     lk_farm_result_name(r), t->link.farm.vr);
     if (npk < 0) {
         link_refuse(t, c, LK_REJ_NOT_PACKETS, false, user, log, detail);
         return h.len;

@@ -280,6 +280,70 @@ class Fleet(FleetCase):
         self.assertTrue(st.field("fleet").startswith("3 "), st.lines)
         self.assertEqual(len([l for l in st.lines if l.startswith("sc ")]), 4)  # 1 + 3
 
+    def test_log_lines_of_a_model_and_a_tm_tc_service_name_their_spacecraft(self):
+        s = socket.create_connection(("127.0.0.1", self.links["B"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))  # TC_NOOP, on B's own port
+        time.sleep(0.05)
+        s.close()
+        self.c.ok("C: anomaly inject esa.loss_of_earth")
+        try:
+            # The TC service's lines (source tc) and the model's own (source esa), each with
+            # the name of the spacecraft it is about, as a command addressed to it is written.
+            self.wait(lambda: any(re.search(r" tc (\[\S+\] )?B: executed TC_NOOP", l)
+                                  for l in self.c.ok("log --last 300").lines),
+                      "B's telecommand was not logged as B's")
+            log = self.c.ok("log --last 300").lines
+            self.assertTrue(any(re.search(r" tc (\[\S+\] )?B: telecommand accepted: TC_NOOP", l)
+                                for l in log), log)
+            self.assertTrue(any(re.search(r" esa \[\S+\] C: anomaly injected: esa\.loss_of_earth", l)
+                                for l in log), log)
+            self.assertTrue(any(re.search(r" esa (\[\S+\] )?C: anomaly loss_of_earth", l)
+                                for l in log), log)
+            # No line of a model or TC service without its spacecraft.
+            for l in log:
+                m = re.search(r" (?:tc|esa|limits) (?:\[\S+\] )?(.*)$", l)
+                if m:
+                    self.assertRegex(m.group(1), r"^[ABC]: ", l)
+        finally:
+            self.c.ok("C: anomaly clear esa.loss_of_earth")
+
+    def test_init_name_restarts_one_spacecraft_alone(self):
+        # C executes a telecommand first; a restart replays its run from the epoch without it.
+        s = socket.create_connection(("127.0.0.1", self.links["C"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))  # TC_NOOP
+        time.sleep(0.05)
+        s.close()
+        self.wait(lambda: self.value("C", "TC.ACC_COUNT") >= 1, "C never took its telecommand")
+        before = {sc: self.value(sc, "TC.ACC_COUNT") for sc in "AB"}
+        r = self.c.ok("init C:")
+        self.assertRegex(r.lines[0], r"^sc C restarted ticks \d+$")
+        self.assertEqual(self.value("C", "TC.ACC_COUNT"), 0.0)
+        self.assertAlmostEqual(self.value("C", "FDM.LON"), -30.0, places=2)
+        # On the fleet's one clock, and running on.
+        self.assertLess(abs(self.value("C", "SIM.TIME") - self.value("A", "SIM.TIME")), 1.0)
+        st = self.c.ok("status")
+        self.assertEqual(st.field("state"), "running")
+        self.assertFalse(any(l.startswith("sc C ") and "halted" in l for l in st.lines), st.lines)
+        # The rest of the fleet untouched, the fleet not initialised.
+        self.assertEqual({sc: self.value(sc, "TC.ACC_COUNT") for sc in "AB"}, before)
+        log = self.c.ok("log --last 50").lines
+        self.assertTrue(any("spacecraft C restarted from its initial conditions" in l
+                            for l in log), log)
+        self.assertFalse(any("initialised: scenario" in l for l in log), log)
+        # C's own link serves the new C: telemetry frames, and telecommands executed.
+        g = Ground(self.links["C"][0])
+        self.assertTrue(g.frames(1)[0]["crc_ok"])
+        g.close()
+        s = socket.create_connection(("127.0.0.1", self.links["C"][1]), timeout=10)
+        s.sendall(tc_packet(0x0001, 0, self.apid))
+        time.sleep(0.05)
+        s.close()
+        self.wait(lambda: self.value("C", "TC.ACC_COUNT") == 1.0, "the new C took no telecommand")
+        # Refused with its reason: a spacecraft the fleet lacks.
+        r = self.c.cmd("init Q:")
+        self.assertFalse(r.ok)
+        self.assertIn("no such spacecraft", r.error)
+
     def test_a_fault_on_one_leaves_the_others_untouched(self):
         self.c.ok("C: anomaly inject esa.loss_of_earth")
         try:
