@@ -18,3 +18,5 @@ target_compile_definitions(test_aocs_dst PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CU
 artss_unit_test(test_aocs_acq test_aocs_acq.c LABELS aocs)
 target_compile_definitions(test_aocs_acq PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 artss_unit_test(test_aocs_eht_power test_aocs_eht_power.c LABELS aocs)
+artss_unit_test(test_aocs_nutation test_aocs_nutation.c LABELS aocs)
+target_compile_definitions(test_aocs_nutation PRIVATE ARTSS_AOCS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -81,7 +81,7 @@ fdm:
       dry_mass_kg: 830.0                     # their 670 kg of hydrazine
       inertia_kgm2: {xx: 1342.8, yy: 122.5, zz: 1222.8, xy: -4.0, xz: 8.0, yz: 2.5}
       propellant_inertia_m2: {xx: 0.16, yy: 0.25, zz: 0.16}
-      damper_tau_s: 0.0                      # three-axis control damps nutation on station
+      damper_tau_s: 0.0                      # on station the ACE damps the nutation
   drag:                                      # below 1000 km only (transfer-orbit perigee)
     area_m2: 6.0                             # stowed cross-section (one value for all sets)
     cd: 2.2
@@ -117,6 +117,8 @@ ace:
   roll_filter_s: 600.0        # keeps the loop gain at nutation (0.035 rad/s) 20x down
   ryt_gain_per_deg: -125.0    # full duty at 0.008 deg of filtered roll
   ryt_pwm_period_s: 8.0
+  nutation_gain_s: 30.0       # s of nutation roll rate added to the roll: ~1/w_n, full duty
+                              # from 0.008 deg of nutation (docs/models/aocs.md)
   sk_kp_nm_rad: 14.5          # 0.1 rad/s roll/yaw bandwidth during stationkeeping
   sk_kd_nms_rad: 203.0
   sk_ki_nm_rads: 0.3          # integral corner at 0.02 rad/s
@@ -126,7 +128,8 @@ ace:
   rea_yaw_pos: [3]
   rea_yaw_neg: [4]
   cal_window_s: 8.0
-  nutation_period_s: 180.5    # 2 pi / 0.034806 rad/s (docs/models/fdm.md)
+  nutation_period_s: 174.7    # 2 pi sqrt(Ix Iz) / h on station: Ix 1451.2, Iz 1332.4 kg m^2
+                              # with the wheels, h 50.0 N m s (tests/aocs/test_aocs_nutation.c)
   default_interval_s: 256
   acq_confirm_s: 2.0          # Earth acquisition (LEOP, docs/leop.md): ESA valid this long
   acq_timeout_s: 10800.0      # no Earth in 3 h: failure reported (two turns at the 0.05 deg/s scan)

@@ -31,6 +31,7 @@ struct ace_params {
     double roll_filter_s;    /* filter on the ESA roll for magnetic torquing */
     double ryt_gain_per_deg; /* PWM duty per degree of filtered roll (signed: design sign) */
     double ryt_pwm_period_s;
+    double nutation_gain_s; /* seconds of band-passed ESA roll rate added to the roll (0: none) */
     double sk_kp_nm_rad, sk_kd_nms_rad, sk_ki_nm_rads; /* roll/yaw PID in stationkeeping */
     double rea_torque_nm; /* torque of one selected REA set about its axis (table value) */
     unsigned rea_roll_pos[MAX_SELECT], rea_roll_neg[MAX_SELECT];
@@ -60,6 +61,7 @@ struct ace_state {
     int on, mode;
     double pitch_f, pitch_int, wheel_ref_rads, demand_rads;
     double roll_f;
+    double nut_bp, nut_lp, nut_bp_pwm; /* nutation band-pass of the ESA roll; bp at the last duty */
     double pwm_phase_s, pwm_duty;
     double esa_ring[ESA_AVG_N];
     double esa_sum;
@@ -101,6 +103,7 @@ static const cyaml_schema_field_t ace_fields[] = {
                                n_yp, &u_entry, 1, MAX_SELECT),
     CYAML_FIELD_SEQUENCE_COUNT("rea_yaw_neg", CYAML_FLAG_DEFAULT, struct ace_params, rea_yaw_neg,
                                n_yn, &u_entry, 1, MAX_SELECT),
+    CYAML_FIELD_FLOAT("nutation_gain_s", CYAML_FLAG_OPTIONAL, struct ace_params, nutation_gain_s),
     CYAML_FIELD_FLOAT("cal_window_s", CYAML_FLAG_DEFAULT, struct ace_params, cal_window_s),
     CYAML_FIELD_FLOAT("nutation_period_s", CYAML_FLAG_DEFAULT, struct ace_params,
                       nutation_period_s),
@@ -129,6 +132,8 @@ static int check(const void *pv, char *field, size_t fieldlen, char *why, size_t
         AOCS_BAD("wheel_min_rpm", "needs wheel_min_rpm < wheel_max_rpm <= 20000");
     if (!aocs_range(p->ryt_gain_per_deg, -1e4, 1e4) || !aocs_range(p->ryt_pwm_period_s, 0.5, 600.0))
         AOCS_BAD("ryt_pwm_period_s", "must be 0.5..600 s (gain within +-1e4)");
+    if (!aocs_range(p->nutation_gain_s, 0.0, 3600.0))
+        AOCS_BAD("nutation_gain_s", "must be 0..3600 s");
     if (!aocs_range(p->sk_kp_nm_rad, 0.0, 1e5) || !aocs_range(p->sk_kd_nms_rad, 0.0, 1e6) ||
         !aocs_range(p->sk_ki_nm_rads, 0.0, 1e4))
         AOCS_BAD("sk_kp_nm_rad", "stationkeeping gains must be non-negative and finite");
@@ -215,6 +220,18 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
 static double lowpass(double y, double x, double tau, double dt)
 {
     return tau > 0.0 ? y + (x - y) * (dt / (tau + dt)) : x;
+}
+
+/* A band-pass of the ESA roll centred on the nutation frequency (state-variable filter, Q = 1):
+ * it passes the nutation with no phase shift and rejects the ESA noise above it and the slow
+ * roll/yaw alignment below it (gain 0.003 at the 5.3 h period). */
+static void nutation_filter(struct ace_state *st, const struct ace_params *p, double roll,
+                            double dt)
+{
+    double w = 2.0 * M_PI / p->nutation_period_s;
+    double hp = roll - st->nut_lp - st->nut_bp;
+    st->nut_bp += w * dt * hp;
+    st->nut_lp += w * dt * st->nut_bp;
 }
 
 static void esa_average(struct ace_state *st, double roll)
@@ -335,6 +352,7 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         if (esa_ok) {
             esa_average(st, er);
             st->roll_f = lowpass(st->roll_f, er, p->roll_filter_s, dt);
+            nutation_filter(st, p, er, dt);
         }
         /* Pitch: PI through the wheel speed demand; held while the ESA has no pitch, and while
          * the Earth is being searched for. */
@@ -382,10 +400,16 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
             }
         }
         if (st->mode == ACE_MODE_NORMAL) {
-            /* Roll/yaw: PWM of the torquer, duty set once per period from the filtered roll. */
-            if (st->pwm_phase_s <= 1e-9)
-                st->pwm_duty =
-                    esa_ok ? aocs_clamp(p->ryt_gain_per_deg * st->roll_f, -1.0, 1.0) : 0.0;
+            /* Roll/yaw: PWM of the torquer, duty set once per period from the filtered roll, plus
+             * the nutation's roll rate (the band-pass's change over the period): a roll torque
+             * against the roll rate takes energy out of the nutation, which the filtered-roll
+             * loop alone pumps (docs/models/aocs.md). */
+            if (st->pwm_phase_s <= 1e-9) {
+                double nut_rate = (st->nut_bp - st->nut_bp_pwm) / p->ryt_pwm_period_s;
+                st->nut_bp_pwm = st->nut_bp;
+                double u = st->roll_f + p->nutation_gain_s * nut_rate;
+                st->pwm_duty = esa_ok ? aocs_clamp(p->ryt_gain_per_deg * u, -1.0, 1.0) : 0.0;
+            }
             if (st->pwm_phase_s < fabs(st->pwm_duty) * p->ryt_pwm_period_s - 1e-9)
                 ryt = st->pwm_duty > 0.0 ? 1 : -1;
             st->pwm_phase_s += dt;
@@ -508,15 +532,16 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
                "mode, calibration or EHT pair out of range");
     MC_REQUIRE(st->esa_n >= 0 && st->esa_n <= ESA_AVG_N && st->esa_i >= 0 && st->esa_i < ESA_AVG_N,
                "earth sensor average indices out of range");
-    MC_REQUIRE(MC_FINITE(st->pitch_f) && MC_FINITE(st->pitch_int) &&
-                   MC_FINITE(st->wheel_ref_rads) && MC_FINITE(st->demand_rads) &&
-                   MC_FINITE(st->roll_f) && MC_FINITE(st->pwm_phase_s) && MC_FINITE(st->pwm_duty) &&
-                   MC_FINITE(st->esa_ring) && MC_FINITE(st->esa_sum) && MC_FINITE(st->cal_t_s) &&
-                   MC_FINITE(st->cal_sum) && MC_FINITE(st->bias_dps) && MC_FINITE(st->est_deg) &&
-                   MC_FINITE(st->since_update_s) && MC_FINITE(st->imp_acc) &&
-                   MC_FINITE(st->sk_int) && MC_FINITE(st->burn_left_s) && MC_FINITE(st->acq_t_s) &&
-                   MC_FINITE(st->acq_seen_s) && MC_FINITE(st->capture_in_s),
-               "control state not finite");
+    MC_REQUIRE(
+        MC_FINITE(st->pitch_f) && MC_FINITE(st->pitch_int) && MC_FINITE(st->wheel_ref_rads) &&
+            MC_FINITE(st->demand_rads) && MC_FINITE(st->roll_f) && MC_FINITE(st->nut_bp) &&
+            MC_FINITE(st->nut_lp) && MC_FINITE(st->nut_bp_pwm) && MC_FINITE(st->pwm_phase_s) &&
+            MC_FINITE(st->pwm_duty) && MC_FINITE(st->esa_ring) && MC_FINITE(st->esa_sum) &&
+            MC_FINITE(st->cal_t_s) && MC_FINITE(st->cal_sum) && MC_FINITE(st->bias_dps) &&
+            MC_FINITE(st->est_deg) && MC_FINITE(st->since_update_s) && MC_FINITE(st->imp_acc) &&
+            MC_FINITE(st->sk_int) && MC_FINITE(st->burn_left_s) && MC_FINITE(st->acq_t_s) &&
+            MC_FINITE(st->acq_seen_s) && MC_FINITE(st->capture_in_s),
+        "control state not finite");
     (void)params;
     return 0;
 }
