@@ -57,24 +57,39 @@ static void expect_samples(sqlite3 *db, const char *name, const struct want *w, 
     assert_int_equal(k, n);
 }
 
+/* A recording of S with the profile RULES into r.db of a new scratch directory DIR; the profile
+ * into *pp (freed after rec_stop). */
+static struct rec *start_recording(struct sim *s, char *dir, char *path, size_t pathlen,
+                                   const struct rec_rule *rules, int n, struct rec_profile **pp)
+{
+    char err[600];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, pathlen, "%s/r.db", dir);
+    struct rec_profile *p = calloc(1, sizeof(*p));
+    assert_non_null(p);
+    snprintf(p->name, sizeof(p->name), "test");
+    p->nrules = n;
+    memcpy(p->rule, rules, sizeof(*rules) * (size_t)n);
+    struct rec *r = rec_start(s, path, p, err, sizeof(err));
+    if (r == NULL)
+        fail_msg("rec_start: %s", err);
+    *pp = p;
+    return r;
+}
+
 static void test_change_rule_special_values(void **st)
 {
     (void)st;
     struct sim *s = probe_sim(true);
     assert_non_null(s);
-    char dir[] = "/tmp/artss-test-rec-XXXXXX", path[64], err[600];
-    assert_non_null(mkdtemp(dir));
-    snprintf(path, sizeof(path), "%s/r.db", dir);
-    struct rec_profile *p = calloc(1, sizeof(*p));
-    assert_non_null(p);
-    snprintf(p->name, sizeof(p->name), "test");
-    p->nrules = 3;
-    p->rule[0] = (struct rec_rule){.match = "PROBE.BIAS", .kind = REC_CHANGE};
-    p->rule[1] = (struct rec_rule){.match = "PROBE2.BIAS", .kind = REC_CHANGE, .deadband = 0.5};
-    p->rule[2] = (struct rec_rule){.match = "*", .kind = REC_OFF};
-    struct rec *r = rec_start(s, path, p, err, sizeof(err));
-    if (r == NULL)
-        fail_msg("rec_start: %s", err);
+    char dir[] = "/tmp/artss-test-rec-XXXXXX", path[64];
+    const struct rec_rule rules[] = {
+        {.match = "PROBE.BIAS", .kind = REC_CHANGE},
+        {.match = "PROBE2.BIAS", .kind = REC_CHANGE, .deadband = 0.5},
+        {.match = "*", .kind = REC_OFF},
+    };
+    struct rec_profile *p;
+    struct rec *r = start_recording(s, dir, path, sizeof(path), rules, 3, &p);
     /* The BIAS outputs are the models' bias state, written at every step: PROBE's every tick,
      * PROBE2's every fifth. Tick k writes value[k - 1]. */
     const double pinf = INFINITY, qnan = NAN;
@@ -119,18 +134,13 @@ static void test_change_rule_invalidation(void **st)
     (void)st;
     struct sim *s = probe_sim(true);
     assert_non_null(s);
-    char dir[] = "/tmp/artss-test-rec-XXXXXX", path[64], err[600];
-    assert_non_null(mkdtemp(dir));
-    snprintf(path, sizeof(path), "%s/r.db", dir);
-    struct rec_profile *p = calloc(1, sizeof(*p));
-    assert_non_null(p);
-    snprintf(p->name, sizeof(p->name), "test");
-    p->nrules = 2;
-    p->rule[0] = (struct rec_rule){.match = "PROBE2.BIAS", .kind = REC_CHANGE};
-    p->rule[1] = (struct rec_rule){.match = "*", .kind = REC_OFF};
-    struct rec *r = rec_start(s, path, p, err, sizeof(err));
-    if (r == NULL)
-        fail_msg("rec_start: %s", err);
+    char dir[] = "/tmp/artss-test-rec-XXXXXX", path[64];
+    const struct rec_rule rules[] = {
+        {.match = "PROBE2.BIAS", .kind = REC_CHANGE},
+        {.match = "*", .kind = REC_OFF},
+    };
+    struct rec_profile *p;
+    struct rec *r = start_recording(s, dir, path, sizeof(path), rules, 2, &p);
     pool_id id = pool_find(&s->core->pool, "PROBE2.BIAS");
     assert_true(id >= 0);
     struct probe_state *s2 = s->core->models[1].state;
