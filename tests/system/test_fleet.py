@@ -37,11 +37,18 @@ class Fleet(FleetCase):
             g.close()
             self.assertTrue(pkts[0]["crc_ok"], sc)
 
-    def test_an_event_file_acts_on_the_spacecraft_it_names(self):
-        name = "fleet-%d.evt" % os.getpid()
+    @staticmethod
+    def event_file(stem, text):
+        """An event file in the file directory (artss --files, the temporary directory): its
+        name, as `event load` takes it, and its path."""
+        name = "%s-%d.evt" % (stem, os.getpid())
         path = os.path.join(tempfile.gettempdir(), name)
         with open(path, "w") as f:
-            f.write("T+0 B: anomaly inject esa.loss_of_earth\n")
+            f.write(text)
+        return name, path
+
+    def test_an_event_file_acts_on_the_spacecraft_it_names(self):
+        name, path = self.event_file("fleet", "T+0 B: anomaly inject esa.loss_of_earth\n")
         try:
             self.c.ok("event load %s" % name)
             self.wait(lambda: self.value("B", "ESA.EARTH_PRESENT") == 0.0,
@@ -54,19 +61,17 @@ class Fleet(FleetCase):
             os.unlink(path)
 
     def test_event_conditions_read_the_spacecraft_they_name(self):
-        name = "fleet-cond-%d.evt" % os.getpid()
-        path = os.path.join(tempfile.gettempdir(), name)
-        with open(path, "w") as f:
-            f.write("T+0 C: anomaly inject esa.loss_of_earth\n"
-                    "wait until C:ESA.EARTH_PRESENT == 0 timeout 60\n"
-                    # B may still be reacquiring the Earth after another test's anomaly.
-                    "wait until B:ESA.EARTH_PRESENT == 1 timeout 200\n"
-                    "expect A:ESA.EARTH_PRESENT == 1 and B:ESA.EARTH_PRESENT == 1 and "
-                    "C:ESA.EARTH_PRESENT == 0\n"
-                    "expect B:FDM.LON > 19.1 and B:FDM.LON < 19.3\n"
-                    "expect C:FDM.LON < -29.9 and FDM.LON > 115.9\n"  # plain: the first
-                    "expect B:FDM.LON > 100\n"  # fails: B is at 19.2 deg E
-                    "T+0 C: anomaly clear esa.loss_of_earth\n")
+        name, path = self.event_file(
+            "fleet-cond", "T+0 C: anomaly inject esa.loss_of_earth\n"
+            "wait until C:ESA.EARTH_PRESENT == 0 timeout 60\n"
+            # B may still be reacquiring the Earth after another test's anomaly.
+            "wait until B:ESA.EARTH_PRESENT == 1 timeout 200\n"
+            "expect A:ESA.EARTH_PRESENT == 1 and B:ESA.EARTH_PRESENT == 1 and "
+            "C:ESA.EARTH_PRESENT == 0\n"
+            "expect B:FDM.LON > 19.1 and B:FDM.LON < 19.3\n"
+            "expect C:FDM.LON < -29.9 and FDM.LON > 115.9\n"  # plain: the first
+            "expect B:FDM.LON > 100\n"  # fails: B is at 19.2 deg E
+            "T+0 C: anomaly clear esa.loss_of_earth\n")
         try:
             self.c.ok("event load %s" % name)
             self.wait(lambda: any("FAILED: B:FDM.LON=" in l for l in
@@ -89,10 +94,7 @@ class Fleet(FleetCase):
             os.unlink(path)
 
     def test_an_event_file_naming_no_such_spacecraft_is_refused(self):
-        name = "fleet-bad-%d.evt" % os.getpid()
-        path = os.path.join(tempfile.gettempdir(), name)
-        with open(path, "w") as f:
-            f.write("T+0 status\nexpect Q:FDM.LON > 0\n")
+        name, path = self.event_file("fleet-bad", "T+0 status\nexpect Q:FDM.LON > 0\n")
         try:
             r = self.c.cmd("event load %s" % name)
             self.assertFalse(r.ok)
