@@ -21,6 +21,13 @@ network:
   tm: 127.0.0.1:5101
   tc: 127.0.0.1:5102
   console: 127.0.0.1:8080
+# The box procedures/leop/nominal.evt ends in (its step 15): the console's station-keeping view
+# and its LEOP phase bar judge station acquisition against it.
+station:
+  lon_deg: 116.0
+  half_width_deg: 0.1         # +- this in longitude and latitude
+  inc_max_deg: 0.25           # the AKM's 0.19 deg is left to N/S stationkeeping (docs/leop.md)
+  ecc_max: 0.0005
 initial:
   fdm:
     orbit: kepler             # true equator and equinox of date

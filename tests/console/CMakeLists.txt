@@ -7,6 +7,8 @@ find_program(NODE_EXE node)
 if(NODE_EXE)
   add_test(NAME console_geom COMMAND ${NODE_EXE} --test ${CMAKE_CURRENT_SOURCE_DIR}/geom.test.mjs)
   set_tests_properties(console_geom PROPERTIES LABELS "unit")
+  add_test(NAME console_leoprules COMMAND ${NODE_EXE} --test ${CMAKE_CURRENT_SOURCE_DIR}/leoprules.test.mjs)
+  set_tests_properties(console_leoprules PROPERTIES LABELS "unit")
   add_test(NAME console_browser
            COMMAND ${NODE_EXE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/console.test.mjs)
   set_tests_properties(console_browser PROPERTIES LABELS "browser;system" TIMEOUT 2400

@@ -1,9 +1,11 @@
 // The LEOP phase at a glance: which step of the launch and early orbit phase the selected
-// spacecraft is in (injection, precession, AKM burn, post-burn, deployment, normal mode), with
-// the telemetry it is judged from, in the ARTSS bar. The rules are display data (leop.json) over
+// spacecraft is in (injection, precession, AKM burn, post-burn, dual-spin turn, deployment,
+// station acquisition, on station), with the telemetry it is judged from, in the ARTSS bar. The rules are display data (leop.json) over
 // telemetry the simulator publishes; modes show by their TM database state names, so a
 // transfer-orbit mode added to the TM database shows by its name without a change here.
 import rules from "./leop.json";
+import { matches, phaseOf, ruleNames } from "./leop_rules.js";
+import { stationBox } from "./manoeuvre.js";
 
 // The state name of pool entry NAME's current value (its TM parameter's states), else null.
 function stateName(ctx, name, eng) {
@@ -19,39 +21,22 @@ function reading(ctx, name) {
   return { eng: v.eng, state: stateName(ctx, name, v.eng) };
 }
 
-const holds = (r, want) => {
-  if (!r) return false;
-  const is = (x) => (typeof x === "number" ? Math.round(r.eng) === x : r.state === x);
-  return Array.isArray(want) ? want.some(is) : !want.not.some(is);
-};
-
-// Every condition of WHEN holds (an entry the spacecraft does not have never holds).
-export const matches = (ctx, when) => Object.entries(when).every(([name, want]) => holds(reading(ctx, name), want));
+const reader = (ctx) => (name) => reading(ctx, name);
 
 // The pool entries the rules read, of those the spacecraft has.
 export function phaseNames(ctx) {
-  const all = new Set([...rules.facts.map((f) => f.name), ...rules.sensor_transfer.flatMap((w) => Object.keys(w)),
-    ...rules.phases.flatMap((p) => Object.keys(p.when))]);
-  return [...all].filter((n) => ctx.objs.point(n));
+  return ruleNames(rules).filter((n) => ctx.objs.point(n));
 }
 
 // True: the sensor view shows the transfer-orbit sensors; null: no LEOP telemetry to judge by.
 export function sensorTransfer(ctx) {
   const known = rules.sensor_transfer.filter((w) => Object.keys(w).every((n) => ctx.objs.point(n)));
   if (!known.length || !known.some((w) => Object.keys(w).some((n) => reading(ctx, n)))) return null;
-  return known.some((w) => matches(ctx, w));
+  return known.some((w) => matches(reader(ctx), null, w));
 }
-
-const fill = (ctx, text) => text.replace(/\{([A-Z0-9_.]+)\}/g, (_, n) => {
-  const r = reading(ctx, n);
-  return r ? r.state ?? String(Math.round(r.eng)) : "?";
-});
 
 // The phase now: {phase, step, hide} of the first rule that holds, or null.
-export function currentPhase(ctx) {
-  const rule = rules.phases.find((p) => matches(ctx, p.when));
-  return rule ? { phase: fill(ctx, rule.phase), step: rule.step ?? -1, hide: !!rule.hide } : null;
-}
+export const currentPhase = (ctx) => phaseOf(rules, reader(ctx), stationBox(ctx));
 
 export function facts(ctx) {
   const out = [];
