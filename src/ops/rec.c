@@ -1,7 +1,6 @@
 /* The recorder: the profile's schedule applied on the simulation thread, lock-free single-
  * producer/single-consumer rings in a memory-mapped journal, and a writer thread that owns the
  * SQLite connection (rec_store.c). */
-#include <malloc.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
@@ -545,21 +544,6 @@ static int build_schedule(struct rec *r, const struct sim_core *c, const struct 
     return 0;
 }
 
-/* Keeps glibc's threshold for serving an allocation by its own mmap at its default, 128 KB,
- * instead of letting it rise each time such an allocation is freed (as the recorder's start-up
- * and SQLite's do). Measured, not explained: with the threshold fixed, the simulation thread of a
- * 36,000 s `artss run --record` takes 5 % less CPU (4,336-4,511 against 4,582-4,727 samples at
- * 2 kHz, three alternated pairs; the same whether the threshold is fixed at 128 KB or 32 MB, or
- * only the trim threshold set), for the same system calls and page faults, and the same
- * recording, sample by sample (bench/README.md, "bench_rec.py", the fourth pass). A run without
- * recording never gets here. */
-static void fix_mmap_threshold(void)
-{
-#ifdef M_MMAP_THRESHOLD
-    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
-#endif
-}
-
 struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile *profile, char *err,
                       size_t errlen)
 {
@@ -568,7 +552,6 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         snprintf(err, errlen, "record: %s exists already: record into a new file", path);
         return NULL;
     }
-    fix_mmap_threshold();
     struct rec *r = aligned_alloc(64, (sizeof(struct rec) + 63) / 64 * 64);
     struct rec_entry_rule *er = calloc(POOL_CAPACITY, sizeof(*er));
     if (r != NULL) {
