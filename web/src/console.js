@@ -136,11 +136,14 @@ export async function start(who, { api, showLogin, REASON_KEY }) {
   installPhase(ctx);
   // Builds every display on screen again (a new spacecraft selection): Open MCT shows the tree's
   // root for a moment and then the same object, whose views subscribe and ask history anew.
+  // Back only once Open MCT has shown the root (its navigation resolves objects asynchronously,
+  // so a fixed delay lost the remount on a busy machine), and unless the user (or a test) went
+  // elsewhere meanwhile.
   ctx.remount = () => {
     const h = location.hash, there = "#/browse/" + `${NS}:${objs.root.key}`;
+    if (h === there) return;
+    openmct.router.once("afterNavigation", () => setTimeout(() => { if (location.hash === there) location.hash = h; }, 0));
     location.hash = there;
-    // Back, unless the user (or a test) went elsewhere meanwhile.
-    setTimeout(() => { if (location.hash === there) location.hash = h; }, 60);
   };
   if (who.role === "instructor") {
     $("publish").hidden = false;
