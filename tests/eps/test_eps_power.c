@@ -24,9 +24,11 @@ static void test_sunlight_balance(void **s)
     assert_near(used, p_sa, 0.01);
     assert_near(tc_get(&t, "EPS.BUS.VOLTAGE"), 42.0, 1e-12);
     /* The bus load is the sum of the declared loads plus the platform base (data-driven): the
-     * heaters, TC&R, payload and the AOCS units, and the 180 W of units no model declares. */
-    double loads = 180.0 + tc_get(&t, "THM.HEATER_POWER") + tc_get(&t, "TCRS.POWER") +
-                   tc_get(&t, "PLD.POWER") + tc_aocs_power(&t);
+     * heaters, TC&R, payload (its transponder and its 130 W of other equipment, on with it) and
+     * the AOCS units, and the 50 W of platform units no model declares. */
+    assert_near(tc_get(&t, "PLD.EQUIPMENT.POWER"), 130.0, 0.0);
+    double loads = 50.0 + tc_get(&t, "THM.HEATER_POWER") + tc_get(&t, "TCRS.POWER") +
+                   tc_get(&t, "PLD.POWER") + tc_get(&t, "PLD.EQUIPMENT.POWER") + tc_aocs_power(&t);
     assert_near(tc_get(&t, "EPS.BUS.LOAD"), loads, 1e-9);
     /* Array current by hand: 48 strings x 0.70 A x cos(incidence) x (1 - 0.002 (T - 28))
      * x 0.98^3 / d^2, with the drive on the Sun (cos = sqrt(1 - sun_y^2) about the pitch axis),

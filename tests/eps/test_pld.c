@@ -34,8 +34,8 @@ static void test_twta_trip(void **s)
     tc_run(&t, 2.0);
     double l = tc_get(&t, "EPS.BUS.LOAD");
     assert_near(l,
-                180.0 + tc_get(&t, "THM.HEATER_POWER") + tc_get(&t, "TCRS.POWER") +
-                    tc_get(&t, "PLD.POWER") + tc_aocs_power(&t),
+                50.0 + tc_get(&t, "THM.HEATER_POWER") + tc_get(&t, "TCRS.POWER") +
+                    tc_get(&t, "PLD.POWER") + tc_get(&t, "PLD.EQUIPMENT.POWER") + tc_aocs_power(&t),
                 20.0 + 1e-9); /* a heater may switch in the 2 s between the two models */
     assert_int_equal(tc_command(&t, "payload", "twta_on", 2.0), 0);
     tc_run(&t, 1.0);

@@ -89,10 +89,11 @@ class Subsystems(unittest.TestCase):
         command(c)  # 3.5 s more, so that the EPS (which runs before the thermal model in a
         #             tick) has summed the heater power of at least one step since the switch
         after = values(c, "THM.HEATER_POWER", "EPS.BUS.LOAD", "THM.HTR.BATT_A.ON",
-                       "THM.HTR.BATT_B.ON", "PLD.POWER", "TCRS.POWER", *AOCS_LOADS)
+                       "THM.HTR.BATT_B.ON", "PLD.POWER", "PLD.EQUIPMENT.POWER", "TCRS.POWER",
+                       *AOCS_LOADS)
         # Enabled below their on point, both switch on (and stay on for hours at -0.4 degC):
         # 40 W more heater power, and the bus load is the declared loads (heaters, payload,
-        # TC&R, the AOCS units) plus the 180 W base
+        # equipment, TC&R, the AOCS units) plus the 50 W base
         # (a third heater switching in the last 2 s would break the equality: rare, the
         # thermostats switch about hourly).
         self.assertEqual(after["THM.HTR.BATT_A.ON"], 1.0)
@@ -106,7 +107,8 @@ class Subsystems(unittest.TestCase):
         # switching, 6 W, and the wheel's draw, < 0.5 W in 2 s on station). Every other term
         # changes only on the 2 s steps and must be exact (the C tests test_thm and
         # test_unit_power check the whole sum exactly at the EPS's instants).
-        slow = 180.0 + after["THM.HEATER_POWER"] + after["PLD.POWER"] + after["TCRS.POWER"] + \
+        slow = 50.0 + after["THM.HEATER_POWER"] + after["PLD.POWER"] + \
+            after["PLD.EQUIPMENT.POWER"] + after["TCRS.POWER"] + \
             sum(after[n] for n in AOCS_LOADS if n not in FAST_AOCS_LOADS)
         fast = after["EPS.BUS.LOAD"] - slow
         self.assertAlmostEqual(fast, sum(after[n] for n in FAST_AOCS_LOADS), delta=6.5)

@@ -79,12 +79,14 @@ static void test_heater_commands_and_thermistor(void **s)
     assert_int_equal((int)tc_get(&t, "THM.HTR.BATT_B.ON"), 1);
     assert_near(tc_get(&t, "THM.HEATER_POWER"), on_power(&t), 1e-9);
     /* The EPS runs before the thermal model in a tick: its load is the heater power of the
-     * thermal step 2 s earlier, plus the payload, TC&R, the 180 W platform base and the AOCS
-     * units (which run before the EPS in the tick: their draw of this tick). */
-    double h = tc_get(&t, "THM.HEATER_POWER"), pl = tc_get(&t, "PLD.POWER"),
+     * thermal step 2 s earlier, plus the payload (transponder and equipment), TC&R, the 50 W
+     * platform base and the AOCS units (which run before the EPS in the tick: their draw of
+     * this tick). */
+    double h = tc_get(&t, "THM.HEATER_POWER"),
+           pl = tc_get(&t, "PLD.POWER") + tc_get(&t, "PLD.EQUIPMENT.POWER"),
            tr = tc_get(&t, "TCRS.POWER");
     tc_run(&t, 2.0);
-    assert_near(tc_get(&t, "EPS.BUS.LOAD"), 180.0 + h + pl + tr + tc_aocs_power(&t), 1e-9);
+    assert_near(tc_get(&t, "EPS.BUS.LOAD"), 50.0 + h + pl + tr + tc_aocs_power(&t), 1e-9);
     assert_int_equal(tc_command(&t, "thermal", "hcu_disable", 2.0), 0);
     tc_run(&t, 4.0);
     assert_int_equal((int)tc_get(&t, "THM.HCU2.ENABLED"), 0);

@@ -250,8 +250,15 @@ eps:
     temp_coeff_per_c: -0.002    # relative current change per degC at the operating voltage
     degradation_per_year: 0.02
     years_in_orbit: 3.0
-    stowed_fraction: 0.10       # outer panels lit while stowed (transfer orbit)
-    stowed_normal: [1.0, 0.0, 0.0]
+    # Transfer orbit: each wing (3 panels of 8 strings) is folded against its North/South face
+    # with its outer panel's cells facing outward along -y (North wing) or +y (South wing). On
+    # the spin about pitch (y) their incidence is constant, |cos| of the Sun's angle from the
+    # spin axis, and only the wing on the Sun's side is lit (one-sided panels): 8 of the 48
+    # strings, about 110 W at the 58 deg sun angle before the AKM burn and 85 W on the orbit
+    # normal (docs/leop.md, "Power").
+    stowed_panels:
+      - {normal: [0.0, -1.0, 0.0], strings: 8}  # North wing's outer panel
+      - {normal: [0.0, 1.0, 0.0], strings: 8}   # South wing's outer panel
     drive_axis: [0.0, 1.0, 0.0] # the solar array drive turns the wings about pitch
     drive_rate_dps: 0.1
     temp_input: THM.SOLAR_ARRAY.TEMP
@@ -283,14 +290,18 @@ eps:
     recond_end_v_per_cell: 1.0
   bus_voltage_v: 42.0
   discharge_diode_v: 0.8
-  # Platform units no model declares (data handling, PCU/PSE own consumption, harness losses).
-  # Was 250 W before the AOCS units published their draw; their on-station mean is 70.4 W (ESA 6,
-  # SSA 1, HSA 3, ACE 40, RYT 3.1 at its 18 % coil duty, MWA1 17.3 at 5000 rpm; gyros, MWA2 and
-  # REA valves off), so 180 W keeps the on-station mean bus load within 0.5 W of what it was.
-  base_load_w: 180.0
+  # Platform units no model declares, on in every phase: the command and data handling unit
+  # (20 W), the PCU/PSE's own electronics (15 W), distribution and harness losses (10 W), the
+  # deployment, pyro and heater control electronics (5 W). History: 250 W before the AOCS units
+  # published their draw (their on-station mean is 70.4 W: ESA 6, SSA 1, HSA 3, ACE 40, RYT 3.1,
+  # MWA1 17.3), then 180 W, of which 130 W was payload equipment that is off in the transfer
+  # orbit; that share is now payload.equipment_power_w (PLD.EQUIPMENT.POWER, below), so the
+  # on-station mean bus load is unchanged (docs/models/eps.md, "The on-station budget") and the
+  # transfer-orbit load drops by it (docs/leop.md, "Power").
+  base_load_w: 50.0
   # Pool entries [W] summed as the bus load: heaters, TC&R, payload and every AOCS unit.
-  loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER, ESA.POWER, RMA.POWER, SSA.POWER, HSA.POWER,
-          ACE.POWER, RYT.POWER, MWA.MWA1_POWER, MWA.MWA2_POWER, CPS.POWER]
+  loads: [THM.HEATER_POWER, TCRS.POWER, PLD.POWER, PLD.EQUIPMENT.POWER, ESA.POWER, RMA.POWER,
+          SSA.POWER, HSA.POWER, ACE.POWER, RYT.POWER, MWA.MWA1_POWER, MWA.MWA2_POWER, CPS.POWER]
   eht_firing_input: CPS.EHT_MASK # EHTs firing (bits of 17-20, > 0.5 = firing): EHT mode by itself
   eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
   eht_power_w: 600.0            # one EHT pair
@@ -298,12 +309,13 @@ eps:
 # Thermal (docs/models/thermal.md). Temperatures in degC; nodes are lumps of the structure.
 thermal:
   # NORTH_PANEL internal_w is the base load (eps.base_load_w, all of it ends as heat there); the
-  # AOCS units add theirs through `dissipation` below.
+  # AOCS units and the payload equipment (PLD.EQUIPMENT.POWER) add theirs through `dissipation`
+  # below.
   nodes:
     - {name: SOLAR_ARRAY, capacity_j_per_k: 30000, radiator_area_m2: 40.0, emissivity: 0.80,
        solar_area_m2: 20.0, absorptivity: 0.65, track_axis: [0.0, 1.0, 0.0], initial_c: 40.0}
     - {name: NORTH_PANEL, capacity_j_per_k: 80000, radiator_area_m2: 0.85, emissivity: 0.80,
-       solar_area_m2: 0.85, absorptivity: 0.10, normal: [0.0, -1.0, 0.0], internal_w: 180.0,
+       solar_area_m2: 0.85, absorptivity: 0.10, normal: [0.0, -1.0, 0.0], internal_w: 50.0,
        dissipation_input: TCRS.POWER, initial_c: 20.0}
     - {name: SOUTH_PANEL, capacity_j_per_k: 60000, radiator_area_m2: 0.80, emissivity: 0.80,
        solar_area_m2: 0.80, absorptivity: 0.10, normal: [0.0, 1.0, 0.0], internal_w: 30.0,
@@ -346,6 +358,9 @@ thermal:
     - {input: MWA.MWA1_POWER, node: NORTH_PANEL}
     - {input: MWA.MWA2_POWER, node: NORTH_PANEL}
     - {input: CPS.POWER, node: NORTH_PANEL}
+    # The payload equipment shares the North panel (the TWTAs and receivers, PLD.HEAT, are on the
+    # South one): where its heat was while it was part of the base load.
+    - {input: PLD.EQUIPMENT.POWER, node: NORTH_PANEL}
   heater_control_units: 2       # hcu 0 = HCU1, 1 = HCU2
   open_thermistor_c: -150.0     # an open thermistor reads the bottom of its range
 
@@ -366,6 +381,15 @@ payload:
   receivers: 2
   channels: 4
   receiver_power_w: 12.0
+  # The payload units the model does not switch one by one, powered with the payload (while a
+  # receiver is on; off in the transfer orbit): the four linearised channel amplifiers (4 x 8 W),
+  # the payload control and telemetry interface (10 W), the frequency generator and redundancy
+  # switch drivers (8 W), the input and output multiplexers' thermal control (30 W), the
+  # distribution and harness losses of the payload's 565 W (about 5 %: 30 W), the TWTA EPCs'
+  # housekeeping supplies (4 x 5 W). 130 W: the payload's share of the old 180 W base load
+  # (eps.base_load_w), with which the payload is 76 % of the on-station load (typical of a
+  # communications satellite); a split chosen, not measured on a real spacecraft.
+  equipment_power_w: 130.0
   twta_sat_rf_w: 50.0
   twta_efficiency: 0.55         # RF out / (DC in - idle)
   twta_idle_w: 15.0

@@ -61,6 +61,8 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->undervolt, "EPS.BUS.UNDERVOLT", "");
     rc |= model_out(s, &io->eht_mode_cmd, "EPS.EHT.ENABLED", "");
     rc |= model_out(s, &io->sun_dist, "EPS.SUN_DISTANCE", "AU");
+    rc |= model_out(s, &io->soc_min, "EPS.BATT.SOC_MIN", "");
+    rc |= model_out(s, &io->uv_count, "EPS.BUS.UV_COUNT", "");
     /* Owned here so a test or the AOCS can raise it before an EHT input is configured. */
     rc |= model_out(s, &io->eht_demand, "EPS.EHT.DEMAND", "");
     return rc ? -1 : 0;
@@ -116,6 +118,7 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     st->soc = in->soc > 0.0 ? in->soc : 1.0;
     st->deployed = !in->stowed;
     st->sada_track = !in->sada_hold;
+    st->soc_min = st->soc;
     st->mode = st->soc >= p->battery.full_soc ? EPS_TRICKLE : EPS_CHARGE;
     st->sun_t_s = -1e30;
     /* The drive starts on the Sun (the FDM, earlier in the registry, has published it). */
@@ -154,8 +157,9 @@ static double array_current(struct eps_state *st, const struct eps_params *p,
         }
         c = cos(st->sada_rad) * x + sin(st->sada_rad) * y;
     } else {
-        c = a->stowed_fraction *
-            (s[0] * a->stowed_normal[0] + s[1] * a->stowed_normal[1] + s[2] * a->stowed_normal[2]);
+        /* Stowed: only the outer panels of the folded wings see the Sun, each from its front;
+         * as the equivalent incidence over the whole array (the string count below). */
+        c = eps_stowed_cos(a, s);
     }
     if (c < 0.0)
         c = 0.0;
@@ -301,6 +305,13 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     if (bus_v < 0.0)
         bus_v = 0.0;
     double dod = 1.0 - st->soc;
+    /* Latches over the run, so that a procedure can check a whole phase with one expectation
+     * (the event-file language checks a condition at an instant, docs/event-files.md). */
+    if (st->soc < st->soc_min)
+        st->soc_min = st->soc;
+    if (uv && !st->uv_prev)
+        st->uv_count += 1.0;
+    st->uv_prev = uv;
     if (st->mode == EPS_DISCHARGE && dod > st->dod_max)
         st->dod_max = dod;
     double heat = i_b * i_b * cells * b->resistance_ohm_per_cell +
@@ -330,6 +341,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->undervolt, uv, t);
     pool_put(pool, io->eht_mode_cmd, st->eht_cmd, t);
     pool_put(pool, io->sun_dist, st->sun_au, t);
+    pool_put(pool, io->soc_min, st->soc_min, t);
+    pool_put(pool, io->uv_count, st->uv_count, t);
 }
 
 enum { CMD_DEPLOY, CMD_DRIVE, CMD_EHT, CMD_RECOND };
@@ -412,13 +425,15 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
     const struct eps_params *p = params;
     MC_REQUIRE(st->mode >= EPS_DISCHARGE && st->mode <= EPS_PULLUP, "mode %d", st->mode);
     MC_REQUIRE(MC_FLAGS(st->deployed) && MC_FLAGS(st->sada_track) && MC_FLAGS(st->eht_cmd) &&
-                   MC_FLAGS(st->recond),
+                   MC_FLAGS(st->recond) && MC_FLAGS(st->uv_prev),
                "a flag is neither 0 nor 1");
     MC_REQUIRE(st->strings_lost <= p->array.strings && st->cells_shorted < p->battery.cells,
                "more strings lost or cells shorted than the spacecraft has");
     MC_REQUIRE(MC_FINITE(st->sada_rad) && MC_FINITE(st->soc) && st->soc >= 0.0 && st->soc <= 1.0 &&
                    MC_FINITE(st->dod_max) && MC_FINITE(st->dod_last) && MC_FINITE(st->batt_v) &&
-                   MC_FINITE(st->batt_i) && MC_FINITE(st->sun_au) && MC_FINITE(st->sun_t_s),
+                   MC_FINITE(st->batt_i) && MC_FINITE(st->sun_au) && MC_FINITE(st->sun_t_s) &&
+                   MC_FINITE(st->soc_min) && st->soc_min >= 0.0 && st->soc_min <= 1.0 &&
+                   MC_FINITE(st->uv_count) && st->uv_count >= 0.0,
                "power state not finite or charge outside 0..1");
     return 0;
 }

@@ -9,9 +9,10 @@
 
 #include "kernel/model.h"
 
-#define EPS_NAME_LEN  48
-#define EPS_MAX_LOADS 16
-#define EPS_MAX_OCV   16
+#define EPS_NAME_LEN   48
+#define EPS_MAX_LOADS  16
+#define EPS_MAX_OCV    16
+#define EPS_MAX_STOWED 8
 
 extern const struct model_def eps_model;
 
@@ -29,6 +30,12 @@ struct eps_ocv_point {
     double volt_v; /* open-circuit cell voltage at the reference temperature */
 };
 
+/* A panel of the stowed array that faces outward: lit from one side only, cos = max(0, n . s). */
+struct eps_stowed_panel {
+    double normal[3]; /* outward normal, body axes */
+    unsigned strings; /* strings on that panel */
+};
+
 struct eps_array_params {
     unsigned strings;
     double string_current_a; /* per string at 1 AU, normal incidence, ref temperature, BOL */
@@ -36,8 +43,8 @@ struct eps_array_params {
     double temp_coeff_per_c;     /* relative change of string current per degC (negative) */
     double degradation_per_year; /* relative loss of output per year in orbit */
     double years_in_orbit;
-    double stowed_fraction;        /* share of the strings lit on the stowed panels */
-    double stowed_normal[3];       /* body axes */
+    struct eps_stowed_panel stowed[EPS_MAX_STOWED]; /* outer panels of the stowed wings */
+    unsigned n_stowed;
     double drive_axis[3];          /* solar array drive rotation axis, body axes */
     double drive_rate_dps;         /* tracking rate limit */
     char temp_input[EPS_NAME_LEN]; /* pool entry [degC]; "" = nominal_temp_c */
@@ -88,7 +95,7 @@ struct eps_io {
     pool_id eht_demand;
     pool_id mode, sa_current, sa_power, sa_angle, sa_cos, sa_deployed, sa_track, sa_strings, batt_v,
         batt_i, batt_soc, batt_dod, batt_dod_last, batt_temp_out, batt_heat, batt_cells, bus_v,
-        bus_load, bus_i, shunt, undervolt, eht_mode_cmd, sun_dist;
+        bus_load, bus_i, shunt, undervolt, eht_mode_cmd, sun_dist, soc_min, uv_count;
 };
 
 struct eps_state {
@@ -101,6 +108,9 @@ struct eps_state {
     unsigned strings_lost, cells_shorted;
     double sun_au; /* refreshed hourly */
     double sun_t_s;
+    double soc_min;  /* lowest state of charge since reset (EPS.BATT.SOC_MIN) */
+    double uv_count; /* undervoltage onsets since reset (EPS.BUS.UV_COUNT) */
+    bool uv_prev;    /* the last step's undervoltage flag */
 };
 
 int eps_params_check(const void *params, char *field, size_t fieldlen, char *why, size_t whylen);
@@ -109,5 +119,8 @@ extern const cyaml_schema_field_t eps_init_fields[];
 
 /* Open-circuit cell voltage at state of charge soc (table interpolation, clamped). */
 double eps_ocv(const struct eps_battery_params *b, double soc);
+/* The stowed array's equivalent incidence for the Sun unit vector s (body axes): the sum over
+ * its panels of strings x max(0, normal . s), over all the array's strings. */
+double eps_stowed_cos(const struct eps_array_params *a, const double s[3]);
 
 #endif

@@ -10,6 +10,14 @@ static const cyaml_schema_value_t f64_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFA
 static const cyaml_schema_value_t name_entry = {
     CYAML_VALUE_STRING(CYAML_FLAG_DEFAULT, char[EPS_NAME_LEN], 1, EPS_NAME_LEN - 1)};
 
+static const cyaml_schema_field_t stowed_fields[] = {
+    CYAML_FIELD_SEQUENCE_FIXED("normal", CYAML_FLAG_DEFAULT, struct eps_stowed_panel, normal,
+                               &f64_entry, 3),
+    CYAML_FIELD_UINT("strings", CYAML_FLAG_DEFAULT, struct eps_stowed_panel, strings),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t stowed_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct eps_stowed_panel, stowed_fields)};
+
 static const cyaml_schema_field_t array_fields[] = {
     CYAML_FIELD_UINT("strings", CYAML_FLAG_DEFAULT, struct eps_array_params, strings),
     CYAML_FIELD_FLOAT("string_current_a", CYAML_FLAG_DEFAULT, struct eps_array_params,
@@ -21,10 +29,8 @@ static const cyaml_schema_field_t array_fields[] = {
                       degradation_per_year),
     CYAML_FIELD_FLOAT("years_in_orbit", CYAML_FLAG_DEFAULT, struct eps_array_params,
                       years_in_orbit),
-    CYAML_FIELD_FLOAT("stowed_fraction", CYAML_FLAG_DEFAULT, struct eps_array_params,
-                      stowed_fraction),
-    CYAML_FIELD_SEQUENCE_FIXED("stowed_normal", CYAML_FLAG_DEFAULT, struct eps_array_params,
-                               stowed_normal, &f64_entry, 3),
+    CYAML_FIELD_SEQUENCE_COUNT("stowed_panels", CYAML_FLAG_DEFAULT, struct eps_array_params, stowed,
+                               n_stowed, &stowed_entry, 1, EPS_MAX_STOWED),
     CYAML_FIELD_SEQUENCE_FIXED("drive_axis", CYAML_FLAG_DEFAULT, struct eps_array_params,
                                drive_axis, &f64_entry, 3),
     CYAML_FIELD_FLOAT("drive_rate_dps", CYAML_FLAG_DEFAULT, struct eps_array_params,
@@ -105,14 +111,25 @@ int eps_params_check(const void *pv, char *field, size_t fl, char *why, size_t w
         return bad(field, fl, why, wl, "solar_array.strings", "must be 1 to 1000");
     if (a->string_current_a <= 0.0)
         return bad(field, fl, why, wl, "solar_array.string_current_a", "must be positive");
-    if (a->stowed_fraction < 0.0 || a->stowed_fraction > 1.0)
-        return bad(field, fl, why, wl, "solar_array.stowed_fraction", "must be 0 to 1");
+    unsigned lit = 0;
+    for (unsigned k = 0; k < a->n_stowed; k++) {
+        char f[64];
+        snprintf(f, sizeof(f), "solar_array.stowed_panels[%u].normal", k);
+        if (!unit_vec(a->stowed[k].normal))
+            return bad(field, fl, why, wl, f, "must be a unit vector (body axes)");
+        snprintf(f, sizeof(f), "solar_array.stowed_panels[%u].strings", k);
+        if (a->stowed[k].strings < 1 || a->stowed[k].strings > a->strings)
+            return bad(field, fl, why, wl, f, "must be 1 to solar_array.strings");
+        lit += a->stowed[k].strings;
+    }
+    if (lit > a->strings)
+        return bad(field, fl, why, wl, "solar_array.stowed_panels",
+                   "the stowed panels have more strings than the array (solar_array.strings)");
     if (a->degradation_per_year < 0.0 || a->degradation_per_year >= 1.0 || a->years_in_orbit < 0)
         return bad(field, fl, why, wl, "solar_array.degradation_per_year",
                    "must be 0 to <1 per year (and years_in_orbit >= 0)");
-    if (!unit_vec(a->stowed_normal) || !unit_vec(a->drive_axis))
-        return bad(field, fl, why, wl, "solar_array.drive_axis",
-                   "drive_axis and stowed_normal must be unit vectors");
+    if (!unit_vec(a->drive_axis))
+        return bad(field, fl, why, wl, "solar_array.drive_axis", "must be a unit vector");
     if (a->drive_rate_dps <= 0.0)
         return bad(field, fl, why, wl, "solar_array.drive_rate_dps", "must be positive");
     if (b->cells < 1 || b->cells > 200)
@@ -161,4 +178,16 @@ double eps_ocv(const struct eps_battery_params *b, double soc)
             return t[i - 1].volt_v + (t[i].volt_v - t[i - 1].volt_v) * (soc - t[i - 1].soc) /
                                          (t[i].soc - t[i - 1].soc);
     return t[n - 1].volt_v;
+}
+
+double eps_stowed_cos(const struct eps_array_params *a, const double s[3])
+{
+    double lit = 0.0;
+    for (unsigned k = 0; k < a->n_stowed; k++) {
+        const double *n = a->stowed[k].normal;
+        double c = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
+        if (c > 0.0) /* one-sided: the cells face outward, the back is the wing's substrate */
+            lit += (double)a->stowed[k].strings * c;
+    }
+    return lit / (double)a->strings;
 }

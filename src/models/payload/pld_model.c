@@ -15,6 +15,7 @@ static const cyaml_schema_field_t params_fields[] = {
     CYAML_FIELD_UINT("receivers", CYAML_FLAG_DEFAULT, struct pld_params, receivers),
     CYAML_FIELD_UINT("channels", CYAML_FLAG_DEFAULT, struct pld_params, channels),
     PF("receiver_power_w", receiver_power_w),
+    PF("equipment_power_w", equipment_power_w),
     PF("twta_sat_rf_w", twta_sat_rf_w),
     PF("twta_efficiency", twta_efficiency),
     PF("twta_idle_w", twta_idle_w),
@@ -52,6 +53,8 @@ static int check(const void *pv, char *field, size_t fl, char *why, size_t wl)
         f = "receivers", w = "must be 1 to 4";
     else if (p->channels < 1 || p->channels > PLD_MAX_CH)
         f = "channels", w = "must be 1 to 12";
+    else if (p->receiver_power_w < 0.0 || p->equipment_power_w < 0.0 || p->twta_idle_w < 0.0)
+        f = "equipment_power_w", w = "receiver, equipment and TWTA idle powers must be >= 0";
     else if (p->twta_sat_rf_w <= 0.0 || p->twta_efficiency <= 0.0 || p->twta_efficiency > 1.0)
         f = "twta_efficiency", w = "need twta_sat_rf_w > 0 and efficiency in (0, 1]";
     else if (p->gain_steps < 1 || p->gain_steps > 64 || p->gain_step_db < 0.0)
@@ -105,6 +108,7 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     }
     rc |= model_out(s, &io->power, "PLD.POWER", "W");
     rc |= model_out(s, &io->heat, "PLD.HEAT", "W");
+    rc |= model_out(s, &io->equip, "PLD.EQUIPMENT.POWER", "W");
     rc |= model_out(s, &io->source, "PLD.SOURCE", "");
     rc |= model_out(s, &io->link, "PLD.LINK", "");
     rc |= model_out(s, &io->hw_link, "PLD.HW.LINK", "");
@@ -176,13 +180,19 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     }
     double base = io->baseplate >= 0 ? pool_get(pool, io->baseplate) : p->baseplate_c;
     double dc = 0.0, rf_total = 0.0;
+    bool any_rx = false;
     for (unsigned r = 0; r < p->receivers; r++) {
         if (hw)
             st->rx_on[r] = pool_get(pool, io->hw_rx[r]) > 0.5;
         pool_put(pool, io->rx_on[r], st->rx_on[r], t);
         if (st->rx_on[r])
             dc += p->receiver_power_w;
+        any_rx |= st->rx_on[r];
     }
+    /* The rest of the payload (channel amplifiers, payload control, the units the model does
+     * not switch one by one) is powered with the payload, i.e. while a receiver is on; it is a
+     * separate output so that PLD.POWER stays what the transponder (or its hardware) reports. */
+    pool_put(pool, io->equip, any_rx ? p->equipment_power_w : 0.0, t);
     for (unsigned c = 0; c < p->channels; c++) {
         double rf, dcc;
         if (hw) {

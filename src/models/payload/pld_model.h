@@ -25,10 +25,11 @@ enum pld_hwcmd { PLD_HW_RX = 1, PLD_HW_TWTA = 2, PLD_HW_GAIN = 3 };
 struct pld_params {
     unsigned receivers, channels;
     double receiver_power_w;
-    double twta_sat_rf_w;   /* RF output at the top gain step (saturation) */
-    double twta_efficiency; /* RF out / DC in above the idle power */
-    double twta_idle_w;     /* cathode heater and electronic power conditioner */
-    unsigned gain_steps;    /* steps 0 .. gain_steps-1; the top one saturates */
+    double equipment_power_w; /* payload units not modelled one by one, on with any receiver */
+    double twta_sat_rf_w;     /* RF output at the top gain step (saturation) */
+    double twta_efficiency;   /* RF out / DC in above the idle power */
+    double twta_idle_w;       /* cathode heater and electronic power conditioner */
+    unsigned gain_steps;      /* steps 0 .. gain_steps-1; the top one saturates */
     double gain_step_db;
     double twta_thermal_r_k_per_w; /* helix temperature rise over the baseplate per dissipated W */
     double twta_tau_s;             /* thermal time constant of the tube */
@@ -55,7 +56,7 @@ struct pld_init {
 struct pld_io {
     pool_id baseplate;
     pool_id rx_on[PLD_MAX_RX], twta[PLD_MAX_CH], gain[PLD_MAX_CH], rf[PLD_MAX_CH], temp[PLD_MAX_CH],
-        power, heat, source, link;
+        power, heat, equip, source, link;
     /* written by the interface */
     pool_id hw_link, hw_rx[PLD_MAX_RX], hw_twta[PLD_MAX_CH], hw_gain[PLD_MAX_CH], hw_rf[PLD_MAX_CH],
         hw_temp[PLD_MAX_CH], hw_dc[PLD_MAX_CH];
