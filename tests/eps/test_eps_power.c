@@ -154,12 +154,76 @@ static void test_string_loss(void **s)
     tc_free(&t);
 }
 
+/* The stowed array of the transfer orbit (leop scenario): each folded wing's outer panel
+ * (8 strings, normal -y for the North wing, +y for the South one) is lit from its front only.
+ * The EPS's own step is run with the Sun set in its inputs, and its current compared with the
+ * string law written out here: lit strings x 0.70 A x cos x (1 - 0.002 (T - 28)) x 0.98^3 / d^2,
+ * with T the array temperature it reads and d from ERFA. */
+static void test_stowed_array(void **s)
+{
+    (void)s;
+    struct tcore t;
+    tc_build(&t, "leop");
+    tc_run(&t, 10.0);
+    assert_int_equal((int)tc_get(&t, "EPS.SA.DEPLOYED"), 0);
+    struct sim_model *m = tc_model(&t, "eps");
+    struct model_ctx ctx = {.t_ns = t.c->t_ns,
+                            .dt_ns = m->def->period_ns,
+                            .pool = &t.c->pool,
+                            .time = &t.c->epoch,
+                            .log = t.log};
+    double d1, d2, pvh[2][3], pvb[2][3];
+    simtime_tt(&t.c->epoch, t.c->t_ns, &d1, &d2);
+    eraEpv00(d1, d2, pvh, pvb);
+    double au = eraPm(pvh[0]);
+    double ta = tc_get(&t, "THM.SOLAR_ARRAY.TEMP");
+    double per_string = 0.70 * (1 - 0.002 * (ta - 28.0)) * pow(0.98, 3.0) / (au * au);
+    const double deg = M_PI / 180.0;
+    /* Sun directions (body axes) and the strings x cos the two panels give: along +y only the
+     * South wing (8 x 1; the North one sees its back); the 58.7 deg sun angle of the transfer
+     * orbit in the x-y and y-z planes (8 x cos 58.7); 67 deg from -y (the orbit normal in June,
+     * the North wing: 8 x cos 67); across the spin axis (both edge-on: 0). */
+    const struct {
+        double s[3], lit;
+    } cases[] = {
+        {{0.0, 1.0, 0.0}, 8.0},
+        {{0.0, -1.0, 0.0}, 8.0},
+        {{sin(58.7 * deg), cos(58.7 * deg), 0.0}, 8.0 * cos(58.7 * deg)},
+        {{0.0, cos(58.7 * deg), -sin(58.7 * deg)}, 8.0 * cos(58.7 * deg)},
+        {{sin(67.0 * deg) * 0.6, -cos(67.0 * deg), sin(67.0 * deg) * 0.8}, 8.0 * cos(67.0 * deg)},
+        {{1.0, 0.0, 0.0}, 0.0},
+        {{0.0, 0.0, -1.0}, 0.0},
+    };
+    for (size_t k = 0; k < sizeof(cases) / sizeof(cases[0]); k++) {
+        tc_put(&t, "FDM.SUN_B_X", cases[k].s[0]);
+        tc_put(&t, "FDM.SUN_B_Y", cases[k].s[1]);
+        tc_put(&t, "FDM.SUN_B_Z", cases[k].s[2]);
+        tc_put(&t, "FDM.ILLUM", 1.0);
+        m->def->step(m->state, m->params, m->io, &ctx);
+        double want = cases[k].lit * per_string;
+        /* The same law in another order of operations, the Sun distance the EPS refreshed at
+         * most an hour ago (< 2e-5 AU: 4e-5 relative): 1e-4 relative, or 1e-12 A for 0. */
+        if (fabs(tc_get(&t, "EPS.SA.CURRENT") - want) > want * 1e-4 + 1e-12)
+            fail_msg("case %zu: %.9f A, want %.9f A", k, tc_get(&t, "EPS.SA.CURRENT"), want);
+        assert_near(tc_get(&t, "EPS.SA.COS_INCIDENCE"), cases[k].lit / 48.0, 1e-12);
+        assert_near(tc_get(&t, "EPS.SA.POWER"), tc_get(&t, "EPS.SA.CURRENT") * 42.0, 1e-9);
+    }
+    /* Deployed, the same Sun along +y lights no wing (the drive turns them about y). */
+    assert_int_equal(tc_command(&t, "eps", "deploy", 1.0), 0);
+    tc_put(&t, "FDM.SUN_B_X", 0.0);
+    tc_put(&t, "FDM.SUN_B_Y", 1.0);
+    tc_put(&t, "FDM.SUN_B_Z", 0.0);
+    m->def->step(m->state, m->params, m->io, &ctx);
+    assert_near(tc_get(&t, "EPS.SA.CURRENT"), 0.0, 1e-12);
+    tc_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sunlight_balance), cmocka_unit_test(test_eht_mode),
         cmocka_unit_test(test_reconditioning),   cmocka_unit_test(test_cell_short),
-        cmocka_unit_test(test_string_loss),
+        cmocka_unit_test(test_string_loss),      cmocka_unit_test(test_stowed_array),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
