@@ -305,6 +305,19 @@ eps:
   eht_firing_input: CPS.EHT_MASK # EHTs firing (bits of 17-20, > 0.5 = firing): EHT mode by itself
   eht_power_input: ""           # e.g. AOCS.EHT.POWER [W]; "" = eht_power_w while in EHT mode
   eht_power_w: 600.0            # one EHT pair
+  # Undervoltage protection of the PCU (docs/models/eps.md, "Undervoltage load shedding"): a
+  # group whose threshold the bus stays below for confirm_s is shed, its line opened; the models
+  # on it (their shed_input: EPS.SHED.<name>) switch their units off. Restored only by
+  # EPS_SHED_RESTORE N, refused below restore_v (36 V: the array carries the bus again, or the
+  # battery is nearly full). In an eclipse at full load (23 A) the bus is 32.0 V at 50 % depth of
+  # discharge and 30.4 V at 90 %; the payload goes first, at about 93 % (the knee of the NiH2
+  # curve), the non-essential heaters and the redundant TC&R units as the knee goes on.
+  shedding:
+    confirm_s: 10.0
+    groups:
+      - {name: PAYLOAD, below_v: 30.0, restore_v: 36.0}  # receivers, TWTAs, payload equipment
+      - {name: HEATERS, below_v: 29.0, restore_v: 36.0}  # South panel and Earth deck heaters
+      - {name: TCR, below_v: 28.5, restore_v: 36.0}      # RX2, CMD_DEC2 (redundant)
 
 # Thermal (docs/models/thermal.md). Temperatures in degC; nodes are lumps of the structure.
 thermal:
@@ -342,9 +355,9 @@ thermal:
     - {name: TANK, node: PROP_TANK, power_w: 15.0, on_below_c: 10.0, off_above_c: 15.0, hcu: 0,
        enabled: true}
     - {name: SOUTH, node: SOUTH_PANEL, power_w: 30.0, on_below_c: -10.0, off_above_c: -5.0,
-       hcu: 1, enabled: true}
+       hcu: 1, enabled: true, shed_input: EPS.SHED.HEATERS}
     - {name: EARTH, node: EARTH_DECK, power_w: 20.0, on_below_c: -20.0, off_above_c: -15.0,
-       hcu: 1, enabled: true}
+       hcu: 1, enabled: true, shed_input: EPS.SHED.HEATERS}
   # Each unit's electrical draw [W, pool entry] heats the node it is mounted on
   # (docs/models/thermal.md): the Earth-pointing sensors on the Earth deck, the AOCS electronics,
   # gyros, wheels, torquer and REA valve drivers on the North (platform) panel.
@@ -368,9 +381,9 @@ thermal:
 tcrs:
   units:
     - {name: RX1, power_w: 5.0, on: true, essential: true}
-    - {name: RX2, power_w: 5.0, on: true}
+    - {name: RX2, power_w: 5.0, on: true, shed_input: EPS.SHED.TCR}
     - {name: CMD_DEC1, power_w: 1.5, on: true, essential: true}
-    - {name: CMD_DEC2, power_w: 1.5, on: true}
+    - {name: CMD_DEC2, power_w: 1.5, on: true, shed_input: EPS.SHED.TCR}
     - {name: TX1, power_w: 18.0, on: true}
     - {name: TX2, power_w: 18.0, on: false}
     - {name: BEACON1, power_w: 6.0, on: true}
@@ -399,5 +412,6 @@ payload:
   twta_tau_s: 600.0
   baseplate_input: THM.SOUTH_PANEL.TEMP
   baseplate_c: 20.0
+  shed_input: EPS.SHED.PAYLOAD  # the PCU's undervoltage protection opens the payload's line
   link_timeout_s: 1.5           # wall-clock time without a valid reply: link lost
   poll_interval_s: 0.2          # wall-clock status poll period

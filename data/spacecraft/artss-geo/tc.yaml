@@ -351,6 +351,12 @@ commands:
     data: {states: [{raw: 0, state: STOP}, {raw: 1, state: START}]}
     critical: true
     arm_window_s: 30
+  - mnemonic: EPS_SHED_RESTORE
+    opcode: 0x0204
+    description: "Reconnect a line the undervoltage protection shed (data word = group from 1)"
+    target: eps
+    handler: shed_restore
+    data: {range: [1, 4]}
   - mnemonic: THM_HTR_ENA
     opcode: 0x0210
     description: Enable a heater (data word = heater number from 1)

@@ -1767,3 +1767,70 @@ parameters:
     unit: W
     commutation: {every: 25, start: 8}
     calibration: {poly: [0, 0.01]}
+  # --- EPS undervoltage protection and transfer-orbit latches (docs/models/eps.md) ----------
+  - name: EPS_SHED_PAYLOAD
+    description: Payload line shed by the undervoltage protection (EPS_SHED_RESTORE 1)
+    source: EPS.SHED.PAYLOAD
+    word: 161
+    bit: 4
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NO}
+        - {raw: 1, state: SHED}
+    limits: {soft: [-0.5, 0.5]}
+  - name: EPS_SHED_HEATERS
+    description: Non-essential heater line shed by the undervoltage protection (EPS_SHED_RESTORE 2)
+    source: EPS.SHED.HEATERS
+    word: 161
+    bit: 5
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NO}
+        - {raw: 1, state: SHED}
+    limits: {soft: [-0.5, 0.5]}
+  - name: EPS_SHED_TCR
+    description: Redundant TC&R line shed by the undervoltage protection (EPS_SHED_RESTORE 3)
+    source: EPS.SHED.TCR
+    word: 161
+    bit: 6
+    bits: 1
+    type: unsigned
+    calibration:
+      states:
+        - {raw: 0, state: NO}
+        - {raw: 1, state: SHED}
+    limits: {soft: [-0.5, 0.5]}
+  - name: EPS_SHED_COUNT
+    description: Lines shed by the undervoltage protection since start
+    source: EPS.SHED.COUNT
+    word: 154
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: EPS_BATT_SOC_MIN
+    description: Lowest battery state of charge since start (0.0001 per count)
+    source: EPS.BATT.SOC_MIN
+    word: 155
+    bits: 16
+    type: unsigned
+    calibration: {poly: [0, 0.0001]}
+  - name: EPS_BUS_UV_COUNT
+    description: Bus undervoltage onsets since start
+    source: EPS.BUS.UV_COUNT
+    word: 157
+    bits: 8
+    type: unsigned
+    calibration: {poly: [0, 1]}
+  - name: PLD_EQUIPMENT_POWER
+    description: "Payload equipment power, on with the payload (0.01 W per count)"
+    source: PLD.EQUIPMENT.POWER
+    word: 252
+    bits: 16
+    type: unsigned
+    unit: W
+    commutation: {every: 25, start: 9}
+    calibration: {poly: [0, 0.01]}

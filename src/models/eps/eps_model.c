@@ -61,6 +61,13 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     rc |= model_out(s, &io->undervolt, "EPS.BUS.UNDERVOLT", "");
     rc |= model_out(s, &io->eht_mode_cmd, "EPS.EHT.ENABLED", "");
     rc |= model_out(s, &io->sun_dist, "EPS.SUN_DISTANCE", "AU");
+    for (unsigned k = 0; k < p->shed.n_groups; k++) {
+        char n[POOL_NAME_MAX + 8];
+        snprintf(n, sizeof(n), "EPS.SHED.%s", p->shed.groups[k].name);
+        rc |= model_out(s, &io->shed[k], n, "");
+    }
+    rc |= model_out(s, &io->shed_mask, "EPS.SHED.MASK", "");
+    rc |= model_out(s, &io->shed_count, "EPS.SHED.COUNT", "");
     rc |= model_out(s, &io->soc_min, "EPS.BATT.SOC_MIN", "");
     rc |= model_out(s, &io->uv_count, "EPS.BUS.UV_COUNT", "");
     /* Owned here so a test or the AOCS can raise it before an EHT input is configured. */
@@ -129,7 +136,14 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
     st->sada_rad = atan2(sb[0] * e2[0] + sb[1] * e2[1] + sb[2] * e2[2],
                          sb[0] * e1[0] + sb[1] * e1[1] + sb[2] * e1[2]);
     battery_v(st, p, p->battery.nominal_temp_c);
+    st->bus_v = p->bus_voltage_v;
     pool_put(ctx->pool, io->eht_demand, 0.0, ctx->t_ns);
+    /* Nothing shed at start: published now so that the models on the shed lines (which may run
+     * before the EPS's first step) read a valid 0. */
+    for (unsigned k = 0; k < p->shed.n_groups; k++)
+        pool_put(ctx->pool, io->shed[k], 0.0, ctx->t_ns);
+    pool_put(ctx->pool, io->shed_mask, 0.0, ctx->t_ns);
+    pool_put(ctx->pool, io->shed_count, 0.0, ctx->t_ns);
     return 0;
 }
 
@@ -184,6 +198,29 @@ static void set_mode(struct eps_state *st, int mode, const struct model_ctx *ctx
     evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL, "power mode %s -> %s",
                  mode_names[st->mode], mode_names[mode]);
     st->mode = mode;
+}
+
+/* Undervoltage protection of the PCU: a group whose threshold the bus stays below for
+ * confirm_s is shed (its line opened: the models on it read EPS.SHED.<name> and switch their
+ * units off); it stays shed until EPS_SHED_RESTORE, which the bus must be back above the
+ * group's restore_v for (docs/models/eps.md, "Undervoltage load shedding"). */
+static void shed_step(struct eps_state *st, const struct eps_params *p, double bus_v, double dt,
+                      const struct model_ctx *ctx)
+{
+    for (unsigned k = 0; k < p->shed.n_groups; k++) {
+        const struct eps_shed_group *g = &p->shed.groups[k];
+        if (st->shed[k])
+            continue;
+        st->below_s[k] = bus_v < g->below_v ? st->below_s[k] + dt : 0.0;
+        if (st->below_s[k] > 0.0 && st->below_s[k] >= p->shed.confirm_s) {
+            st->shed[k] = true;
+            st->below_s[k] = 0.0;
+            st->shed_count += 1.0;
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "eps", NULL,
+                         "undervoltage: bus %.2f V below %.2f V for %g s, %s shed", bus_v,
+                         g->below_v, p->shed.confirm_s, g->name);
+        }
+    }
 }
 
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
@@ -304,6 +341,8 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
         bus_v = st->batt_v - p->discharge_diode_v;
     if (bus_v < 0.0)
         bus_v = 0.0;
+    st->bus_v = bus_v;
+    shed_step(st, p, bus_v, dt, ctx);
     double dod = 1.0 - st->soc;
     /* Latches over the run, so that a procedure can check a whole phase with one expectation
      * (the event-file language checks a condition at an instant, docs/event-files.md). */
@@ -341,18 +380,57 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     pool_put(pool, io->undervolt, uv, t);
     pool_put(pool, io->eht_mode_cmd, st->eht_cmd, t);
     pool_put(pool, io->sun_dist, st->sun_au, t);
+    double mask = 0.0;
+    for (unsigned k = 0; k < p->shed.n_groups; k++) {
+        pool_put(pool, io->shed[k], st->shed[k], t);
+        mask += st->shed[k] ? (double)(1u << k) : 0.0;
+    }
+    pool_put(pool, io->shed_mask, mask, t);
+    pool_put(pool, io->shed_count, st->shed_count, t);
     pool_put(pool, io->soc_min, st->soc_min, t);
     pool_put(pool, io->uv_count, st->uv_count, t);
 }
 
-enum { CMD_DEPLOY, CMD_DRIVE, CMD_EHT, CMD_RECOND };
-static const char *const commands[] = {"deploy", "drive", "eht_mode", "recondition"};
+enum { CMD_DEPLOY, CMD_DRIVE, CMD_EHT, CMD_RECOND, CMD_SHED_RESTORE };
+static const char *const commands[] = {"deploy", "drive", "eht_mode", "recondition",
+                                       "shed_restore"};
+
+/* EPS_SHED_RESTORE N: closes group N's line again. The units on it come back switched off
+ * (the ground switches them on), as after any loss of their supply. */
+static int shed_restore(struct eps_state *st, const struct eps_params *p, double value,
+                        const struct model_ctx *ctx, char *why, size_t whylen)
+{
+    unsigned k = value < 1.0 ? 0u : (unsigned)value;
+    if (k < 1 || k > p->shed.n_groups) {
+        if (p->shed.n_groups == 0)
+            snprintf(why, whylen, "this spacecraft has no undervoltage shedding groups");
+        else
+            snprintf(why, whylen, "shedding group %u does not exist (1 to %u)", k,
+                     p->shed.n_groups);
+        return -1;
+    }
+    const struct eps_shed_group *g = &p->shed.groups[k - 1];
+    if (!st->shed[k - 1]) {
+        snprintf(why, whylen, "%s is not shed", g->name);
+        return -1;
+    }
+    if (st->bus_v < g->restore_v) {
+        snprintf(why, whylen, "bus %.2f V is below %s's restore voltage %.2f V", st->bus_v, g->name,
+                 g->restore_v);
+        return -1;
+    }
+    st->shed[k - 1] = false;
+    st->below_s[k - 1] = 0.0;
+    evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_INFO, "eps", NULL,
+                 "%s restored by telecommand (bus %.2f V)", g->name, st->bus_v);
+    return 0;
+}
 
 static int command(void *sv, const void *pv, const void *iov, const struct model_cmd *cmd,
                    const struct model_ctx *ctx, char *why, size_t whylen)
 {
     struct eps_state *st = sv;
-    (void)pv;
+    const struct eps_params *p = pv;
     (void)iov;
     bool on = cmd->value > 0.5;
     switch (cmd->handler) {
@@ -379,6 +457,8 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
         if (!on && (st->mode == EPS_RECOND || st->mode == EPS_PULLUP))
             st->mode = EPS_CHARGE;
         return 0;
+    case CMD_SHED_RESTORE:
+        return shed_restore(st, p, cmd->value, ctx, why, whylen);
     default:
         snprintf(why, whylen, "no such EPS command handler %d", cmd->handler);
         return -1;
@@ -427,13 +507,17 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
     MC_REQUIRE(MC_FLAGS(st->deployed) && MC_FLAGS(st->sada_track) && MC_FLAGS(st->eht_cmd) &&
                    MC_FLAGS(st->recond) && MC_FLAGS(st->uv_prev),
                "a flag is neither 0 nor 1");
+    MC_REQUIRE(MC_FLAGS(st->shed), "a shed flag is neither 0 nor 1");
+    for (unsigned k = 0; k < EPS_MAX_SHED; k++)
+        MC_REQUIRE(MC_FINITE(st->below_s[k]) && st->below_s[k] >= 0.0, "shed timer %u", k);
     MC_REQUIRE(st->strings_lost <= p->array.strings && st->cells_shorted < p->battery.cells,
                "more strings lost or cells shorted than the spacecraft has");
     MC_REQUIRE(MC_FINITE(st->sada_rad) && MC_FINITE(st->soc) && st->soc >= 0.0 && st->soc <= 1.0 &&
                    MC_FINITE(st->dod_max) && MC_FINITE(st->dod_last) && MC_FINITE(st->batt_v) &&
                    MC_FINITE(st->batt_i) && MC_FINITE(st->sun_au) && MC_FINITE(st->sun_t_s) &&
                    MC_FINITE(st->soc_min) && st->soc_min >= 0.0 && st->soc_min <= 1.0 &&
-                   MC_FINITE(st->uv_count) && st->uv_count >= 0.0,
+                   MC_FINITE(st->uv_count) && st->uv_count >= 0.0 && MC_FINITE(st->bus_v) &&
+                   MC_FINITE(st->shed_count) && st->shed_count >= 0.0,
                "power state not finite or charge outside 0..1");
     return 0;
 }
@@ -454,7 +538,7 @@ const struct model_def eps_model = {
     .reset = reset,
     .step = step,
     .commands = commands,
-    .ncommands = 4,
+    .ncommands = 5,
     .command = command,
     .anomalies = anomalies,
     .nanomalies = 2,

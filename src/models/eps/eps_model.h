@@ -13,6 +13,8 @@
 #define EPS_MAX_LOADS  16
 #define EPS_MAX_OCV    16
 #define EPS_MAX_STOWED 8
+#define EPS_MAX_SHED   4
+#define EPS_SHED_NAME  16
 
 extern const struct model_def eps_model;
 
@@ -71,6 +73,19 @@ struct eps_battery_params {
     double recond_end_v_per_cell;
 };
 
+/* One undervoltage shedding group: the loads on one switched line of the PCU. */
+struct eps_shed_group {
+    char name[EPS_SHED_NAME]; /* EPS.SHED.<name>, read by the models on that line */
+    double below_v;           /* shed when the bus stays below this for confirm_s */
+    double restore_v;         /* EPS_SHED_RESTORE is refused while the bus is below this */
+};
+
+struct eps_shed_params {
+    double confirm_s; /* the bus must stay below a group's threshold this long */
+    struct eps_shed_group groups[EPS_MAX_SHED];
+    unsigned n_groups;
+};
+
 struct eps_params {
     struct eps_array_params array;
     struct eps_battery_params battery;
@@ -82,6 +97,7 @@ struct eps_params {
     char eht_firing_input[EPS_NAME_LEN]; /* pool entry, > 0.5 = EHTs firing; "" = none */
     char eht_power_input[EPS_NAME_LEN];  /* pool entry [W]; "" = eht_power_w in EHT mode */
     double eht_power_w;
+    struct eps_shed_params shed; /* `shedding`; absent = no undervoltage shedding */
 };
 
 struct eps_init {
@@ -93,6 +109,7 @@ struct eps_init {
 struct eps_io {
     pool_id illum, sun_b[3], sa_temp, batt_temp, loads[EPS_MAX_LOADS], eht_fire, eht_power;
     pool_id eht_demand;
+    pool_id shed[EPS_MAX_SHED], shed_mask, shed_count;
     pool_id mode, sa_current, sa_power, sa_angle, sa_cos, sa_deployed, sa_track, sa_strings, batt_v,
         batt_i, batt_soc, batt_dod, batt_dod_last, batt_temp_out, batt_heat, batt_cells, bus_v,
         bus_load, bus_i, shunt, undervolt, eht_mode_cmd, sun_dist, soc_min, uv_count;
@@ -111,6 +128,10 @@ struct eps_state {
     double soc_min;  /* lowest state of charge since reset (EPS.BATT.SOC_MIN) */
     double uv_count; /* undervoltage onsets since reset (EPS.BUS.UV_COUNT) */
     bool uv_prev;    /* the last step's undervoltage flag */
+    double bus_v;    /* the last step's bus voltage (the restore command checks it) */
+    bool shed[EPS_MAX_SHED];
+    double below_s[EPS_MAX_SHED]; /* how long the bus has been below each group's threshold */
+    double shed_count;            /* groups shed since reset (EPS.SHED.COUNT) */
 };
 
 int eps_params_check(const void *params, char *field, size_t fieldlen, char *why, size_t whylen);

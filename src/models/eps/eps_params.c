@@ -68,6 +68,19 @@ static const cyaml_schema_field_t battery_fields[] = {
     CYAML_FIELD_END};
 #undef BF
 
+static const cyaml_schema_field_t shed_group_fields[] = {
+    CYAML_FIELD_STRING("name", CYAML_FLAG_DEFAULT, struct eps_shed_group, name, 1),
+    CYAML_FIELD_FLOAT("below_v", CYAML_FLAG_DEFAULT, struct eps_shed_group, below_v),
+    CYAML_FIELD_FLOAT("restore_v", CYAML_FLAG_DEFAULT, struct eps_shed_group, restore_v),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t shed_group_entry = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct eps_shed_group, shed_group_fields)};
+static const cyaml_schema_field_t shed_fields[] = {
+    CYAML_FIELD_FLOAT("confirm_s", CYAML_FLAG_DEFAULT, struct eps_shed_params, confirm_s),
+    CYAML_FIELD_SEQUENCE_COUNT("groups", CYAML_FLAG_DEFAULT, struct eps_shed_params, groups,
+                               n_groups, &shed_group_entry, 1, EPS_MAX_SHED),
+    CYAML_FIELD_END};
+
 const cyaml_schema_field_t eps_params_fields[] = {
     CYAML_FIELD_MAPPING("solar_array", CYAML_FLAG_DEFAULT, struct eps_params, array, array_fields),
     CYAML_FIELD_MAPPING("battery", CYAML_FLAG_DEFAULT, struct eps_params, battery, battery_fields),
@@ -82,6 +95,7 @@ const cyaml_schema_field_t eps_params_fields[] = {
     CYAML_FIELD_STRING("eht_power_input", CYAML_FLAG_OPTIONAL, struct eps_params, eht_power_input,
                        0),
     CYAML_FIELD_FLOAT("eht_power_w", CYAML_FLAG_DEFAULT, struct eps_params, eht_power_w),
+    CYAML_FIELD_MAPPING("shedding", CYAML_FLAG_OPTIONAL, struct eps_params, shed, shed_fields),
     CYAML_FIELD_END};
 
 const cyaml_schema_field_t eps_init_fields[] = {
@@ -164,6 +178,27 @@ int eps_params_check(const void *pv, char *field, size_t fl, char *why, size_t w
         p->eht_power_w < 0.0)
         return bad(field, fl, why, wl, "bus_voltage_v",
                    "bus voltage must be positive; diode drop, base load, EHT power >= 0");
+    if (p->shed.n_groups > 0 && (p->shed.confirm_s < 0.0 || p->shed.confirm_s > 3600.0))
+        return bad(field, fl, why, wl, "shedding.confirm_s", "must be 0 to 3600 s");
+    for (unsigned k = 0; k < p->shed.n_groups; k++) {
+        const struct eps_shed_group *g = &p->shed.groups[k];
+        char f[64];
+        snprintf(f, sizeof(f), "shedding.groups[%u].name", k);
+        bool ok = g->name[0] != 0;
+        for (const char *c = g->name; *c; c++)
+            ok = ok && ((*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_');
+        for (unsigned j = 0; j < k; j++)
+            ok = ok && strcmp(p->shed.groups[j].name, g->name) != 0;
+        if (!ok)
+            return bad(field, fl, why, wl, f, "must be unique, upper case A-Z 0-9 _");
+        snprintf(f, sizeof(f), "shedding.groups[%u].below_v", k);
+        if (g->below_v <= 0.0 || g->below_v >= p->bus_voltage_v)
+            return bad(field, fl, why, wl, f, "must be above 0 and below bus_voltage_v");
+        snprintf(f, sizeof(f), "shedding.groups[%u].restore_v", k);
+        if (g->restore_v <= g->below_v || g->restore_v > p->bus_voltage_v)
+            return bad(field, fl, why, wl, f,
+                       "must be above below_v (the hysteresis) and at most bus_voltage_v");
+    }
     return 0;
 }
 

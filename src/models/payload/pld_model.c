@@ -26,6 +26,7 @@ static const cyaml_schema_field_t params_fields[] = {
     CYAML_FIELD_STRING("baseplate_input", CYAML_FLAG_OPTIONAL, struct pld_params, baseplate_input,
                        0),
     PF("baseplate_c", baseplate_c),
+    CYAML_FIELD_STRING("shed_input", CYAML_FLAG_OPTIONAL, struct pld_params, shed_input, 0),
     PF("link_timeout_s", link_timeout_s),
     PF("poll_interval_s", poll_interval_s),
     CYAML_FIELD_END};
@@ -88,9 +89,11 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     struct pld_io *io = iov;
     const struct pld_params *p = pv;
     int rc = 0;
-    io->baseplate = -1;
+    io->baseplate = io->shed_in = -1;
     if (p->baseplate_input[0])
         rc |= model_in(s, &io->baseplate, p->baseplate_input);
+    if (p->shed_input[0])
+        rc |= model_in(s, &io->shed_in, p->shed_input);
     for (unsigned r = 0; r < p->receivers; r++) {
         rc |= out(s, &io->rx_on[r], "PLD.RX%u.ON", r + 1, "");
         rc |= out(s, &io->hw_rx[r], "PLD.HW.RX%u.ON", r + 1, "");
@@ -178,6 +181,28 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
                          hw ? "transponder hardware" : "model (transponder link down)");
         st->last_link = link;
     }
+    bool shed = io->shed_in >= 0 && pool_get(pool, io->shed_in) > 0.5;
+    if (shed && !st->shed) {
+        /* The PCU opened the payload's line: every unit loses its supply and comes back off
+         * when the line is restored (the hardware, if connected, is told so too). */
+        for (unsigned r = 0; r < p->receivers; r++)
+            if (st->rx_on[r]) {
+                st->rx_on[r] = false;
+                queue_hw(st, io, pool, PLD_HW_RX, r + 1, 0, t);
+            }
+        for (unsigned c = 0; c < p->channels; c++)
+            if (st->twta[c] != PLD_TWTA_OFF || st->tripped[c]) {
+                st->twta[c] = PLD_TWTA_OFF;
+                st->tripped[c] = false;
+                queue_hw(st, io, pool, PLD_HW_TWTA, c + 1, 0, t);
+            }
+        evlog_add_sc(ctx->log, ctx->sc, t, EV_WARNING, "payload", NULL,
+                     "payload supply shed by the EPS: receivers and TWTAs off");
+    } else if (!shed && st->shed) {
+        evlog_add_sc(ctx->log, ctx->sc, t, EV_INFO, "payload", NULL,
+                     "payload supply restored: units off until commanded on");
+    }
+    st->shed = shed;
     double base = io->baseplate >= 0 ? pool_get(pool, io->baseplate) : p->baseplate_c;
     double dc = 0.0, rf_total = 0.0;
     bool any_rx = false;
@@ -240,6 +265,11 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     const struct pld_io *io = iov;
     unsigned v = cmd->value < 0.0 ? 0u : (unsigned)cmd->value;
     int64_t t = ctx->t_ns;
+    if (st->shed && (cmd->handler == CMD_RX_ON || cmd->handler == CMD_TWTA_ON)) {
+        snprintf(why, whylen,
+                 "the payload's supply is shed (undervoltage): EPS_SHED_RESTORE first");
+        return -1;
+    }
     switch (cmd->handler) {
     case CMD_RX_ON:
     case CMD_RX_OFF:
@@ -323,7 +353,8 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
 {
     const struct pld_state *st = state;
     const struct pld_params *p = params;
-    MC_REQUIRE(MC_FLAGS(st->rx_on) && MC_FLAGS(st->tripped) && MC_FLAGS(st->link_cut),
+    MC_REQUIRE(MC_FLAGS(st->rx_on) && MC_FLAGS(st->tripped) && MC_FLAGS(st->link_cut) &&
+                   MC_FLAGS(st->shed),
                "a flag is neither 0 nor 1");
     MC_REQUIRE(MC_IN(st->twta, PLD_TWTA_OFF, PLD_TWTA_TRIPPED) &&
                    st->last_link >= PLD_LINK_DISABLED && st->last_link <= PLD_LINK_LOST,

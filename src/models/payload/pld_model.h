@@ -34,6 +34,7 @@ struct pld_params {
     double twta_thermal_r_k_per_w; /* helix temperature rise over the baseplate per dissipated W */
     double twta_tau_s;             /* thermal time constant of the tube */
     char baseplate_input[48];      /* pool entry [degC]; "" = baseplate_c */
+    char shed_input[48]; /* pool entry, > 0.5 = the payload's supply line is shed; "" = none */
     double baseplate_c;
     double link_timeout_s;  /* wall time without a valid reply before the link is lost */
     double poll_interval_s; /* wall time between status polls */
@@ -54,7 +55,7 @@ struct pld_init {
 };
 
 struct pld_io {
-    pool_id baseplate;
+    pool_id baseplate, shed_in;
     pool_id rx_on[PLD_MAX_RX], twta[PLD_MAX_CH], gain[PLD_MAX_CH], rf[PLD_MAX_CH], temp[PLD_MAX_CH],
         power, heat, equip, source, link;
     /* written by the interface */
@@ -73,6 +74,7 @@ struct pld_state {
     double q_head; /* commands queued since reset */
     bool link_cut;
     int last_link;
+    bool shed; /* supply line open (EPS undervoltage shedding): everything off, on refused */
 };
 
 /* RF output [W] of a TWTA that is on at gain step g. */

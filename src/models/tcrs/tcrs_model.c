@@ -13,6 +13,7 @@ static const cyaml_schema_field_t unit_fields[] = {
     CYAML_FIELD_FLOAT("power_w", CYAML_FLAG_DEFAULT, struct tcrs_unit, power_w),
     CYAML_FIELD_BOOL("on", CYAML_FLAG_DEFAULT, struct tcrs_unit, on),
     CYAML_FIELD_BOOL("essential", CYAML_FLAG_OPTIONAL, struct tcrs_unit, essential),
+    CYAML_FIELD_STRING("shed_input", CYAML_FLAG_OPTIONAL, struct tcrs_unit, shed_input, 0),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t unit_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct tcrs_unit, unit_fields)};
@@ -36,6 +37,13 @@ static int check(const void *pv, char *field, size_t fl, char *why, size_t wl)
             snprintf(why, wl, "name must be unique, upper case A-Z 0-9 _; power_w >= 0");
             return -1;
         }
+        if (p->units[i].essential && p->units[i].shed_input[0]) {
+            snprintf(field, fl, "units[%u].shed_input", i);
+            snprintf(why, wl,
+                     "an essential unit cannot be on a shed line (the spacecraft would "
+                     "stop hearing commands)");
+            return -1;
+        }
     }
     return 0;
 }
@@ -49,6 +57,9 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
     for (unsigned i = 0; i < p->n_units; i++) {
         snprintf(n, sizeof(n), "TCRS.%s.ON", p->units[i].name);
         rc |= model_out(s, &io->on[i], n, "");
+        io->shed[i] = -1;
+        if (p->units[i].shed_input[0])
+            rc |= model_in(s, &io->shed[i], p->units[i].shed_input);
     }
     rc |= model_out(s, &io->power, "TCRS.POWER", "W");
     return rc ? -1 : 0;
@@ -84,6 +95,20 @@ static int reset(void *sv, const void *pv, const void *iv, const void *iov,
 
 static void step(void *sv, const void *pv, const void *iov, const struct model_ctx *ctx)
 {
+    struct tcrs_state *st = sv;
+    const struct tcrs_params *p = pv;
+    const struct tcrs_io *io = iov;
+    /* A unit on a line the EPS sheds loses its supply: off, and off again when the line is
+     * restored, until the ground switches it on. */
+    for (unsigned i = 0; i < p->n_units; i++) {
+        bool shed = io->shed[i] >= 0 && pool_get(ctx->pool, io->shed[i]) > 0.5;
+        if (shed && !st->shed[i] && st->on[i]) {
+            st->on[i] = false;
+            evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "tcrs", NULL,
+                         "%s off: supply shed by the EPS", p->units[i].name);
+        }
+        st->shed[i] = shed;
+    }
     publish(sv, pv, iov, ctx->pool, ctx->t_ns);
 }
 
@@ -104,6 +129,11 @@ static int command(void *sv, const void *pv, const void *iov, const struct model
     bool on = cmd->handler == 0;
     if (!on && p->units[u].essential) {
         snprintf(why, whylen, "%s is essential (the spacecraft would stop hearing commands)",
+                 p->units[u].name);
+        return -1;
+    }
+    if (on && st->shed[u]) {
+        snprintf(why, whylen, "%s's supply is shed (undervoltage): EPS_SHED_RESTORE first",
                  p->units[u].name);
         return -1;
     }
@@ -140,7 +170,8 @@ static int anomaly(void *sv, const void *pv, int index, bool inject, const doubl
 static int state_ok(const void *state, const void *params, char *why, size_t whylen)
 {
     const struct tcrs_state *st = state;
-    MC_REQUIRE(MC_FLAGS(st->on) && MC_FLAGS(st->failed), "a flag is neither 0 nor 1");
+    MC_REQUIRE(MC_FLAGS(st->on) && MC_FLAGS(st->failed) && MC_FLAGS(st->shed),
+               "a flag is neither 0 nor 1");
     (void)params;
     return 0;
 }

@@ -20,6 +20,7 @@ struct tcrs_unit {
     bool on;                  /* at start */
     bool essential;           /* cannot be switched off by command (a receiver the spacecraft
                                  must keep to stay commandable) */
+    char shed_input[48];      /* pool entry, > 0.5 = its supply line shed (EPS); "" = none */
 };
 
 struct tcrs_params {
@@ -28,12 +29,13 @@ struct tcrs_params {
 };
 
 struct tcrs_io {
-    pool_id on[TCRS_MAX_UNITS], power;
+    pool_id on[TCRS_MAX_UNITS], power, shed[TCRS_MAX_UNITS];
 };
 
 struct tcrs_state {
     bool on[TCRS_MAX_UNITS];
     bool failed[TCRS_MAX_UNITS];
+    bool shed[TCRS_MAX_UNITS]; /* supply line open: off, and TCRS_ON refused */
 };
 
 #endif

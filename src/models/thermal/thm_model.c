@@ -47,6 +47,9 @@ static int setup(void *iov, const void *pv, struct model_setup *s)
         rc |= model_out(s, &io->htr_on[k], n, "");
         snprintf(n, sizeof(n), "THM.HTR.%s.ENABLED", p->heaters[k].name);
         rc |= model_out(s, &io->htr_en[k], n, "");
+        io->htr_shed[k] = -1;
+        if (p->heaters[k].shed_input[0])
+            rc |= model_in(s, &io->htr_shed[k], p->heaters[k].shed_input);
     }
     for (unsigned k = 0; k < p->hcus; k++) {
         snprintf(n, sizeof(n), "THM.HCU%u.ENABLED", k + 1);
@@ -129,7 +132,9 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
     for (unsigned k = 0; k < p->n_heaters; k++) {
         const struct thm_heater *h = &p->heaters[k];
         bool was = st->htr_on[k];
-        if (st->stuck[k] == THM_STUCK_ON)
+        if (io->htr_shed[k] >= 0 && pool_get(pool, io->htr_shed[k]) > 0.5)
+            st->htr_on[k] = false; /* its supply line shed by the EPS: not even a welded switch */
+        else if (st->stuck[k] == THM_STUCK_ON)
             st->htr_on[k] = true;
         else if (st->stuck[k] == THM_STUCK_OFF || !st->htr_en[k] || !st->hcu_en[h->hcu])
             st->htr_on[k] = false;

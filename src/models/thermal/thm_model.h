@@ -44,6 +44,7 @@ struct thm_heater {
     double on_below_c, off_above_c; /* thermostat band on the node's thermistor */
     unsigned hcu;                   /* heater control unit it hangs on */
     bool enabled;                   /* at start */
+    char shed_input[THM_ENTRY_LEN]; /* pool entry, > 0.5 = its supply line shed; "" = none */
     int inode;                      /* resolved by prepare() */
 };
 
@@ -71,7 +72,7 @@ struct thm_params {
 struct thm_io {
     pool_id illum, sun_b[3], diss[THM_MAX_NODES], unit_diss[THM_MAX_DISS];
     pool_id temp[THM_MAX_NODES], htr_on[THM_MAX_HEATERS], htr_en[THM_MAX_HEATERS],
-        hcu_en[THM_MAX_HCUS], power;
+        hcu_en[THM_MAX_HCUS], power, htr_shed[THM_MAX_HEATERS];
 };
 
 enum thm_stuck { THM_OK = 0, THM_STUCK_ON, THM_STUCK_OFF };

@@ -45,6 +45,7 @@ static const cyaml_schema_field_t heater_fields[] = {
     CYAML_FIELD_FLOAT("off_above_c", CYAML_FLAG_DEFAULT, struct thm_heater, off_above_c),
     CYAML_FIELD_UINT("hcu", CYAML_FLAG_DEFAULT, struct thm_heater, hcu),
     CYAML_FIELD_BOOL("enabled", CYAML_FLAG_DEFAULT, struct thm_heater, enabled),
+    CYAML_FIELD_STRING("shed_input", CYAML_FLAG_OPTIONAL, struct thm_heater, shed_input, 0),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t heater_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct thm_heater, heater_fields)};
