@@ -11,7 +11,7 @@ endforeach()
 # System tests: the real artss (and artss-xpdsim) at max speed, through the control port.
 find_program(PYTHON3 python3 REQUIRED)
 set(_eps_env "ARTSS_BUILD=${CMAKE_BINARY_DIR}" "ARTSS_DATA_DIR=${CMAKE_SOURCE_DIR}/data")
-foreach(t power_day subsystems xpd_link eps_data)
+foreach(t power_day subsystems xpd_link eps_data shedding)
   add_test(NAME system_eps_${t} COMMAND ${PYTHON3} -m unittest -v test_${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   # RUN_SERIAL: a day at max speed keeps a core busy for ~10 s; alone it cannot make the
