@@ -310,7 +310,7 @@ eps:
   # on it (their shed_input: EPS.SHED.<name>) switch their units off. Restored only by
   # EPS_SHED_RESTORE N, refused below restore_v (36 V: the array carries the bus again, or the
   # battery is nearly full). In an eclipse at full load (23 A) the bus is 32.0 V at 50 % depth of
-  # discharge and 30.4 V at 90 %; the payload goes first, at about 93 % (the knee of the NiH2
+  # discharge and 30.4 V at 90 %; the payload goes first, at about 91 % (the knee of the NiH2
   # curve), the non-essential heaters and the redundant TC&R units as the knee goes on.
   shedding:
     confirm_s: 10.0
