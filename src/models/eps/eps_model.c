@@ -348,8 +348,12 @@ static void step(void *sv, const void *pv, const void *iov, const struct model_c
      * (the event-file language checks a condition at an instant, docs/event-files.md). */
     if (st->soc < st->soc_min)
         st->soc_min = st->soc;
-    if (uv && !st->uv_prev)
+    if (uv && !st->uv_prev) {
         st->uv_count += 1.0;
+        evlog_add_sc(ctx->log, ctx->sc, ctx->t_ns, EV_WARNING, "eps", NULL,
+                     "bus undervoltage at %.2f V (%s)", bus_v,
+                     st->soc <= 0.0 ? "battery empty" : "the array alone cannot carry the load");
+    }
     st->uv_prev = uv;
     if (st->mode == EPS_DISCHARGE && dod > st->dod_max)
         st->dod_max = dod;
