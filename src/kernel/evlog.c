@@ -64,6 +64,8 @@ static void add_entry(struct evlog *l, const struct timespec *ts, int64_t sim_ns
     snprintf(e->source, sizeof(e->source), "%s", source);
     snprintf(e->user, sizeof(e->user), "%s", user != NULL ? user : "");
     snprintf(e->text, sizeof(e->text), "%s%.*s%s", pre, (int)len, text, post);
+    if (l->tap != NULL)
+        l->tap(l->tap_ctx, e);
 }
 
 /* A text longer than one entry holds is not cut: it continues in the entries that follow, each
@@ -133,6 +135,16 @@ void evlog_add_sc(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_sever
 uint64_t evlog_last_seq(struct evlog *l)
 {
     pthread_mutex_lock(&l->mu);
+    uint64_t s = l->next_seq - 1;
+    pthread_mutex_unlock(&l->mu);
+    return s;
+}
+
+uint64_t evlog_set_tap(struct evlog *l, void (*fn)(void *ctx, const struct ev_entry *e), void *ctx)
+{
+    pthread_mutex_lock(&l->mu);
+    l->tap = fn;
+    l->tap_ctx = ctx;
     uint64_t s = l->next_seq - 1;
     pthread_mutex_unlock(&l->mu);
     return s;

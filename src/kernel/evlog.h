@@ -40,6 +40,10 @@ struct evlog {
     uint64_t file_seq;                 /* entries up to this seq are in the file */
     uint64_t file_lost;                /* entries overwritten before they reached the file */
     const struct simtime_epoch *epoch; /* for UTC in the file; may be NULL */
+    /* Called with every new entry, in seq order, under mu (so from one thread at a time): the
+     * recorder copies events into its crash journal as they happen (ops/rec.c). */
+    void (*tap)(void *ctx, const struct ev_entry *e);
+    void *tap_ctx;
 };
 
 /* The default cap of the log file: with the one older file kept, the log takes at most twice
@@ -60,6 +64,9 @@ void evlog_add_sc(struct evlog *l, const char *sc, int64_t sim_ns, enum ev_sever
 /* Copies entries with seq > after (at most max, oldest first) into out; returns how many. */
 int evlog_since(struct evlog *l, uint64_t after, struct ev_entry *out, int max);
 uint64_t evlog_last_seq(struct evlog *l);
+/* Sets (FN non-NULL) or clears the tap; returns the last seq before it, under the same lock, so
+ * that the caller knows which entries the tap saw. FN must not log. */
+uint64_t evlog_set_tap(struct evlog *l, void (*fn)(void *ctx, const struct ev_entry *e), void *ctx);
 
 /* Appends new entries to the log file (I/O side; cheap when nothing is new). */
 void evlog_flush_file(struct evlog *l);

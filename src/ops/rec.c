@@ -316,6 +316,14 @@ void rec_tick(struct rec *r, const struct sim_core *c)
         r->tm_after = tms_read(c->tms, r->tm_after, &lost, push_packet, r);
 }
 
+/* The log's tap: every event into the journal as it is logged, so that a kill loses none of
+ * those the writer has not committed yet. */
+static void ev_tap(void *ctx, const struct ev_entry *e)
+{
+    struct rec *r = ctx;
+    rec_journal_event(&r->j, e);
+}
+
 /* ---- the writer thread ---- */
 
 static int w_events(struct rec *r, struct writer *w)
@@ -624,10 +632,12 @@ struct rec *rec_start(struct sim *s, const char *path, const struct rec_profile 
         goto fail;
     }
     r->w.flushed_wall = mono_ns();
-    /* Events from just before the start (the "recording started" line) belong in the file. */
-    r->w.ev_after = evlog_last_seq(&s->log);
+    /* Events from now on (the "recording started" line is logged after this returns) belong in
+     * the file, and go to the journal as they happen. */
+    r->w.ev_after = evlog_set_tap(&s->log, ev_tap, r);
     sample_all(r, c);
     if (pthread_create(&r->th, NULL, writer_main, r) != 0) {
+        evlog_set_tap(&s->log, NULL, NULL);
         snprintf(err, errlen, "record: cannot start the writer thread");
         rec_store_close(&r->w.st);
         unlink(path);
@@ -646,6 +656,9 @@ void rec_stop(struct rec *r)
 {
     if (r == NULL)
         return;
+    /* Before the writer's last pass, which takes the remaining events from the log and then
+     * removes the journal. */
+    evlog_set_tap(&r->sim->log, NULL, NULL);
     pthread_mutex_lock(&r->mu);
     atomic_store(&r->stop, true);
     pthread_cond_signal(&r->cv);

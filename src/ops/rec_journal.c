@@ -22,6 +22,7 @@ static void layout(struct rec_journal *j)
     unsigned char *base = (unsigned char *)j->hdr;
     j->samples = (struct rec_jsample *)(base + j->hdr->s_off);
     j->packets = (struct rec_jpacket *)(base + j->hdr->p_off);
+    j->events = (struct rec_jevent *)(base + j->hdr->e_off);
 }
 
 int rec_journal_create(struct rec_journal *j, const char *db_path, int32_t nparams, char *err,
@@ -32,7 +33,8 @@ int rec_journal_create(struct rec_journal *j, const char *db_path, int32_t npara
     snprintf(j->path, sizeof(j->path), "%s.ring", db_path);
     size_t s_bytes = sizeof(struct rec_jsample) * REC_SAMPLES;
     size_t p_bytes = sizeof(struct rec_jpacket) * REC_PACKETS;
-    j->bytes = HDR_BYTES + s_bytes + p_bytes;
+    size_t e_bytes = sizeof(struct rec_jevent) * REC_EVENTS_KEPT;
+    j->bytes = HDR_BYTES + s_bytes + p_bytes + e_bytes;
     j->fd = open(j->path, O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (j->fd < 0) {
         snprintf(err, errlen, "record: cannot create %s: %s", j->path, strerror(errno));
@@ -65,6 +67,9 @@ int rec_journal_create(struct rec_journal *j, const char *db_path, int32_t npara
     j->hdr->file_bytes = j->bytes;
     j->hdr->sample_bytes = sizeof(struct rec_jsample);
     j->hdr->packet_bytes = sizeof(struct rec_jpacket);
+    j->hdr->e_cap = REC_EVENTS_KEPT;
+    j->hdr->e_off = HDR_BYTES + s_bytes + p_bytes;
+    j->hdr->event_bytes = sizeof(struct rec_jevent);
     layout(j);
     return 0;
 }
@@ -114,7 +119,9 @@ int rec_journal_open(struct rec_journal *j, const char *db_path, char *err, size
         h->packet_bytes != sizeof(struct rec_jpacket) || h->file_bytes != j->bytes ||
         h->s_cap == 0 || h->p_cap == 0 || h->s_cap > (1u << 26) || h->p_cap > (1u << 20) ||
         h->s_off < HDR_BYTES || h->s_off + h->s_cap * h->sample_bytes > h->p_off ||
-        h->p_off + h->p_cap * h->packet_bytes > j->bytes)
+        h->p_off + h->p_cap * h->packet_bytes > h->e_off ||
+        h->event_bytes != sizeof(struct rec_jevent) || h->e_cap == 0 || h->e_cap > (1u << 20) ||
+        h->e_off + h->e_cap * h->event_bytes > j->bytes)
         return damaged(j, err, errlen, "another layout");
     uint64_t sh = atomic_load(&h->s_head), sd = atomic_load(&h->s_dur);
     uint64_t ph = atomic_load(&h->p_head), pd = atomic_load(&h->p_dur);
@@ -139,4 +146,18 @@ void rec_journal_remove(struct rec_journal *j)
     if (j->fd >= 0)
         unlink(j->path);
     rec_journal_close(j);
+}
+
+void rec_journal_event(struct rec_journal *j, const struct ev_entry *e)
+{
+    struct rec_jevent *x = &j->events[e->seq % j->hdr->e_cap];
+    atomic_store_explicit(&x->seq, 0, memory_order_relaxed);
+    atomic_thread_fence(memory_order_release);
+    x->sim_ns = e->sim_ns;
+    x->wall_ns = e->wall_ns;
+    x->sev = (int32_t)e->sev;
+    memcpy(x->source, e->source, sizeof(x->source));
+    memcpy(x->user, e->user, sizeof(x->user));
+    memcpy(x->text, e->text, sizeof(x->text));
+    atomic_store_explicit(&x->seq, e->seq, memory_order_release);
 }

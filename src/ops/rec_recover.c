@@ -1,8 +1,8 @@
 /* Crash recovery of a recording: what the journal (FILE.ring) holds beyond the database goes
  * into the database, in one transaction, then the journal is removed. A sample is beyond the
- * database when it is later than the last one the database has of its entry, a packet when its
- * sequence number is above the last one recorded: so recovering twice, or after a clean stop,
- * adds nothing. */
+ * database when it is later than the last one the database has of its entry, a packet or an
+ * event when its sequence number is above the last one recorded: so recovering twice, or after a
+ * clean stop, adds nothing. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -23,7 +23,7 @@ static int64_t query_int(sqlite3 *db, const char *sql, int64_t dflt)
 }
 
 static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns, uint64_t *np,
-                char *err, size_t errlen)
+                uint64_t *nev, char *err, size_t errlen)
 {
     const struct rec_jhdr *h = j->hdr;
     int64_t *last = malloc(sizeof(*last) * (size_t)(st->nparams + 1));
@@ -73,6 +73,28 @@ static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns,
         (*np)++;
     }
     free(last);
+    /* The events above the database's last, oldest first: the ring is indexed by seq. */
+    int64_t last_ev = query_int(st->db, "SELECT max(seq) FROM event", 0);
+    uint64_t top = 0;
+    for (uint64_t i = 0; i < h->e_cap; i++) {
+        uint64_t sq = atomic_load(&j->events[i].seq);
+        top = sq > top ? sq : top;
+    }
+    uint64_t q0 = (uint64_t)last_ev + 1;
+    if (top >= h->e_cap && q0 < top - h->e_cap + 1)
+        q0 = top - h->e_cap + 1; /* what the ring can still hold */
+    for (uint64_t sq = q0; rc == 0 && sq <= top; sq++) {
+        const struct rec_jevent *e = &j->events[sq % h->e_cap];
+        if (atomic_load(&e->seq) != sq)
+            continue; /* overwritten, or being written at the kill */
+        char src[EVLOG_SRC_MAX + 1], user[EVLOG_SRC_MAX + 1], text[EVLOG_TEXT_MAX + 1];
+        snprintf(src, sizeof(src), "%.*s", (int)sizeof(e->source), e->source);
+        snprintf(user, sizeof(user), "%.*s", (int)sizeof(e->user), e->user);
+        snprintf(text, sizeof(text), "%.*s", (int)sizeof(e->text), e->text);
+        rc = rec_store_event(st, sq, e->sim_ns, e->wall_ns,
+                             ev_severity_name((enum ev_severity)e->sev), src, user, text);
+        (*nev)++;
+    }
     if (rc == 0)
         rc = rec_store_flush(st);
     if (rc == 0) {
@@ -82,8 +104,9 @@ static int fold(struct rec_store *st, const struct rec_journal *j, uint64_t *ns,
         gmtime_r(&now, &tm);
         char when[40];
         strftime(when, sizeof(when), "%Y-%m-%dT%H:%M:%SZ", &tm);
-        snprintf(note, sizeof(note), "%s: %llu samples and %llu TM packets from the journal", when,
-                 (unsigned long long)*ns, (unsigned long long)*np);
+        snprintf(note, sizeof(note),
+                 "%s: %llu samples, %llu TM packets and %llu events from the journal", when,
+                 (unsigned long long)*ns, (unsigned long long)*np, (unsigned long long)*nev);
         sqlite3_stmt *m;
         if (sqlite3_prepare_v2(st->db, "INSERT OR REPLACE INTO meta VALUES('recovered', ?)", -1, &m,
                                NULL) == SQLITE_OK) {
@@ -124,8 +147,8 @@ int rec_recover(const char *path, char *msg, size_t msglen)
         rec_journal_close(&j);
         return -1;
     }
-    uint64_t ns = 0, np = 0;
-    int rc = fold(&st, &j, &ns, &np, err, sizeof(err));
+    uint64_t ns = 0, np = 0, nev = 0;
+    int rc = fold(&st, &j, &ns, &np, &nev, err, sizeof(err));
     rec_store_close(&st);
     if (rc != 0) {
         snprintf(msg, msglen, "recover %s: %s: the database is left as it was", path, err);
@@ -133,7 +156,8 @@ int rec_recover(const char *path, char *msg, size_t msglen)
         return -1;
     }
     rec_journal_remove(&j);
-    snprintf(msg, msglen, "recovered %s: %llu samples and %llu TM packets from %s.ring", path,
-             (unsigned long long)ns, (unsigned long long)np, path);
+    snprintf(msg, msglen,
+             "recovered %s: %llu samples, %llu TM packets and %llu events from %s.ring", path,
+             (unsigned long long)ns, (unsigned long long)np, (unsigned long long)nev, path);
     return 1;
 }

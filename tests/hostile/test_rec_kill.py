@@ -105,13 +105,27 @@ class RecordingKilled(unittest.TestCase):
 
     def test_sigkill_batch_at_max_speed_keeps_what_was_reported(self):
         db, last, _, _, _ = self.batch(signal.SIGKILL, "max")
-        self.assertEqual(recover(db).returncode, 0)
+        r = recover(db)
+        self.assertEqual(r.returncode, 0, r.stderr)
         t_s, _, seqs = recording_end(db)
         print("\nbatch SIGKILL at max speed: last PASS t=%.2f s, recording ends t=%.2f s"
               % (last, t_s))
         self.assertGreaterEqual(t_s, last)
         self.assertEqual(seqs, list(range(1, len(seqs) + 1)))
         self.assert_gapless(db, t_s)
+        # The events too (the journal's event ring): one check passes every simulated second,
+        # and its line in the log is in the recording up to its last second, in order, none
+        # missing. At maximum speed a writer's transaction spans hundreds of simulated seconds,
+        # so without the journal the events since the last one were lost.
+        con = sqlite3.connect(db)
+        ev = [r[0] for r in con.execute(
+            "SELECT sim_ns FROM event WHERE source = 'event' AND text LIKE '%passed:%' "
+            "ORDER BY seq")]
+        seq = [r[0] for r in con.execute("SELECT seq FROM event ORDER BY seq")]
+        con.close()
+        self.assertEqual(ev, [k * 10**9 for k in range(1, len(ev) + 1)])
+        self.assertGreaterEqual(ev[-1] / 1e9, max(last, t_s - 1.0))
+        self.assertEqual(seq, list(range(seq[0], seq[0] + len(seq))))
 
     def test_sigterm_and_sigint_batch_lose_nothing(self):
         for sig in (signal.SIGTERM, signal.SIGINT):
