@@ -25,14 +25,16 @@ enum pld_hwcmd { PLD_HW_RX = 1, PLD_HW_TWTA = 2, PLD_HW_GAIN = 3 };
 struct pld_params {
     unsigned receivers, channels;
     double receiver_power_w;
-    double twta_sat_rf_w;   /* RF output at the top gain step (saturation) */
-    double twta_efficiency; /* RF out / DC in above the idle power */
-    double twta_idle_w;     /* cathode heater and electronic power conditioner */
-    unsigned gain_steps;    /* steps 0 .. gain_steps-1; the top one saturates */
+    double equipment_power_w; /* payload units not modelled one by one, on with any receiver */
+    double twta_sat_rf_w;     /* RF output at the top gain step (saturation) */
+    double twta_efficiency;   /* RF out / DC in above the idle power */
+    double twta_idle_w;       /* cathode heater and electronic power conditioner */
+    unsigned gain_steps;      /* steps 0 .. gain_steps-1; the top one saturates */
     double gain_step_db;
     double twta_thermal_r_k_per_w; /* helix temperature rise over the baseplate per dissipated W */
     double twta_tau_s;             /* thermal time constant of the tube */
     char baseplate_input[48];      /* pool entry [degC]; "" = baseplate_c */
+    char shed_input[48]; /* pool entry, > 0.5 = the payload's supply line is shed; "" = none */
     double baseplate_c;
     double link_timeout_s;  /* wall time without a valid reply before the link is lost */
     double poll_interval_s; /* wall time between status polls */
@@ -53,9 +55,9 @@ struct pld_init {
 };
 
 struct pld_io {
-    pool_id baseplate;
+    pool_id baseplate, shed_in;
     pool_id rx_on[PLD_MAX_RX], twta[PLD_MAX_CH], gain[PLD_MAX_CH], rf[PLD_MAX_CH], temp[PLD_MAX_CH],
-        power, heat, source, link;
+        power, heat, equip, source, link;
     /* written by the interface */
     pool_id hw_link, hw_rx[PLD_MAX_RX], hw_twta[PLD_MAX_CH], hw_gain[PLD_MAX_CH], hw_rf[PLD_MAX_CH],
         hw_temp[PLD_MAX_CH], hw_dc[PLD_MAX_CH];
@@ -72,6 +74,7 @@ struct pld_state {
     double q_head; /* commands queued since reset */
     bool link_cut;
     int last_link;
+    bool shed; /* supply line open (EPS undervoltage shedding): everything off, on refused */
 };
 
 /* RF output [W] of a TWTA that is on at gain step g. */
