@@ -9,7 +9,8 @@ Entries that measure the wall clock (SIM.SPEED, SIM.LOAD: recorded when they cha
 times of their own too) differ from run to run and are left out (`--skip`, the default).
 
 usage: bench/rec_compare.py A.db B.db [--skip NAME,NAME]
-Exit status 0 when the two are the same, 1 with the first differences printed."""
+Exit status 0 when the two are the same, 1 with the first differences printed, 2 when one cannot
+be opened."""
 import sqlite3
 import struct
 import sys
@@ -33,7 +34,11 @@ def main():
         del args[k:k + 2]
     if len(args) != 2:
         sys.exit(__doc__)
-    a, b = (sqlite3.connect("file:%s?mode=ro" % p, uri=True) for p in args)
+    try:
+        a, b = (sqlite3.connect("file:%s?mode=ro" % p, uri=True) for p in args)
+    except sqlite3.OperationalError as e:
+        print("cannot open %s: %s" % (" or ".join(args), e))
+        return 2
     bad = 0
     pa = a.execute("SELECT id, name, unit, rule FROM param ORDER BY id").fetchall()
     pb = b.execute("SELECT id, name, unit, rule FROM param ORDER BY id").fetchall()
