@@ -82,6 +82,9 @@ struct model_def {
     /* Optional: whether STATE (from a snapshot file, not yet in use) is one the model can run from:
      * numbers finite, modes and indices in range. 0, or -1 with the reason in why. */
     int (*state_ok)(const void *state, const void *params, char *why, size_t whylen);
+    /* Optional: the simulation time [s] STATE was last stepped to. A snapshot's must match its
+     * time: a state far behind it would be caught up in one step, which stalls the clock. */
+    double (*state_time_s)(const void *state);
     size_t io_size; /* the model's bound pool ids; filled by setup(), constant afterwards */
 
     int (*setup)(void *io, const void *params, struct model_setup *s);

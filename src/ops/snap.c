@@ -348,6 +348,12 @@ static int check_stage(const struct stage *st, const struct sim_core *c, int64_t
         if (d->state_ok != NULL &&
             d->state_ok(st->arena + at, c->models[i].params, mwhy, sizeof(mwhy)) != 0)
             FAIL("model %s: %s", d->name, mwhy);
+        if (d->state_time_s != NULL) {
+            double ts = d->state_time_s(st->arena + at), t = NS_TO_S(st->t_ns);
+            if (!(fabs(ts - t) <= 1e-6))
+                FAIL("model %s: its state is at t=%.9g s, the snapshot at t=%.9g s", d->name, ts,
+                     t);
+        }
     }
     if (check_pool(&c->pool, st->pool, st->t_ns, why, whylen) != 0)
         return -1;

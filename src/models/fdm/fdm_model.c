@@ -706,6 +706,15 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
         snprintf(why, whylen, "attitude not finite or not a unit quaternion");
         return -1;
     }
+    /* The orbit's integration nodes bracket the last step's time, one integration step apart
+     * at most (orbit_advance): so that a step never has more than one to take. */
+    const double step_s = ((const struct fdm_params *)params)->orbit_step_s;
+    if (!(st->ta_s <= st->t_s + 1e-6 && st->t_s <= st->tb_s + 1e-6 &&
+          st->tb_s - st->ta_s <= step_s + 1e-6)) {
+        snprintf(why, whylen, "orbit integration nodes %.9g and %.9g s do not bracket t=%.9g s",
+                 st->ta_s, st->tb_s, st->t_s);
+        return -1;
+    }
     if (v3_norm(st->x) < 6.3e6 || !isfinite(st->propellant_kg) || st->propellant_kg < 0.0 ||
         (st->powered != 0 && st->powered != 1)) {
         snprintf(why, whylen, "position inside the Earth, propellant or thrust flag out of range");
@@ -728,6 +737,11 @@ static int state_ok(const void *state, const void *params, char *why, size_t why
     return 0;
 }
 
+static double state_time_s(const void *state)
+{
+    return ((const struct fdm_state *)state)->t_s;
+}
+
 const struct model_def fdm_model = {
     .name = "fdm",
     .title = "Flight dynamics: orbit, attitude with momentum wheels, environment",
@@ -741,6 +755,7 @@ const struct model_def fdm_model = {
     .init_fields = fdm_init_fields,
     .state_size = sizeof(struct fdm_state),
     .state_ok = state_ok,
+    .state_time_s = state_time_s,
     .io_size = sizeof(struct fdm_io),
     .setup = setup,
     .reset = reset,
